@@ -1,0 +1,43 @@
+"""sloshrom — replication of M. Farid & O. V. Gendelman, *Response regimes in equivalent
+mechanical model of moderately nonlinear liquid sloshing*.
+
+Public API (the names code outside the package uses):
+
+* :class:`Params` — the parameter object (ε, σ, β, k, λ, A), eq. (6);
+* closed-form thresholds: :func:`lambda_sn_critical` (17), :func:`a_sn_critical` (18),
+  :func:`lambda_hopf_critical` (25), :func:`a_smr_critical` (45);
+* :func:`fixed_points` — steady states of the averaged system (11) with stability, (12)–(14), (22);
+* numerical loci of (11): :func:`sn_locus`, :func:`hopf_locus`;
+* :func:`simulate` — the full equations of motion (5).
+
+Each concept has its own module: :mod:`~sloshrom.equations_of_motion` (5)–(8),
+:mod:`~sloshrom.slow_flow` (9)–(11), :mod:`~sloshrom.periodic` (12)–(14),
+:mod:`~sloshrom.stability` (22)–(23), :mod:`~sloshrom.saddle_node` (15)–(20),
+:mod:`~sloshrom.hopf` (24)–(25), :mod:`~sloshrom.slow_invariant_manifold` (26)–(45),
+:mod:`~sloshrom.simulation`.
+"""
+
+from ._version import __version__
+from .hopf import hopf_locus, lambda_hopf_critical
+from .params import Params, ParameterError
+from .periodic import FixedPoint, fixed_points
+from .saddle_node import a_sn_critical, lambda_sn_critical, sn_locus
+from .simulation import SimulationResult, SolverOptions, simulate
+from .slow_invariant_manifold import a_smr_critical
+
+__all__ = [
+    "__version__",
+    "Params",
+    "ParameterError",
+    "FixedPoint",
+    "fixed_points",
+    "lambda_sn_critical",
+    "a_sn_critical",
+    "lambda_hopf_critical",
+    "a_smr_critical",
+    "sn_locus",
+    "hopf_locus",
+    "simulate",
+    "SimulationResult",
+    "SolverOptions",
+]

@@ -1,0 +1,129 @@
+"""The parameter object of the model: (ε, σ, β, k, λ, A) of equations (5)–(6).
+
+One frozen :class:`Params` is passed to every function of the library. It is
+validated once, at construction, against what the model itself needs (eq. 6);
+formulas that need more (σ ≠ 1 for Appendix A, k ≠ 0 for (18) and (44), ...)
+check it themselves with :func:`require`, so that the error names the equation
+that breaks.
+
+References
+----------
+M. Farid, O. V. Gendelman, *Response regimes in equivalent mechanical model of
+moderately nonlinear liquid sloshing*, eqs. (5)–(6).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from numbers import Real
+
+__all__ = ["Params", "ParameterError", "require"]
+
+
+class ParameterError(ValueError):
+    """A parameter value outside the range a given equation of the paper admits.
+
+    The message names the parameter, its value, the allowed range and the
+    equation that needs it.
+    """
+
+
+def _fail(name: str, value, allowed: str, equation: str, why: str = "") -> ParameterError:
+    msg = f"{name} = {value!r} is not allowed: need {allowed} ({equation})"
+    if why:
+        msg += f"; {why}"
+    return ParameterError(msg)
+
+
+def require(condition: bool, name: str, value, allowed: str, equation: str, why: str = "") -> None:
+    """Raise :class:`ParameterError` unless ``condition`` holds.
+
+    Parameters
+    ----------
+    condition : bool
+        What the formula needs.
+    name, value : str, object
+        The parameter (paper symbol spelled out, e.g. ``"sigma"``) and its value.
+    allowed : str
+        The admitted range, in words or symbols (e.g. ``"sigma != 1"``).
+    equation : str
+        The equation that breaks otherwise (e.g. ``"eq. (14), Appendix A: 1/(1-sigma)"``).
+    why : str, optional
+        One more sentence of explanation.
+    """
+    if not condition:
+        raise _fail(name, value, allowed, equation, why)
+
+
+@dataclass(frozen=True)
+class Params:
+    """Non-dimensional parameters of the sloshing model, eq. (6).
+
+    Parameters
+    ----------
+    eps : float
+        ε = m/M, mass ratio of the sloshing mass to the tank plus non-sloshing
+        liquid; the small parameter of the analysis, 0 < ε < 1.
+    sigma : float
+        σ, detuning of the forcing frequency: Ω = ω₁/√(1 + εσ) (eq. 6), so
+        1 + εσ > 0.
+    beta : float
+        β, linear coupling stiffness: εβ = (ω₂/ω₁)²(1 + εσ) ≥ 0 (eq. 6).
+    k : float
+        k = k̄/(mΩ²), cubic coupling stiffness (k > 0 hardening, k < 0 softening).
+    lam : float
+        λ = c/(mΩ) ≥ 0, viscous damping of the coupling.
+    A : float
+        A ≥ 0, forcing amplitude: εA = Ā/(MΩ²).
+
+    Notes
+    -----
+    σ = 1 and k = 0 are valid for the equations of motion (5), (8) and the
+    averaged flow (11), but break particular closed forms; those functions
+    raise :class:`ParameterError` naming the equation.
+    """
+
+    eps: float
+    sigma: float
+    beta: float
+    k: float
+    lam: float
+    A: float
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, bool) or not isinstance(v, Real):
+                raise _fail(f.name, v, "a finite real number", "eq. (6)", f"got type {type(v).__name__}")
+            v = float(v)
+            if not math.isfinite(v):
+                raise _fail(f.name, v, "a finite real number", "eq. (6)")
+            object.__setattr__(self, f.name, v)
+        require(0.0 < self.eps < 1.0, "eps", self.eps, "0 < eps < 1",
+                "eq. (6): eps = m/M is the small mass ratio of the analysis")
+        require(1.0 + self.eps * self.sigma > 0.0, "sigma", self.sigma,
+                f"1 + eps*sigma > 0, i.e. sigma > {-1.0 / self.eps:g} at eps = {self.eps:g}",
+                "eq. (6): Omega = omega_1 / sqrt(1 + eps*sigma)")
+        require(self.beta >= 0.0, "beta", self.beta, "beta >= 0",
+                "eq. (6): eps*beta = (omega_2/omega_1)^2 (1 + eps*sigma)")
+        require(self.lam >= 0.0, "lam", self.lam, "lam >= 0", "eq. (6): lambda = c/(m Omega), c >= 0")
+        require(self.A >= 0.0, "A", self.A, "A >= 0", "eq. (6): eps*A = A_bar/(M Omega^2)")
+
+    @property
+    def beta_bar(self) -> float:
+        """β̄ = εβ, the combination used in (17)–(20) and (25)."""
+        return self.eps * self.beta
+
+    @property
+    def eta(self) -> float:
+        """η = (1 + εσ)/(1 + ε) + β(1 + ε), defined below eq. (8)."""
+        return (1.0 + self.eps * self.sigma) / (1.0 + self.eps) + self.beta * (1.0 + self.eps)
+
+    def replace(self, **changes) -> "Params":
+        """A copy with some values changed, validated again."""
+        return dataclasses.replace(self, **changes)
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)

@@ -1,0 +1,19 @@
+"""Shared fixtures: the paper's parameter sets, stated once."""
+import pytest
+
+from sloshrom import Params
+
+#: Figs. 4, 6, 8, 10-12: k = 4/3, sigma = 5, eps = 0.05, beta = 5 (lam, A vary)
+FIG8 = Params(eps=0.05, sigma=5.0, beta=5.0, k=4.0 / 3.0, lam=0.4, A=1.62)
+#: Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1, lam = 0.2, A = 0.3
+FIG13 = Params(eps=0.05, sigma=0.0, beta=1.0, k=4.0 / 3.0, lam=0.2, A=0.3)
+
+
+@pytest.fixture
+def fig8():
+    return FIG8
+
+
+@pytest.fixture
+def fig13():
+    return FIG13

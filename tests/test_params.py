@@ -1,0 +1,53 @@
+"""Validation of the parameter object (eq. 6) and its error messages."""
+import math
+
+import pytest
+
+from sloshrom import Params, ParameterError
+
+GOOD = dict(eps=0.05, sigma=5.0, beta=5.0, k=4 / 3, lam=0.4, A=1.62)
+
+
+def test_valid_and_frozen():
+    p = Params(**GOOD)
+    assert p.beta_bar == pytest.approx(0.25)
+    assert p.eta == pytest.approx((1 + 0.25) / 1.05 + 5 * 1.05)
+    with pytest.raises(AttributeError):
+        p.lam = 0.1  # frozen
+
+
+def test_replace_validates_again():
+    p = Params(**GOOD)
+    q = p.replace(lam=0.1)
+    assert q.lam == 0.1 and p.lam == 0.4
+    with pytest.raises(ParameterError, match=r"lam = -1"):
+        p.replace(lam=-1.0)
+
+
+def test_is_a_value_error():
+    assert issubclass(ParameterError, ValueError)
+
+
+@pytest.mark.parametrize("name,value,fragments", [
+    ("eps", 0.0, ["eps = 0.0", "0 < eps < 1", "eq. (6)"]),
+    ("eps", 1.0, ["eps = 1.0", "0 < eps < 1"]),
+    ("lam", -0.1, ["lam = -0.1", "lam >= 0", "eq. (6)"]),
+    ("A", -1.0, ["A = -1.0", "A >= 0"]),
+    ("beta", -2.0, ["beta = -2.0", "beta >= 0"]),
+    ("sigma", -30.0, ["sigma = -30.0", "1 + eps*sigma > 0", "sigma > -20"]),
+    ("k", math.nan, ["k = nan", "finite real"]),
+    ("A", math.inf, ["A = inf", "finite real"]),
+    ("lam", "0.2", ["lam = '0.2'", "finite real", "str"]),
+    ("k", True, ["k = True", "finite real"]),
+])
+def test_bad_values_name_parameter_range_and_equation(name, value, fragments):
+    with pytest.raises(ParameterError) as e:
+        Params(**{**GOOD, name: value})
+    for f in fragments:
+        assert f in str(e.value)
+
+
+def test_sigma_one_and_k_zero_are_valid_model_parameters():
+    # (5), (8), (11) are fine at sigma = 1 and k = 0; only particular formulas break
+    Params(**{**GOOD, "sigma": 1.0})
+    Params(**{**GOOD, "k": 0.0})
