@@ -1,0 +1,20 @@
+# sloshrom: rebuild every figure of Farid & Gendelman from config.yaml.
+#   snakemake -c2                 every target (figures, errata, regimes, ...)
+#   snakemake -c2 paper_figures   the paper's figures only
+# Each stage lives in workflow/rules/<stage>.smk and appends its final files to ALL_TARGETS.
+from snakemake.utils import min_version
+
+min_version("8.0")
+
+
+configfile: "config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        ALL_TARGETS,

@@ -1,0 +1,183 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  config.yaml of sloshrom. One strictly validated top-level section per figure (figNN) plus the
+  sections of other stages (errata, regimes, ...), each described by its own property below.
+  Unknown top-level sections are allowed so that stages can be added independently; inside a
+  known section every key is required and no other key is allowed.
+type: object
+
+$defs:
+  eps:
+    description: "epsilon = m/M, eq. (6): 0 < eps < 1"
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+  k:
+    description: "k, cubic coupling stiffness, eq. (6); k != 0 is checked by the library where needed"
+    type: number
+  sigma:
+    description: "sigma, detuning, eq. (6)"
+    type: number
+  beta:
+    description: "beta >= 0, linear coupling stiffness, eq. (6)"
+    type: number
+    minimum: 0
+  lam:
+    description: "lambda >= 0, damping, eq. (6)"
+    type: number
+    minimum: 0
+  A:
+    description: "A >= 0, forcing amplitude, eq. (6)"
+    type: number
+    minimum: 0
+  positive:
+    type: number
+    exclusiveMinimum: 0
+  count:
+    type: integer
+    minimum: 2
+  y0:
+    description: "[u0, v0, du0/dtau, dv0/dtau], initial state of (5)"
+    type: array
+    items: {type: number}
+    minItems: 4
+    maxItems: 4
+  levels:
+    type: array
+    items: {type: number, exclusiveMinimum: 0}
+    minItems: 1
+  time_history:
+    description: "a time-history figure of the full model (5)/(8)"
+    type: object
+    additionalProperties: false
+    required: [eps, k, sigma, beta, lam, A, y0, periods, steps_per_period, samples_per_period]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
+      sigma: {$ref: "#/$defs/sigma"}
+      beta: {$ref: "#/$defs/beta"}
+      lam: {$ref: "#/$defs/lam"}
+      A: {$ref: "#/$defs/A"}
+      y0: {$ref: "#/$defs/y0"}
+      periods: {type: integer, minimum: 10, description: "forcing periods integrated"}
+      steps_per_period: {type: integer, minimum: 16, description: "RK4 steps per forcing period"}
+      samples_per_period: {type: integer, minimum: 1, description: "samples kept per forcing period"}
+
+properties:
+  figure_output:
+    type: object
+    additionalProperties: false
+    required: [dpi]
+    properties:
+      dpi: {type: integer, minimum: 200, maximum: 1200, description: "PNG resolution"}
+
+  fig02:
+    type: object
+    additionalProperties: false
+    required: [h_over_R_min, h_over_R_max, n_points, n_modes_sum]
+    properties:
+      h_over_R_min: {$ref: "#/$defs/positive"}
+      h_over_R_max: {$ref: "#/$defs/positive"}
+      n_points: {$ref: "#/$defs/count"}
+      n_modes_sum: {type: integer, minimum: 3}
+
+  fig04:
+    type: object
+    additionalProperties: false
+    required: [eps, k, beta, sigma, A_max, lam_max, n_grid]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
+      beta: {$ref: "#/$defs/beta"}
+      sigma: {$ref: "#/$defs/sigma"}
+      A_max: {$ref: "#/$defs/positive"}
+      lam_max: {$ref: "#/$defs/positive"}
+      n_grid: {$ref: "#/$defs/count"}
+
+  fig05:
+    type: object
+    additionalProperties: false
+    required: [k, levels_A, levels_lambda, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
+    properties:
+      k: {$ref: "#/$defs/k"}
+      levels_A: {$ref: "#/$defs/levels"}
+      levels_lambda: {$ref: "#/$defs/levels"}
+      sigma_min: {type: number}
+      sigma_max: {type: number}
+      beta_bar_min: {type: number, minimum: 0}
+      beta_bar_max: {type: number, exclusiveMinimum: 0}
+      n_grid: {$ref: "#/$defs/count"}
+
+  fig06:
+    type: object
+    additionalProperties: false
+    required: [eps, k, sigma, betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
+      sigma: {$ref: "#/$defs/sigma"}
+      betas: {type: array, items: {$ref: "#/$defs/beta"}, minItems: 1}
+      beta_points: {$ref: "#/$defs/beta"}
+      A_points: {type: array, items: {$ref: "#/$defs/A"}, minItems: 1}
+      lam_points: {$ref: "#/$defs/lam"}
+      lam_min: {$ref: "#/$defs/positive"}
+      lam_max: {$ref: "#/$defs/positive"}
+      n_lam: {$ref: "#/$defs/count"}
+
+  fig07:
+    type: object
+    additionalProperties: false
+    required: [eps, levels, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      levels: {$ref: "#/$defs/levels"}
+      sigma_min: {type: number}
+      sigma_max: {type: number}
+      beta_bar_min: {type: number, minimum: 0}
+      beta_bar_max: {type: number, exclusiveMinimum: 0}
+      n_grid: {$ref: "#/$defs/count"}
+
+  fig08:
+    type: object
+    additionalProperties: false
+    required: [eps, k, sigma, beta, lams, N_max, n_points]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
+      sigma: {$ref: "#/$defs/sigma"}
+      beta: {$ref: "#/$defs/beta"}
+      lams: {type: array, items: {$ref: "#/$defs/lam"}, minItems: 1}
+      N_max: {$ref: "#/$defs/positive"}
+      n_points: {$ref: "#/$defs/count"}
+
+  fig09:
+    type: object
+    additionalProperties: false
+    required: [k, lam, N_max, n_points]
+    properties:
+      k: {$ref: "#/$defs/k"}
+      lam: {$ref: "#/$defs/lam"}
+      N_max: {$ref: "#/$defs/positive"}
+      n_points: {$ref: "#/$defs/count"}
+
+  fig10: {$ref: "#/$defs/time_history"}
+  fig11:
+    type: object
+    additionalProperties: false
+    required: [eps, k, sigma, beta, lam, A, y0_a, y0_b, periods, steps_per_period, samples_per_period]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
+      sigma: {$ref: "#/$defs/sigma"}
+      beta: {$ref: "#/$defs/beta"}
+      lam: {$ref: "#/$defs/lam"}
+      A: {$ref: "#/$defs/A"}
+      y0_a: {$ref: "#/$defs/y0"}
+      y0_b: {$ref: "#/$defs/y0"}
+      periods: {type: integer, minimum: 10}
+      steps_per_period: {type: integer, minimum: 16}
+      samples_per_period: {type: integer, minimum: 1}
+  fig12: {$ref: "#/$defs/time_history"}
+  fig13: {$ref: "#/$defs/time_history"}
+  fig14d: {$ref: "#/$defs/time_history"}
+  fig15c: {$ref: "#/$defs/time_history"}
