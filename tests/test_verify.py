@@ -1,0 +1,114 @@
+"""The verify command on a miniature workflow: identical, numerically equal, differs, config changes."""
+import io
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+from sloshrom.provenance import build_manifest, write_manifest
+from sloshrom.verify import compare_csv, config_changes, verify
+
+SNAKEFILE = textwrap.dedent('''
+    configfile: "config.yaml"
+    rule all:
+        input: "out/a.csv", "out/b.csv"
+    rule a:
+        output: "out/a.csv"
+        params: v=config["secA"]["v"]
+        run:
+            with open(output[0], "w") as f:
+                f.write("x,y\\n")
+                for i in range(5):
+                    f.write(f"{i},{params.v * i / 3!r}\\n")
+    rule b:
+        output: "out/b.csv"
+        params: w=config["secB"]["w"]
+        run:
+            with open(output[0], "w") as f:
+                f.write("name,z\\nfoo," + repr(params.w) + "\\n")
+''')
+
+
+@pytest.fixture
+def built(tmp_path):
+    """A built miniature workflow with its manifest, as the real pipeline leaves it."""
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    (repo / "Snakefile").write_text(SNAKEFILE)
+    (repo / "config.yaml").write_text("secA:\n  v: 1.5\nsecB:\n  w: 2.0\n")
+    subprocess.run([sys.executable, "-m", "snakemake", "-c1", "--quiet"], cwd=repo, check=True, capture_output=True)
+    config = {"secA": {"v": 1.5}, "secB": {"w": 2.0}}
+    m = build_manifest([{"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
+                        {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]}], config, repo)
+    m["config_files"] = ["config.yaml"]
+    write_manifest(m, repo / "out" / "MANIFEST.json")
+    # verify rebuilds "out/MANIFEST.json"; in the miniature workflow give it a rule that copies the original
+    with open(repo / "Snakefile", "a") as f:
+        f.write(textwrap.dedent('''
+            rule manifest:
+                input: "out/a.csv", "out/b.csv"
+                output: "out/MANIFEST.json"
+                shell: "echo '{{}}' > {output}"
+        '''))
+    # like the real repository: sources tracked in git, outputs untracked (verify copies tracked files only)
+    git = ["git", "-c", "user.name=t", "-c", "user.email=t@example.org"]
+    subprocess.run(git + ["init", "-q"], cwd=repo, check=True)
+    subprocess.run(git + ["add", "Snakefile", "config.yaml"], cwd=repo, check=True)
+    subprocess.run(git + ["commit", "-qm", "sources"], cwd=repo, check=True)
+    return repo, m
+
+
+def run(repo, **kw):
+    buf = io.StringIO()
+    rc = verify(repo, "out/MANIFEST.json", out=buf, cores=1, **kw)
+    return rc, buf.getvalue()
+
+
+@pytest.mark.slow
+def test_clean_rebuild_verifies_identical(built):
+    repo, _ = built
+    rc, text = run(repo)
+    assert rc == 0, text
+    assert "identical          out/a.csv" in text and "identical          out/b.csv" in text
+    assert "config: unchanged" in text
+
+
+@pytest.mark.slow
+def test_tampered_csv_value_is_detected_and_named(built):
+    repo, _ = built
+    f = repo / "out" / "a.csv"
+    lines = f.read_text().splitlines()
+    lines[3] = lines[3].split(",")[0] + ",999.0"  # row 2 of the data, column y
+    f.write_text("\n".join(lines) + "\n")
+    rc, text = run(repo)
+    assert rc == 1
+    assert "changed since build  out/a.csv" in text
+    assert "differs            out/a.csv" in text and "column 'y', row 2" in text
+    assert "identical          out/b.csv" in text
+
+
+@pytest.mark.slow
+def test_config_change_reports_exactly_the_figures_it_touches(built):
+    repo, m = built
+    (repo / "config.yaml").write_text("secA:\n  v: 1.5\nsecB:\n  w: 3.0\n")
+    assert config_changes(m, {"secA": {"v": 1.5}, "secB": {"w": 3.0}}) == {"secB": ["out/b.csv"]}
+    rc, text = run(repo)
+    assert rc == 1
+    assert "config section 'secB' changed since the build; it touches: out/b.csv" in text
+    assert "config section 'secA'" not in text
+    assert "identical          out/a.csv" in text and "differs            out/b.csv" in text
+
+
+def test_numerically_equal_within_tolerance(tmp_path):
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    a.write_text("t,x\n0,1.0\n1,2.0\n")
+    b.write_text("t,x\n0,1.0000000000001\n1,2.0\n")
+    ok, text = compare_csv(a, b, rtol=1e-10)
+    assert ok and "column 'x', row 0" in text
+    ok, text = compare_csv(a, b, rtol=1e-15)
+    assert not ok
+    c = tmp_path / "c.csv"
+    c.write_text("t,y\n0,1.0\n1,2.0\n")
+    ok, text = compare_csv(a, c)
+    assert not ok and "columns differ" in text
