@@ -80,3 +80,70 @@ def test_bad_input_errors():
         simulate(FIG13, Y13, 0)
     with pytest.raises(ParameterError, match=r"samples_per_period = 7.*divisor"):
         SolverOptions(128, 7)
+
+
+# ---- envelope-record kernel (the regime maps' integrator) -------------------------------------
+
+from sloshrom.simulation import INFO_FIELDS, _envelope_run, state_from_amplitudes  # noqa: E402
+from sloshrom.slow_flow import complex_amplitudes  # noqa: E402
+from sloshrom.equations_of_motion import state_uv_to_Xw  # noqa: E402
+
+
+def _run(p, y0, periods, transient=0, spp=128, tol=-1.0):  # tol < 0: never stop early
+    rec = np.full(2 * periods, np.nan)
+    info = np.empty(len(INFO_FIELDS))
+    _envelope_run(np.asarray(y0, float), spp, periods, transient, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, tol,
+                  rec, info)
+    return rec, dict(zip(INFO_FIELDS, info))
+
+
+def test_envelope_kernel_same_trajectory_as_simulate():
+    """Same RK4 steps; the kernel takes cos from a table on the step grid, simulate() accumulates
+    t += h: the two differ by round-off only (measured 1e-12 over 200 periods of Fig. 13)."""
+    rec, info = _run(FIG13, Y13, 200)
+    r = simulate(FIG13, Y13, 200, SolverOptions(128, 128))
+    assert info["periods_run"] == 200 and not info["converged"]
+    assert np.allclose([info[k] for k in ("u", "v", "du", "dv")], [r.u[-1], r.v[-1], r.du[-1], r.dv[-1]],
+                       atol=1e-9, rtol=0)
+    # rec = means of N = |phi_2| over the 64 step nodes of each half period (left end points)
+    N = r.envelope()[:-1].reshape(-1, 2, 64).mean(axis=2).ravel()
+    assert np.allclose(rec, N, atol=1e-9, rtol=0)
+
+
+def test_envelope_kernel_stops_on_a_periodic_response():
+    """Fig. 10 (lam = 0.6): one stable periodic solution. The run stops once the stroboscopic
+    state moves less than tol per period; the state reached is then a fixed point of the period
+    map, checked against a DOP853 period at rtol 1e-12 (independent integrator)."""
+    p = FIG8.replace(lam=0.6, A=1.0)
+    rec, info = _run(p, (0, 0, 0, 0), 3000, tol=1e-10)
+    assert info["converged"] == 1.0 and info["periods_run"] < 3000
+    y = np.array([info[k] for k in ("u", "v", "du", "dv")])
+    one = solve_ivp(rhs_uv, (0, 2 * np.pi), y, args=(p,), method="DOP853", rtol=1e-12, atol=1e-13)
+    # the RK4 period map differs from the exact one by its truncation error (~1e-7 at 128 steps)
+    assert np.max(np.abs(one.y[:, -1] - y)) < 1e-6
+
+
+def test_lyapunov_exponent_of_the_linear_model_is_the_spectral_abscissa():
+    """k = 0: the variational equation is the homogeneous part of (5), d' = Md. The kernel starts
+    d = e1 at the end of the transient and renormalizes every period, so its estimate is exactly
+    log|exp(MT) e1| / T (matrix exponential, an independent route) up to the RK4 error; and for
+    T -> infinity that tends to max Re eig(M)."""
+    p = Params(eps=0.05, sigma=5.0, beta=5.0, k=0.0, lam=0.4, A=1.0)
+    e = p.eps
+    M = np.array([[0, 0, 1, 0], [0, 0, 0, 1],
+                  [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
+                  [e * p.beta, -e * p.beta, p.lam, -p.lam]])
+    _, info = _run(p, Y13, 1000, transient=200)
+    T = 800 * 2 * np.pi
+    finite_time = np.log(np.linalg.norm(expm(M * T) @ np.array([1.0, 0, 0, 0]))) / T
+    assert info["lle"] == pytest.approx(finite_time, abs=1e-8)  # RK4 at h = 2pi/128: measured 3e-10
+    assert info["lle"] == pytest.approx(np.max(np.linalg.eigvals(M).real), abs=2e-4)  # O(1/T)
+
+
+def test_state_from_amplitudes_inverts_eq9():
+    p = FIG8
+    for tau in (0.0, 1.3):
+        y = state_from_amplitudes(p, 0.3 - 0.2j, -0.7 + 0.4j, tau)
+        X, w, dX, dw = state_uv_to_Xw(y, p.eps)
+        phi1, phi2 = complex_amplitudes(tau, X, w, dX, dw)
+        assert abs(phi1 - (0.3 - 0.2j)) < 1e-14 and abs(phi2 - (-0.7 + 0.4j)) < 1e-14

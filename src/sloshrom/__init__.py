@@ -8,7 +8,9 @@ Public API (the names code outside the package uses):
   :func:`lambda_hopf_critical` (25), :func:`a_smr_critical` (45);
 * :func:`fixed_points` — steady states of the averaged system (11) with stability, (12)–(14), (22);
 * numerical loci of (11): :func:`sn_locus`, :func:`hopf_locus`;
-* :func:`simulate` — the full equations of motion (5).
+* :func:`simulate` — the full equations of motion (5);
+* :func:`classify_regime` — the response regime of (5) from an initial state (periodic, weak-qp,
+  smr, irregular), :mod:`~sloshrom.regimes`.
 
 Each concept has its own module: :mod:`~sloshrom.equations_of_motion` (5)–(8),
 :mod:`~sloshrom.slow_flow` (9)–(11), :mod:`~sloshrom.periodic` (12)–(14),
@@ -21,6 +23,7 @@ from ._version import __version__
 from .hopf import hopf_locus, lambda_hopf_critical
 from .params import Params, ParameterError
 from .periodic import FixedPoint, fixed_points
+from .regimes import classify_regime
 from .saddle_node import a_sn_critical, lambda_sn_critical, sn_locus
 from .simulation import SimulationResult, SolverOptions, simulate
 from .slow_invariant_manifold import a_smr_critical
@@ -38,6 +41,7 @@ __all__ = [
     "sn_locus",
     "hopf_locus",
     "simulate",
+    "classify_regime",
     "SimulationResult",
     "SolverOptions",
 ]
