@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import Params
+from .params import Params, require
 
 __all__ = [
     "Coefficients",
@@ -32,6 +32,7 @@ __all__ = [
     "averaged_rhs_real",
     "to_real",
     "to_complex",
+    "period_average",
 ]
 
 
@@ -117,3 +118,33 @@ def to_complex(y) -> np.ndarray:
 def averaged_rhs_real(t: float, y, p: Params) -> np.ndarray:
     """Averaged system (11) as the real 4-D system in (Re φ₁, Im φ₁, Re φ₂, Im φ₂)."""
     return to_real(averaged_rhs_complex(t, to_complex(y), p))
+
+
+def period_average(tau, z, samples_per_period: int, stride: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Moving mean of ``z`` over one forcing period 2π of τ: the averaging that takes (10) to (11).
+
+    ``z`` is sampled uniformly with ``samples_per_period`` samples per period (e.g. φ₁, φ₂ of (9)
+    from :meth:`~sloshrom.simulation.SimulationResult.phi`). The mean over any window of one whole
+    period removes the e^{−2iτ}, e^{−4iτ}, … terms of (10) (exactly, for harmonics below
+    ``samples_per_period``), leaving the slow part that (11) describes. The window of samples
+    i … i + S − 1 covers [τᵢ, τᵢ + 2π) and is assigned to its centre τᵢ + π − h/2
+    (h = 2π/S). Every ``stride``-th window is returned (windows must fit: n − S + 1 of them).
+    """
+    tau = np.asarray(tau, dtype=float)
+    z = np.asarray(z)
+    S = samples_per_period
+    require(isinstance(S, (int, np.integer)) and S >= 1, "samples_per_period", S, "an integer >= 1",
+            "period average of (10)")
+    require(isinstance(stride, (int, np.integer)) and stride >= 1, "stride", stride, "an integer >= 1",
+            "period average of (10)")
+    require(tau.shape == z.shape and tau.ndim == 1, "tau, z", (tau.shape, z.shape), "1-D arrays of equal length",
+            "period average of (10)")
+    require(len(tau) >= S, "tau", len(tau), f"at least one whole period ({S} samples)", "period average of (10)")
+    h = 2.0 * np.pi / S
+    if len(tau) > 1:
+        require(bool(np.allclose(np.diff(tau), h, rtol=1e-9, atol=1e-12)), "tau", "sampling",
+                f"uniform spacing 2 pi/{S}", "period average of (10)")
+    csum = np.concatenate([np.zeros(1, dtype=z.dtype), np.cumsum(z)])
+    mean = (csum[S:] - csum[:-S]) / S
+    centre = tau[: len(mean)] + np.pi - 0.5 * h
+    return centre[::stride], mean[::stride]

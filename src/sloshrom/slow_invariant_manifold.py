@@ -47,6 +47,10 @@ __all__ = [
     "a_smr",
     "a_smr_critical",
     "a_smr_critical_numeric",
+    "sim_stable",
+    "sim_curve_averaged",
+    "sim_plane",
+    "trajectory_on_sim",
 ]
 
 
@@ -215,3 +219,68 @@ def a_smr_critical_numeric(p: Params) -> float:
             hi *= 2.0
         out.append(brentq(lambda A: best(N0, A), 0.0, hi, xtol=1e-13))
     return min(out)
+
+
+def sim_stable(N, lam: float, k: float) -> np.ndarray:
+    """True on the branches of the SIM (31) that attract the fast flow (29): g̃(N) > 0 (and λ > 0).
+
+    Linearizing D₀φ₂ = C − [(λ/2 + i/2)φ₂ − (3ki/8)|φ₂|²φ₂] (29) at a point Φ of the SIM gives a
+    real 2×2 Jacobian with trace −λ and determinant g̃(N)/4, g̃ = λ² + 1 − 3kN² + (27k²/16)N⁴
+    (the derivative of (31) in Z, cf. (32), (40)): the outer branches (g̃ > 0) are stable nodes or
+    foci, the middle branch between the folds (g̃ < 0) consists of saddles.
+    """
+    Z = np.asarray(N, dtype=float) ** 2
+    g = lam * lam + 1.0 - 3.0 * k * Z + 27.0 / 16.0 * k * k * Z * Z
+    return (g > 0.0) & (lam > 0.0)
+
+
+def sim_plane(p: Params, phi1, phi2) -> tuple[np.ndarray, np.ndarray]:
+    """Coordinates (N, 4|C|²) of the SIM plane (Fig. 9) for amplitudes (φ₁, φ₂) of (9)/(11).
+
+    N = |φ₂|. C is the right-hand side of (29): comparing the φ₂-equation of (11),
+    φ₂' = c₂₁φ₁ − (c₂₂ + c₂₃)φ₂ + c₂₄|φ₂|²φ₂ + εA/2, with (29),
+    D₀φ₂ = C − [(λ/2 + i/2)φ₂ − (3ki/8)|φ₂|²φ₂], gives C = c₂₁φ₁ + εA/2 (Appendix B
+    coefficients; c₂₁ → i/2 as ε → 0, so 4|C|² ≈ |φ₁|² for small εA). On the slow manifold
+    (D₀φ₂ = 0) the point lies on the SIM (31) up to the O(ε) and O(εβ) differences between
+    the coefficients of (11) and those of (28)–(29).
+    """
+    from .slow_flow import coefficients
+
+    c = coefficients(p)
+    C = c.c21 * np.asarray(phi1, dtype=complex) + 0.5 * p.eps * p.A
+    return np.abs(np.asarray(phi2)), 4.0 * np.abs(C) ** 2
+
+
+def trajectory_on_sim(result, samples_per_period: int, stride: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The slow evolution of a simulated trajectory of (5)/(8) on the SIM plane: (τ, N, 4|C|²).
+
+    φ₁, φ₂ of (9) are averaged over a moving window of one forcing period
+    (:func:`~sloshrom.slow_flow.period_average`, which removes the fast e^{−2iτ} terms of (10))
+    and mapped by :func:`sim_plane`; every ``stride``-th window is kept, at its centre time.
+    ``samples_per_period`` is the sampling of ``result`` (a
+    :class:`~sloshrom.simulation.SimulationResult`). N(τ) is then the slow envelope |⟨φ₂⟩|.
+    """
+    from .slow_flow import period_average
+
+    phi1, phi2 = result.phi()
+    t, a1 = period_average(result.tau, phi1, samples_per_period, stride)
+    _, a2 = period_average(result.tau, phi2, samples_per_period, stride)
+    N, C4 = sim_plane(result.params, a1, a2)
+    return t, N, C4
+
+
+def sim_curve_averaged(N, p: Params):
+    """4|C|² on the slow manifold of the averaged system (11) itself, without the ε → 0 limit of (28).
+
+    Setting φ₂' = 0 in the φ₂-equation of (11) with C = c₂₁φ₁ + εA/2 (see :func:`sim_plane`)
+    gives C = (c₂₂ + c₂₃ − c₂₄N²)φ₂, so 4|C|² = 4N²|c₂₂ + c₂₃ − c₂₄N²|² (Appendix B). As ε → 0,
+    c₂₂ → λ/2, c₂₃ → i/2, c₂₄ → 3ki/8 and this tends to the SIM (31). At finite ε the two differ
+    by O(ε(1 + |σ| + β)) in the coefficients, which the bracket c₂₃ − c₂₄N² amplifies near the
+    folds (e.g. εσ = εβ = 0.25 for Figs. 10–12). The fixed points of (11) lie on this curve
+    exactly.
+    """
+    from .slow_flow import coefficients
+
+    c = coefficients(p)
+    Z = np.asarray(N, dtype=float) ** 2
+    return 4.0 * Z * np.abs(c.c22 + c.c23 - c.c24 * Z) ** 2

@@ -1,4 +1,79 @@
-# Stage "figures": one papermill-executed notebook per figure of the paper.
+# Stage "figures": every figure of the paper from one papermill-executed notebook.
+#
+# For figure F (a key of FIGURES) the rule F executes notebooks/<notebook>.ipynb with the config
+# section F (plus figure_output) as papermill parameters, writes paper_figures/F.{png,pdf,csv}
+# and keeps the executed copy in results/notebooks/; rule render_notebook turns that into HTML.
+# Rerun triggers: the section (params), the notebook and the sloshrom files it imports (input).
+
+#: figure → notebook (notebooks/<name>.ipynb); the config section and the rule are named after the figure
+FIGURES = {
+    "fig02": "fig02_modal_masses",
+    "fig04": "fig04_sn_contour",
+    "fig05": "fig05_sn_isoclines",
+    "fig06": "fig06_sn_hopf_loci",
+    "fig07": "fig07_hopf_isoclines",
+    "fig08": "fig08_bifurcation_diagrams",
+    "fig09": "fig09_sim",
+    "fig10": "fig10_single_periodic",
+    "fig11": "fig11_double_periodic",
+    "fig12": "fig12_quasi_periodic",
+    "fig13": "fig13_smr",
+    "fig14d": "fig14d_beatings",
+    "fig15c": "fig15c_smr",
+}
+
+
+def figure_parameters(fig):
+    """Papermill parameters of figure ``fig``: its config section, the output settings, the output stem."""
+    return json.dumps({**config[fig], "dpi": config["figure_output"]["dpi"],
+                       "output_stem": f"paper_figures/{fig}"}, sort_keys=True)
+
+
+for _fig, _nb in FIGURES.items():
+
+    rule:
+        name:
+            _fig
+        input:
+            notebook=f"notebooks/{_nb}.ipynb",
+            library=sloshrom_sources(f"notebooks/{_nb}.ipynb"),
+        output:
+            png=report(f"paper_figures/{_fig}.png", caption=f"../report/{_fig}.rst", category="Paper figures"),
+            pdf=f"paper_figures/{_fig}.pdf",
+            csv=f"paper_figures/{_fig}.csv",
+            notebook=f"results/notebooks/{_nb}.ipynb",
+        params:
+            parameters=figure_parameters(_fig),
+        log:
+            f"results/logs/{_fig}.log",
+        conda:
+            "../envs/sloshrom.yaml"
+        shell:
+            PAPERMILL
+
+
+rule render_notebook:
+    input:
+        "results/notebooks/{notebook}.ipynb",
+    output:
+        "results/notebooks/{notebook}.html",
+    params:
+        outdir="results/notebooks",
+        name=lambda wc: wc.notebook,
+    wildcard_constraints:
+        notebook="|".join(FIGURES.values()),
+    log:
+        "results/logs/render_{notebook}.log",
+    conda:
+        "../envs/sloshrom.yaml"
+    shell:
+        NBCONVERT
+
+
+_FIGURE_FILES = [f"paper_figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf", "csv")]
+_FIGURE_FILES += [f"results/notebooks/{nb}.html" for nb in FIGURES.values()]
+PAPER_FIGURE_TARGETS.extend(_FIGURE_FILES)
+ALL_TARGETS.extend(_FIGURE_FILES)
 
 
 rule paper_figures:

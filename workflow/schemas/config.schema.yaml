@@ -50,7 +50,7 @@ $defs:
     description: "a time-history figure of the full model (5)/(8)"
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, beta, lam, A, y0, periods, steps_per_period, samples_per_period]
+    required: [eps, k, sigma, beta, lam, A, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period]
     properties:
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
@@ -61,7 +61,8 @@ $defs:
       y0: {$ref: "#/$defs/y0"}
       periods: {type: integer, minimum: 10, description: "forcing periods integrated"}
       steps_per_period: {type: integer, minimum: 16, description: "RK4 steps per forcing period"}
-      samples_per_period: {type: integer, minimum: 1, description: "samples kept per forcing period"}
+      samples_per_period: {type: integer, minimum: 1, description: "samples of w kept per forcing period"}
+      slow_samples_per_period: {type: integer, minimum: 1, description: "samples of the period means kept per period"}
 
 properties:
   figure_output:
@@ -79,12 +80,12 @@ properties:
       h_over_R_min: {$ref: "#/$defs/positive"}
       h_over_R_max: {$ref: "#/$defs/positive"}
       n_points: {$ref: "#/$defs/count"}
-      n_modes_sum: {type: integer, minimum: 3}
+      n_modes_sum: {type: integer, minimum: 4}
 
   fig04:
     type: object
     additionalProperties: false
-    required: [eps, k, beta, sigma, A_max, lam_max, n_grid]
+    required: [eps, k, beta, sigma, A_max, lam_max, n_lam]
     properties:
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
@@ -92,14 +93,15 @@ properties:
       sigma: {$ref: "#/$defs/sigma"}
       A_max: {$ref: "#/$defs/positive"}
       lam_max: {$ref: "#/$defs/positive"}
-      n_grid: {$ref: "#/$defs/count"}
+      n_lam: {$ref: "#/$defs/count"}
 
   fig05:
     type: object
     additionalProperties: false
-    required: [k, levels_A, levels_lambda, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
+    required: [k, eps, levels_A, levels_lambda, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
     properties:
       k: {$ref: "#/$defs/k"}
+      eps: {$ref: "#/$defs/eps"}
       levels_A: {$ref: "#/$defs/levels"}
       levels_lambda: {$ref: "#/$defs/levels"}
       sigma_min: {type: number}
@@ -111,7 +113,7 @@ properties:
   fig06:
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam]
+    required: [eps, k, sigma, betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam, grid_points]
     properties:
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
@@ -123,31 +125,36 @@ properties:
       lam_min: {$ref: "#/$defs/positive"}
       lam_max: {$ref: "#/$defs/positive"}
       n_lam: {$ref: "#/$defs/count"}
+      grid_points: {type: integer, minimum: 100}
 
   fig07:
     type: object
     additionalProperties: false
-    required: [eps, levels, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
+    required: [eps, k, levels, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid, point_sigma, point_beta_bar]
     properties:
       eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
       levels: {$ref: "#/$defs/levels"}
       sigma_min: {type: number}
       sigma_max: {type: number}
       beta_bar_min: {type: number, minimum: 0}
       beta_bar_max: {type: number, exclusiveMinimum: 0}
       n_grid: {$ref: "#/$defs/count"}
+      point_sigma: {$ref: "#/$defs/sigma"}
+      point_beta_bar: {type: number, minimum: 0}
 
   fig08:
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, beta, lams, N_max, n_points]
+    required: [eps, k, sigma, beta, lams, N_max, A_max, n_points]
     properties:
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       sigma: {$ref: "#/$defs/sigma"}
       beta: {$ref: "#/$defs/beta"}
-      lams: {type: array, items: {$ref: "#/$defs/lam"}, minItems: 1}
+      lams: {type: array, items: {$ref: "#/$defs/lam"}, minItems: 3, maxItems: 3}
       N_max: {$ref: "#/$defs/positive"}
+      A_max: {$ref: "#/$defs/positive"}
       n_points: {$ref: "#/$defs/count"}
 
   fig09:
@@ -164,7 +171,7 @@ properties:
   fig11:
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, beta, lam, A, y0_a, y0_b, periods, steps_per_period, samples_per_period]
+    required: [eps, k, sigma, beta, lam, A, y0_a, y0_b, periods, steps_per_period, samples_per_period, slow_samples_per_period]
     properties:
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
@@ -177,6 +184,7 @@ properties:
       periods: {type: integer, minimum: 10}
       steps_per_period: {type: integer, minimum: 16}
       samples_per_period: {type: integer, minimum: 1}
+      slow_samples_per_period: {type: integer, minimum: 1}
   fig12: {$ref: "#/$defs/time_history"}
   fig13: {$ref: "#/$defs/time_history"}
   fig14d: {$ref: "#/$defs/time_history"}
