@@ -17,3 +17,14 @@ def fig8():
 @pytest.fixture
 def fig13():
     return FIG13
+
+
+def linear_system_matrix(p):
+    """M of (5) with k = 0 written as y' = M y + (0, 0, eps*A*cos(tau), 0), y = (u, v, u', v'):
+    an exact reference for the integrator and the Floquet routines (typed from (5), not from code)."""
+    import numpy as np
+
+    e = p.eps
+    return np.array([[0, 0, 1, 0], [0, 0, 0, 1],
+                     [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
+                     [e * p.beta, -e * p.beta, p.lam, -p.lam]])

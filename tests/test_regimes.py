@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from sloshrom import ParameterError, Params, SolverOptions, classify_regime
+from sloshrom import ParameterError, SolverOptions, classify_regime
 from sloshrom.equations_of_motion import rhs_uv
 from sloshrom.periodic_orbits import periodic_orbit
 from sloshrom.regimes import (REGIMES, RegimeHorizon, RegimeThresholds, classify_statistics, envelope_statistics,

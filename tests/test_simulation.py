@@ -8,7 +8,7 @@ from sloshrom import ParameterError, Params, SolverOptions, simulate
 from sloshrom.equations_of_motion import rhs_uv
 from sloshrom.simulation import simulate_many
 
-from conftest import FIG8, FIG13
+from conftest import FIG8, FIG13, linear_system_matrix
 
 Y13 = (0.29, -0.5, 0.9, -0.15)  # Fig. 13 initial conditions
 
@@ -17,9 +17,7 @@ def test_linear_case_against_exact_solution():
     """k = 0: (5) is linear, y' = My + b cos t, solved exactly by the matrix exponential."""
     p = Params(eps=0.05, sigma=5.0, beta=5.0, k=0.0, lam=0.4, A=1.0)
     e = p.eps
-    M = np.array([[0, 0, 1, 0], [0, 0, 0, 1],
-                  [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
-                  [e * p.beta, -e * p.beta, p.lam, -p.lam]])
+    M = linear_system_matrix(p)
     b = np.array([0, 0, e * p.A, 0])
     Y = np.linalg.solve(1j * np.eye(4) - M, b)  # particular solution Re(Y e^{it})
     y0 = np.array(Y13)
@@ -129,10 +127,7 @@ def test_lyapunov_exponent_of_the_linear_model_is_the_spectral_abscissa():
     log|exp(MT) e1| / T (matrix exponential, an independent route) up to the RK4 error; and for
     T -> infinity that tends to max Re eig(M)."""
     p = Params(eps=0.05, sigma=5.0, beta=5.0, k=0.0, lam=0.4, A=1.0)
-    e = p.eps
-    M = np.array([[0, 0, 1, 0], [0, 0, 0, 1],
-                  [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
-                  [e * p.beta, -e * p.beta, p.lam, -p.lam]])
+    M = linear_system_matrix(p)
     _, info = _run(p, Y13, 1000, transient=200)
     T = 800 * 2 * np.pi
     finite_time = np.log(np.linalg.norm(expm(M * T) @ np.array([1.0, 0, 0, 0]))) / T
