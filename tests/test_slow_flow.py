@@ -58,3 +58,22 @@ def test_printed_eq11_term_by_term():
         d2 = (e * A / 2 - 0.5j * (1 - e * eta) * p2 - lam * (1 + e) / 2 * p2 + 1j * (1 + e * s) / (2 * (1 + e)) * p1
               + 3j * k * (1 + e) / 8 * abs(p2) ** 2 * p2)
         assert np.allclose(averaged_rhs_complex(0.0, (p1, p2), P), [d1, d2], atol=1e-14)
+
+
+def test_period_average_removes_the_fast_harmonics_of_10():
+    """A moving one-period mean of a + b e^{-2i tau} + c e^{-4i tau} + slow drift is a + drift exactly."""
+    from sloshrom.slow_flow import period_average
+
+    S = 16
+    tau = 2 * np.pi / S * np.arange(10 * S + 1)
+    a, b, c = 0.3 - 0.2j, 0.7 + 0.1j, -0.05j
+    z = a + b * np.exp(-2j * tau) + c * np.exp(-4j * tau)
+    t, m = period_average(tau, z, S)
+    assert len(m) == len(tau) - S + 1
+    assert np.allclose(m, a, atol=1e-14)
+    assert np.allclose(t, tau[: len(m)] + np.pi - np.pi / S)
+    # a linear drift averages to its value at the window centre
+    t2, m2 = period_average(tau, 0.01 * tau, S, stride=4)
+    assert np.allclose(m2, 0.01 * t2, atol=1e-14) and np.allclose(np.diff(t2), 4 * 2 * np.pi / S)
+    with pytest.raises(ValueError, match="uniform spacing"):
+        period_average(tau ** 1.01, z, S)

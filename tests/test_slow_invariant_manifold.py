@@ -118,3 +118,46 @@ def test_bad_input_errors():
         sim_folds(0.7, 4 / 3)
     with pytest.raises(ParameterError, match=r"A = 0\.0.*\(38\)"):
         regular_fixed_points(FIG13.replace(A=0.0))
+
+
+def test_sim_plane_puts_the_fixed_points_of_11_on_its_slow_manifold():
+    """Fixed points from root finding of (14) lie on 4N^2|c22 + c23 - c24 N^2|^2 (sim_curve_averaged)."""
+    from sloshrom.slow_invariant_manifold import sim_curve_averaged, sim_plane
+    from conftest import FIG8
+
+    for p in (FIG13, FIG8, FIG8.replace(lam=0.1, A=1.4)):
+        for f in fixed_points(p):
+            N, C4 = sim_plane(p, f.phi1, f.phi2)
+            assert N == pytest.approx(f.N, rel=1e-14)
+            assert C4 == pytest.approx(float(sim_curve_averaged(f.N, p)), rel=1e-9)
+
+
+def test_slow_manifold_of_11_tends_to_the_sim_31():
+    from sloshrom.slow_invariant_manifold import sim_curve_averaged
+
+    N = np.linspace(0.0, 1.5, 31)
+    for eps in (1e-2, 1e-4, 1e-6):
+        p = FIG13.replace(eps=eps, sigma=0.0, beta=0.0)
+        err = np.max(np.abs(sim_curve_averaged(N, p) - sim_curve(N, p.lam, p.k)))
+        assert err < 40 * eps  # O(eps): the coefficients of (11) differ from those of (28) by O(eps)
+    assert np.max(np.abs(sim_curve_averaged(N, FIG13) - sim_curve(N, 0.2, 4 / 3))) > 0.01  # but not at eps = 0.05
+
+
+def test_sim_stability_is_the_sign_of_the_determinant_of_the_fast_flow_29():
+    """Finite-difference Jacobian of D0 phi = C - [(lam/2 + i/2) phi - (3ki/8)|phi|^2 phi] at SIM points."""
+    from sloshrom.slow_invariant_manifold import sim_stable
+
+    lam, k = 0.2, 4 / 3
+    N1, N2 = sim_folds(lam, k)
+
+    def f(y):
+        z = y[0] + 1j * y[1]
+        r = -((lam / 2 + 0.5j) * z - 0.375j * k * abs(z) ** 2 * z)
+        return np.array([r.real, r.imag])
+
+    for N in np.linspace(0.05, 1.4, 28):
+        y0, h = np.array([N * np.cos(0.3), N * np.sin(0.3)]), 1e-6
+        J = np.column_stack([(f(y0 + h * e) - f(y0 - h * e)) / (2 * h) for e in np.eye(2)])
+        stable = np.all(np.linalg.eigvals(J).real < 0)
+        assert stable == bool(sim_stable(N, lam, k))
+        assert stable == (not (N1 < N < N2))

@@ -43,7 +43,9 @@ def cusp_grid(lam_lo: float, lam_cusp: float, n: int) -> np.ndarray:
     require(n >= 2, "n", n, "n >= 2", "damping grid of a locus")
     require(lam_cusp > lam_lo, "lam_cusp", lam_cusp, f"lam_cusp > lam_lo = {lam_lo}", "damping grid of a locus")
     t = np.linspace(0.0, 1.0, n)
-    return lam_cusp - (lam_cusp - lam_lo) * (1.0 - t) ** 2
+    lam = lam_cusp - (lam_cusp - lam_lo) * (1.0 - t) ** 2
+    lam[0] = lam_lo  # exactly, not up to round-off
+    return lam
 
 
 def sn_zone_closed(p: Params, lam) -> tuple[np.ndarray, np.ndarray]:
@@ -57,9 +59,7 @@ def sn_zone_closed(p: Params, lam) -> tuple[np.ndarray, np.ndarray]:
     lo, hi = np.full(lam.shape, np.nan), np.full(lam.shape, np.nan)
     for i, l in enumerate(lam.flat):
         A = sn_forcing_closed(p.replace(lam=float(l)))
-        if A.size == 1:  # the cusp: one double root
-            lo.flat[i] = hi.flat[i] = A[0]
-        elif A.size == 2:
+        if A.size == 2:
             lo.flat[i], hi.flat[i] = A
     return lo, hi
 

@@ -166,10 +166,11 @@ def sn_forcing_closed(p: Params) -> np.ndarray:
     (16) is quadratic in x = α₁α₂ − 9α₃α₄ (α₄ = −A²/(1−σ)² is the only A-dependent
     coefficient, Appendix A): 3α₃x² + 2α₂d·x + α₁d² = 0 with d = 6α₁α₃ − 2α₂², so
     x = d(−α₂ ± √(α₂² − 3α₁α₃))/(3α₃), α₄ = (α₁α₂ − x)/(9α₃) and A = |1 − σ|√(−α₄) for the
-    roots with α₄ < 0 whose double root Z₀ = x/d of (14)–(15) is positive (a fold of the
-    physical branch N₀ = √Z₀; where k·s > 0, cf. (19), the double root is negative). Real roots need α₂² ≥ 3α₁α₃, i.e. λ ≤ λ_SN,cr (17); at equality the
-    two coincide (the cusp, A = A_SN,cr (18)). ``p.A`` is not used. Independent of the
-    numerical :func:`sn_locus`, which the tests compare.
+    roots with α₄ ≤ 0 whose double root Z₀ = x/d of (14)–(15) is positive (a fold of the
+    physical branch N₀ = √Z₀; where k·s > 0, cf. (19), the double root is negative). Real roots
+    need α₂² ≥ 3α₁α₃, i.e. λ ≤ λ_SN,cr (17); there are then two values, equal at the cusp
+    (A = A_SN,cr (18)); at λ = 0 the lower one is A = 0. ``p.A`` is not used. Independent of
+    the numerical :func:`sn_locus`, which the tests compare.
 
     Raises
     ------
@@ -179,11 +180,12 @@ def sn_forcing_closed(p: Params) -> np.ndarray:
     require(p.k != 0.0, "k", p.k, "k != 0", "eq. (16): alpha_3 = 9k^2/16 must not vanish")
     a1, a2, a3, _ = alpha(p.replace(A=0.0))
     disc = a2 * a2 - 3.0 * a1 * a3
-    if disc < 0.0:
-        return np.empty(0)
     d = 6.0 * a1 * a3 - 2.0 * a2 * a2
+    if disc < 0.0 or d == 0.0:
+        return np.empty(0)
     x = d * (-a2 + np.array([-1.0, 1.0]) * math.sqrt(disc)) / (3.0 * a3)
     a4 = (a1 * a2 - x) / (9.0 * a3)
-    keep = (a4 < 0.0) & (x / d > 0.0) if d != 0.0 else np.zeros(2, dtype=bool)
-    A = abs(1.0 - p.sigma) * np.sqrt(-a4[keep])
-    return np.unique(A)
+    # alpha_4 = 0 (A = 0, at lambda = 0) comes out as +-round-off of the size of a1*a2/a3
+    tol = 64.0 * np.finfo(float).eps * abs(a1 * a2) / (9.0 * a3)
+    keep = (a4 <= tol) & (x / d > 0.0)
+    return np.sort(abs(1.0 - p.sigma) * np.sqrt(np.maximum(-a4[keep], 0.0)))

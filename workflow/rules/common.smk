@@ -2,11 +2,12 @@
 # - validates config.yaml against workflow/schemas/config.schema.yaml before any job is planned;
 # - ALL_TARGETS: every rule file appends its final outputs (rule `all` takes them);
 # - PAPER_FIGURE_TARGETS: the paper's figures only (rule `paper_figures`);
-# - PYTHON, NOTEBOOK_ENV, papermill_command(): how notebooks are executed;
+# - PYTHON, NOTEBOOK_ENV, PAPERMILL, NBCONVERT, figure_parameters(): how notebooks are executed;
 # - sloshrom_sources(): the library files a notebook depends on (rule inputs, so that a library
 #   change reruns exactly the figures that import it).
 import ast
 import json
+import os
 import shlex
 import sys
 from pathlib import Path
@@ -20,9 +21,11 @@ from snakemake.utils import validate
 #: (jupyter_client replaces the kernelspec's "python" by sys.executable of the papermill process)
 PYTHON = sys.executable
 
-#: environment of notebook executions: prefer the venv's kernelspec over a user-level one, fixed
-#: hash seed (set/dict iteration order cannot change a figure), no display
-NOTEBOOK_ENV = "JUPYTER_PREFER_ENV_PATH=1 PYTHONHASHSEED=0 MPLBACKEND=Agg"
+#: environment of notebook executions: the library of this checkout (not whichever sloshrom is
+#: installed: the rules declare this checkout's files as inputs), the venv's kernelspec before a
+#: user-level one, a fixed hash seed (set/dict order cannot change a figure), no display
+NOTEBOOK_ENV = (f"PYTHONPATH={shlex.quote(str(Path(workflow.basedir) / 'src'))} "
+                "JUPYTER_PREFER_ENV_PATH=1 PYTHONHASHSEED=0 MPLBACKEND=Agg")
 
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -146,6 +149,13 @@ def sloshrom_sources(notebook):
             raise WorkflowError(f"{notebook} imports {mod}, which is not a module of src/sloshrom")
         todo |= _imports(ast.parse(f.read_text()), package_module=mod) - seen
     return sorted(str(_module_file(m).relative_to(workflow.basedir)) for m in seen)
+
+
+def figure_parameters(fig):
+    """Papermill parameters of figure ``fig`` (JSON): its config section, the output settings and the
+    output stem paper_figures/<fig>. As a rule's params, a change in them reruns that figure."""
+    return json.dumps({**config[fig], "dpi": config["figure_output"]["dpi"],
+                       "output_stem": f"paper_figures/{fig}"}, sort_keys=True)
 
 
 #: shell command of a notebook rule: execute {input.notebook} into {output.notebook} with papermill,

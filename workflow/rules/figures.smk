@@ -23,12 +23,6 @@ FIGURES = {
 }
 
 
-def figure_parameters(fig):
-    """Papermill parameters of figure ``fig``: its config section, the output settings, the output stem."""
-    return json.dumps({**config[fig], "dpi": config["figure_output"]["dpi"],
-                       "output_stem": f"paper_figures/{fig}"}, sort_keys=True)
-
-
 for _fig, _nb in FIGURES.items():
 
     rule:
@@ -58,8 +52,8 @@ rule render_notebook:
     output:
         "results/notebooks/{notebook}.html",
     params:
-        outdir="results/notebooks",
-        name=lambda wc: wc.notebook,
+        outdir=lambda wc, output: os.path.dirname(output[0]),
+        name=lambda wc, output: os.path.basename(output[0]),
     wildcard_constraints:
         notebook="|".join(FIGURES.values()),
     log:
