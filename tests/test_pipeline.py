@@ -299,10 +299,11 @@ def test_rebuild_behaviour(built, tmp_path):
                              ("simulation", {"fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c"}),
                              ("linear_sloshing", {"fig02"})]:
         src = repo / "src" / "sloshrom" / f"{module}.py"
-        st = src.stat()
-        os.utime(src, (st.st_atime, st.st_mtime + 10))
+        text = src.read_text()
+        # a content change: Snakemake ignores a newer mtime when the file's checksum is unchanged
+        src.write_text(text + "\n# changed\n")
         assert figure_jobs(_run(["-n"] + args, repo, env).stdout) == expected, module
-        os.utime(src, (st.st_atime, st.st_mtime))
+        src.write_text(text)
     assert "Nothing to be done" in _run(["-n"] + args, repo, env).stdout
 
     # a bad value is refused with its message, before any job
