@@ -1,0 +1,89 @@
+"""Run the whole derivation once and cache the result.
+
+The derivation (:func:`derive_all`) takes some tens of seconds of sympy; its
+result, a dict of sympy objects, is pickled under a key made of the SHA-256 of
+the source of every derivation module, the sympy version and the Python
+version, so that any change of the algebra invalidates it. The cache lives in
+``$SLOSHROM_DERIVATION_CACHE`` if set, else ``results/.derivation_cache`` in a
+source checkout (never committed), else the system temporary directory.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import sympy as sp
+
+__all__ = ["derive_all", "cached_derivation", "cache_dir", "cache_key", "DERIVATION_MODULES"]
+
+#: the modules whose code makes the derivation, in the order they run
+DERIVATION_MODULES = ("symbols", "algebra", "equations", "averaging", "periodic", "stability", "hopf",
+                      "multiple_scales", "sim", "cache")
+
+_HERE = Path(__file__).resolve().parent
+_MEMO: dict = {}
+
+
+def derive_all() -> dict:
+    """Run every derivation step, from the energies (1)–(3) to the SMR thresholds (45)."""
+    from . import averaging, equations, hopf, multiple_scales, periodic, sim, stability
+
+    D: dict = {}
+    for mod in (equations, averaging, periodic, stability, hopf, multiple_scales, sim):
+        mod.derive(D)
+    return D
+
+
+def cache_key() -> str:
+    """Hash of the derivation sources, sympy and Python versions."""
+    h = hashlib.sha256()
+    for name in DERIVATION_MODULES:
+        h.update((_HERE / f"{name}.py").read_bytes())
+    h.update(sp.__version__.encode())
+    h.update(sys.version.split()[0].encode())
+    return h.hexdigest()[:20]
+
+
+def cache_dir() -> Path:
+    """Where the pickled derivation is kept (see module docstring)."""
+    env = os.environ.get("SLOSHROM_DERIVATION_CACHE")
+    if env:
+        return Path(env)
+    root = _HERE.parents[2]
+    if (root / "pyproject.toml").exists() and (root / "src" / "sloshrom").is_dir():
+        return root / "results" / ".derivation_cache"
+    return Path(tempfile.gettempdir()) / "sloshrom-derivation-cache"
+
+
+def cached_derivation(use_cache: bool = True, verbose: bool = False) -> dict:
+    """The derivation dict, from memory, from the on-disk cache, or computed (and then stored)."""
+    key = cache_key()
+    if use_cache and key in _MEMO:
+        return _MEMO[key]
+    path = cache_dir() / f"derivation-{key}.pickle"
+    if use_cache and path.exists():
+        try:
+            with path.open("rb") as fh:
+                D = pickle.load(fh)
+            _MEMO[key] = D
+            return D
+        except Exception:  # a corrupt or foreign cache file is recomputed, never trusted
+            pass
+    t0 = time.perf_counter()
+    D = derive_all()
+    if verbose:
+        print(f"derivation computed in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+    if use_cache:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".tmp{os.getpid()}")
+        with tmp.open("wb") as fh:
+            pickle.dump(D, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(tmp, path)
+    _MEMO[key] = D
+    return D
