@@ -6,6 +6,7 @@
 # - sloshrom_sources(): the library files a notebook depends on (rule inputs, so that a library
 #   change reruns exactly the figures that import it).
 import ast
+import functools
 import json
 import os
 import shlex
@@ -98,6 +99,7 @@ def _module_file(dotted):
     return f if f.is_file() else None
 
 
+@functools.lru_cache(maxsize=None)
 def _package_exports():
     """Names re-exported by sloshrom/__init__.py → the module defining them."""
     tree = ast.parse((LIBRARY / "__init__.py").read_text())
@@ -115,8 +117,11 @@ def _notebook_code(notebook):
 
 
 def _names_used_from_package(code):
-    """Attributes used as s.<name> where `import sloshrom as s`, and names of `from sloshrom import ...`."""
-    tree = ast.parse(code)
+    """Attributes used as s.<name> where `import sloshrom as s`, and names of `from sloshrom import ...`.
+
+    ``code``: source text or an already parsed AST.
+    """
+    tree = ast.parse(code) if isinstance(code, str) else code
     aliases = {a.asname or a.name for n in ast.walk(tree) if isinstance(n, ast.Import)
                for a in n.names if a.name == "sloshrom"}
     names = {n.attr for n in ast.walk(tree)
@@ -124,6 +129,15 @@ def _names_used_from_package(code):
     names |= {a.name for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module == "sloshrom"
               and not n.level for a in n.names}
     return names
+
+
+@functools.lru_cache(maxsize=None)
+def _module_imports(mod):
+    """sloshrom modules imported by module ``mod`` (parsed once per workflow load)."""
+    f = _module_file(mod)
+    if f is None:
+        raise WorkflowError(f"a notebook or module imports {mod}, which is not a module of src/sloshrom")
+    return frozenset(_imports(ast.parse(f.read_text()), package_module=mod))
 
 
 def sloshrom_sources(notebook):
@@ -134,20 +148,17 @@ def sloshrom_sources(notebook):
     (per ``__init__.py``). Then follows the imports inside those modules. ``__init__.py`` itself
     is not a dependency: it only re-exports.
     """
-    code = _notebook_code(notebook)
+    tree = ast.parse(_notebook_code(notebook))
     exports = _package_exports()
-    todo = {m for m in _imports(ast.parse(code)) if m != "sloshrom"}
-    todo |= {exports[n] for n in _names_used_from_package(code) if n in exports}
+    todo = {m for m in _imports(tree) if m != "sloshrom"}
+    todo |= {exports[n] for n in _names_used_from_package(tree) if n in exports}
     seen = set()
     while todo:
         mod = todo.pop()
         if mod in seen or mod == "sloshrom":
             continue
         seen.add(mod)
-        f = _module_file(mod)
-        if f is None:
-            raise WorkflowError(f"{notebook} imports {mod}, which is not a module of src/sloshrom")
-        todo |= _imports(ast.parse(f.read_text()), package_module=mod) - seen
+        todo |= _module_imports(mod) - seen
     return sorted(str(_module_file(m).relative_to(workflow.basedir)) for m in seen)
 
 
