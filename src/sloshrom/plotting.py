@@ -26,14 +26,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import matplotlib
+import matplotlib.pyplot as plt  # the backend is matplotlib's choice: inline in a notebook, Agg headless
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")  # figures are files; no display needed (or wanted) on a build machine
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from .params import require  # noqa: E402
+from .params import require
 
 __all__ = [
     "STYLE",

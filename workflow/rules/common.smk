@@ -24,9 +24,10 @@ PYTHON = sys.executable
 
 #: environment of notebook executions: the library of this checkout (not whichever sloshrom is
 #: installed: the rules declare this checkout's files as inputs), the venv's kernelspec before a
-#: user-level one, a fixed hash seed (set/dict order cannot change a figure), no display
+#: user-level one, a fixed hash seed (set/dict order cannot change a figure); matplotlib keeps the
+#: kernel's inline backend, so the executed notebooks show their figure
 NOTEBOOK_ENV = (f"PYTHONPATH={shlex.quote(str(Path(workflow.basedir) / 'src'))} "
-                "JUPYTER_PREFER_ENV_PATH=1 PYTHONHASHSEED=0 MPLBACKEND=Agg")
+                "JUPYTER_PREFER_ENV_PATH=1 PYTHONHASHSEED=0")
 
 SCHEMA = Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"
 
