@@ -15,6 +15,8 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/regimes_common.smk"
+include: "workflow/rules/regimes.smk"
 
 
 rule all:

@@ -173,3 +173,89 @@ fig15c:
   steps_per_period: 128
   samples_per_period: 16
   slow_samples_per_period: 4
+
+# Regimes (issue 5) — every regime claim of the paper tested on the full model (5)/(8).
+# Read by workflow/rules/regimes.smk; the measurements behind each NUM choice are in
+# results/regimes/convergence.csv (rebuilt by the workflow) and in the docstrings named.
+regimes:
+  steps_per_period: 128     # NUM: RK4 steps per forcing period. Trajectory error vs DOP853 (rtol 1e-12)
+                            # after 300 periods: 6e-7 (Fig. 13), 2e-6 (Fig. 11b), 6e-6 (Fig. 12) at 128;
+                            # 1e-5..9e-5 at 64. Halving the step changes < 1% of the map labels (convergence.csv).
+  horizon:                  # sloshrom.regimes.RegimeHorizon
+    transient: 600          # NUM: periods discarded (slow time eps*tau = 190; SMR cycles last 10-30 periods)
+    window: 600             # NUM: periods of statistics (>= 20 modulation cycles)
+    tol: 1.0e-9             # NUM: stop once the stroboscopic state moves < tol*(1+|y|) per period (periodic)
+    extensions: 2           # NUM: an unsettled window (depth changes between its halves) is rerun from its
+                            # end state up to this many times
+  thresholds:               # sloshrom.regimes.RegimeThresholds (decision rule in its module docstring)
+    periodic_depth: 1.0e-3  # CHOICE: D = (Nmax-Nmin)/(Nmax+Nmin) below this: periodic
+    decaying_depth: 0.02    # CHOICE: D below this and decaying (D2 < decay_ratio*D1): periodic (transient)
+    decay_ratio: 0.5        # CHOICE
+    settle_ratio: 0.9       # CHOICE: window settled if the depths of its halves agree within this factor
+    smr_depth: 0.25         # CHOICE: SMR needs D >= 0.25 (Nmax/Nmin >= 5/3) ...
+    smr_slope_ratio: 2.0    # CHOICE: ... and max|dN|/mean|dN| >= 2 (pi/2 for a sinusoid: jumps, not beats)
+    min_cycles: 3           # CHOICE: a regular modulation shows at least 3 cycles in the window
+    max_period_cv: 0.1      # CHOICE: regular if the cycle lengths vary by < 10% ...
+    max_peak_cv: 0.1        # CHOICE: ... and the cycle maxima by < 10% of the range
+    chaos_lle: 2.0e-3       # CHOICE: largest Lyapunov exponent (1/tau) above this: irregular (quasi-
+                            # periodic windows measure |lle| < 5e-4, chaotic SMR 5e-3 .. 6e-2)
+  initial_states:           # per grid point: rest, n_random seeded random states, every fixed point of (11),
+    n_random: 2             # and a state next to every stable periodic orbit of (5) found from them
+    seed: 20240605          # CHOICE: random states of point (i, j) from numpy default_rng([seed, i, j])
+    box: [1.0, 1.0, 1.0, 1.0]   # CHOICE: uniform in |u0|,|v0|,|du0|,|dv0| <= box (the paper's states are <= 0.9)
+    fixed_points: true
+  state_tol: 0.05           # NUM: terminal phi_2 closer than this = the same periodic response
+  tiles: 8                  # NUM: Snakemake jobs per map (lambda columns i = tile mod tiles)
+  boundaries_n_lam: 200     # NUM: lambda samples of the analytic SN/Hopf/A_SMR curves drawn over the maps
+  full_model:               # periodic branch of the full model by continuation (sloshrom.periodic_orbits)
+    n_lam: 100              # NUM: lambda samples of the full-model fold / Neimark-Sacker curves
+    xtol: 1.0e-4            # NUM: bisection tolerance of the full-model critical dampings
+  maps:
+    fig8_set:               # Figs. 6/8: k = 4/3, sigma = 5, eps = 0.05, beta = 5
+      eps: 0.05
+      k: 1.3333333333333333
+      sigma: 5.0
+      beta: 5.0
+      lam_min: 0.05
+      lam_max: 0.7
+      n_lam: 100
+      A_min: 0.05
+      A_max: 2.5
+      n_A: 100
+    smr_set:                # Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1
+      eps: 0.05
+      k: 1.3333333333333333
+      sigma: 0.0
+      beta: 1.0
+      lam_min: 0.01
+      lam_max: 0.6           # beyond 1/sqrt(3) = 0.577, where section 3.2.2 admits no SMR
+      n_lam: 100
+      A_min: 0.01
+      A_max: 1.0             # A_crit,SMR(lambda) <= 0.65 on the lambda range; above the upper Hopf curve
+      n_A: 100
+    softening:              # "SMR exists only for hardening k > 0": the SMR set with k = -4/3
+      eps: 0.05
+      k: -1.3333333333333333
+      sigma: 0.0
+      beta: 1.0
+      lam_min: 0.01
+      lam_max: 0.6
+      n_lam: 30
+      A_min: 0.01
+      A_max: 1.0
+      n_A: 30
+  basins:                   # planes of initial states for the coexistence cases
+    axes: [u0, du0]         # CHOICE: the paper varies du0 (Figs. 11, 12); v0 = dv0 = 0 (tank liquid at rest)
+    x_range: [-1.5, 1.5]
+    y_range: [-1.5, 1.5]
+    fixed: [0.0, 0.0, 0.0, 0.0]
+    n: 100                  # NUM: n x n initial states
+    # cases: fig11 (config fig11), fig12 (config fig12), fig6b points 1-3 (config fig06: beta_points,
+    # A_points, lam_points), and this extra one where the SMR-set map finds periodic + SMR coexisting:
+    smr_coexistence: {eps: 0.05, k: 1.3333333333333333, sigma: 0.0, beta: 1.0, lam: 0.1, A: 0.15}  # CHOICE
+  averaged_vs_full:         # sloshrom.averaging_error, for each figure case (Figs. 10-13, 14d, 15c)
+    periods: 1000           # NUM
+    part_tol: 0.1           # CHOICE: they part where the period-mean N differs by > 0.1 ...
+    persist: 20             # CHOICE: ... for >= 20 consecutive periods
+  convergence:              # the map classification repeated with the step halved and the horizon doubled
+    n: 25                   # NUM: n x n points of each map set for this check

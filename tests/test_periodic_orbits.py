@@ -72,25 +72,39 @@ def test_smr_set_has_no_stable_orbit_at_fig13():
 
 
 def test_full_model_folds_are_near_the_saddle_nodes_of_11():
-    """lam = 0.4 (Fig. 8b): the branch sweeps of the full model lose their branch within O(eps) of
-    the saddle-nodes of (11) (sn_locus, computed from the Jacobian of (11): an independent route)."""
+    """lam = 0.4 (Fig. 8b): the continued branch of the full model turns back within O(eps) of the
+    saddle-nodes of (11) (sn_locus, from the Jacobian of (11): an independent route); between its
+    folds it has a saddle part (a real multiplier > 1), and no Neimark-Sacker point."""
     from sloshrom import sn_locus
     from sloshrom.periodic_orbits import full_model_bifurcations
 
     p = FIG8.replace(lam=0.4)
-    r = full_model_bifurcations(p, np.linspace(0.05, 2.5, 491))
+    r = full_model_bifurcations(p, 2.5)
     lo, hi = sn_locus(p)
-    assert r["fold_down"] < r["fold_up"]
-    assert abs(r["fold_down"] - lo) < 0.05 and abs(r["fold_up"] - hi) < 0.05
-    assert r["ns"] == []  # lam = 0.4 > lambda_H,cr: no Hopf point in (11), no NS point here either
+    assert len(r["folds"]) == 2 and r["unstable_real"]
+    assert abs(r["folds"][0] - lo) < 0.05 and abs(r["folds"][1] - hi) < 0.05
+    assert r["ns"].size == 0
+
+
+def test_continued_branch_is_made_of_periodic_orbits():
+    """Every point of the branch is a fixed point of the period map (checked by DOP853 for three
+    of them, an independent integrator) and the branch passes both folds of Fig. 11's curve."""
+    from sloshrom.periodic_orbits import full_branch
+
+    p = FIG8.replace(lam=0.4)
+    b = full_branch(p, 2.5)
+    assert b.A[0] == 0 and b.A[-1] >= 2.5 and np.sum(np.diff(b.A) < 0) > 0  # it turns back
+    for i in (len(b.A) // 4, len(b.A) // 2, 3 * len(b.A) // 4):
+        q = p.replace(A=float(b.A[i]))
+        s = solve_ivp(rhs_uv, (0, 2 * np.pi), b.y[i], args=(q,), method="DOP853", rtol=1e-12, atol=1e-13)
+        assert np.max(np.abs(s.y[:, -1] - b.y[i])) < 1e-6
 
 
 def test_full_model_critical_damping_brackets_and_is_near_eq25():
     from sloshrom import lambda_hopf_critical
     from sloshrom.periodic_orbits import full_model_critical_damping
 
-    A = np.linspace(0.01, 1.2, 240)
-    lam = full_model_critical_damping(FIG13, "ns", A, 0.05, 0.7, xtol=1e-2)
+    lam = full_model_critical_damping(FIG13, "ns", 1.0, 0.05, 0.6, xtol=1e-2)
     assert abs(lam - lambda_hopf_critical(FIG13)) < 0.05  # O(eps) apart
     with pytest.raises(Exception, match="bracket"):
-        full_model_critical_damping(FIG13, "ns", A, 0.65, 0.7)
+        full_model_critical_damping(FIG13, "ns", 1.0, 0.58, 0.6)

@@ -185,3 +185,18 @@ def test_statistics_converge_under_step_halving():
     assert a["regime"] == b["regime"] == "smr"
     assert a["depth"] == pytest.approx(b["depth"], rel=1e-3)
     assert a["period"] == pytest.approx(b["period"], rel=1e-3)
+
+
+def test_escape_over_a_softening_barrier_is_flagged():
+    """k < 0: the coupling potential of w in (8), eps*eta*w^2/2 + k(1+eps)w^4/4, has its barrier at
+    w^2 = eps*eta/(|k|(1+eps)) (w = 0.27 here); a state at w(0) = 3 is far beyond it and escapes,
+    while the rest state under weak forcing (A = 0.01, response |w| ~ 0.1) stays bounded."""
+    from sloshrom import Params
+
+    p = Params(eps=0.05, sigma=0.0, beta=1.0, k=-4 / 3, lam=0.1, A=0.01)
+    barrier = np.sqrt(p.eps * p.eta / (abs(p.k) * (1 + p.eps)))
+    assert 0.2 < barrier < 0.3
+    d, _ = regime_statistics(p, (3.0, 0.0, 0.0, 0.0), RegimeHorizon(50, 50, 1e-9, 0))
+    assert d["escaped"] and d["regime"] == "irregular" and d["periods_total"] < 100
+    d, _ = regime_statistics(p, (0.0, 0.0, 0.0, 0.0), RegimeHorizon(200, 200, 1e-9, 0))
+    assert not d["escaped"] and d["regime"] == "periodic" and d["mean"] < barrier

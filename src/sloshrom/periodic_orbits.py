@@ -11,8 +11,11 @@ e^{iτ} of (9) is 2π-periodic, so no frequency shift enters). A periodic respon
 every |μ| < 1; it loses stability through μ = +1 (a fold, the saddle-node of 3.1.1) or through a
 complex pair crossing |μ| = 1 (Neimark–Sacker, the Hopf bifurcation of (11), 3.2.1).
 
-Newton is started on each fixed point of (11), mapped to (5) by (9) and (7): where the full model
-has no orbit near that fixed point, Newton fails or lands on another orbit, and that is reported.
+Two routes: Newton started on each fixed point of (11), mapped to (5) by (9) and (7) (where the full
+model has no orbit near that fixed point, Newton fails or lands on another orbit, and that is
+reported: :func:`orbits_from_averaged`); and the whole branch of orbits by pseudo-arclength
+continuation from the rest state at A = 0, with no use of (11) (:func:`full_branch`), whose folds
+and Neimark–Sacker points are the full model's saddle-node and Hopf sets.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ from .periodic import fixed_points
 from .simulation import SolverOptions, _acc, _tangent_acc, state_from_amplitudes
 
 __all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
-           "branch_sweep", "full_model_bifurcations", "full_model_critical_damping"]
+           "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping"]
 
 
 @numba.njit(cache=True)
@@ -133,6 +136,8 @@ def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol
         if np.max(np.abs(r)) < tol * (1.0 + np.max(np.abs(y))):
             ok = True
             break
+        if not np.all(np.isfinite(M)):
+            break
         try:
             step = np.linalg.solve(M - np.eye(4), -r)
         except np.linalg.LinAlgError:
@@ -146,6 +151,9 @@ def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol
                 break
             lam *= 0.5
         y, Phi, M, r = y_new, Phi_new, M_new, r_new
+    if not (np.all(np.isfinite(M)) and np.all(np.isfinite(y))):
+        # Newton ran away (e.g. past the barrier of a softening potential): no orbit here
+        return PeriodicOrbit(y=y, multipliers=np.full(4, np.nan + 0j), converged=False)
     mu = np.linalg.eigvals(M)
     return PeriodicOrbit(y=y, multipliers=mu[np.argsort(-np.abs(mu), kind="stable")], converged=ok)
 
@@ -185,94 +193,145 @@ def floquet_prediction(p: Params, options: SolverOptions | None = None, fps=None
     }
 
 
-def branch_sweep(p: Params, A_values, y_start, options: SolverOptions | None = None,
-                 jump_tol: float = 0.05) -> list[PeriodicOrbit | None]:
-    """Natural continuation of a periodic orbit of (5) along the forcing amplitudes ``A_values``
-    (in the given order), each Newton solve started from the previous orbit; independent of (11).
-
-    The branch is lost (None from there on) where Newton fails or the orbit jumps by more than
-    ``jump_tol`` in φ₂ from one A to the next: a fold of the branch (a saddle-node of the full
-    model) lies between those two amplitudes.
-    """
-    out: list[PeriodicOrbit | None] = []
-    y = np.asarray(y_start, dtype=float)
-    prev = None
-    for A in A_values:
-        q = p.replace(A=float(A))
-        orb = periodic_orbit(q, y, options)
-        if not orb.converged or (prev is not None and abs(orb.phi2 - prev.phi2) > jump_tol):
-            out.extend([None] * (len(A_values) - len(out)))
-            break
-        out.append(orb)
-        y, prev = orb.y, orb
-    return out
-
-
-def full_model_bifurcations(p: Params, A_values, options: SolverOptions | None = None) -> dict:
-    """Folds and Neimark–Sacker points of the full model's periodic branch at damping p.lam.
-
-    Two sweeps of :func:`branch_sweep`: upward in A from the rest state at A_values[0], downward
-    from the orbit that the upward sweep reaches at A_values[-1] (or, if it was lost, from the
-    largest orbit Newton finds there from the fixed points of (11), used as starting guesses only). Returns the amplitudes at which each sweep loses its
-    branch (``fold_up``, ``fold_down``: the full-model saddle-nodes, to within the A step), and the
-    amplitudes between which a complex pair of multipliers crosses |μ| = 1 on either sweep
-    (``ns``: the full-model analogue of the Hopf points of (11)).
-    """
-    A = np.asarray(A_values, dtype=float)
-    up = branch_sweep(p, A, np.zeros(4), options)
-    top = up[-1]
-    if top is None:
-        # Newton from the fixed points of (11) at A_max (starting guesses only): the largest orbit
-        found = [o for _, o in orbits_from_averaged(p.replace(A=float(A[-1])), options) if o is not None]
-        top = max(found, key=lambda o: abs(o.phi2)) if found else None
-    down = branch_sweep(p, A[::-1], top.y, options)[::-1] if top is not None else [None] * len(A)
-
-    def lost(branch, reverse):
-        idx = [i for i, o in enumerate(branch) if o is None]
-        if not idx:
-            return np.nan
-        i = max(idx) if reverse else min(idx)
-        j = i + 1 if reverse else i - 1
-        return 0.5 * (A[i] + A[j]) if 0 <= j < len(A) else np.nan
-
-    def ns_points(branch):
-        pts = []
-        for i in range(len(branch) - 1):
-            a, b = branch[i], branch[i + 1]
-            if a is None or b is None:
-                continue
-            ca = _complex_abs_max(a.multipliers)
-            cb = _complex_abs_max(b.multipliers)
-            if np.isfinite(ca) and np.isfinite(cb) and (ca - 1.0) * (cb - 1.0) < 0.0:
-                pts.append(0.5 * (A[i] + A[i + 1]))
-        return pts
-
-    ns = sorted(set(ns_points(up)) | set(ns_points(down)))
-    return {"fold_up": lost(up, reverse=False), "fold_down": lost(down, reverse=True), "ns": ns,
-            "up": up, "down": down}
-
-
 def _complex_abs_max(mu: np.ndarray) -> float:
     c = mu[np.abs(mu.imag) > 1e-12]
     return float(np.max(np.abs(c))) if c.size else np.nan
 
 
-def full_model_critical_damping(p: Params, kind: str, A_values, lam_lo: float, lam_hi: float,
+def _real_abs_max(mu: np.ndarray) -> float:
+    r = mu[(np.abs(mu.imag) <= 1e-12) & (mu.real > 0)]
+    return float(np.max(r.real)) if r.size else np.nan
+
+
+@dataclass(frozen=True)
+class FullBranch:
+    """The branch of 2π-periodic orbits of (5) at fixed λ, traced by pseudo-arclength continuation.
+
+    Attributes
+    ----------
+    A : numpy.ndarray
+        Forcing amplitude along the branch (in continuation order; it turns back at folds).
+    N : numpy.ndarray
+        |φ₂| = |ẇ + iw| of the orbit at τ = 2πn (9).
+    multipliers : numpy.ndarray, shape (len(A), 4)
+        Floquet multipliers, sorted by descending modulus.
+    y : numpy.ndarray, shape (len(A), 4)
+        The orbit's state at τ = 2πn.
+    """
+
+    A: np.ndarray
+    N: np.ndarray
+    multipliers: np.ndarray
+    y: np.ndarray
+
+    def folds(self) -> np.ndarray:
+        """A where the branch turns back (dA changes sign along it): the saddle-nodes of the full model."""
+        d = np.diff(self.A)
+        out = []
+        for i in range(len(d) - 1):
+            if d[i] * d[i + 1] < 0:
+                # vertex of the parabola through the three points around the turn, in arclength index
+                a0, a1, a2 = self.A[i], self.A[i + 1], self.A[i + 2]
+                den = a0 - 2 * a1 + a2
+                out.append(a1 - (a2 - a0) ** 2 / (8 * den) if den != 0 else a1)
+        return np.array(out)
+
+    def neimark_sacker(self) -> np.ndarray:
+        """A where a complex pair of multipliers crosses |μ| = 1 (on any part of the branch, as the
+        Hopf points of :func:`~sloshrom.hopf.hopf_locus` may lie on the saddle branch)."""
+        c = np.array([_complex_abs_max(m) for m in self.multipliers]) - 1.0
+        out = []
+        for i in range(len(c) - 1):
+            if np.isfinite(c[i]) and np.isfinite(c[i + 1]) and c[i] * c[i + 1] < 0:
+                t = c[i] / (c[i] - c[i + 1])
+                out.append(self.A[i] + t * (self.A[i + 1] - self.A[i]))
+        return np.array(out)
+
+
+def _residual(p: Params, z: np.ndarray, options):
+    """Φ(y; A) − y, the monodromy M and ∂Φ/∂A (forward difference, h = 1e-7(1 + |A|): the Newton
+    corrector tolerates its O(h) error, the residual itself is exact). A < 0 is mirrored (A ≥ 0, eq. 6)."""
+    y, A = z[:4], abs(z[4])
+    Phi, M = period_map(p.replace(A=A), y, options)
+    h = 1e-7 * (1.0 + A)
+    dA = (period_map(p.replace(A=A + h), y, options)[0] - Phi) / h
+    return Phi - y, M, dA
+
+
+def _tangent(M: np.ndarray, dA: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
+    """Unit null vector of [M − I | ∂Φ/∂A], oriented along ``previous`` (or towards larger A)."""
+    J = np.hstack([M - np.eye(4), dA[:, None]])
+    t = np.linalg.svd(J)[2][-1]
+    ref = previous if previous is not None else np.array([0, 0, 0, 0, 1.0])
+    return t if t @ ref >= 0 else -t
+
+
+def full_branch(p: Params, A_max: float, options: SolverOptions | None = None, ds: float = 0.02,
+                ds_min: float = 1e-5, ds_max: float = 0.05, max_steps: int = 20000) -> FullBranch:
+    """The periodic branch of the full model (5) at damping p.lam, from A = 0 (the rest state is
+    the orbit there) to A = ``A_max``, by pseudo-arclength continuation in (y, A): Euler predictor
+    along the tangent, Newton corrector on Φ(y; A) − y = 0 with the arclength condition. No
+    averaging is used. The step adapts within [ds_min, ds_max]. ``p.A`` is unused."""
+    z = np.zeros(5)
+    r, M, dA = _residual(p, z, options)
+    t = _tangent(M, dA, None)
+    rows = [(z.copy(), M)]
+    h = ds
+    steps = 0
+    while z[4] < A_max and steps < max_steps:
+        steps += 1
+        zp = z + h * t
+        zn, ok, it = zp.copy(), False, 0
+        for it in range(8):
+            r, M, dA = _residual(p, zn, options)
+            if not (np.all(np.isfinite(r)) and np.all(np.isfinite(M))):
+                break
+            g = t @ (zn - zp)
+            if max(np.max(np.abs(r)), abs(g)) < 1e-11 * (1.0 + np.max(np.abs(zn))):
+                ok = True
+                break
+            J = np.vstack([np.hstack([M - np.eye(4), dA[:, None]]), t[None, :]])
+            zn = zn - np.linalg.solve(J, np.concatenate([r, [g]]))
+        if not ok or np.linalg.norm(zn - z) > 3 * h:
+            h *= 0.5
+            if h < ds_min:
+                break
+            continue
+        t = _tangent(M, dA, t)
+        z = zn
+        rows.append((z.copy(), M))
+        h = min(ds_max, h * 1.3) if it <= 3 else h
+    Z = np.array([r[0] for r in rows])
+    mus = []
+    for _, M in rows:
+        mu = np.linalg.eigvals(M)
+        mus.append(mu[np.argsort(-np.abs(mu), kind="stable")])
+    N = np.hypot(Z[:, 2] - Z[:, 3], Z[:, 0] - Z[:, 1])
+    return FullBranch(A=Z[:, 4], N=N, multipliers=np.array(mus), y=Z[:, :4])
+
+
+def full_model_bifurcations(p: Params, A_max: float, options: SolverOptions | None = None) -> dict:
+    """Folds (saddle-nodes) and Neimark–Sacker points (the analogue of the Hopf points of (11)) of
+    the full model's periodic branch at damping p.lam, for 0 < A ≤ ``A_max`` (:func:`full_branch`).
+    ``unstable_real``: some orbit of the branch has a real multiplier > 1 (a saddle part, which
+    exists exactly between two folds)."""
+    b = full_branch(p, A_max, options)
+    keep = lambda a: np.sort(a[(a > 0) & (a <= A_max)])  # noqa: E731
+    real = np.array([_real_abs_max(m) for m in b.multipliers])
+    return {"folds": keep(b.folds()), "ns": keep(b.neimark_sacker()),
+            "unstable_real": bool(np.any(real[np.isfinite(real)] > 1.0)), "branch": b}
+
+
+def full_model_critical_damping(p: Params, kind: str, A_max: float, lam_lo: float, lam_hi: float,
                                 xtol: float = 1e-3, options: SolverOptions | None = None) -> float:
     """The full model's counterpart of λ_SN,cr (17) (``kind="fold"``) or λ_H,cr (25) (``kind="ns"``):
-    the damping above which :func:`full_model_bifurcations` over ``A_values`` finds no fold pair
-    (bistability) / no Neimark–Sacker point; bisection on λ ∈ [lam_lo, lam_hi] to ``xtol``.
-
-    Resolution: a fold pair or NS pair closer together than the A step is not seen, so the result
-    is a lower bound, accurate to about the λ at which the pair's width equals one A step.
-    """
+    the damping above which the periodic branch of (5) (0 < A ≤ A_max) has no fold (no saddle
+    part) / no Neimark–Sacker point; bisection on λ ∈ [lam_lo, lam_hi] to ``xtol``."""
     require(kind in ("fold", "ns"), "kind", kind, '"fold" or "ns"', "full-model critical damping")
 
     def has(lam):
-        r = full_model_bifurcations(p.replace(lam=float(lam)), A_values, options)
-        if kind == "ns":
-            return bool(r["ns"])
-        return bool(np.isfinite(r["fold_up"]) and np.isfinite(r["fold_down"]) and r["fold_down"] < r["fold_up"])
+        r = full_model_bifurcations(p.replace(lam=float(lam)), A_max, options)
+        return bool(r["ns"].size) if kind == "ns" else bool(r["folds"].size or r["unstable_real"])
 
     require(has(lam_lo) and not has(lam_hi), "lam_lo, lam_hi", (lam_lo, lam_hi),
             f"a bracket with {kind} points at lam_lo and none at lam_hi", "full-model critical damping")

@@ -23,7 +23,9 @@ What the analysis predicts at a point (:func:`analytic_prediction`):
 What the simulation finds at a point (:func:`summarize_points`): the number of distinct periodic
 responses (terminal stroboscopic amplitudes φ₂ closer than ``state_tol`` are one response) and
 whether any modulated response (weak-qp, smr, irregular) was reached; written ``"1P"``, ``"2P"``,
-``"M"``, or ``"1P+M"``, ``"2P+M"`` for coexistence of periodic and modulated responses.
+``"M"``, or ``"1P+M"``, ``"2P+M"`` for coexistence of periodic and modulated responses; ``"E"`` when
+every trajectory escaped to infinity (softening k < 0; escaped runs are counted apart, never as a
+modulated response).
 
 Agreement scores (:func:`agreement_scores`):
 
@@ -75,6 +77,7 @@ __all__ = [
     "agreement_scores",
     "analytic_boundaries",
     "LAMBDA_SMR_MAX",
+    "map_series",
 ]
 
 log = logging.getLogger(__name__)
@@ -265,10 +268,13 @@ def summarize_points(traj: pd.DataFrame, state_tol: float) -> pd.DataFrame:
     """One row per grid point: prediction, what was found, and whether they agree (module docstring)."""
     out = []
     for (i, j), g in traj.groupby(["i", "j"], sort=True):
-        per = g[g["regime"] == "periodic"]
+        escaped = g["escaped"].astype(bool) if "escaped" in g else pd.Series(False, index=g.index)
+        per = g[(g["regime"] == "periodic") & ~escaped]
         n_per = _distinct((per["phi2_re"] + 1j * per["phi2_im"]).to_numpy(), state_tol)
-        modulated = sorted(set(g["regime"]) & set(MODULATED))
+        modulated = sorted(set(g[~escaped]["regime"]) & set(MODULATED))
         found = "M" if n_per == 0 else f"{n_per}P" + ("+M" if modulated else "")
+        if n_per == 0 and not modulated:
+            found = "E"  # every trajectory escaped (unbounded response, softening k < 0)
         first = g.iloc[0]
         out.append({
             "i": i, "j": j, "lam": first["lam"], "A": first["A"],
@@ -282,6 +288,7 @@ def summarize_points(traj: pd.DataFrame, state_tol: float) -> pd.DataFrame:
             "smr_found": "smr" in modulated, "found": found, "agree": found == first["predicted"],
             "agree_floquet": found == first["floquet_predicted"],
             "n_unsettled": int((~g["settled"].astype(bool)).sum()),
+            "n_escaped": int(escaped.sum()),
             "max_periods": int(g["periods_total"].max()),
         })
     return pd.DataFrame(out)
@@ -318,3 +325,44 @@ def analytic_boundaries(spec: MapSpec, n: int = 200) -> pd.DataFrame:
         if p.k > 0 and lam < LAMBDA_SMR_MAX:
             rows.append(("A_SMR", lam, a_smr_critical(p)))
     return pd.DataFrame(rows, columns=["curve", "lam", "A"])
+
+
+#: Marker colours of the found classes and of the modulated-response types (figures).
+CLASS_COLORS = {"1P": "#9ecae1", "2P": "#3182bd", "3P": "#08306b", "1P+M": "#fd8d3c", "2P+M": "#d94801",
+                "3P+M": "#7f2704", "M": "#31a354", "E": "#bdbdbd"}
+MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a"}
+
+
+def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.DataFrame, marker_size: float = 2.0):
+    """Plotted series of a regime map (:mod:`sloshrom.plotting`): panel ``a`` = class found per grid
+    point (``x`` marks disagreement with (11)), panel ``b`` = modulated response found; both with
+    the SN, Hopf and A_SMR curves of the analysis and the fold / Neimark–Sacker points of the full model."""
+    from . import plotting as pl
+
+    series = []
+    for cls in sorted(set(points["found"]), key=lambda c: (c not in CLASS_COLORS, c)):
+        d = points[points["found"] == cls]
+        series.append(pl.Series("a", f"found {cls}", d["lam"], d["A"],
+                                dict(ls="none", marker="s", ms=marker_size, mew=0,
+                                     color=CLASS_COLORS.get(cls, "#777777"), label=cls)))
+    bad = points[~points["agree"].astype(bool)]
+    series.append(pl.Series("a", "disagrees with (11)", bad["lam"], bad["A"],
+                            dict(ls="none", marker="x", ms=marker_size * 0.9, mew=0.4, color="k",
+                                 label="found ≠ (11)")))
+    for mod in sorted(set(points["modulated_found"]), key=lambda m: (m != "none", m)):
+        d = points[points["modulated_found"] == mod]
+        color = MODULATED_COLORS.get(mod, "#ff7f00")
+        series.append(pl.Series("b", f"modulated {mod}", d["lam"], d["A"],
+                                dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod)))
+    styles = {"SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
+              "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
+              "A_SMR": dict(ls="-", lw=1.2, color="#f781bf", label=r"$A_{crit,SMR}$ (45)"),
+              "fold_full": dict(ls="none", marker="^", ms=2.6, mfc="none", mew=0.6, color="k", label="fold of (8)"),
+              "ns_full": dict(ls="none", marker="o", ms=2.6, mfc="none", mew=0.6, color="#b2182b", label="NS of (8)")}
+    curves = pd.concat([boundaries, full_model], ignore_index=True)
+    for panel in "ab":
+        for name, style in styles.items():
+            d = curves[curves["curve"] == name].sort_values("lam")
+            if len(d):
+                series.append(pl.Series(panel, name, d["lam"], d["A"], dict(style)))
+    return series

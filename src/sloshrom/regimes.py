@@ -28,6 +28,10 @@ Decision rule (thresholds in :class:`RegimeThresholds`, stated in config.yaml):
 3. *irregular*: fewer than ``min_cycles`` cycles, or ``period_cv`` > ``max_period_cv``, or
    ``peak_cv`` > ``max_peak_cv``, or ``lle`` > ``chaos_lle``;
 4. *weak-qp* otherwise (a sustained, regular modulation that is not deep or has no jumps).
+
+A run whose state leaves every bounded region (``escaped``: |y|∞ > ESCAPE of
+:mod:`sloshrom.simulation`, possible only for softening k < 0) has no envelope statistics; it is
+labelled *irregular* and flagged ``escaped`` in the tables.
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ import numba
 import numpy as np
 
 from .params import Params, require
-from .simulation import INFO_FIELDS, SolverOptions, _envelope_run
+from .simulation import ESCAPE, INFO_FIELDS, SolverOptions, _envelope_run
 
 __all__ = [
     "REGIMES",
@@ -275,7 +279,12 @@ def _statistics_many(Y0, P, spp, n_periods, n_transient, tol, info, stats):
 
 
 #: Columns of the table returned by :func:`regime_statistics_many`.
-TABLE_FIELDS = INFO_FIELDS + STAT_FIELDS + ("periods_total", "passes", "settled", "regime")
+TABLE_FIELDS = INFO_FIELDS + STAT_FIELDS + ("periods_total", "passes", "settled", "escaped", "regime")
+
+
+def _escaped(state) -> bool:
+    state = np.asarray(state, dtype=float)
+    return bool(not np.all(np.isfinite(state)) or np.max(np.abs(state)) > ESCAPE)
 
 
 def _rows_to_dicts(info, stats):
@@ -329,7 +338,7 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
         total[todo] += inf[:, 0]
         passes[todo] += 1
         rows = _rows_to_dicts(inf, st)
-        again = np.array([not is_settled(r, bool(r["converged"]), t) and np.all(np.isfinite(i[3:7]))
+        again = np.array([not is_settled(r, bool(r["converged"]), t) and not _escaped(i[3:7])
                           for r, i in zip(rows, inf)], dtype=bool)
         todo = todo[again]
         if todo.size == 0:
@@ -340,8 +349,11 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     df["converged"] = df["converged"].astype(bool)
     df["periods_total"] = total.astype(int)
     df["passes"] = passes
-    df["settled"] = [is_settled(r, bool(r["converged"]), t) for r in rows]
-    df["regime"] = [classify_statistics(r, bool(r["converged"]), r["lle"], t) for r in rows]
+    esc = [_escaped(i[3:7]) for i in info]
+    df["settled"] = [e or is_settled(r, bool(r["converged"]), t) for r, e in zip(rows, esc)]
+    df["escaped"] = esc
+    df["regime"] = ["irregular" if e else classify_statistics(r, bool(r["converged"]), r["lle"], t)
+                    for r, e in zip(rows, esc)]
     return df
 
 
@@ -369,12 +381,13 @@ def regime_statistics(p: Params, y0, horizon: RegimeHorizon | None = None, optio
         records.append(rec[:2 * n])
         total += n
         d = dict(zip(INFO_FIELDS + STAT_FIELDS, np.concatenate([info, stats]).tolist()))
-        if is_settled(d, bool(d["converged"]), t) or not np.all(np.isfinite(info[3:7])):
+        if is_settled(d, bool(d["converged"]), t) or _escaped(info[3:7]):
             break
         y = info[3:7].copy()
     d["converged"] = bool(d["converged"])
-    d.update(periods_total=total, passes=k + 1, settled=is_settled(d, d["converged"], t),
-             regime=classify_statistics(d, d["converged"], d["lle"], t))
+    esc = _escaped(info[3:7])
+    d.update(periods_total=total, passes=k + 1, settled=esc or is_settled(d, d["converged"], t), escaped=esc,
+             regime="irregular" if esc else classify_statistics(d, d["converged"], d["lle"], t))
     return d, np.concatenate(records)
 
 

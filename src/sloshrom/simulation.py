@@ -208,6 +208,10 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
 #: Layout of the ``info`` vector written by :func:`_envelope_run` (one row per trajectory).
 INFO_FIELDS = ("periods_run", "converged", "lle", "u", "v", "du", "dv")
 
+#: A run stops when max(|u|, |v|, |u'|, |v'|) exceeds this: an unbounded response (escape over the
+#: barrier of a softening potential, k < 0), not a regime of a bounded attractor.
+ESCAPE = 1e6
+
 
 @numba.njit(cache=True, inline="always")
 def _acc(f, u, v, du, dv, eps, sigma, beta, k, lam):
@@ -235,7 +239,8 @@ def _tangent_acc(r, a, b, da, db, eps, sigma, beta, k, lam):
 def _envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, tol, rec, info):
     """RK4 on (5) from τ = 0 with h = 2π/spp; per half period the mean of N = |φ₂| (9) over the
     step nodes goes to rec[2n], rec[2n+1]. Stops at the first period end n ≥ 1 where the
-    stroboscopic state moved by less than tol·(1 + |y|∞) (a T-periodic response reached).
+    stroboscopic state moved by less than tol·(1 + |y|∞) (a T-periodic response reached), or
+    where the state left the bounded region (|y|∞ > ESCAPE or not finite).
     From period n_transient on, a tangent vector is carried along (renormalized each period)
     for the largest Lyapunov exponent. Returns nothing; fills info (INFO_FIELDS)."""
     h = 2.0 * np.pi / spp
@@ -315,7 +320,7 @@ def _envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, 
             db /= nrm
         scale = 1.0 + max(abs(u), abs(v), abs(du), abs(dv))
         move = max(abs(u - u0), abs(v - v0), abs(du - du0), abs(dv - dv0))
-        if not np.isfinite(move):
+        if not np.isfinite(move) or scale > ESCAPE:
             break
         if move < tol * scale:
             converged = 1.0

@@ -189,3 +189,113 @@ properties:
   fig13: {$ref: "#/$defs/time_history"}
   fig14d: {$ref: "#/$defs/time_history"}
   fig15c: {$ref: "#/$defs/time_history"}
+
+  regimes:
+    description: "issue 5: regime maps, basins, averaged-vs-full, CLAIMS.md (workflow/rules/regimes.smk)"
+    type: object
+    additionalProperties: false
+    required: [steps_per_period, horizon, thresholds, initial_states, state_tol, tiles, boundaries_n_lam,
+               full_model, maps, basins, averaged_vs_full, convergence]
+    properties:
+      steps_per_period: {type: integer, minimum: 16, description: "RK4 steps per forcing period"}
+      horizon:
+        type: object
+        additionalProperties: false
+        required: [transient, window, tol, extensions]
+        properties:
+          transient: {type: integer, minimum: 0}
+          window: {type: integer, minimum: 8}
+          tol: {$ref: "#/$defs/positive"}
+          extensions: {type: integer, minimum: 0}
+      thresholds:
+        type: object
+        additionalProperties: false
+        required: [periodic_depth, decaying_depth, decay_ratio, settle_ratio, smr_depth, smr_slope_ratio,
+                   min_cycles, max_period_cv, max_peak_cv, chaos_lle]
+        properties:
+          periodic_depth: {$ref: "#/$defs/positive"}
+          decaying_depth: {$ref: "#/$defs/positive"}
+          decay_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+          settle_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+          smr_depth: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          smr_slope_ratio: {$ref: "#/$defs/positive"}
+          min_cycles: {type: integer, minimum: 1}
+          max_period_cv: {$ref: "#/$defs/positive"}
+          max_peak_cv: {$ref: "#/$defs/positive"}
+          chaos_lle: {$ref: "#/$defs/positive"}
+      initial_states:
+        type: object
+        additionalProperties: false
+        required: [n_random, seed, box, fixed_points]
+        properties:
+          n_random: {type: integer, minimum: 0}
+          seed: {type: integer, minimum: 0}
+          box: {type: array, items: {type: number, minimum: 0}, minItems: 4, maxItems: 4}
+          fixed_points: {type: boolean}
+      state_tol: {$ref: "#/$defs/positive"}
+      tiles: {type: integer, minimum: 1}
+      boundaries_n_lam: {$ref: "#/$defs/count"}
+      full_model:
+        type: object
+        additionalProperties: false
+        required: [n_lam, xtol]
+        properties:
+          n_lam: {$ref: "#/$defs/count"}
+          xtol: {$ref: "#/$defs/positive"}
+      maps:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [eps, k, sigma, beta, lam_min, lam_max, n_lam, A_min, A_max, n_A]
+          properties:
+            eps: {$ref: "#/$defs/eps"}
+            k: {$ref: "#/$defs/k"}
+            sigma: {$ref: "#/$defs/sigma"}
+            beta: {$ref: "#/$defs/beta"}
+            lam_min: {$ref: "#/$defs/lam"}
+            lam_max: {$ref: "#/$defs/positive"}
+            n_lam: {$ref: "#/$defs/count"}
+            A_min: {$ref: "#/$defs/A"}
+            A_max: {$ref: "#/$defs/positive"}
+            n_A: {$ref: "#/$defs/count"}
+      basins:
+        type: object
+        additionalProperties: false
+        required: [axes, x_range, y_range, fixed, n, smr_coexistence]
+        properties:
+          axes:
+            type: array
+            items: {enum: [u0, v0, du0, dv0]}
+            minItems: 2
+            maxItems: 2
+          x_range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          y_range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          fixed: {$ref: "#/$defs/y0"}
+          n: {$ref: "#/$defs/count"}
+          smr_coexistence:
+            type: object
+            additionalProperties: false
+            required: [eps, k, sigma, beta, lam, A]
+            properties:
+              eps: {$ref: "#/$defs/eps"}
+              k: {$ref: "#/$defs/k"}
+              sigma: {$ref: "#/$defs/sigma"}
+              beta: {$ref: "#/$defs/beta"}
+              lam: {$ref: "#/$defs/lam"}
+              A: {$ref: "#/$defs/A"}
+      averaged_vs_full:
+        type: object
+        additionalProperties: false
+        required: [periods, part_tol, persist]
+        properties:
+          periods: {type: integer, minimum: 1}
+          part_tol: {$ref: "#/$defs/positive"}
+          persist: {type: integer, minimum: 1}
+      convergence:
+        type: object
+        additionalProperties: false
+        required: [n]
+        properties:
+          n: {$ref: "#/$defs/count"}
