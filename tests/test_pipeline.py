@@ -159,12 +159,13 @@ def _hashes(repo: Path) -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    """A fresh copy of the repository (no outputs, no caches) built with `snakemake -c2` + the CI overlay."""
+    """A fresh copy of the repository (no outputs, no caches) built with `snakemake -c2 paper_figures` + the CI overlay."""
     repo = tmp_path_factory.mktemp("clone") / "sloshrom"
     shutil.copytree(ROOT, repo, ignore=IGNORE)
     assert not list((repo / "paper_figures").glob("*.png"))
     env = {**os.environ, "PYTHONPATH": str(repo / "src")}
-    args = ["-c2", "--configfile", "config.yaml", "tests/config_ci.yaml"]
+    # the paper's figures (this stage); other stages (regimes, errata, ...) have their own end-to-end tests
+    args = ["-c2", "paper_figures", "--configfile", "config.yaml", "tests/config_ci.yaml"]
     _run(args, repo, env)
     return repo, env, args, _hashes(repo)
 
@@ -269,7 +270,7 @@ def test_static_figures_against_the_library(built):
 @pytest.mark.slow
 def test_report_holds_every_figure_with_its_caption(built, tmp_path):
     repo, env, args, _ = built
-    _run(["--report", str(tmp_path / "report.html")] + args[1:], repo, env)
+    _run(["--report", str(tmp_path / "report.html")] + args[1:], repo, env)  # report of the paper_figures target
     html = (tmp_path / "report.html").read_text(encoding="utf-8")
     for fig in FIGURES:
         assert f"{fig}.png" in html
