@@ -17,6 +17,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/regimes_common.smk"
 include: "workflow/rules/regimes.smk"
+include: "workflow/rules/provenance.smk"
 
 
 rule all:

@@ -2,6 +2,8 @@
 # - validates config.yaml against workflow/schemas/config.schema.yaml before any job is planned;
 # - ALL_TARGETS: every rule file appends its final outputs (rule `all` takes them);
 # - PAPER_FIGURE_TARGETS: the paper's figures only (rule `paper_figures`);
+# - MANIFEST_ENTRIES: outputs other than the paper's figures that paper_figures/MANIFEST.json records,
+#   as dicts {"path", "notebook", "sections"} (provenance.smk adds the figures itself);
 # - PYTHON, NOTEBOOK_ENV, PAPERMILL, NBCONVERT, figure_parameters(): how notebooks are executed;
 # - sloshrom_sources(): the library files a notebook depends on (rule inputs, so that a library
 #   change reruns exactly the figures that import it).
@@ -63,6 +65,7 @@ except WorkflowError as exc:
 
 ALL_TARGETS = []
 PAPER_FIGURE_TARGETS = []
+MANIFEST_ENTRIES = []
 
 LIBRARY = Path(workflow.basedir) / "src" / "sloshrom"
 
