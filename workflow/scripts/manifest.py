@@ -1,10 +1,13 @@
 """Write paper_figures/MANIFEST.json (rule `manifest`, workflow/rules/provenance.smk)."""
 import sys
+from pathlib import Path
 
-from sloshrom.provenance import build_manifest, write_manifest
+# this checkout's library, as for the notebooks (common.smk puts src/ on PYTHONPATH)
+sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # noqa: F821 - injected by Snakemake
 
-with open(snakemake.log[0], "w") as log:  # noqa: F821 - injected by Snakemake
-    sys.stderr = log
+from sloshrom.provenance import build_manifest, write_manifest  # noqa: E402
+
+with open(snakemake.log[0], "w") as log:  # noqa: F821
     m = build_manifest(snakemake.params.entries, snakemake.config, ".")  # noqa: F821
     m["config_files"] = list(snakemake.params.config_files)  # noqa: F821
     write_manifest(m, snakemake.output[0])  # noqa: F821
