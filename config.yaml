@@ -259,3 +259,30 @@ regimes:
     persist: 20             # CHOICE: ... for >= 20 consecutive periods
   convergence:              # the map classification repeated with the step halved and the horizon doubled
     n: 25                   # NUM: n x n points of each map set for this check
+
+# ERRATA.md and the errata comparison figure (issue 4): every printed equation against its sympy
+# derivation (sloshrom.derivation). The table evaluates printed and derived forms at these sets;
+# the set names are used by the table and by notebooks/errata_comparison.ipynb.
+errata:
+  parameter_sets:
+    fig6_8: {eps: 0.05, sigma: 5.0, beta: 5.0, k: 1.3333333333333333, lam: 0.4, A: 1.62}   # Figs. 6, 8(b), 11
+    fig8c: {eps: 0.05, sigma: 5.0, beta: 5.0, k: 1.3333333333333333, lam: 0.1, A: 1.4}     # Figs. 8(c), 12
+    fig13: {eps: 0.05, sigma: 0.0, beta: 1.0, k: 1.3333333333333333, lam: 0.2, A: 0.3}     # Figs. 9, 13, 15(c)
+    # CHOICE: the case of [48] cited after (20) (eps*beta = 0, sigma < 0, k > 0), where (18) as printed is not real
+    sn_negative_base: {eps: 0.05, sigma: -1.0, beta: 0.0, k: 1.3333333333333333, lam: 0.1, A: 0.1}
+  softening_beta_bar: 2.0   # CHOICE: beta_bar > 1 at which the stated k < 0 region after (20) is compared
+  figure:                   # notebooks/errata_comparison.ipynb -> paper_figures/errata_comparison.*
+    lam_min: 0.01           # NUM: lambda range of panels a (Hopf loci) and d (A_cr,SMR)
+    lam_max: 0.6
+    n_lam: 240              # NUM
+    N_max: 1.4              # NUM: N range of the SIM panels b, c
+    n_N: 600                # NUM
+    sim_sets: [fig8c, fig13]        # panels b, c: the SIM of Fig. 12 and of Figs. 9/13
+    smr_sets: [fig6_8, fig13]       # panel d: A_cr,SMR without the truncation at these (eps, sigma, beta)
+    A_min: 0.01             # NUM: A range of panel e (fixed points at the Fig. 8(b) set)
+    A_max: 2.5
+    n_A: 500                # NUM
+    sn_beta_bar: 0.0        # panel f: the cut beta_bar = 0 of Fig. 5(a) (the case of [48])
+    sigma_min: -4.0         # the sigma range of fig05
+    sigma_max: 4.0
+    n_sigma: 801            # NUM

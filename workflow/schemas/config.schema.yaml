@@ -299,3 +299,59 @@ properties:
         required: [n]
         properties:
           n: {$ref: "#/$defs/count"}
+
+  errata:
+    description: >
+      ERRATA.md (rule errata) and the errata comparison figure (rule errata_comparison): printed
+      against derived forms at these parameter sets (workflow/rules/errata.smk).
+    type: object
+    additionalProperties: false
+    required: [parameter_sets, softening_beta_bar, figure]
+    properties:
+      parameter_sets:
+        type: object
+        additionalProperties: false
+        required: [fig6_8, fig8c, fig13, sn_negative_base]
+        patternProperties:
+          "^[a-z][a-z0-9_]*$":
+            type: object
+            additionalProperties: false
+            required: [eps, k, sigma, beta, lam, A]
+            properties:
+              eps: {$ref: "#/$defs/eps"}
+              k: {$ref: "#/$defs/k"}
+              sigma: {$ref: "#/$defs/sigma"}
+              beta: {$ref: "#/$defs/beta"}
+              lam: {$ref: "#/$defs/lam"}
+              A: {$ref: "#/$defs/A"}
+      softening_beta_bar:
+        description: "beta_bar > 1 at which the k < 0 region stated after (20) is compared"
+        type: number
+        exclusiveMinimum: 1
+      figure:
+        type: object
+        additionalProperties: false
+        required: [lam_min, lam_max, n_lam, N_max, n_N, sim_sets, smr_sets, A_min, A_max, n_A, sn_beta_bar,
+                   sigma_min, sigma_max, n_sigma]
+        properties:
+          lam_min: {$ref: "#/$defs/positive"}
+          lam_max: {$ref: "#/$defs/positive"}
+          n_lam: {$ref: "#/$defs/count"}
+          N_max: {$ref: "#/$defs/positive"}
+          n_N: {$ref: "#/$defs/count"}
+          sim_sets:
+            type: array
+            items: {enum: [fig6_8, fig8c, fig13, sn_negative_base]}
+            minItems: 2
+            maxItems: 2
+          smr_sets:
+            type: array
+            items: {enum: [fig6_8, fig8c, fig13, sn_negative_base]}
+            minItems: 1
+          A_min: {$ref: "#/$defs/positive"}
+          A_max: {$ref: "#/$defs/positive"}
+          n_A: {$ref: "#/$defs/count"}
+          sn_beta_bar: {type: number, minimum: 0}
+          sigma_min: {type: number}
+          sigma_max: {type: number}
+          n_sigma: {$ref: "#/$defs/count"}

@@ -145,11 +145,15 @@ def compare(printed: sp.Expr, derived: sp.Expr, *, points: int = 4, digits: int 
     if proportional and variables is not None:
         ratio = sp.cancel(sp.together(printed / derived))
         ok = ratio != 0 and not (ratio.free_symbols & set(variables))
-        return Check(ok, f"exact (ratio printed/derived = {sp.factor(ratio)}, free of {', '.join(map(str, variables))})"
-                     if ok else "exact (ratio depends on " + ", ".join(map(str, variables)) + ")", sp.factor(ratio))
+        if not ratio.has(sp.I):
+            ratio = sp.factor(ratio)
+        return Check(ok, f"exact (ratio printed/derived = {ratio}, free of {', '.join(map(str, variables))})"
+                     if ok else "exact (ratio depends on " + ", ".join(map(str, variables)) + ")", ratio)
     expr = printed / derived if proportional else printed - derived
     if _is_rational(expr) and where is None:
-        d = sp.factor(sp.cancel(sp.together(sp.expand(expr) if not proportional else expr)))
+        d = sp.cancel(sp.together(sp.expand(expr) if not proportional else expr))
+        if not d.has(sp.I):  # factoring over Q(i) is slow and not needed to decide
+            d = sp.factor(d)
         if proportional:
             ok = not d.free_symbols and d != 0
             return Check(ok, f"exact (rational identity: printed = {d} × derived)" if ok else "exact (ratio not constant)", d)
@@ -162,6 +166,6 @@ def compare(printed: sp.Expr, derived: sp.Expr, *, points: int = 4, digits: int 
         spread = max(abs(v - vals[0]) for v in vals)
         ok = spread <= tol * max(1.0, abs(vals[0])) and abs(vals[0]) > tol
         return Check(ok, how + (f": printed = {vals[0].real:.12g} × derived" if ok else ": ratio not constant"),
-                     sp.Integer(1) if ok else sp.simplify(expr), spread)
+                     sp.Integer(1) if ok else expr, spread)
     worst = max(abs(v) for v in vals)
-    return Check(worst <= tol, how, sp.Integer(0) if worst <= tol else sp.simplify(expr), worst)
+    return Check(worst <= tol, how, sp.Integer(0) if worst <= tol else expr, worst)

@@ -205,7 +205,8 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
     gsym = dict(zip(ga, sp.symbols("alpha_1:5")))
     add(Record("(16)", "3.1.1", HOLDS,
                "(15) at the common root of (14) and (15), times the square of its denominator; it equals "
-               f"{D['eq16.ratio_to_discriminant']} × (discriminant of (14)), so it is positive in the one-solution zone.",
+               f"{sp.pretty(D['eq16.ratio_to_discriminant'], use_unicode=True)} × (discriminant of (14)), so it is "
+               "positive in the one-solution zone.",
                [_eq("(16) in generic alpha", P["(16)"]["condition"].xreplace(gsym), D["eq16.generic"])],
                P["(16)"]["condition"], D["eq16.generic"],
                ("tests/test_saddle_node.py::test_eq16_is_proportional_to_the_cubic_discriminant",
@@ -275,8 +276,9 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
         if i == 2:
             add(Record("App. C γ₂", "3.2.1", CHANGES,
                        "two misprints: the N² term has (εσ² − 1)/(1+ε) for (ε²σ − 1)/(1+ε), the constant term "
-                       "(ε²σ + 1) for (ε²σ² + 1). Both vanish at σ = 0. At the Fig. 6/8 set the printed γ₂ puts the "
-                       "Hopf points in the wrong place (none at all at λ = 0.4, Fig. 8(b)).",
+                       "(ε²σ + 1) for (ε²σ² + 1). Both vanish at σ = 0. With the printed γ₂ the Hopf condition (24) "
+                       "has no positive root N² at the Fig. 6/8 set for any λ: the Hopf loci of Figs. 6 and 8(c) "
+                       "disappear, and its roots merge at a λ far from (25).",
                        [_eq(name, pc[name], D["appC"][name])], pc[name], D["appC"][name],
                        ("tests/test_stability.py::test_characteristic_coefficients_are_those_of_the_jacobian",
                         "tests/test_stability.py::test_printed_appendix_c_differs_in_gamma2_only",
@@ -362,7 +364,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
     # ---------------------------------------------------------------- (31)–(45)
     add(Record("(31)", "3.2.2", HOLDS, "4|C|² = 4|c̄₁⁽⁰⁾Φ + c̄₂⁽⁰⁾|Φ|²Φ|² (at the order of (28)).",
                [_eq("SIM", P["(31)"]["sim"], D["eq31"])], P["(31)"]["sim"], D["eq31"],
-               (f"{T}::test_sim_curve_is_eq31_derived",), effect="eq31"))
+               (f"{T}::test_sim_curve_is_eq31_derived",)))
     add(Record("(32)", "3.2.2", HOLDS, "extrema in Z of the left side of (31), and their roots (k > 0, λ < 1/√3).",
                [_eq("extremum", P["(32)"]["extremum"], D["eq32"]),
                 _fact("roots", _same_roots(P["(32)"]["roots"], D["eq32.roots"]), "random points (k > 0)")],

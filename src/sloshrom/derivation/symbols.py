@@ -41,7 +41,7 @@ Omega = sp.Symbol("Omega", real=True)
 E = sp.Symbol("E")
 
 #: complex amplitudes (9) and their conjugates, as independent symbols
-phi1, phi1c, phi2, phi2c = sp.symbols("varphi_1 \\bar{varphi}_1 varphi_2 \\bar{varphi}_2")
+phi1, phi1c, phi2, phi2c = sp.symbols("varphi_1 \\bar{\\varphi}_1 varphi_2 \\bar{\\varphi}_2")
 
 PARAMS = (eps, sigma, beta, k, lam, A)
 
