@@ -25,6 +25,7 @@ import pandas as pd
 
 from .hopf import hopf_locus
 from .params import Params
+from .periodic_orbits import full_model_bifurcations
 from .regimes import RegimeThresholds, classify_statistics
 from .saddle_node import sn_locus
 from .slow_invariant_manifold import a_smr_critical
@@ -165,12 +166,12 @@ def evaluate(files: dict, prm: dict) -> list[Claim]:
         ok = sh >= MAP_AGREEMENT
         why = ""
         if not ok:
-            why = (f"on the {m} map, where (11) predicts a modulated response (a fixed point past its Hopf point), the "
-                   f"full model's own periodic orbit is also oscillatory-unstable at only {kf}/{nf} points ({shf:.0%}): "
-                   "the Hopf curve of (11) is displaced in the full model (full-model Neimark–Sacker points on the "
-                   "figure); and where it is unstable no stable modulated response exists nearby — trajectories "
-                   "jump to the other periodic branch (a subcritical Hopf bifurcation, or a cycle destroyed at once "
-                   "on the saddle branch)")
+            why = (f"on the {m} map, of the {n} points where (11) predicts a modulated response, the full model's "
+                   f"own periodic orbit is oscillatory-unstable at {kf} ({shf:.0%}; the rest: the Hopf curve of (11) "
+                   "is displaced, see the full-model Neimark–Sacker points on the figure), yet a modulated response "
+                   f"is reached at only {k}: where the orbit is unstable, trajectories jump to the other periodic "
+                   "branch — the bifurcation is subcritical (no stable torus nearby), which a local analysis "
+                   "cannot tell")
         claims.append(Claim(
             f"M3-{m}", "section 3.2.1, Figs. 6, 8", "past a Hopf point the periodic solution loses stability and a "
             "(weakly) quasi-periodic response forms",
@@ -238,15 +239,15 @@ def evaluate(files: dict, prm: dict) -> list[Claim]:
     # ---- Fig. 8 zones -------------------------------------------------------------------------
     lams8 = prm["fig08"]["lams"]
     f8 = prm["fig08"]
-    fm8 = R["full_model_fig8_set"]
     for letter, lam in zip("abc", lams8):
         p = Params(eps=f8["eps"], sigma=f8["sigma"], beta=f8["beta"], k=f8["k"], lam=lam, A=1.0)
         col = pts8[pts8["lam"] == _nearest(pts8["lam"], lam)]
         lam_c = col["lam"].iloc[0]
-        sn, hopf = sorted(sn_locus(p)), sorted(hopf_locus(p))
-        fcol = fm8[np.isclose(fm8["lam"], _nearest(fm8["lam"], lam))] if len(fm8) else fm8
-        full = (f"full model at λ = {fcol['lam'].iloc[0]:.3f}: folds {sorted(fcol[fcol.curve == 'fold_full']['A'].round(3))}, "
-                f"NS {sorted(fcol[fcol.curve == 'ns_full']['A'].round(3))}") if len(fcol) else "full model: no fold, no NS"
+        sn = [round(float(a), 3) for a in sorted(sn_locus(p))]
+        hopf = [round(float(a), 3) for a in sorted(hopf_locus(p))]
+        fb = full_model_bifurcations(p, float(pts8["A"].max()))
+        full = (f"full model (continuation) at λ = {lam}: folds {[round(float(a), 3) for a in fb['folds']] or 'none'}, "
+                f"NS {[round(float(a), 3) for a in fb['ns']] or 'none'}")
         agree = col["found"] == col["predicted"]
         k, n, sh = _share(agree, np.ones(len(col)))
         if letter == "a":
@@ -258,7 +259,7 @@ def evaluate(files: dict, prm: dict) -> list[Claim]:
         elif letter == "b":
             stmt = f"λ_cr,H < λ = {lam} < λ_cr,SN: saddle-nodes, no Hopf point; two stable periodic solutions between them"
             ok = bool(sn) and not hopf and sh >= MAP_AGREEMENT
-            ev = (f"(11): SN at A = {[round(a, 3) for a in sn]}, Hopf {[round(a, 3) for a in hopf] or 'none'}; map column "
+            ev = (f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; map column "
                   f"λ = {lam_c:.3f}: found = predicted at {k}/{n} ({sh:.0%})")
             why = "" if ok else "the bistable interval of the full model differs from the SN interval of (11)"
         else:
@@ -266,7 +267,7 @@ def evaluate(files: dict, prm: dict) -> list[Claim]:
             inside = col["predicted"].str.contains("M")
             km, nm, shm = _share(col["found"].str.contains("M"), inside)
             ok = bool(hopf) and shm >= MAP_AGREEMENT
-            ev = (f"(11): Hopf at A = {[round(a, 3) for a in hopf]}; map column λ = {lam_c:.3f}: modulated response found "
+            ev = (f"(11): Hopf at A = {hopf}; map column λ = {lam_c:.3f}: modulated response found "
                   f"at {km}/{nm} points between them")
             why = "" if ok else ("in the full model the lower branch loses stability later (its NS points differ from the "
                                  "Hopf points of (11)) and no stable modulated response exists where it is unstable: "

@@ -330,7 +330,9 @@ def analytic_boundaries(spec: MapSpec, n: int = 200) -> pd.DataFrame:
 #: Marker colours of the found classes and of the modulated-response types (figures).
 CLASS_COLORS = {"1P": "#9ecae1", "2P": "#3182bd", "3P": "#08306b", "1P+M": "#fd8d3c", "2P+M": "#d94801",
                 "3P+M": "#7f2704", "M": "#31a354", "E": "#bdbdbd"}
-MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a"}
+MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a",
+                    "smr+weak-qp": "#ff7f00", "irregular+smr": "#8c2d04", "irregular+weak-qp": "#9e9ac8",
+                    "irregular+smr+weak-qp": "#000000"}
 
 
 def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.DataFrame, marker_size: float = 2.0):

@@ -137,13 +137,13 @@ def cmd_thresholds(prm, inputs, outputs):
     p8c = p8.replace(lam=f8["lams"][2])
     r = periodic_orbits.full_model_bifurcations(p8c, m8["A_max"], opts)
     b = r["branch"]
-    c = np.array([periodic_orbits._complex_abs_max(m) for m in b.multipliers])
-    i = int(np.nanargmin(np.abs(c - 1.0) + np.where(np.abs(b.A - r["ns"][0]) < 0.05, 0.0, np.inf)))
+    c = np.array([periodic_orbits._complex_abs_max(m) for m in b.multipliers]) - 1.0
+    i = next(j for j in range(len(c) - 1) if np.isfinite(c[j] * c[j + 1]) and c[j] * c[j + 1] < 0)
     mu = b.multipliers[i]
-    crit_mu = mu[np.argmin(np.abs(np.abs(mu) - 1.0) + np.where(np.abs(mu.imag) > 1e-12, 0.0, np.inf))]
-    omega = abs(float(np.angle(crit_mu))) / (2 * np.pi)
-    out["hopf_frequency"] = {"lam": p8c.lam, "A_ns_full": float(r["ns"][0]), "derived": hopf_frequency(p8c),
-                             "printed": paper_hopf_frequency(p8c), "full_model_floquet": omega}
+    crit_mu = mu[np.argmin(np.where(np.abs(mu.imag) > 1e-12, np.abs(np.abs(mu) - 1.0), np.inf))]
+    out["hopf_frequency"] = {"lam": p8c.lam, "A_ns_full": float(b.A[i]), "derived": hopf_frequency(p8c),
+                             "printed": paper_hopf_frequency(p8c),
+                             "full_model_floquet": abs(float(np.angle(crit_mu))) / (2 * np.pi)}
     _write_json(out, outputs[0])
 
 
