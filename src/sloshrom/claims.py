@@ -40,6 +40,10 @@ MAP_AGREEMENT = 0.9
 THRESHOLD_DIGITS = 3
 #: relative change of the SMR / irregular thresholds for the label-sensitivity check of figure cases
 SENSITIVITY = 0.2
+#: stated tolerances of the convergence check: share of map labels that may change under step halving
+#: or horizon doubling, and relative change of depth / period of regular modulated responses
+CONVERGENCE_LABELS = 0.01
+CONVERGENCE_STATS = 1e-2
 
 
 @dataclass
@@ -409,6 +413,27 @@ def render(files: dict, prm: dict) -> str:
     for c in cl:
         cells = [c.id, c.where, c.statement, c.check, f"**{c.verdict}**", c.evidence, f"`{c.figure}`"]
         lines.append("| " + " | ".join(x.replace("|", "\\|").replace("\n", " ") for x in cells) + " |")
+    conv = pd.read_csv(files["convergence"])
+    lines += ["", "## Numerical convergence of the regime labels", "",
+              "The map classification repeated on a coarse grid of each map set with the RK4 step halved and with "
+              "the horizon (transient and window) doubled (rule `regime_convergence`). Stated tolerances: at most "
+              f"{CONVERGENCE_LABELS:.0%} of the labels change; depth and period of 99% of the regular modulated "
+              f"responses (LLE ≤ chaos_lle) move by at most {CONVERGENCE_STATS:.0e} (relative; the largest changes "
+              "are phase-locked SMR cycles that lock onto a neighbouring cycle). Chaotic responses have no "
+              "pathwise limit: only their labels are required to hold.", "",
+              "| map | variant | labels changed | points whose class changed | regular modulated (n): rel. change "
+              "of depth / period, 99th percentile; max | chaotic modulated (n): max rel. change of depth | largest "
+              "λ with a change | within tolerance |", "|---|---|---|---|---|---|---|---|"]
+    for _, r in conv.iterrows():
+        stats_ok = not (r["p99_rel_change_depth_regular"] > CONVERGENCE_STATS
+                        or r["p99_rel_change_period_regular"] > CONVERGENCE_STATS)
+        ok = r["share_changed"] <= CONVERGENCE_LABELS and stats_ok
+        lines.append(f"| {r['map']} | {r['variant']} | {r['labels_changed']}/{r['trajectories']} "
+                     f"({r['share_changed']:.2%}) | {r['points_class_changed']}/{r['points']} | "
+                     f"({r['regular_modulated']}) {_fmt(r['p99_rel_change_depth_regular'], 5)} / "
+                     f"{_fmt(r['p99_rel_change_period_regular'], 5)}; {_fmt(r['max_rel_change_depth_regular'], 4)} / "
+                     f"{_fmt(r['max_rel_change_period_regular'], 4)} | ({r['chaotic_modulated']}) {_fmt(r['max_rel_change_depth_chaotic'])} | "
+                     f"{_fmt(r['changed_lam_max'])} | {'yes' if ok else '**no**'} |")
     lines += ["", "## Claims that did not hold, and why", ""]
     bad = [c for c in cl if c.verdict in ("refuted", "depends on initial conditions")]
     if not bad:

@@ -241,17 +241,29 @@ def cmd_convergence(prm, inputs, outputs):
         for v in ("step_halved", "horizon_doubled"):
             t = tables[v]
             changed = base["regime"].to_numpy() != t["regime"].to_numpy()
-            both = (base["regime"] == t["regime"]).to_numpy() & (base["regime"] != "periodic").to_numpy()
-            rel = lambda col: float(np.nanmax(np.abs(t[col].to_numpy()[both] - base[col].to_numpy()[both])  # noqa: E731
-                                              / np.abs(base[col].to_numpy()[both]))) if both.any() else math.nan
+            same_mod = (base["regime"] == t["regime"]).to_numpy() & (base["regime"] != "periodic").to_numpy()
+            chaos = reg["thresholds"]["chaos_lle"]
+            regular = same_mod & (base["lle"].to_numpy() <= chaos) & (t["lle"].to_numpy() <= chaos)
+
+            def rel(col, mask, q=100.0):
+                if not mask.any():
+                    return math.nan
+                a, b = base[col].to_numpy()[mask], t[col].to_numpy()[mask]
+                return float(np.nanpercentile(np.abs(b - a) / np.abs(a), q))
+
             pts_b = regime_maps.summarize_points(base, reg["state_tol"])
             pts_t = regime_maps.summarize_points(t, reg["state_tol"])
             rows.append({"map": name, "variant": v, "trajectories": len(base),
                          "labels_changed": int(changed.sum()), "share_changed": float(changed.mean()),
                          "points_class_changed": int((pts_b["found"] != pts_t["found"]).sum()),
                          "points": len(pts_b),
-                         "max_rel_change_depth_modulated": rel("depth"),
-                         "max_rel_change_period_modulated": rel("period"),
+                         "regular_modulated": int(regular.sum()),
+                         "p99_rel_change_depth_regular": rel("depth", regular, 99.0),
+                         "p99_rel_change_period_regular": rel("period", regular, 99.0),
+                         "max_rel_change_depth_regular": rel("depth", regular),
+                         "max_rel_change_period_regular": rel("period", regular),
+                         "chaotic_modulated": int((same_mod & ~regular).sum()),
+                         "max_rel_change_depth_chaotic": rel("depth", same_mod & ~regular),
                          "changed_lam_max": float(base["lam"][changed].max()) if changed.any() else math.nan})
     _write_csv(pd.DataFrame(rows), outputs[0])
 
