@@ -464,7 +464,8 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
     add(Record("(44)", "3.2.2", HOLDS,
                "least A with |λN₀/(AR)| ≤ 1 at the folds (41) (compared as A² in q = √(1−3λ²), k > 0).",
                [_eq("upper fold (+)", p44[0], D["eq44.A_squared"][0]), _eq("lower fold (-)", p44[1], D["eq44.A_squared"][1])],
-               P["(44)"]["values"], D["eq44.A_squared"], (f"{T}::test_a_smr_is_eq44_derived",), effect="eq44"))
+               P["(44)"]["values"], [sp.sqrt(a) for a in D["eq44.A_squared"]], (f"{T}::test_a_smr_is_eq44_derived",),
+               effect="eq44"))
     p45 = sp.expand((P["(45)"]["value"] ** 2).subs(sp.Abs(k), k).subs(P["(45)"]["q"], q)
                     .subs(lam**2, (1 - q**2) / 3).subs(lam, sp.sqrt((1 - q**2) / 3)))
     add(Record("(45)", "3.2.2", HOLDS,
@@ -472,7 +473,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                [_eq("A_crit,SMR", p45, D["eq44.A_squared"][1]),
                 _fact("lower fold is the minimum", sp.ask(sp.Q.positive(D["eq45.difference"].subs(k, sp.Symbol("kp", positive=True)))) is True,
                       f"exact: A+^2 - A-^2 = {D['eq45.difference']}")],
-               P["(45)"]["value"], D["eq44.A_squared"][1],
+               P["(45)"]["value"], sp.sqrt(D["eq44.A_squared"][1]),
                ("tests/test_slow_invariant_manifold.py::test_a_smr_critical_closed_form_and_numerical_agree_with_paper",
                 f"{T}::test_a_smr_critical_is_eq45_derived"), effect="eq45"))
 
@@ -482,7 +483,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
             continue
         got = float(sp.N(QUOTED_FORMS[key](D).xreplace(_subs(sets[pset])), 30))
         add(Record(f"{where}: {QUOTED_NAMES[key]}", "4", HOLDS,
-                   f"the quoted {value} is the derived closed form at the {pset} set, rounded.",
+                   f"the quoted {float(value):.3f} is the derived closed form at the {pset} set, rounded.",
                    [_fact("derived value rounded to 3 digits equals the quoted one", round(got, 3) == float(value),
                           f"numeric: derived {got:.6f}")], effect=f"quoted:{key}"))
     for r in out:

@@ -7,9 +7,10 @@ sympy expressions evaluated in exact rational arithmetic at 30 digits (polynomia
 with ``nroots``), and, where an independent numerical route exists, from the numeric
 library (``sloshrom``) as a cross-check. Nothing is typed in.
 
-The *uniform* numbers measure the paper's leading-order truncation (28): the same SIM,
+The *untruncated* numbers measure the paper's leading-order truncation (28): the same SIM,
 fold and folded-singularity construction with the coefficients of (26) not expanded in ε
-(:mod:`.multiple_scales`, ``expansion="uniform"``).
+(:mod:`.multiple_scales`, ``expansion="uniform"``; in the table: printed = the paper's order,
+derived = untruncated).
 
 :func:`figure_data` gives the curves of the comparison figure (notebook
 ``errata_comparison``).
@@ -100,6 +101,21 @@ def hopf_merging_lambda(p, gammas: dict):
                     lv = sp.re(r)
                     out.append((float(lv), float(sp.N((-b / (2 * a)).subs(lam, lv)))))
     return sorted(out)
+
+
+def _positive_root_lambdas(p, gammas: dict) -> str:
+    """λ > 0 where the quadratic (24) in Z has two positive roots (sum > 0, product > 0, real), exactly."""
+    g1, g2, g3, g4 = (gammas[f"gamma{i}"] for i in (1, 2, 3, 4))
+    cond = sp.expand((g3**2 - g1 * g2 * g3 + g4 * g1**2).subs(S.N, sp.sqrt(S.Z)))
+    sub = {s: v for s, v in _subs(p).items() if s is not lam}
+    a, b, c = sp.Poly(sp.numer(sp.together(cond.xreplace(sub))), S.Z).all_coeffs()
+    lp = sp.Symbol("lp", positive=True)
+    conds = [sp.cancel(-b / a), sp.cancel(c / a), sp.expand(b**2 - 4 * a * c)]
+    region = sp.Interval.open(0, sp.oo)
+    for e in conds:
+        region = region.intersect(sp.solve_univariate_inequality(e.subs(lam, lp) > 0, lp, relational=False,
+                                                                 domain=sp.Interval.open(0, sp.oo)))
+    return "none" if region == sp.S.EmptySet else _set_str(region)
 
 
 def sim_thresholds(D, p, expansion: str):
@@ -224,6 +240,9 @@ def _gamma2(D, sets, cfg):
                           _fmt_list([x[0] for x in a]), _fmt_list([x[0] for x in b]),
                           "library eigenvalue route (hopf_locus): " + _fmt_list(list(_lib("hopf_locus", p)))))
     p = sets["fig6_8"]
+    out.append(Effect("λ > 0 at which (24) has a positive root N² (Vieta: sum and product of its roots in Z)",
+                      "fig6_8 (all λ > 0)", _positive_root_lambdas(p, printed_g), _positive_root_lambdas(p, D["appC"]),
+                      "exact (sympy): the λ-intervals where the sum and the product of the two roots are both positive"))
     a = hopf_merging_lambda(p, printed_g)
     b = hopf_merging_lambda(p, D["appC"])
     out.append(Effect("λ where the two roots Z of (24) merge (λ_H,cr)", "fig6_8",
@@ -264,15 +283,15 @@ def _truncation(D, sets, cfg, which=("fold_lambda", "folds", "smr")):
         if "fold_lambda" in which and name != "fig8c":
             lam_u = _num(_uniform_lambda(D), p)
             out.append(Effect("largest λ with SIM folds", tag, f"{1 / math.sqrt(3):.4f} (text after (32))",
-                              f"{lam_u:.4f}", "uniform = λ_H,cr (25): the uniform SIM folds are the Hopf points"))
+                              f"{lam_u:.4f}", "untruncated = λ_H,cr (25): the untruncated SIM folds are the Hopf points of (11)"))
         lead, uni = sim_thresholds(D, p, "paper"), sim_thresholds(D, p, "uniform")
         if "folds" in which:
             out.append(Effect("SIM folds N₁, N₂ (32)/(41)", tag, _fmt_list(lead[0]) if lead else "no folds",
-                              _fmt_list(uni[0]) if uni else "no folds", "printed = paper's order; derived = uniform"))
+                              _fmt_list(uni[0]) if uni else "no folds", "printed = paper's order (32); derived = untruncated"))
         if "smr" in which:
             out.append(Effect("A_cr,SMR (45): least A of a folded singularity", tag,
                               f"{min(lead[1]):.4f}" if lead else "no folds", f"{min(uni[1]):.4f}" if uni else "no folds",
-                              "printed = paper's order (45); derived = uniform"))
+                              "printed = paper's order (45); derived = untruncated"))
     return out
 
 

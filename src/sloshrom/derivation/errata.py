@@ -143,17 +143,18 @@ def render(cfg: dict) -> str:
             e = effs[id(r)]
             L.append(f"* [{r.eq}](#{_anchor(r.eq)}): {r.summary}" + (f" *Effect:* {_effect_cell(e)}." if e else ""))
     L += ["", "## Table", "",
-          "| Eq. | § | Verdict | What differs / what holds | Checks | Numeric effect | Tests |",
-          "|---|---|---|---|---|---|---|"]
+          "| Eq. | # | § | Verdict | What differs / what holds | Checks | Numeric effect | Tests |",
+          "|---|---|---|---|---|---|---|---|"]
     for r in recs:
         checks = "; ".join(f"{w}: {'✓' if c.equal else ('✗' if c.equal is False else '?')} ({c.method})"
                            for w, c in r.checks)
         tests = "<br>".join(f"`{t}`" for t in r.tests) or "—"
-        L.append(f"| [{_cell(r.eq)}](#{_anchor(r.eq)}) | {r.section} | {r.verdict} | {_cell(r.summary)} | "
+        L.append(f"| [{_cell(r.eq)}](#{_anchor(r.eq)}) | {r.hand_entry or ''} | {r.section} | {r.verdict} | {_cell(r.summary)} | "
                  f"{_cell(checks)} | {_effect_cell(effs[id(r)])} | {tests} |")
     hand = sorted((r.hand_entry, r.eq) for r in recs if r.hand_entry)
-    L += ["", "The hand-started table of the model-library issue (14 entries) is folded in: entry → record: "
-          + ", ".join(f"{n} → {eq}" for n, eq in hand) + ".", "", "## Details", ""]
+    L += ["", "Column #: the number of the entry in the hand-started table of the model-library issue (cited as "
+          "ERRATA #n elsewhere); all 14 are folded in: " + ", ".join(f"#{n} → {eq}" for n, eq in hand) + ".", "",
+          "## Details", ""]
     for r in recs:
         L += [f"### {r.eq}", "", f"<a id=\"{_anchor(r.eq)}\"></a>", "", f"**{r.verdict}** (§ {r.section}). {r.summary}", ""]
         L += _block("printed", r.printed)
