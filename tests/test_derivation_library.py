@@ -239,6 +239,21 @@ def test_jacobian_complex_is_eq22_derived(p, data):
 
 
 @SETTINGS
+@given(p=params(), data=st.data())
+def test_jacobian_real_and_averaged_rhs_real_are_eq22_eq11_derived(p, data):
+    """The real forms: (Re φ₁, Im φ₁, Re φ₂, Im φ₂) = T⁻¹(φ₁, φ̄₁, φ₂, φ̄₂) with T = diag(B, B), B = [[1, i], [1, −i]]."""
+    p1, p2 = cplx(data.draw), cplx(data.draw)
+    B = np.array([[1, 1j], [1, -1j]])
+    T = np.block([[B, np.zeros((2, 2))], [np.zeros((2, 2)), B]])
+    Jc = np.array(lam("eq22", D["eq22"], S.phi2, S.phi2c)(*at(p), p2, p2.conjugate()), dtype=complex)
+    assert close(stability.jacobian_real(p, p2), np.linalg.solve(T, Jc @ T))
+    f = lam("eq11", [D["eq11.phi1"], D["eq11.phi2"]], S.phi1, S.phi1c, S.phi2, S.phi2c)
+    d1, d2 = (complex(z) for z in f(*at(p), p1, p1.conjugate(), p2, p2.conjugate()))
+    y = [p1.real, p1.imag, p2.real, p2.imag]
+    assert close(slow_flow.averaged_rhs_real(0.0, y, p), [d1.real, d1.imag, d2.real, d2.imag])
+
+
+@SETTINGS
 @given(p=params(), N=N_)
 def test_characteristic_coefficients_are_appendix_c_derived(p, N):
     ref = [lam(f"appC.{i}", D["appC"][f"gamma{i}"], S.N)(*at(p), N) for i in (1, 2, 3, 4)]
@@ -271,6 +286,16 @@ def test_hopf_points_closed_are_the_positive_roots_of_eq24_derived(p):
     ref = np.sort([math.sqrt(lam("A2", A2, S.Z)(*at(p), z)) for z in Z])
     got = hopf.hopf_points_closed(p)
     assert got.shape == ref.shape and np.allclose(got, ref, rtol=1e-7)
+    # printed=True: the same with Appendix C as printed
+    g = PR.PRINTED["App. C"].forms
+    pr = sp.expand((g["gamma3"] ** 2 - g["gamma1"] * g["gamma2"] * g["gamma3"] + g["gamma4"] * g["gamma1"] ** 2)
+                   .subs(S.N, sp.sqrt(S.Z)))
+    qp = sp.Poly(sp.numer(sp.together(pr)), S.Z)
+    cp = [lam(f"pr24q.{i}", c)(*at(p)) for i, c in enumerate(qp.all_coeffs())]
+    Zp = [z.real for z in np.roots(cp) if abs(z.imag) < 1e-9 * max(1, abs(z)) and z.real > 0]
+    refp = np.sort([math.sqrt(lam("A2", A2, S.Z)(*at(p), z)) for z in Zp])
+    gotp = hopf.hopf_points_closed(p, printed=True)
+    assert gotp.shape == refp.shape and np.allclose(gotp, refp, rtol=1e-7)
 
 
 @SETTINGS
