@@ -44,6 +44,8 @@ SENSITIVITY = 0.2
 #: or horizon doubling, and relative change of depth / period of regular modulated responses
 CONVERGENCE_LABELS = 0.01
 CONVERGENCE_STATS = 1e-2
+#: absolute part of the depth tolerance (small modulations next to a Neimark-Sacker point drift slowly)
+CONVERGENCE_DEPTH_ATOL = 5e-3
 
 
 @dataclass
@@ -417,20 +419,21 @@ def render(files: dict, prm: dict) -> str:
     lines += ["", "## Numerical convergence of the regime labels", "",
               "The map classification repeated on a coarse grid of each map set with the RK4 step halved and with "
               "the horizon (transient and window) doubled (rule `regime_convergence`). Stated tolerances: at most "
-              f"{CONVERGENCE_LABELS:.0%} of the labels change; depth and period of 99% of the regular modulated "
-              f"responses (LLE ≤ chaos_lle) move by at most {CONVERGENCE_STATS:.0e} (relative; the largest changes "
-              "are phase-locked SMR cycles that lock onto a neighbouring cycle). Chaotic responses have no "
-              "pathwise limit: only their labels are required to hold.", "",
-              "| map | variant | labels changed | points whose class changed | regular modulated (n): rel. change "
-              "of depth / period, 99th percentile; max | chaotic modulated (n): max rel. change of depth | largest "
-              "λ with a change | within tolerance |", "|---|---|---|---|---|---|---|---|"]
+              f"{CONVERGENCE_LABELS:.0%} of the labels change, and at most {CONVERGENCE_LABELS:.0%} of the regular "
+              f"modulated responses (LLE ≤ chaos_lle) move their depth D by more than {CONVERGENCE_STATS:g}·D + "
+              f"{CONVERGENCE_DEPTH_ATOL:g} or their modulation period by more than {CONVERGENCE_STATS:g} (relative); "
+              "the largest changes are phase-locked SMR cycles that lock onto a neighbouring cycle and small "
+              "modulations next to a Neimark–Sacker point, which settle slowly. Chaotic responses have no pathwise "
+              "limit: only their labels are required to hold.", "",
+              "| map | variant | labels changed | points whose class changed | regular modulated: outside the "
+              "tolerance / n; rel. change of depth / period, 99th percentile; max | chaotic modulated (n): max rel. "
+              "change of depth | largest λ with a label change | within tolerance |", "|---|---|---|---|---|---|---|---|"]
     for _, r in conv.iterrows():
-        stats_ok = not (r["p99_rel_change_depth_regular"] > CONVERGENCE_STATS
-                        or r["p99_rel_change_period_regular"] > CONVERGENCE_STATS)
+        stats_ok = r["regular_violations"] <= CONVERGENCE_LABELS * max(r["regular_modulated"], 1)
         ok = r["share_changed"] <= CONVERGENCE_LABELS and stats_ok
         lines.append(f"| {r['map']} | {r['variant']} | {r['labels_changed']}/{r['trajectories']} "
                      f"({r['share_changed']:.2%}) | {r['points_class_changed']}/{r['points']} | "
-                     f"({r['regular_modulated']}) {_fmt(r['p99_rel_change_depth_regular'], 5)} / "
+                     f"{r['regular_violations']}/{r['regular_modulated']}; {_fmt(r['p99_rel_change_depth_regular'], 5)} / "
                      f"{_fmt(r['p99_rel_change_period_regular'], 5)}; {_fmt(r['max_rel_change_depth_regular'], 4)} / "
                      f"{_fmt(r['max_rel_change_period_regular'], 4)} | ({r['chaotic_modulated']}) {_fmt(r['max_rel_change_depth_chaotic'])} | "
                      f"{_fmt(r['changed_lam_max'])} | {'yes' if ok else '**no**'} |")

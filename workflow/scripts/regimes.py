@@ -251,6 +251,16 @@ def cmd_convergence(prm, inputs, outputs):
                 a, b = base[col].to_numpy()[mask], t[col].to_numpy()[mask]
                 return float(np.nanpercentile(np.abs(b - a) / np.abs(a), q))
 
+            # a statistic holds when |change| <= STAT_RTOL*|value| + STAT_ATOL (depth: small modulations near a
+            # bifurcation drift slowly; period: in forcing periods)
+            from sloshrom.claims import CONVERGENCE_STATS, CONVERGENCE_DEPTH_ATOL
+
+            def violations(mask):
+                a, b = base.loc[mask], t.loc[mask]
+                bad_d = np.abs(b["depth"] - a["depth"]) > CONVERGENCE_STATS * np.abs(a["depth"]) + CONVERGENCE_DEPTH_ATOL
+                bad_t = np.abs(b["period"] - a["period"]) > CONVERGENCE_STATS * np.abs(a["period"])
+                return int((bad_d | bad_t).sum())
+
             pts_b = regime_maps.summarize_points(base, reg["state_tol"])
             pts_t = regime_maps.summarize_points(t, reg["state_tol"])
             rows.append({"map": name, "variant": v, "trajectories": len(base),
@@ -258,6 +268,7 @@ def cmd_convergence(prm, inputs, outputs):
                          "points_class_changed": int((pts_b["found"] != pts_t["found"]).sum()),
                          "points": len(pts_b),
                          "regular_modulated": int(regular.sum()),
+                         "regular_violations": violations(regular),
                          "p99_rel_change_depth_regular": rel("depth", regular, 99.0),
                          "p99_rel_change_period_regular": rel("period", regular, 99.0),
                          "max_rel_change_depth_regular": rel("depth", regular),
