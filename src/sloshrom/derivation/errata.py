@@ -13,6 +13,7 @@ summary written next to its checks in :mod:`.compare`. The output is determinist
 from __future__ import annotations
 
 import argparse
+import unicodedata
 import json
 import sys
 import time
@@ -99,7 +100,16 @@ def _effect_cell(effs) -> str:
 
 
 def _anchor(eq: str) -> str:
-    return "eq-" + "".join(c if c.isalnum() else "-" for c in eq.lower()).strip("-")
+    """An ASCII anchor: Greek letters by name, subscripts as digits, everything else a hyphen."""
+    out = []
+    for c in unicodedata.normalize("NFKD", eq.lower()):
+        if c.isascii() and c.isalnum():
+            out.append(c)
+        elif unicodedata.name(c, "").startswith("GREEK SMALL LETTER "):
+            out.append(unicodedata.name(c).split()[-1].lower())
+        else:
+            out.append("-")
+    return "eq-" + "-".join(filter(None, "".join(out).split("-")))
 
 
 def render(cfg: dict) -> str:
