@@ -343,8 +343,8 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                "Taylor-expanded in ε at fixed σ, β, λ, k, A (so λ(1+ε)/2 → λ/2 + ελ/2, c̄₃ = −(ε/4)(σ + εβ(1−σ) + "
                "iλ(1−σ)) → −(ε/4)(σ + iλ(1−σ))), and the coefficients of ε⁰ and ε¹ kept. Dropped: O(ε²) with σ, β "
                "= O(1), i.e. relative O(εσ, εβ); the ε¹ terms inside D₀[·] vanish on the SIM, so the SIM (31), the "
-               "slow flow (36) and the thresholds (44)–(45) see neither β nor the εσ, ελ corrections of c̄₁, c̄₂. "
-               "At the Fig. 6/8 set εσ = εβ = 0.25.",
+               "slow flow (36) and the thresholds (44)–(45) see neither β nor the εσ, ελ corrections of c̄₁, c̄₂ "
+               "(the sizes of εσ and εβ at each set are in the numeric effects).",
                [_eq("O(1)", p28["O1"], D["eq28.O1"].subs({sp.Function("f")(T0, T1): F, sp.Function("fc")(T0, T1): Fc})),
                 _eq("O(eps)", p28["Oeps"], D["eq28.Oeps"].subs({sp.Function("f")(T0, T1): F, sp.Function("fc")(T0, T1): Fc})),
                 _eq("O(1) = eps^0 Taylor coefficient of (26)", D["eq28.O1"], tay0),
