@@ -8,11 +8,13 @@ The averaged system (11), with the coefficients c_ij of Appendix B, reads
 where the prime is d/dτ on the slow scale. As a real system the state is
 ``y = (Re φ₁, Im φ₁, Re φ₂, Im φ₂)``.
 
-Errata (see ERRATA.md): the printed (10) has three sign slips that vanish on
-averaging — ``φ₁ + φ̄₁e^{−2iτ}`` for ``φ₁ − φ̄₁e^{−2iτ}``, ``(1 − e^{−2iτ})`` for
+Errata (see ERRATA.md): the printed (10) has three sign slips —
+``φ₁ + φ̄₁e^{−2iτ}`` for ``φ₁ − φ̄₁e^{−2iτ}``, ``(1 − e^{−2iτ})`` for
 ``(1 + e^{−2iτ})`` in the forcing, and ``(φ₂e^{iτ} + φ̄₂e^{−iτ})³`` for
-``(φ₂e^{iτ} − φ̄₂e^{−iτ})³``. :func:`exact_slow_flow_rhs` follows the derivation
-from (8) and (9); (11) as printed is correct.
+``(φ₂e^{iτ} − φ̄₂e^{−iτ})³``. The first two average out; the third, averaged,
+would give (11) with k → −k. (11) as printed is correct, so the slips have no
+effect downstream. :func:`exact_slow_flow_rhs` follows the derivation from (8)
+and (9).
 """
 
 from __future__ import annotations

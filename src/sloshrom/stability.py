@@ -9,8 +9,9 @@ The Jacobian is given in two equivalent forms:
 :func:`characteristic_coefficients` gives γ₁…γ₄ of (23) as derived from (22);
 :func:`paper_characteristic_coefficients` keeps Appendix C as printed, whose γ₂
 has two misprints (``εσ² − 1`` for ``ε²σ − 1`` in the N² term, ``ε²σ + 1`` for
-``ε²σ² + 1`` in the constant term); with it, (24) puts the Hopf points and
-λ_H,cr (1.371 instead of 0.268 for the Fig. 6/8 set) in the wrong place.
+``ε²σ² + 1`` in the constant term); with it, (24) has no positive root N₀² at
+the Fig. 6/8 set for any λ > 0, i.e. no Hopf point at all (the derived γ₂ gives
+Hopf points for 0 < λ < λ_H,cr = 0.268).
 """
 
 from __future__ import annotations

@@ -182,3 +182,15 @@ PAPERMILL = (f"{NOTEBOOK_ENV} {shlex.quote(PYTHON)} -m papermill --no-progress-b
 #: shell command rendering an executed notebook {input} to {output} (HTML) for reading
 NBCONVERT = (f"{shlex.quote(PYTHON)} -m nbconvert --to html --log-level WARN --output-dir {{params.outdir:q}} "
              "--output {params.name:q} {input:q} > {log:q} 2>&1")
+
+
+def manifest_entries(wildcards=None):
+    """What paper_figures/MANIFEST.json records (see provenance.smk) - the three files of
+    every figure of FIGURES (figures.smk), made from its own section and figure_output, plus what
+    other stages appended to MANIFEST_ENTRIES. Evaluated when the DAG is built, after all includes."""
+    figures = [
+        {"path": f"paper_figures/{fig}.{ext}", "notebook": f"notebooks/{nb}.ipynb", "sections": [fig, "figure_output"]}
+        for fig, nb in FIGURES.items()
+        for ext in ("png", "pdf", "csv")
+    ]
+    return figures + MANIFEST_ENTRIES

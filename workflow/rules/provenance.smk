@@ -6,19 +6,6 @@
 # (dirty flag), Python, packages and platform (sloshrom.provenance). `python -m sloshrom.verify`
 # rebuilds into a temporary directory and compares with it.
 
-
-
-def manifest_entries(wildcards=None):
-    """Figure files plus what the other stages listed; a function, so that stages included after
-    this file are seen too (inputs and params are evaluated when the DAG is built)."""
-    figures = [
-        {"path": f"paper_figures/{fig}.{ext}", "notebook": f"notebooks/{nb}.ipynb", "sections": [fig, "figure_output"]}
-        for fig, nb in FIGURES.items()
-        for ext in ("png", "pdf", "csv")
-    ]
-    return figures + MANIFEST_ENTRIES
-
-
 rule manifest:
     input:
         files=lambda wc: [e["path"] for e in manifest_entries()],
@@ -33,6 +20,5 @@ rule manifest:
         "../envs/sloshrom.yaml"
     script:
         "../scripts/manifest.py"
-
 
 ALL_TARGETS.append("paper_figures/MANIFEST.json")
