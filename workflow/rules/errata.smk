@@ -84,3 +84,8 @@ rule render_errata_notebook:
 
 ALL_TARGETS.extend(["ERRATA.md", "paper_figures/errata_comparison.png", "paper_figures/errata_comparison.pdf",
                     "paper_figures/errata_comparison.csv", "results/notebooks/errata_comparison.html"])
+# provenance (paper_figures/MANIFEST.json): what made each file, from which config sections
+MANIFEST_ENTRIES.append({"path": "ERRATA.md", "notebook": "python -m sloshrom.derivation.errata",
+                         "sections": ["errata", "fig05"]})
+MANIFEST_ENTRIES.extend({"path": f"paper_figures/errata_comparison.{ext}", "notebook": "notebooks/errata_comparison.ipynb",
+                         "sections": ["errata", "figure_output"]} for ext in ("png", "pdf", "csv"))
