@@ -315,3 +315,16 @@ rule regimes:
 
 
 ALL_TARGETS.extend(REG_TARGETS)
+
+# provenance (paper_figures/MANIFEST.json): every regime-stage file depends on section `regimes`;
+# CLAIMS.md and the basins/averaged-vs-full figures also on the figure sections their jobs read
+_REG_CLAIM_SECTIONS = sorted({"regimes", "fig06", "fig08", "fig11", "fig12", "fig13", *REG_FIGURE_CASE_SECTIONS})
+MANIFEST_ENTRIES.append({"path": "CLAIMS.md", "notebook": f"{REG_SCRIPT} claims", "sections": _REG_CLAIM_SECTIONS})
+MANIFEST_ENTRIES.extend(
+    {"path": f"paper_figures/{nb}.{ext}", "notebook": f"notebooks/{'regime_map' if nb.startswith('regime_map') else nb}.ipynb",
+     "sections": {"basins": ["regimes", "fig06", "fig11", "fig12", "figure_output"],
+                  "averaged_vs_full": sorted({"regimes", "figure_output", *REG_FIGURE_CASE_SECTIONS})}.get(
+                      nb, ["regimes", "figure_output"])}
+    for nb in REG_NOTEBOOKS
+    for ext in ("png", "pdf", "csv")
+)
