@@ -112,3 +112,23 @@ def test_numerically_equal_within_tolerance(tmp_path):
     c.write_text("t,y\n0,1.0\n1,2.0\n")
     ok, text = compare_csv(a, c)
     assert not ok and "columns differ" in text
+
+
+def test_csv_description_header_is_compared_exactly(tmp_path):
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    a.write_text("# Fig. X\n# agreement 97.6%\nt,x\n0,1.0\n")
+    b.write_text("# Fig. X\n# agreement 97.5%\nt,x\n0,1.0\n")
+    ok, text = compare_csv(a, b)
+    assert not ok and "header line 2 differs" in text
+    b.write_text(a.read_text().replace("1.0", "1.00000000000001"))
+    ok, text = compare_csv(a, b)
+    assert ok and "column 'x', row 0" in text
+
+
+def test_config_files_merge_recursively_like_snakemake():
+    from sloshrom.verify import merge_config
+
+    base = {"regimes": {"tiles": 8, "maps": {"a": {"n": 100, "k": 1}}}, "fig08": {"N_max": 2.0}}
+    over = {"regimes": {"tiles": 2, "maps": {"a": {"n": 8}}}}
+    assert merge_config(base, over) == {"regimes": {"tiles": 2, "maps": {"a": {"n": 8, "k": 1}}},
+                                        "fig08": {"N_max": 2.0}}

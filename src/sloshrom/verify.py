@@ -33,7 +33,8 @@ import yaml
 
 from .provenance import load_manifest, section_hash, sha256_file
 
-__all__ = ["Verdict", "compare_files", "compare_csv", "config_changes", "verify", "main", "DEFAULT_RTOL"]
+__all__ = ["Verdict", "compare_files", "compare_csv", "config_changes", "load_config", "merge_config", "verify", "main",
+           "DEFAULT_RTOL"]
 
 #: Relative tolerance for "numerically equal" CSV values: a few hundred ulps of
 #: double precision, enough for a different libm/BLAS on smooth quantities;
@@ -52,8 +53,17 @@ class Verdict:
 
 
 def compare_csv(a, b, rtol: float = DEFAULT_RTOL) -> tuple[bool, str]:
-    """Compare two CSV files value by value: (equal within rtol, description of the largest deviation)."""
-    da, db = pd.read_csv(a), pd.read_csv(b)
+    """Compare two CSV files value by value: (equal within rtol, description of the largest deviation).
+
+    Leading ``#`` lines (the figure CSVs' description header, :func:`sloshrom.plotting.save_figure`)
+    must agree exactly; the data rows are compared column by column, numbers within ``rtol``.
+    """
+    ha = [line for line in Path(a).read_text().splitlines() if line.startswith("#")]
+    hb = [line for line in Path(b).read_text().splitlines() if line.startswith("#")]
+    if ha != hb:
+        i = next((i for i, (x, y) in enumerate(zip(ha, hb)) if x != y), min(len(ha), len(hb)))
+        return False, f"header line {i + 1} differs: {ha[i] if i < len(ha) else None!r} vs {hb[i] if i < len(hb) else None!r}"
+    da, db = pd.read_csv(a, comment="#"), pd.read_csv(b, comment="#")
     if list(da.columns) != list(db.columns):
         return False, f"columns differ: {list(da.columns)} vs {list(db.columns)}"
     if da.shape != db.shape:
@@ -106,11 +116,20 @@ def config_changes(manifest: dict, config: dict) -> dict[str, list[str]]:
     return touched
 
 
-def _load_config(repo: Path, config_files) -> dict:
+def merge_config(base: dict, overlay: dict) -> dict:
+    """Merge ``overlay`` into ``base`` recursively, as Snakemake merges several ``--configfile``s."""
+    out = dict(base)
+    for key, value in overlay.items():
+        out[key] = merge_config(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
+
+
+def load_config(repo, config_files) -> dict:
+    """The workflow's config from ``config_files`` (relative to ``repo``), later files overriding earlier ones."""
     config: dict = {}
     for f in config_files:
-        with open(repo / f) as fh:
-            config.update(yaml.safe_load(fh) or {})
+        with open(Path(repo) / f) as fh:
+            config = merge_config(config, yaml.safe_load(fh) or {})
     return config
 
 
@@ -149,7 +168,7 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
             print(f"changed since build  {path}  (sha256 differs from the manifest)", file=out)
             status = 1
 
-    touched = config_changes(m, _load_config(repo, config_files))
+    touched = config_changes(m, load_config(repo, config_files))
     if touched:
         for sec, paths in sorted(touched.items()):
             print(f"config section {sec!r} changed since the build; it touches: {', '.join(sorted(paths))}", file=out)

@@ -13,7 +13,9 @@ rule manifest:
         "paper_figures/MANIFEST.json",
     params:
         entries=lambda wc: manifest_entries(),
-        config_files=[os.path.relpath(f) for f in workflow.configfiles],
+        # the files the config came from: those given on the command line (which replace the
+        # Snakefile's `configfile:`), else the Snakefile's
+        config_files=list(dict.fromkeys(os.path.relpath(f) for f in (workflow.overwrite_configfiles or workflow.configfiles))),
     log:
         "results/logs/manifest.log",
     conda:
