@@ -132,3 +132,18 @@ def test_config_files_merge_recursively_like_snakemake():
     over = {"regimes": {"tiles": 2, "maps": {"a": {"n": 8}}}}
     assert merge_config(base, over) == {"regimes": {"tiles": 2, "maps": {"a": {"n": 8, "k": 1}}},
                                         "fig08": {"N_max": 2.0}}
+
+
+def test_exported_tree_without_git_copies_sources_but_not_outputs(tmp_path):
+    from sloshrom.verify import copy_sources
+
+    repo, dest = tmp_path / "repo", tmp_path / "dest"
+    (repo / "paper_figures").mkdir(parents=True)
+    (repo / "Snakefile").write_text("rule all:\n    input: []\n")
+    (repo / "paper_figures" / "README.md").write_text("index\n")
+    (repo / "paper_figures" / "f.csv").write_text("x\n1\n")
+    (repo / "ERRATA.md").write_text("generated\n")
+    dest.mkdir()
+    copy_sources(repo, dest, exclude=["paper_figures/f.csv", "ERRATA.md"])
+    assert (dest / "Snakefile").exists() and (dest / "paper_figures" / "README.md").exists()
+    assert not (dest / "paper_figures" / "f.csv").exists() and not (dest / "ERRATA.md").exists()

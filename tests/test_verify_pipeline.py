@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from sloshrom.provenance import section_hash
-from sloshrom.verify import _copy_sources, config_changes, load_config, verify
+from sloshrom.verify import copy_sources, config_changes, load_config, verify
 
 ROOT = Path(__file__).parents[1]
 CONFIGS = ["config.yaml", "tests/config_ci.yaml"]
@@ -26,7 +26,7 @@ pytestmark = pytest.mark.slow
 def built(tmp_path_factory):
     repo = tmp_path_factory.mktemp("verify") / "sloshrom"
     repo.mkdir()
-    _copy_sources(ROOT, repo)  # the tracked files, as verify itself copies them
+    copy_sources(ROOT, repo)  # the tracked files, as verify itself copies them
     git = ["git", "-c", "user.name=ci", "-c", "user.email=ci@example.org"]
     subprocess.run(git + ["init", "-q"], cwd=repo, check=True)
     subprocess.run(git + ["add", "-A"], cwd=repo, check=True)

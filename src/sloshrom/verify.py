@@ -33,7 +33,7 @@ import yaml
 
 from .provenance import load_manifest, section_hash, sha256_file
 
-__all__ = ["Verdict", "compare_files", "compare_csv", "config_changes", "load_config", "merge_config", "verify", "main",
+__all__ = ["Verdict", "compare_files", "compare_csv", "config_changes", "copy_sources", "load_config", "merge_config", "verify", "main",
            "DEFAULT_RTOL"]
 
 #: Relative tolerance for "numerically equal" CSV values: a few hundred ulps of
@@ -133,17 +133,24 @@ def load_config(repo, config_files) -> dict:
     return config
 
 
-def _copy_sources(repo: Path, dest: Path) -> None:
+def copy_sources(repo: Path, dest: Path, exclude=()) -> None:
+    """Copy the sources of ``repo`` into ``dest``: the files git tracks (working-tree content).
+
+    Outside a git checkout (an exported tree) every file but the environment, caches and the
+    build outputs named in ``exclude`` (the manifest's files) is copied, so that Snakemake
+    cannot take a stale output for up to date.
+    """
+    exclude = {str(Path(e)) for e in exclude}
     try:
         files = subprocess.run(["git", "-C", str(repo), "ls-files", "-z"], capture_output=True, check=True
                                ).stdout.decode().split("\0")
     except (OSError, subprocess.CalledProcessError):
-        skip = {".git", ".venv", "venv", ".snakemake", "results", "paper_figures"}
+        skip = {".git", ".venv", "venv", ".snakemake", "results", "__pycache__"}
         files = [str(p.relative_to(repo)) for p in repo.rglob("*")
                  if p.is_file() and not (set(p.relative_to(repo).parts) & skip)]
     for f in filter(None, files):
         src = repo / f
-        if src.is_file():
+        if src.is_file() and f not in exclude:
             (dest / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / f)
 
@@ -178,7 +185,7 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
     tmp = None
     if rebuilt is None:
         tmp = Path(tempfile.mkdtemp(prefix="sloshrom-verify-"))
-        _copy_sources(repo, tmp)
+        copy_sources(repo, tmp, exclude=[*m["files"], manifest])
         cmd = [sys.executable, "-m", "snakemake", "-c", str(cores), "--configfile", *config_files, "--", manifest]
         print(f"rebuilding in {tmp}: {' '.join(cmd[2:])}", file=out, flush=True)
         r = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
