@@ -181,13 +181,13 @@ regimes:
   steps_per_period: 128     # NUM: RK4 steps per forcing period. Trajectory error vs DOP853 (rtol 1e-12)
                             # after 300 periods: 6e-7 (Fig. 13), 2e-6 (Fig. 11b), 6e-6 (Fig. 12) at 128;
                             # 1e-5..9e-5 at 64. Halving the step changes < 1% of the map labels (convergence.csv).
-  horizon:                  # sloshrom.regimes.RegimeHorizon
+  horizon:                  # sloshrom.full.regimes.RegimeHorizon
     transient: 600          # NUM: periods discarded (slow time eps*tau = 190; SMR cycles last 10-30 periods)
     window: 600             # NUM: periods of statistics (>= 20 modulation cycles)
     tol: 1.0e-9             # NUM: stop once the stroboscopic state moves < tol*(1+|y|) per period (periodic)
     extensions: 2           # NUM: an unsettled window (depth changes between its halves) is rerun from its
                             # end state up to this many times
-  thresholds:               # sloshrom.regimes.RegimeThresholds (decision rule in its module docstring)
+  thresholds:               # sloshrom.full.regimes.RegimeThresholds (decision rule in its module docstring)
     periodic_depth: 1.0e-3  # CHOICE: D = (Nmax-Nmin)/(Nmax+Nmin) below this: periodic
     decaying_depth: 0.02    # CHOICE: D below this and decaying (D2 < decay_ratio*D1): periodic (transient)
     decay_ratio: 0.5        # CHOICE
@@ -207,7 +207,7 @@ regimes:
   state_tol: 0.05           # NUM: terminal phi_2 closer than this = the same periodic response
   tiles: 8                  # NUM: Snakemake jobs per map (lambda columns i = tile mod tiles)
   boundaries_n_lam: 200     # NUM: lambda samples of the analytic SN/Hopf/A_SMR curves drawn over the maps
-  full_model:               # periodic branch of the full model by continuation (sloshrom.periodic_orbits)
+  full_model:               # periodic branch of the full model by continuation (sloshrom.full.periodic_orbits)
     n_lam: 100              # NUM: lambda samples of the full-model fold / Neimark-Sacker curves
     xtol: 1.0e-4            # NUM: bisection tolerance of the full-model critical dampings
   maps:
@@ -253,7 +253,7 @@ regimes:
     # cases: fig11 (config fig11), fig12 (config fig12), fig6b points 1-3 (config fig06: beta_points,
     # A_points, lam_points), and this extra one where the SMR-set map finds periodic + SMR coexisting:
     smr_coexistence: {eps: 0.05, k: 1.3333333333333333, sigma: 0.0, beta: 1.0, lam: 0.1, A: 0.15}  # CHOICE
-  averaged_vs_full:         # sloshrom.averaging_error, for each figure case (Figs. 10-13, 14d, 15c)
+  averaged_vs_full:         # sloshrom.studies.averaged_vs_full, for each figure case (Figs. 10-13, 14d, 15c)
     periods: 1000           # NUM
     part_tol: 0.1           # CHOICE: they part where the period-mean N differs by > 0.1 ...
     persist: 20             # CHOICE: ... for >= 20 consecutive periods

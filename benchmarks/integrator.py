@@ -29,8 +29,8 @@ import yaml
 from scipy.integrate import solve_ivp
 
 from sloshrom import Params, SolverOptions, simulate
-from sloshrom.equations_of_motion import rhs_uv
-from sloshrom.regime_maps import compute_tile, map_spec_from_config
+from sloshrom.model.equations_of_motion import rhs_uv
+from sloshrom.studies.regime_maps import compute_tile, map_spec_from_config
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -10,23 +10,23 @@ Public API (the names code outside the package uses):
 * numerical loci of (11): :func:`sn_locus`, :func:`hopf_locus`;
 * :func:`simulate` — the full equations of motion (5);
 * :func:`classify_regime` — the response regime of (5) from an initial state (periodic, weak-qp,
-  smr, irregular), :mod:`~sloshrom.regimes`.
+  smr, irregular), :mod:`~sloshrom.full.regimes`.
 
-Each concept has its own module: :mod:`~sloshrom.equations_of_motion` (5)–(8),
-:mod:`~sloshrom.slow_flow` (9)–(11), :mod:`~sloshrom.periodic` (12)–(14),
-:mod:`~sloshrom.stability` (22)–(23), :mod:`~sloshrom.saddle_node` (15)–(20),
-:mod:`~sloshrom.hopf` (24)–(25), :mod:`~sloshrom.slow_invariant_manifold` (26)–(45),
-:mod:`~sloshrom.simulation`.
+Each concept has its own module: :mod:`~sloshrom.model.equations_of_motion` (5)–(8),
+:mod:`~sloshrom.averaged.slow_flow` (9)–(11), :mod:`~sloshrom.averaged.fixed_points` (12)–(14),
+:mod:`~sloshrom.averaged.stability` (22)–(23), :mod:`~sloshrom.averaged.saddle_node` (15)–(20),
+:mod:`~sloshrom.averaged.hopf` (24)–(25), :mod:`~sloshrom.averaged.slow_invariant_manifold` (26)–(45),
+:mod:`~sloshrom.full.simulation`.
 """
 
 from ._version import __version__
-from .hopf import hopf_locus, lambda_hopf_critical
-from .params import Params, ParameterError
-from .periodic import FixedPoint, fixed_points
-from .regimes import classify_regime
-from .saddle_node import a_sn_critical, lambda_sn_critical, sn_locus
-from .simulation import SimulationResult, SolverOptions, simulate
-from .slow_invariant_manifold import a_smr_critical
+from .averaged.hopf import hopf_locus, lambda_hopf_critical
+from .model.params import Params, ParameterError
+from .averaged.fixed_points import FixedPoint, fixed_points
+from .full.regimes import classify_regime
+from .averaged.saddle_node import a_sn_critical, lambda_sn_critical, sn_locus
+from .full.simulation import SimulationResult, SolverOptions, simulate
+from .averaged.slow_invariant_manifold import a_smr_critical
 
 __all__ = [
     "__version__",

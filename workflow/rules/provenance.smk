@@ -3,7 +3,7 @@
 # For every figure file (FIGURES of figures.smk) and every file another stage lists in
 # MANIFEST_ENTRIES (defined in common.smk), the manifest records its sha256, the notebook and the
 # config section(s) that made it with a hash of their values, the sloshrom version and git commit
-# (dirty flag), Python, packages and platform (sloshrom.provenance). `python -m sloshrom.verify`
+# (dirty flag), Python, packages and platform (sloshrom.provenance.manifest). `python -m sloshrom.provenance.verify`
 # rebuilds into a temporary directory and compares with it.
 
 rule manifest:

@@ -6,7 +6,7 @@
 #   basins          results/regimes/basins/<case>.csv -> paper_figures/basins.*   (notebooks/basins.ipynb)
 #   averaged vs full results/regimes/averaged_vs_full*.csv -> paper_figures/averaged_vs_full.*
 #   thresholds, figure cases, convergence check -> results/regimes/*.{json,csv}
-#   CLAIMS.md       the claim ledger (sloshrom.claims), from all of the above
+#   CLAIMS.md       the claim ledger (sloshrom.studies.claims), from all of the above
 #
 # Every job gets the config sections it reads as one JSON parameter (a change reruns exactly those
 # jobs) and the sloshrom files it imports as inputs (a library change reruns them too). The

@@ -9,7 +9,7 @@ REG_SCRIPT = "workflow/scripts/regimes.py"
 REG_BASIN_CASES = ["fig11", "fig12", *(f"fig6b_point{n}" for n in range(1, len(config["fig06"]["A_points"]) + 1)),
                    "smr_coexistence"]
 REG_FIGURE_CASE_SECTIONS = ["fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c"]
-#: the keys of `regimes:` that every simulation reads (sloshrom.regime_maps.map_spec_from_config)
+#: the keys of `regimes:` that every simulation reads (sloshrom.studies.regime_maps.map_spec_from_config)
 REG_COMMON_KEYS = ["steps_per_period", "horizon", "thresholds", "initial_states", "state_tol"]
 
 
@@ -66,7 +66,7 @@ def map_figure_parameters(wc):
                       sort_keys=True)
 
 
-#: result files CLAIMS.md is computed from: name (as sloshrom.claims expects) -> path
+#: result files CLAIMS.md is computed from: name (as sloshrom.studies.claims expects) -> path
 REG_CLAIM_INPUTS = {
     "thresholds": "results/regimes/thresholds.json",
     "figure_cases": "results/regimes/figure_cases.csv",

@@ -5,7 +5,7 @@ from pathlib import Path
 # this checkout's library, as for the notebooks (common.smk puts src/ on PYTHONPATH)
 sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # noqa: F821 - injected by Snakemake
 
-from sloshrom.provenance import build_manifest, write_manifest  # noqa: E402
+from sloshrom.provenance.manifest import build_manifest, write_manifest  # noqa: E402
 
 with open(snakemake.log[0], "w") as log:  # noqa: F821
     m = build_manifest(snakemake.params.entries, snakemake.config, ".")  # noqa: F821

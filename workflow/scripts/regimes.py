@@ -46,19 +46,19 @@ def _jsonable(x):
 
 
 def _spec(prm):
-    from sloshrom import regime_maps
+    from sloshrom.studies import regime_maps
 
     return regime_maps.map_spec_from_config(prm["name"], prm["map"], prm["regimes"])
 
 
 def _options(reg):
-    from sloshrom.simulation import SolverOptions
+    from sloshrom.full.simulation import SolverOptions
 
     return SolverOptions(steps_per_period=reg["steps_per_period"], samples_per_period=1)
 
 
 def cmd_tile(prm, inputs, outputs):
-    from sloshrom import regime_maps
+    from sloshrom.studies import regime_maps
 
     spec = _spec(prm)
     df = regime_maps.compute_tile(spec, prm["tile"], prm["n_tiles"])
@@ -66,7 +66,7 @@ def cmd_tile(prm, inputs, outputs):
 
 
 def cmd_merge(prm, inputs, outputs):
-    from sloshrom import regime_maps
+    from sloshrom.studies import regime_maps
 
     spec = _spec(prm)
     traj = pd.concat([pd.read_csv(f) for f in inputs], ignore_index=True).sort_values(["i", "j", "ic"])
@@ -80,7 +80,7 @@ def cmd_merge(prm, inputs, outputs):
 
 
 def cmd_boundaries(prm, inputs, outputs):
-    from sloshrom import regime_maps
+    from sloshrom.studies import regime_maps
 
     spec = _spec(prm)
     _write_csv(regime_maps.analytic_boundaries(spec, prm["regimes"]["boundaries_n_lam"]), outputs[0])
@@ -88,7 +88,7 @@ def cmd_boundaries(prm, inputs, outputs):
 
 def cmd_full_model(prm, inputs, outputs):
     """Folds and Neimark-Sacker points of the full model along lambda (continuation, no averaging)."""
-    from sloshrom import periodic_orbits
+    from sloshrom.full import periodic_orbits
 
     spec = _spec(prm)
     fm = prm["regimes"]["full_model"]
@@ -107,8 +107,8 @@ def cmd_full_model(prm, inputs, outputs):
 def cmd_thresholds(prm, inputs, outputs):
     """The quoted thresholds: closed forms, numerical routes on (11), and the full model's counterparts."""
     import sloshrom as s
-    from sloshrom import periodic_orbits
-    from sloshrom import thresholds as th
+    from sloshrom.full import periodic_orbits
+    from sloshrom.studies import thresholds as th
 
     reg = prm["regimes"]
     opts = _options(reg)
@@ -132,7 +132,7 @@ def cmd_thresholds(prm, inputs, outputs):
     }
     # Hopf frequency (24): the frequency of the critical Floquet pair of the full model at its first
     # Neimark-Sacker point on the Fig. 8c branch, against the printed and the derived form of (24)
-    from sloshrom.hopf import hopf_frequency, paper_hopf_frequency
+    from sloshrom.averaged.hopf import hopf_frequency, paper_hopf_frequency
 
     p8c = p8.replace(lam=f8["lams"][2])
     r = periodic_orbits.full_model_bifurcations(p8c, m8["A_max"], opts)
@@ -163,7 +163,9 @@ def _figure_cases(prm):
 
 
 def cmd_figure_cases(prm, inputs, outputs):
-    from sloshrom import periodic_orbits, regime_maps, regimes
+    from sloshrom.full import periodic_orbits
+    from sloshrom.studies import regime_maps
+    from sloshrom.full import regimes
 
     reg = prm["regimes"]
     horizon = regimes.RegimeHorizon.from_mapping(reg["horizon"])
@@ -193,7 +195,7 @@ def _basin_cases(prm):
 
 
 def cmd_basins(prm, inputs, outputs):
-    from sloshrom import basins
+    from sloshrom.studies import basins
 
     case = prm["case"]
     spec = basins.basin_spec_from_config(case, _basin_cases(prm)[case], prm["regimes"])
@@ -209,7 +211,7 @@ def cmd_basins(prm, inputs, outputs):
 
 
 def cmd_averaged_vs_full(prm, inputs, outputs):
-    from sloshrom import averaging_error
+    from sloshrom.studies import averaged_vs_full as averaging_error
 
     reg = prm["regimes"]
     av = reg["averaged_vs_full"]
@@ -225,7 +227,7 @@ def cmd_averaged_vs_full(prm, inputs, outputs):
 
 def cmd_convergence(prm, inputs, outputs):
     """Map labels on an n x n grid of each map set: nominal, step halved, horizon doubled."""
-    from sloshrom import regime_maps
+    from sloshrom.studies import regime_maps
 
     reg = prm["regimes"]
     rows = []
@@ -253,7 +255,7 @@ def cmd_convergence(prm, inputs, outputs):
 
             # a statistic holds when |change| <= STAT_RTOL*|value| + STAT_ATOL (depth: small modulations near a
             # bifurcation drift slowly; period: in forcing periods)
-            from sloshrom.claims import CONVERGENCE_STATS, CONVERGENCE_DEPTH_ATOL
+            from sloshrom.studies.claims import CONVERGENCE_STATS, CONVERGENCE_DEPTH_ATOL
 
             def violations(mask):
                 a, b = base.loc[mask], t.loc[mask]
@@ -280,7 +282,7 @@ def cmd_convergence(prm, inputs, outputs):
 
 
 def cmd_claims(prm, inputs, outputs):
-    from sloshrom import claims
+    from sloshrom.studies import claims
 
     files = dict(zip(prm["input_names"], inputs))
     text = claims.render(files, prm)

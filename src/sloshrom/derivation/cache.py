@@ -32,7 +32,13 @@ _MEMO: dict = {}
 
 def derive_all() -> dict:
     """Run every derivation step, from the energies (1)–(3) to the SMR thresholds (45)."""
-    from . import averaging, equations, hopf, multiple_scales, periodic, sim, stability
+    from . import averaging
+    from . import equations
+    from . import hopf
+    from . import multiple_scales
+    from . import periodic
+    from . import sim
+    from . import stability
 
     D: dict = {}
     for mod in (equations, averaging, periodic, stability, hopf, multiple_scales, sim):

@@ -75,8 +75,8 @@ def _fact(what, ok: bool, method: str, detail=0):
 
 
 K_POS = {S.k: (5, 300, 100)}            # k > 0 (the SIM folds (32) exist only for hardening)
-T = "tests/test_derivation_library.py"
-H = "tests/test_derivation.py"
+T = "tests/derivation/test_derivation_library.py"
+H = "tests/derivation/test_derivation.py"
 
 
 def _plain_t(expr, funcs):
@@ -90,7 +90,7 @@ def _plain_t(expr, funcs):
 def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
     """All records, in the order of the paper.
 
-    ``sets`` (name → :class:`~sloshrom.params.Params`, the ``errata`` config) adds the
+    ``sets`` (name → :class:`~sloshrom.model.params.Params`, the ``errata`` config) adds the
     records of the numbers quoted in captions, checked at those sets.
     """
     D = cached_derivation() if D is None else D
@@ -156,8 +156,8 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _eq("mean of printed (10), phi1 = printed (11)", average(p10["phi1_value"]), p11["phi1_value"]),
                 _eq("mean of printed (10), phi2 = printed (11)", average(p10["phi2_value"]), p11["phi2_value"])],
                p10["phi2_value"], D["eq10.phi2"],
-               ("tests/test_slow_flow.py::test_exact_slow_flow_reproduces_eq8",
-                "tests/test_slow_flow.py::test_averaging_eq10_over_a_period_gives_eq11",
+               ("tests/averaged/test_slow_flow.py::test_exact_slow_flow_reproduces_eq8",
+                "tests/averaged/test_slow_flow.py::test_averaging_eq10_over_a_period_gives_eq11",
                 f"{T}::test_exact_slow_flow_rhs_is_eq10_derived"), effect="eq10", hand_entry=2))
     add(Record("(11)", "3.1", HOLDS,
                "the mean over τ ∈ [0, 2π] of the derived (10) at frozen φ (the paper notes the averaging is not "
@@ -209,7 +209,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                "positive in the one-solution zone.",
                [_eq("(16) in generic alpha", P["(16)"]["condition"].xreplace(gsym), D["eq16.generic"])],
                P["(16)"]["condition"], D["eq16.generic"],
-               ("tests/test_saddle_node.py::test_eq16_is_proportional_to_the_cubic_discriminant",
+               ("tests/averaged/test_saddle_node.py::test_eq16_is_proportional_to_the_cubic_discriminant",
                 f"{T}::test_sn_condition_and_discriminant_are_eq16_derived"), hand_entry=7))
     add(Record("text after (16)", "3.1.1", HOLDS,
                "one real root where the discriminant of (14) is negative, three where positive (checked by counting "
@@ -221,7 +221,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                [_eq("lambda_SN,cr", P["(17)"]["value"], D["eq17"]),
                 _eq("paper's route", D["eq17.paper_route"].subs(lam, P["(17)"]["value"]), 0)],
                P["(17)"]["value"], D["eq17"],
-               ("tests/test_saddle_node.py::test_lambda_sn_critical_closed_form_and_numerical_agree_with_paper",
+               ("tests/averaged/test_saddle_node.py::test_lambda_sn_critical_closed_form_and_numerical_agree_with_paper",
                 f"{T}::test_lambda_sn_critical_is_eq17_derived")))
     S_ = sig - eps * bet * (sig - 1)
     exists = lambda pt: bool((k * S_ * (sig - 1)).xreplace(pt) > 0)  # noqa: E731  SN exists (19)
@@ -235,7 +235,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _eq("paper's route (discriminant of (16) in lambda^2)",
                     sp.factor(D["eq18.paper_route"].subs(A, D["eq18"])), 0, where=exists)],
                P["(18)"]["value"], D["eq18"],
-               ("tests/test_saddle_node.py::test_printed_eq18_fails_where_sn_exists_with_negative_base",
+               ("tests/averaged/test_saddle_node.py::test_printed_eq18_fails_where_sn_exists_with_negative_base",
                 f"{T}::test_a_sn_critical_is_eq18_derived"), effect="eq18", hand_entry=8))
     bb = D["eq19.beta_bar"]
     p19 = P["(19)"]["polynomial"].xreplace({P["(19)"]["beta_bar"]: bb})
@@ -247,7 +247,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _fact("printed roots are (20)", set(sp.solve(p19, sig)) == set(D["eq20"]),
                       f"exact: printed roots {sp.solve(p19, sig)}")],
                p19, D["eq19"],
-               ("tests/test_saddle_node.py::test_existence_polynomial_19_and_roots_20",
+               ("tests/averaged/test_saddle_node.py::test_existence_polynomial_19_and_roots_20",
                 f"{T}::test_sn_existence_polynomial_is_eq19_derived"), effect="eq19", hand_entry=9))
     r20 = P["(20)"]
     sets20 = [set(sp.simplify(r.xreplace({r20["sgn_k"]: s, PR.bb: bb})) for r in r20["roots"]) for s in (1, -1)]
@@ -280,9 +280,9 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                        "has no positive root N² at the Fig. 6/8 set for any λ: the Hopf loci of Figs. 6 and 8(c) "
                        "disappear, and its roots merge at a λ far from (25).",
                        [_eq(name, pc[name], D["appC"][name])], pc[name], D["appC"][name],
-                       ("tests/test_stability.py::test_characteristic_coefficients_are_those_of_the_jacobian",
-                        "tests/test_stability.py::test_printed_appendix_c_differs_in_gamma2_only",
-                        "tests/test_hopf.py::test_printed_appendix_c_misses_the_hopf_points",
+                       ("tests/averaged/test_stability.py::test_characteristic_coefficients_are_those_of_the_jacobian",
+                        "tests/averaged/test_stability.py::test_printed_appendix_c_differs_in_gamma2_only",
+                        "tests/averaged/test_hopf.py::test_printed_appendix_c_misses_the_hopf_points",
                         f"{T}::test_characteristic_coefficients_are_appendix_c_derived"),
                        effect="gamma2", hand_entry=3))
         else:
@@ -298,7 +298,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _eq("condition x gamma1^2", sp.expand(tb["condition"] * gg[0] ** 2),
                     D["eq24.condition_generic"].xreplace(dict(zip(sp.symbols("gamma_1:5", real=True), gg))))],
                tb["Omega_squared_value"], D["eq24.Omega_squared_generic"],
-               ("tests/test_hopf.py::test_hopf_frequency_is_the_imaginary_part_at_the_crossing",), hand_entry=4))
+               ("tests/averaged/test_hopf.py::test_hopf_frequency_is_the_imaginary_part_at_the_crossing",), hand_entry=4))
     p24 = P["(24)"]
     gmap = dict(zip(sp.symbols("gamma_1:5", real=True), gg))
     add(Record("(24a)", "3.2.1", HOLDS, "P(iΩ_H) = 0 with Ω_H² = γ₃/γ₁; it is −Δ₃ (Hurwitz), as the text says.",
@@ -310,13 +310,13 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                "Ω_H = ½√(ε(1+εσ)/(1+ε)) has σ where σ² belongs: √(γ₃/γ₁) = ½√(ε(1+εσ²)/(1+ε)) with γ₁, γ₃ of "
                "Appendix C (which hold). Ω_H is not used by any figure.",
                [_eq("Omega_H", p24["Omega_value"], D["eq24.Omega_H"])], p24["Omega_value"], D["eq24.Omega_H"],
-               ("tests/test_hopf.py::test_hopf_frequency_is_the_imaginary_part_at_the_crossing",
+               ("tests/averaged/test_hopf.py::test_hopf_frequency_is_the_imaginary_part_at_the_crossing",
                 f"{T}::test_hopf_frequencies_are_eq24b_derived_and_printed"), effect="eq24b", hand_entry=5))
     add(Record("(25)", "3.2.1", HOLDS,
                "(24) is a quadratic in N²; its discriminant vanishes at λ = λ_H,cr (the other factors are λ⁴ and "
                "positive).",
                [_eq("lambda_H,cr", P["(25)"]["value"], D["eq25"][0])], P["(25)"]["value"], D["eq25"][0],
-               ("tests/test_hopf.py::test_lambda_hopf_critical_closed_form_and_numerical_agree_with_paper",
+               ("tests/averaged/test_hopf.py::test_lambda_hopf_critical_closed_form_and_numerical_agree_with_paper",
                 f"{T}::test_lambda_hopf_critical_is_eq25_derived"), effect="eq25", hand_entry=6))
 
     # ---------------------------------------------------------------- (26)–(30)
@@ -398,7 +398,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                "G = ¼(−(1 + i(1−σ)(λ+i))Φ − (3k(1−σ)/4)|Φ|²Φ + iA). (36) follows only from the corrected G.",
                [_eq("G", p35["G_value"], Gd),
                 _eq("(36) from the printed G = printed (36)", lit35, P["(36)"]["N_value"])],
-               p35["G_value"], Gd, ("tests/test_slow_invariant_manifold.py::test_slow_flow_36_solves_the_linear_system_34",),
+               p35["G_value"], Gd, ("tests/averaged/test_slow_invariant_manifold.py::test_slow_flow_36_solves_the_linear_system_34",),
                hand_entry=11))
     add(Record("(36)", "3.2.2", HOLDS, "(35) in polar form Φ = Ne^{iθ}.",
                [_eq("dN/dT1", P["(36)"]["N_value"], D["eq36.N"]), _eq("dtheta/dT1", P["(36)"]["theta_value"], D["eq36.theta"])],
@@ -420,7 +420,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _fact("[xi | printed rho] has rank one on g = 0", _rank_one_mod_g(pE["xi"], pE["rho"], D["eq40"]),
                       "exact (2x2 minors modulo g(N))")],
                pE["rho"][1], D["appE.rho"][1],
-               ("tests/test_slow_invariant_manifold.py::test_rho_from_f2_and_printed_appendix_e",
+               ("tests/averaged/test_slow_invariant_manifold.py::test_rho_from_f2_and_printed_appendix_e",
                 f"{T}::test_xi_matrix_and_rho_are_appendix_e_derived", f"{T}::test_paper_rho_is_appendix_e_printed"),
                effect="rho2", hand_entry=12))
     add(Record("text after (38)", "3.2.2", HOLDS, "det ξ = −(A²/2) g(N).",
@@ -434,7 +434,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _eq("alpha_i of (14) at beta = 0", P["(39)"]["polynomial"].subs(bet, 0), cubic39, proportional=True,
                     variables=[S.N])],
                P["(39)"]["polynomial"], cubic39,
-               ("tests/test_slow_invariant_manifold.py::test_regular_fixed_points_are_those_of_14_with_beta_zero",
+               ("tests/averaged/test_slow_invariant_manifold.py::test_regular_fixed_points_are_those_of_14_with_beta_zero",
                 f"{T}::test_regular_fixed_points_solve_eq39_derived"), effect="eq39", hand_entry=14))
     add(Record("(40)", "3.2.2", HOLDS, "g(N) = 0: the folds of the SIM, the same as (32).",
                [_eq("g", P["(40)"]["g"], D["eq40"])]))
@@ -456,7 +456,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                [_eq("first row of (38) as A R cos(theta - gamma0) = lambda N", _printed43_row(p43), D["eq43.row"]),
                 _eq("sin gamma0", p43["sin_gamma0_value"], D["eq43.sin_gamma0"])],
                p43["cos_value"], D["eq43.rhs"],
-               ("tests/test_slow_invariant_manifold.py::test_folded_singularities_zero_both_numerators",
+               ("tests/averaged/test_slow_invariant_manifold.py::test_folded_singularities_zero_both_numerators",
                 f"{T}::test_folded_singularities_solve_eq43_derived"), effect="eq43", hand_entry=13))
     q = D["eq44.q"]
     p44 = [sp.expand((vv**2).subs(sp.Abs(k), k).subs(P["(44)"]["q"], q).subs(lam**2, (1 - q**2) / 3)
@@ -474,7 +474,7 @@ def records(D: dict | None = None, sets: dict | None = None) -> list[Record]:
                 _fact("lower fold is the minimum", sp.ask(sp.Q.positive(D["eq45.difference"].subs(k, sp.Symbol("kp", positive=True)))) is True,
                       f"exact: A+^2 - A-^2 = {D['eq45.difference']}")],
                P["(45)"]["value"], sp.sqrt(D["eq44.A_squared"][1]),
-               ("tests/test_slow_invariant_manifold.py::test_a_smr_critical_closed_form_and_numerical_agree_with_paper",
+               ("tests/averaged/test_slow_invariant_manifold.py::test_a_smr_critical_closed_form_and_numerical_agree_with_paper",
                 f"{T}::test_a_smr_critical_is_eq45_derived"), effect="eq45"))
 
     # ---------------------------------------------------------------- quoted numbers
@@ -501,7 +501,7 @@ QUOTED_NAMES = {"lambda_cr_SN": "λ_cr,SN", "lambda_cr_H": "λ_cr,H", "A_cr_SMR"
 
 
 def _subs(p) -> dict:
-    """Exact rational substitution of a :class:`~sloshrom.params.Params` (floats via their repr)."""
+    """Exact rational substitution of a :class:`~sloshrom.model.params.Params` (floats via their repr)."""
     return {s: sp.Rational(repr(float(getattr(p, n)))) for s, n in zip(S.PARAMS, ("eps", "sigma", "beta", "k", "lam", "A"))}
 
 _LENIENT = False
@@ -544,7 +544,7 @@ def _regions_record(D, P) -> Record:
     return Record("text after (20)", "3.1.1", CHANGES,
                   "for k < 0, β̄ > 1 the saddle-nodes exist for σ < 1 (not σ < 0) or σ > β̄/(β̄−1): the stated region "
                   "misses 0 ≤ σ < 1. The other three cases and the special case β̄ = 0, k > 0 hold. No figure "
-                  "(Fig. 5 has k = 4/3).", checks, tests=("tests/test_saddle_node.py::test_existence_matches_numerical_locus",),
+                  "(Fig. 5 has k = 4/3).", checks, tests=("tests/averaged/test_saddle_node.py::test_existence_matches_numerical_locus",),
                   effect="regions", hand_entry=10)
 
 

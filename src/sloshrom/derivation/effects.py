@@ -257,8 +257,8 @@ def _eq24b(D, sets, cfg):
     p = sets["fig6_8"]
     q = p.replace(lam=sets["fig8c"].lam)
     pts = _lib("hopf_points", q)
-    from ..stability import eigenvalues
-    from ..periodic import branch_phi2
+    from ..averaged.stability import eigenvalues
+    from ..averaged.fixed_points import branch_phi2
     om = []
     for N in pts[1]:
         ev = eigenvalues(q, branch_phi2(q, N))
@@ -353,7 +353,8 @@ def _lib(name, p):
     """A number from the numeric library (memoized per run: some routes take seconds)."""
     key = (name, p)
     if key not in _LIB_MEMO:
-        from .. import hopf, saddle_node, slow_invariant_manifold, thresholds
+        from ..averaged import hopf, saddle_node, slow_invariant_manifold
+        from ..studies import thresholds
         fn = {"a_sn_critical": saddle_node.a_sn_critical, "hopf_locus": hopf.hopf_locus, "hopf_points": hopf.hopf_points,
               "lambda_hopf_critical": hopf.lambda_hopf_critical,
               "lambda_hopf_critical_numeric": thresholds.lambda_hopf_critical_numeric,

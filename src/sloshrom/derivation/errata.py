@@ -21,7 +21,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from ..params import Params
+from ..model.params import Params
 from .cache import cached_derivation, cache_key
 from .compare import CHANGES, VERDICTS, records
 from .effects import effects_for

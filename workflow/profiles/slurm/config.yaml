@@ -2,7 +2,7 @@
 # (pip install -e ".[cluster]"). From the repository root, on a login node with a shared filesystem:
 #
 #   snakemake --profile workflow/profiles/slurm                  # every target, each job via sbatch
-#   snakemake --profile workflow/profiles/slurm -n               # dry run (what tests/test_slurm_profile.py checks)
+#   snakemake --profile workflow/profiles/slurm -n               # dry run (what tests/workflow/test_slurm_profile.py checks)
 #   snakemake --profile workflow/profiles/slurm --default-resources slurm_account=ACC slurm_partition=PART
 #
 # The regime maps are split into `regimes: tiles` jobs per map (config.yaml); on a cluster raise

@@ -1,0 +1,210 @@
+"""One figure style for every figure of the paper, and a deterministic save of PNG, PDF and CSV.
+
+Every notebook builds its plotted data as a :class:`Series` list (one entry per drawn line or
+marker set), turns it into one tidy table with :func:`series_frame`, draws *from that table*
+with :func:`draw`, and writes the figure and the table with :func:`save_figure`. So the CSV is
+exactly what is drawn, and a figure can be redrawn from its CSV alone.
+
+CSV layout (one row per plotted point)::
+
+    panel, series, segment, x, y
+
+``panel`` names the axes (e.g. ``"a"``), ``series`` the line or marker set, ``segment`` numbers the
+unbroken pieces of a line (a new segment starts where the line is interrupted, e.g. where the
+stability of a branch changes). The meaning of ``x`` and ``y`` per panel is written in ``#``
+comment lines at the top of the file (read with ``pandas.read_csv(path, comment="#")``).
+
+Reproducibility: the same inputs give byte-identical files — PNG without the ``Software`` tag,
+PDF without ``CreationDate``, SVG with a fixed hash salt, floats written with Python's shortest
+round-trip repr, ``\\n`` line ends.
+"""
+
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import matplotlib
+import matplotlib.pyplot as plt  # the backend is matplotlib's choice: inline in a notebook, Agg headless
+import numpy as np
+import pandas as pd
+
+from ..model.params import require
+
+__all__ = [
+    "STYLE",
+    "LABELS",
+    "COLORS",
+    "LINESTYLES",
+    "Series",
+    "series_frame",
+    "draw",
+    "use_style",
+    "figure",
+    "save_figure",
+    "read_figure_csv",
+]
+
+#: rcParams shared by every figure (applied by :func:`figure`).
+STYLE = {
+    "figure.dpi": 100,
+    "font.size": 9,
+    "axes.labelsize": 10,
+    "axes.titlesize": 10,
+    "legend.fontsize": 8,
+    "xtick.labelsize": 8,
+    "ytick.labelsize": 8,
+    "xtick.direction": "in",
+    "ytick.direction": "in",
+    "xtick.top": True,
+    "ytick.right": True,
+    "axes.grid": False,
+    "lines.linewidth": 1.3,
+    "lines.markersize": 7,
+    "legend.frameon": False,
+    "mathtext.fontset": "dejavuserif",
+    "font.family": "DejaVu Serif",
+    "savefig.bbox": "tight",
+    "savefig.pad_inches": 0.05,
+    "pdf.fonttype": 42,
+    "svg.hashsalt": "sloshrom",
+    "path.simplify": False,  # draw every point that is in the CSV
+}
+
+#: Axis labels in the paper's symbols.
+LABELS = {
+    "A": r"$A$",
+    "lam": r"$\lambda$",
+    "N": r"$N$",
+    "N0": r"$N_0 = |\varphi_{20}|$",
+    "sigma": r"$\sigma$",
+    "beta_bar": r"$\bar{\beta} = \varepsilon\beta$",
+    "tau": r"$\tau$",
+    "w": r"$w$",
+    "u": r"$u$",
+    "v": r"$v$",
+    "C2": r"$4|C(T_1)|^2$",
+    "h_over_R": r"$h/R$",
+    "mass_ratio": r"$m_n/m_F$",
+}
+
+#: Colours named by the paper's captions ("red", "blue", "black") and two neutrals.
+COLORS = {"red": "#d62728", "blue": "#1f4fb4", "black": "#000000", "grey": "#7f7f7f", "green": "#2a8a2a"}
+
+#: Line styles named by the paper's captions.
+LINESTYLES = {"solid": "-", "dashed": "--", "dashdot": "-.", "dotted": ":"}
+
+
+@dataclass
+class Series:
+    """One drawn line or marker set: points (x, y) on axes ``panel``.
+
+    ``x``/``y`` may contain NaN only as explicit line breaks: each NaN-free run becomes one
+    ``segment`` of the CSV (the NaNs themselves are not written). ``style`` holds matplotlib
+    keyword arguments (not written to the CSV).
+    """
+
+    panel: str
+    name: str
+    x: np.ndarray
+    y: np.ndarray
+    style: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.x = np.asarray(self.x, dtype=float).ravel()
+        self.y = np.asarray(self.y, dtype=float).ravel()
+        require(self.x.shape == self.y.shape, "x, y", (self.x.shape, self.y.shape),
+                "arrays of the same length", f"plotted series {self.panel}/{self.name}")
+        require(bool(np.all(np.isnan(self.x) == np.isnan(self.y))), "x, y", f"{self.panel}/{self.name}",
+                "NaN at the same places in x and y (a NaN marks a line break)",
+                f"plotted series {self.panel}/{self.name}")
+        require(bool(np.all(np.isfinite(self.x[~np.isnan(self.x)])) and np.all(np.isfinite(self.y[~np.isnan(self.y)]))),
+                "x, y", f"{self.panel}/{self.name}", "finite values", f"plotted series {self.panel}/{self.name}")
+
+
+def _segments(s: Series) -> np.ndarray:
+    """Segment number of each point (NaN points get -1)."""
+    ok = ~np.isnan(s.x)
+    starts = ok & ~np.concatenate([[False], ok[:-1]])
+    seg = np.cumsum(starts) - 1
+    return np.where(ok, seg, -1)
+
+
+def series_frame(series: list[Series]) -> pd.DataFrame:
+    """The tidy table ``panel, series, segment, x, y`` of every plotted point (NaN breaks dropped)."""
+    names = [(s.panel, s.name) for s in series]
+    require(len(set(names)) == len(names), "series", names, "unique (panel, name) pairs", "figure CSV")
+    parts = []
+    for s in series:
+        seg = _segments(s)
+        keep = seg >= 0
+        parts.append(pd.DataFrame({"panel": s.panel, "series": s.name, "segment": seg[keep],
+                                   "x": s.x[keep], "y": s.y[keep]}))
+    return pd.concat(parts, ignore_index=True)
+
+
+def draw(ax, frame: pd.DataFrame, panel: str, series: list[Series]) -> None:
+    """Draw the rows of ``frame`` that belong to ``panel``, one matplotlib call per segment.
+
+    Styles come from ``series`` (matched by name); a label is attached to the first segment only.
+    """
+    styles = {s.name: s.style for s in series if s.panel == panel}
+    sub = frame[frame["panel"] == panel]
+    for name, style in styles.items():
+        rows = sub[sub["series"] == name]
+        for j, (_, seg) in enumerate(rows.groupby("segment", sort=True)):
+            kw = dict(style)
+            if j > 0:
+                kw.pop("label", None)
+            ax.plot(seg["x"].to_numpy(), seg["y"].to_numpy(), **kw)
+
+
+def use_style() -> None:
+    """Apply :data:`STYLE` to matplotlib's global rcParams (each notebook is its own process)."""
+    matplotlib.rcParams.update(STYLE)
+
+
+def figure(nrows: int = 1, ncols: int = 1, width: float = 6.4, height: float = 3.6, **kw):
+    """A new figure in the shared style: ``(fig, axes)`` like :func:`matplotlib.pyplot.subplots`."""
+    use_style()
+    return plt.subplots(nrows, ncols, figsize=(width, height), layout="constrained", **kw)
+
+
+def _header(title: str, axes_meaning: dict[str, tuple[str, str]], notes: list[str]) -> str:
+    lines = [f"# {title}", "# columns: panel, series, segment, x, y (one row per plotted point)"]
+    for panel, (xm, ym) in axes_meaning.items():
+        lines.append(f"# panel {panel}: x = {xm}; y = {ym}")
+    lines += [f"# {n}" for n in notes]
+    return "\n".join(lines) + "\n"
+
+
+def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
+                axes_meaning: dict[str, tuple[str, str]], notes: list[str] | None = None) -> list[Path]:
+    """Write ``stem``.png (``dpi``), ``stem``.pdf and ``stem``.csv, byte-reproducibly.
+
+    ``axes_meaning`` maps each panel of ``frame`` to the meaning of its (x, y) (symbol and
+    equation), written as the CSV header together with ``title`` and ``notes``.
+    Returns the three paths.
+    """
+    require(isinstance(dpi, (int, np.integer)) and dpi >= 200, "dpi", dpi, "an integer >= 200",
+            "figure output (issue: PNG at >= 200 dpi)")
+    missing = sorted(set(frame["panel"]) - set(axes_meaning))
+    require(not missing, "axes_meaning", sorted(axes_meaning), f"an entry for every panel (missing {missing})",
+            "figure CSV header")
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    png, pdf, csv = (stem.with_suffix(s) for s in (".png", ".pdf", ".csv"))
+    use_style()
+    fig.savefig(png, dpi=dpi, metadata={"Software": None})
+    fig.savefig(pdf, metadata={"CreationDate": None})
+    buf = io.StringIO()
+    buf.write(_header(title, axes_meaning, notes or []))
+    frame.to_csv(buf, index=False, lineterminator="\n")
+    csv.write_text(buf.getvalue(), encoding="utf-8", newline="")
+    return [png, pdf, csv]
+
+
+def read_figure_csv(path) -> pd.DataFrame:
+    """Read a figure CSV written by :func:`save_figure` (the ``#`` header is skipped)."""
+    return pd.read_csv(path, comment="#")

@@ -1,0 +1,342 @@
+"""T-periodic responses of the full model (5) and their Floquet multipliers.
+
+The averaged system (11) predicts periodic responses (its fixed points, (12)–(14)) and their
+stability (eigenvalues of (22)). This module computes the same objects for the full model, with
+no averaging: a 2π-periodic orbit of (5) is a fixed point of the stroboscopic (period) map
+y ↦ Φ(y), found by Newton's method on Φ(y) − y with the monodromy matrix M = ∂Φ/∂y from the
+variational equation of (5), both integrated with the same RK4 steps as the simulations
+(:mod:`sloshrom.full.simulation`). The Floquet multipliers μ are the eigenvalues of M, and the
+Floquet exponents ν = log(μ)/(2π) are what the eigenvalues of (22) approximate (the rotation
+e^{iτ} of (9) is 2π-periodic, so no frequency shift enters). A periodic response is stable when
+every |μ| < 1; it loses stability through μ = +1 (a fold, the saddle-node of 3.1.1) or through a
+complex pair crossing |μ| = 1 (Neimark–Sacker, the Hopf bifurcation of (11), 3.2.1).
+
+Two routes: Newton started on each fixed point of (11), mapped to (5) by (9) and (7) (where the full
+model has no orbit near that fixed point, Newton fails or lands on another orbit, and that is
+reported: :func:`orbits_from_averaged`); and the whole branch of orbits by pseudo-arclength
+continuation from the rest state at A = 0, with no use of (11) (:func:`full_branch`), whose folds
+and Neimark–Sacker points are the full model's saddle-node and Hopf sets.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from ..model.params import Params, require
+from ..averaged.fixed_points import fixed_points
+from .simulation import SolverOptions, _acc, _tangent_acc, state_from_amplitudes
+
+__all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
+           "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping"]
+
+
+@numba.njit(cache=True)
+def _period_map(y0, spp, eps, sigma, beta, k, lam, A, y, M):
+    # RK4 over one forcing period for the state and the 4 columns of the monodromy matrix
+    h = 2.0 * np.pi / spp
+    u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
+    for c in range(4):
+        for r in range(4):
+            M[r, c] = 1.0 if r == c else 0.0
+    for s in range(spp):
+        t = s * h
+        f0 = eps * A * np.cos(t)
+        fh = eps * A * np.cos(t + 0.5 * h)
+        f1 = eps * A * np.cos(t + h)
+        k1u, k1v = _acc(f0, u, v, du, dv, eps, sigma, beta, k, lam)
+        u2, v2, du2, dv2 = u + 0.5 * h * du, v + 0.5 * h * dv, du + 0.5 * h * k1u, dv + 0.5 * h * k1v
+        k2u, k2v = _acc(fh, u2, v2, du2, dv2, eps, sigma, beta, k, lam)
+        u3, v3, du3, dv3 = u + 0.5 * h * du2, v + 0.5 * h * dv2, du + 0.5 * h * k2u, dv + 0.5 * h * k2v
+        k3u, k3v = _acc(fh, u3, v3, du3, dv3, eps, sigma, beta, k, lam)
+        u4, v4, du4, dv4 = u + h * du3, v + h * dv3, du + h * k3u, dv + h * k3v
+        k4u, k4v = _acc(f1, u4, v4, du4, dv4, eps, sigma, beta, k, lam)
+        for c in range(4):
+            a, b, da, db = M[0, c], M[1, c], M[2, c], M[3, c]
+            j1a, j1b = _tangent_acc(u - v, a, b, da, db, eps, sigma, beta, k, lam)
+            a2, b2, da2, db2 = a + 0.5 * h * da, b + 0.5 * h * db, da + 0.5 * h * j1a, db + 0.5 * h * j1b
+            j2a, j2b = _tangent_acc(u2 - v2, a2, b2, da2, db2, eps, sigma, beta, k, lam)
+            a3, b3, da3, db3 = a + 0.5 * h * da2, b + 0.5 * h * db2, da + 0.5 * h * j2a, db + 0.5 * h * j2b
+            j3a, j3b = _tangent_acc(u3 - v3, a3, b3, da3, db3, eps, sigma, beta, k, lam)
+            a4, b4, da4, db4 = a + h * da3, b + h * db3, da + h * j3a, db + h * j3b
+            j4a, j4b = _tangent_acc(u4 - v4, a4, b4, da4, db4, eps, sigma, beta, k, lam)
+            M[0, c] = a + h / 6.0 * (da + 2.0 * da2 + 2.0 * da3 + da4)
+            M[1, c] = b + h / 6.0 * (db + 2.0 * db2 + 2.0 * db3 + db4)
+            M[2, c] = da + h / 6.0 * (j1a + 2.0 * j2a + 2.0 * j3a + j4a)
+            M[3, c] = db + h / 6.0 * (j1b + 2.0 * j2b + 2.0 * j3b + j4b)
+        u += h / 6.0 * (du + 2.0 * du2 + 2.0 * du3 + du4)
+        v += h / 6.0 * (dv + 2.0 * dv2 + 2.0 * dv3 + dv4)
+        du += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
+        dv += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+    y[0], y[1], y[2], y[3] = u, v, du, dv
+
+
+def period_map(p: Params, y0, options: SolverOptions | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(Φ(y0), M): the state of (5) one forcing period after ``y0`` (τ: 0 → 2π) and the monodromy
+    matrix ∂Φ/∂y0 (variational equation of (5)), with the RK4 steps of ``options``."""
+    options = options or SolverOptions()
+    y = np.empty(4)
+    M = np.empty((4, 4))
+    _period_map(np.asarray(y0, dtype=float), options.steps_per_period, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, y, M)
+    return y, M
+
+
+@dataclass(frozen=True)
+class PeriodicOrbit:
+    """A 2π-periodic response of (5): its state at τ = 2πn, Floquet multipliers and exponents.
+
+    Attributes
+    ----------
+    y : numpy.ndarray
+        (u, v, u̇, v̇) at τ = 0 (mod 2π).
+    multipliers : numpy.ndarray
+        Eigenvalues μ of the monodromy matrix, sorted by descending modulus.
+    converged : bool
+        Newton reached ‖Φ(y) − y‖∞ < tol.
+    """
+
+    y: np.ndarray
+    multipliers: np.ndarray
+    converged: bool
+
+    @property
+    def exponents(self) -> np.ndarray:
+        """Floquet exponents ν = log(μ)/(2π), comparable with the eigenvalues of (22)."""
+        return np.log(self.multipliers.astype(complex)) / (2.0 * np.pi)
+
+    @property
+    def stable(self) -> bool:
+        return bool(np.max(np.abs(self.multipliers)) < 1.0)
+
+    @property
+    def oscillatory_unstable(self) -> bool:
+        """Unstable through complex multipliers only (past a Neimark–Sacker point: a modulated
+        response is expected nearby, the full-model analogue of an unstable focus of (11))."""
+        out = self.multipliers[np.abs(self.multipliers) > 1.0]
+        return bool(out.size and np.all(np.abs(out.imag) > 1e-12))
+
+    @property
+    def phi2(self) -> complex:
+        """φ₂ = ẇ + iw at τ = 2πn (9)."""
+        return complex(self.y[2] - self.y[3], self.y[0] - self.y[1])
+
+
+def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol: float = 1e-11,
+                   max_iter: int = 30) -> PeriodicOrbit:
+    """Newton's method on Φ(y) − y = 0 from ``y_guess`` (a damped step when the residual grows)."""
+    y = np.asarray(y_guess, dtype=float).copy()
+    Phi, M = period_map(p, y, options)
+    r = Phi - y
+    ok = False
+    for _ in range(max_iter):
+        if not np.all(np.isfinite(r)):
+            break
+        if np.max(np.abs(r)) < tol * (1.0 + np.max(np.abs(y))):
+            ok = True
+            break
+        if not np.all(np.isfinite(M)):
+            break
+        try:
+            step = np.linalg.solve(M - np.eye(4), -r)
+        except np.linalg.LinAlgError:
+            break
+        lam = 1.0
+        for _ in range(8):
+            y_new = y + lam * step
+            Phi_new, M_new = period_map(p, y_new, options)
+            r_new = Phi_new - y_new
+            if np.all(np.isfinite(r_new)) and np.max(np.abs(r_new)) < np.max(np.abs(r)):
+                break
+            lam *= 0.5
+        y, Phi, M, r = y_new, Phi_new, M_new, r_new
+    if not (np.all(np.isfinite(M)) and np.all(np.isfinite(y))):
+        # Newton ran away (e.g. past the barrier of a softening potential): no orbit here
+        return PeriodicOrbit(y=y, multipliers=np.full(4, np.nan + 0j), converged=False)
+    mu = np.linalg.eigvals(M)
+    return PeriodicOrbit(y=y, multipliers=mu[np.argsort(-np.abs(mu), kind="stable")], converged=ok)
+
+
+def orbits_from_averaged(p: Params, options: SolverOptions | None = None, fps=None,
+                         state_tol: float = 1e-6) -> list[tuple[int, PeriodicOrbit | None]]:
+    """For each fixed point of (11) (sorted by N), the periodic orbit of (5) Newton finds from it,
+    or None where Newton fails or lands on an orbit already found from another fixed point."""
+    fps = fixed_points(p) if fps is None else fps
+    out, seen = [], []
+    for n, f in enumerate(fps):
+        orb = periodic_orbit(p, state_from_amplitudes(p, f.phi1, f.phi2), options)
+        if not orb.converged or any(np.max(np.abs(orb.y - s)) < state_tol for s in seen):
+            out.append((n, None))
+            continue
+        seen.append(orb.y)
+        out.append((n, orb))
+    return out
+
+
+def floquet_prediction(p: Params, options: SolverOptions | None = None, fps=None, orbits=None) -> dict:
+    """The class the *full model's* periodic orbits predict, in the notation of
+    :func:`sloshrom.studies.regime_maps.analytic_prediction`: ``"nP"`` for n stable orbits, ``"+M"`` when an
+    orbit is unstable through complex multipliers only, ``"M"`` when none is stable.
+
+    ``orbits`` (the non-None entries of :func:`orbits_from_averaged`) may be passed if already computed.
+    """
+    if orbits is None:
+        orbits = [o for _, o in orbits_from_averaged(p, options, fps) if o is not None]
+    n_stable = sum(o.stable for o in orbits)
+    osc = sum(o.oscillatory_unstable for o in orbits)
+    return {
+        "n_orbits": len(orbits),
+        "n_stable_orbits": n_stable,
+        "floquet_predicted": "M" if n_stable == 0 else f"{n_stable}P" + ("+M" if osc else ""),
+        "max_multiplier": max((float(np.max(np.abs(o.multipliers))) for o in orbits), default=np.nan),
+    }
+
+
+def _complex_abs_max(mu: np.ndarray) -> float:
+    c = mu[np.abs(mu.imag) > 1e-12]
+    return float(np.max(np.abs(c))) if c.size else np.nan
+
+
+def _real_abs_max(mu: np.ndarray) -> float:
+    r = mu[(np.abs(mu.imag) <= 1e-12) & (mu.real > 0)]
+    return float(np.max(r.real)) if r.size else np.nan
+
+
+@dataclass(frozen=True)
+class FullBranch:
+    """The branch of 2π-periodic orbits of (5) at fixed λ, traced by pseudo-arclength continuation.
+
+    Attributes
+    ----------
+    A : numpy.ndarray
+        Forcing amplitude along the branch (in continuation order; it turns back at folds).
+    N : numpy.ndarray
+        |φ₂| = |ẇ + iw| of the orbit at τ = 2πn (9).
+    multipliers : numpy.ndarray, shape (len(A), 4)
+        Floquet multipliers, sorted by descending modulus.
+    y : numpy.ndarray, shape (len(A), 4)
+        The orbit's state at τ = 2πn.
+    """
+
+    A: np.ndarray
+    N: np.ndarray
+    multipliers: np.ndarray
+    y: np.ndarray
+
+    def folds(self) -> np.ndarray:
+        """A where the branch turns back (dA changes sign along it): the saddle-nodes of the full model."""
+        d = np.diff(self.A)
+        out = []
+        for i in range(len(d) - 1):
+            if d[i] * d[i + 1] < 0:
+                # vertex of the parabola through the three points around the turn, in arclength index
+                a0, a1, a2 = self.A[i], self.A[i + 1], self.A[i + 2]
+                den = a0 - 2 * a1 + a2
+                out.append(a1 - (a2 - a0) ** 2 / (8 * den) if den != 0 else a1)
+        return np.array(out)
+
+    def neimark_sacker(self) -> np.ndarray:
+        """A where a complex pair of multipliers crosses |μ| = 1 (on any part of the branch, as the
+        Hopf points of :func:`~sloshrom.averaged.hopf.hopf_locus` may lie on the saddle branch)."""
+        c = np.array([_complex_abs_max(m) for m in self.multipliers]) - 1.0
+        out = []
+        for i in range(len(c) - 1):
+            if np.isfinite(c[i]) and np.isfinite(c[i + 1]) and c[i] * c[i + 1] < 0:
+                t = c[i] / (c[i] - c[i + 1])
+                out.append(self.A[i] + t * (self.A[i + 1] - self.A[i]))
+        return np.array(out)
+
+
+def _residual(p: Params, z: np.ndarray, options):
+    """Φ(y; A) − y, the monodromy M and ∂Φ/∂A (forward difference, h = 1e-7(1 + |A|): the Newton
+    corrector tolerates its O(h) error, the residual itself is exact). A < 0 is mirrored (A ≥ 0, eq. 6)."""
+    y, A = z[:4], abs(z[4])
+    Phi, M = period_map(p.replace(A=A), y, options)
+    h = 1e-7 * (1.0 + A)
+    dA = (period_map(p.replace(A=A + h), y, options)[0] - Phi) / h
+    return Phi - y, M, dA
+
+
+def _tangent(M: np.ndarray, dA: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
+    """Unit null vector of [M − I | ∂Φ/∂A], oriented along ``previous`` (or towards larger A)."""
+    J = np.hstack([M - np.eye(4), dA[:, None]])
+    t = np.linalg.svd(J)[2][-1]
+    ref = previous if previous is not None else np.array([0, 0, 0, 0, 1.0])
+    return t if t @ ref >= 0 else -t
+
+
+def full_branch(p: Params, A_max: float, options: SolverOptions | None = None, ds: float = 0.02,
+                ds_min: float = 1e-5, ds_max: float = 0.05, max_steps: int = 20000) -> FullBranch:
+    """The periodic branch of the full model (5) at damping p.lam, from A = 0 (the rest state is
+    the orbit there) to A = ``A_max``, by pseudo-arclength continuation in (y, A): Euler predictor
+    along the tangent, Newton corrector on Φ(y; A) − y = 0 with the arclength condition. No
+    averaging is used. The step adapts within [ds_min, ds_max]. ``p.A`` is unused."""
+    z = np.zeros(5)
+    r, M, dA = _residual(p, z, options)
+    t = _tangent(M, dA, None)
+    rows = [(z.copy(), M)]
+    h = ds
+    steps = 0
+    while z[4] < A_max and steps < max_steps:
+        steps += 1
+        zp = z + h * t
+        zn, ok, it = zp.copy(), False, 0
+        for it in range(8):
+            r, M, dA = _residual(p, zn, options)
+            if not (np.all(np.isfinite(r)) and np.all(np.isfinite(M))):
+                break
+            g = t @ (zn - zp)
+            if max(np.max(np.abs(r)), abs(g)) < 1e-11 * (1.0 + np.max(np.abs(zn))):
+                ok = True
+                break
+            J = np.vstack([np.hstack([M - np.eye(4), dA[:, None]]), t[None, :]])
+            zn = zn - np.linalg.solve(J, np.concatenate([r, [g]]))
+        if not ok or np.linalg.norm(zn - z) > 3 * h:
+            h *= 0.5
+            if h < ds_min:
+                break
+            continue
+        t = _tangent(M, dA, t)
+        z = zn
+        rows.append((z.copy(), M))
+        h = min(ds_max, h * 1.3) if it <= 3 else h
+    Z = np.array([r[0] for r in rows])
+    mus = []
+    for _, M in rows:
+        mu = np.linalg.eigvals(M)
+        mus.append(mu[np.argsort(-np.abs(mu), kind="stable")])
+    N = np.hypot(Z[:, 2] - Z[:, 3], Z[:, 0] - Z[:, 1])
+    return FullBranch(A=Z[:, 4], N=N, multipliers=np.array(mus), y=Z[:, :4])
+
+
+def full_model_bifurcations(p: Params, A_max: float, options: SolverOptions | None = None) -> dict:
+    """Folds (saddle-nodes) and Neimark–Sacker points (the analogue of the Hopf points of (11)) of
+    the full model's periodic branch at damping p.lam, for 0 < A ≤ ``A_max`` (:func:`full_branch`).
+    ``unstable_real``: some orbit of the branch has a real multiplier > 1 (a saddle part, which
+    exists exactly between two folds)."""
+    b = full_branch(p, A_max, options)
+    keep = lambda a: np.sort(a[(a > 0) & (a <= A_max)])  # noqa: E731
+    real = np.array([_real_abs_max(m) for m in b.multipliers])
+    return {"folds": keep(b.folds()), "ns": keep(b.neimark_sacker()),
+            "unstable_real": bool(np.any(real[np.isfinite(real)] > 1.0)), "branch": b}
+
+
+def full_model_critical_damping(p: Params, kind: str, A_max: float, lam_lo: float, lam_hi: float,
+                                xtol: float = 1e-3, options: SolverOptions | None = None) -> float:
+    """The full model's counterpart of λ_SN,cr (17) (``kind="fold"``) or λ_H,cr (25) (``kind="ns"``):
+    the damping above which the periodic branch of (5) (0 < A ≤ A_max) has no fold (no saddle
+    part) / no Neimark–Sacker point; bisection on λ ∈ [lam_lo, lam_hi] to ``xtol``."""
+    require(kind in ("fold", "ns"), "kind", kind, '"fold" or "ns"', "full-model critical damping")
+
+    def has(lam):
+        r = full_model_bifurcations(p.replace(lam=float(lam)), A_max, options)
+        return bool(r["ns"].size) if kind == "ns" else bool(r["folds"].size or r["unstable_real"])
+
+    require(has(lam_lo) and not has(lam_hi), "lam_lo, lam_hi", (lam_lo, lam_hi),
+            f"a bracket with {kind} points at lam_lo and none at lam_hi", "full-model critical damping")
+    lo, hi = lam_lo, lam_hi
+    while hi - lo > xtol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if has(mid) else (lo, mid)
+    return 0.5 * (lo + hi)

@@ -1,0 +1,332 @@
+"""Time integration of the full equations of motion (5) (equivalently (8)).
+
+A fixed-step classical Runge–Kutta method (RK4), compiled with numba, advances
+(5) in (u, v, u̇, v̇); many trajectories are integrated in parallel on all
+cores by :func:`simulate_many`. Results expose (u, v) and (X, w) of (7) and the
+slow envelopes |φ₁|, |φ₂| of (9).
+
+All solver settings live in :class:`SolverOptions`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from ..model.params import Params, require
+
+__all__ = ["SolverOptions", "SimulationResult", "simulate", "simulate_many", "state_from_amplitudes"]
+
+TWO_PI = 2.0 * np.pi
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Settings of the fixed-step RK4 integrator.
+
+    Attributes
+    ----------
+    steps_per_period : int
+        RK4 steps per forcing period 2π of τ. With the default 128 (h ≈ 0.049)
+        a Fig. 13 run over 1000 periods stays within 1e-4 of DOP853 at
+        rtol = 1e-12 (measured 2e-5; 3.5e-4 at 64 steps, 1.1e-6 at 256: fourth
+        order), see tests/full/test_simulation.py.
+    samples_per_period : int
+        Stored samples per period; must divide ``steps_per_period``.
+    """
+
+    steps_per_period: int = 128
+    samples_per_period: int = 32
+
+    def __post_init__(self):
+        require(isinstance(self.steps_per_period, int) and self.steps_per_period >= 8, "steps_per_period",
+                self.steps_per_period, "an integer >= 8", "RK4 step h = 2 pi / steps_per_period")
+        require(isinstance(self.samples_per_period, int) and self.samples_per_period >= 1
+                and self.steps_per_period % self.samples_per_period == 0, "samples_per_period",
+                self.samples_per_period, f"a positive divisor of steps_per_period = {self.steps_per_period}",
+                "output sampling of the RK4 solution")
+
+
+@numba.njit(cache=True, inline="always")
+def _f(t, u, v, du, dv, eps, sigma, beta, k, lam, A):
+    # eq. (5); x*x*x rather than x**3 (faster in compiled code too)
+    r = u - v
+    r3 = r * r * r
+    ddu = eps * A * np.cos(t) - (1.0 + eps * sigma) * u - eps * eps * beta * r - eps * lam * (du - dv) - eps * k * r3
+    ddv = eps * beta * r + lam * (du - dv) + k * r3
+    return du, dv, ddu, ddv
+
+
+@numba.njit(cache=True)
+def _rk4(y0, t0, h, nsamples, stride, eps, sigma, beta, k, lam, A, out):
+    u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
+    out[0, 0], out[0, 1], out[0, 2], out[0, 3] = u, v, du, dv
+    t = t0
+    for i in range(1, nsamples):
+        for _ in range(stride):
+            k1 = _f(t, u, v, du, dv, eps, sigma, beta, k, lam, A)
+            k2 = _f(t + 0.5 * h, u + 0.5 * h * k1[0], v + 0.5 * h * k1[1], du + 0.5 * h * k1[2], dv + 0.5 * h * k1[3],
+                    eps, sigma, beta, k, lam, A)
+            k3 = _f(t + 0.5 * h, u + 0.5 * h * k2[0], v + 0.5 * h * k2[1], du + 0.5 * h * k2[2], dv + 0.5 * h * k2[3],
+                    eps, sigma, beta, k, lam, A)
+            k4 = _f(t + h, u + h * k3[0], v + h * k3[1], du + h * k3[2], dv + h * k3[3], eps, sigma, beta, k, lam, A)
+            u += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
+            v += h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+            du += h / 6.0 * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
+            dv += h / 6.0 * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3])
+            t += h
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = u, v, du, dv
+
+
+@numba.njit(cache=True, parallel=True)
+def _rk4_many(Y0, t0, h, nsamples, stride, P, out):
+    for j in numba.prange(Y0.shape[0]):
+        _rk4(Y0[j], t0, h, nsamples, stride, P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4], P[j, 5], out[j])
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """A trajectory of (5) sampled at times ``tau``; (X, w) are those of (7)."""
+
+    params: Params
+    tau: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    du: np.ndarray
+    dv: np.ndarray
+
+    @property
+    def X(self) -> np.ndarray:
+        """X = u + εv, eq. (7)."""
+        return self.u + self.params.eps * self.v
+
+    @property
+    def w(self) -> np.ndarray:
+        """w = u − v, eq. (7)."""
+        return self.u - self.v
+
+    @property
+    def dX(self) -> np.ndarray:
+        return self.du + self.params.eps * self.dv
+
+    @property
+    def dw(self) -> np.ndarray:
+        return self.du - self.dv
+
+    def phi(self) -> tuple[np.ndarray, np.ndarray]:
+        """Complex amplitudes (φ₁, φ₂) of (9)."""
+        rot = np.exp(-1j * self.tau)
+        return (self.dX + 1j * self.X) * rot, (self.dw + 1j * self.w) * rot
+
+    def envelope(self) -> np.ndarray:
+        """Slow envelope N(τ) = |φ₂| = √(ẇ² + w²), eq. (9)."""
+        return np.hypot(self.dw, self.w)
+
+    def envelope1(self) -> np.ndarray:
+        """|φ₁| = √(Ẋ² + X²), eq. (9)."""
+        return np.hypot(self.dX, self.X)
+
+
+def _grid(periods: float, options: SolverOptions):
+    require(periods > 0, "periods", periods, "periods > 0", "integration horizon tau = 2 pi * periods")
+    stride = options.steps_per_period // options.samples_per_period
+    nsamples = int(round(periods * options.samples_per_period)) + 1
+    return TWO_PI / options.steps_per_period, stride, nsamples
+
+
+def _check_y0(y0) -> np.ndarray:
+    y0 = np.asarray(y0, dtype=float)
+    require(y0.shape[-1:] == (4,) and np.all(np.isfinite(y0)), "y0", y0.tolist(),
+            "finite (u0, v0, du0, dv0)", "initial conditions of eq. (5)")
+    return y0
+
+
+def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None, tau0: float = 0.0) -> SimulationResult:
+    """Integrate the full equations of motion (5) from ``y0 = (u0, v0, du0, dv0)`` at τ = ``tau0``.
+
+    Parameters
+    ----------
+    p : Params
+    y0 : sequence of 4 floats
+        Initial conditions in the coordinates of (5), as the paper states them.
+    periods : float
+        Horizon in forcing periods (τ from tau0 to tau0 + 2π·periods).
+    options : SolverOptions, optional
+    """
+    options = options or SolverOptions()
+    y0 = _check_y0(y0)
+    h, stride, n = _grid(periods, options)
+    out = np.empty((n, 4))
+    _rk4(y0, float(tau0), h, n, stride, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, out)
+    tau = tau0 + h * stride * np.arange(n)
+    return SimulationResult(p, tau, out[:, 0], out[:, 1], out[:, 2], out[:, 3])
+
+
+def state_from_amplitudes(p: Params, phi1: complex, phi2: complex, tau: float = 0.0) -> np.ndarray:
+    """The state (u, v, u̇, v̇) of (5) whose complex amplitudes (9) at time τ are (φ₁, φ₂).
+
+    (9): Ẋ + iX = φ₁e^{iτ}, ẇ + iw = φ₂e^{iτ}; then (7) inverted. Used to start the full model
+    on a fixed point of the averaged system (11).
+    """
+    from ..model.equations_of_motion import state_Xw_to_uv
+
+    z1, z2 = complex(phi1) * np.exp(1j * tau), complex(phi2) * np.exp(1j * tau)
+    return state_Xw_to_uv((z1.imag, z2.imag, z1.real, z2.real), p.eps)
+
+
+def simulate_many(params, Y0, periods: float, options: SolverOptions | None = None) -> np.ndarray:
+    """Integrate (5) for many (parameters, initial condition) pairs in parallel.
+
+    Parameters
+    ----------
+    params : Params or sequence of Params
+        One for all trajectories, or one per row of ``Y0``.
+    Y0 : array, shape (m, 4)
+
+    Returns
+    -------
+    numpy.ndarray, shape (m, nsamples, 4)
+        (u, v, du, dv) at τ = 2π·i/samples_per_period.
+    """
+    options = options or SolverOptions()
+    Y0 = np.ascontiguousarray(_check_y0(Y0).reshape(-1, 4))
+    plist = [params] * len(Y0) if isinstance(params, Params) else list(params)
+    require(len(plist) == len(Y0), "params", len(plist), f"one Params or {len(Y0)} of them", "simulate_many")
+    P = np.array([[q.eps, q.sigma, q.beta, q.k, q.lam, q.A] for q in plist], dtype=float)
+    h, stride, n = _grid(periods, options)
+    out = np.empty((len(Y0), n, 4))
+    _rk4_many(Y0, 0.0, h, n, stride, P, out)
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Envelope-record kernel: what the regime maps need, without storing whole trajectories.
+# --------------------------------------------------------------------------------------------
+
+#: Layout of the ``info`` vector written by :func:`_envelope_run` (one row per trajectory).
+INFO_FIELDS = ("periods_run", "converged", "lle", "u", "v", "du", "dv")
+
+#: A run stops when max(|u|, |v|, |u'|, |v'|) exceeds this: an unbounded response (escape over the
+#: barrier of a softening potential, k < 0), not a regime of a bounded attractor.
+ESCAPE = 1e6
+
+
+@numba.njit(cache=True, inline="always")
+def _acc(f, u, v, du, dv, eps, sigma, beta, k, lam):
+    # (5) with the forcing value f = eps*A*cos(t) precomputed: the step times are a fixed
+    # periodic grid, so cos comes from a table (no libm call, no drift of t).
+    r = u - v
+    r3 = r * r * r
+    ddu = f - (1.0 + eps * sigma) * u - eps * eps * beta * r - eps * lam * (du - dv) - eps * k * r3
+    ddv = eps * beta * r + lam * (du - dv) + k * r3
+    return ddu, ddv
+
+
+@numba.njit(cache=True, inline="always")
+def _tangent_acc(r, a, b, da, db, eps, sigma, beta, k, lam):
+    # variational equation of (5) about a state with u - v = r, for the perturbation (a, b, da, db)
+    q = a - b
+    dq = da - db
+    c3 = 3.0 * k * r * r
+    dda = -(1.0 + eps * sigma) * a - eps * eps * beta * q - eps * lam * dq - eps * c3 * q
+    ddb = eps * beta * q + lam * dq + c3 * q
+    return dda, ddb
+
+
+@numba.njit(cache=True)
+def _envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, tol, rec, info):
+    """RK4 on (5) from τ = 0 with h = 2π/spp; per half period the mean of N = |φ₂| (9) over the
+    step nodes goes to rec[2n], rec[2n+1]. Stops at the first period end n ≥ 1 where the
+    stroboscopic state moved by less than tol·(1 + |y|∞) (a T-periodic response reached), or
+    where the state left the bounded region (|y|∞ > ESCAPE or not finite).
+    From period n_transient on, a tangent vector is carried along (renormalized each period)
+    for the largest Lyapunov exponent. Returns nothing; fills info (INFO_FIELDS)."""
+    h = 2.0 * np.pi / spp
+    half = spp // 2
+    ftab = np.empty(2 * spp + 1)
+    for i in range(2 * spp + 1):
+        ftab[i] = eps * A * np.cos(0.5 * h * i)
+    u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
+    a, b, da, db = 1.0, 0.0, 0.0, 0.0
+    logsum = 0.0
+    converged = 0.0
+    n_done = 0
+    for n in range(n_periods):
+        u0, v0, du0, dv0 = u, v, du, dv
+        tangent = n >= n_transient
+        s1 = 0.0
+        s2 = 0.0
+        for s in range(spp):
+            env = np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
+            if s < half:
+                s1 += env
+            else:
+                s2 += env
+            f0 = ftab[2 * s]
+            fh = ftab[2 * s + 1]
+            f1 = ftab[2 * s + 2]
+            k1u, k1v = _acc(f0, u, v, du, dv, eps, sigma, beta, k, lam)
+            u2 = u + 0.5 * h * du
+            v2 = v + 0.5 * h * dv
+            du2 = du + 0.5 * h * k1u
+            dv2 = dv + 0.5 * h * k1v
+            k2u, k2v = _acc(fh, u2, v2, du2, dv2, eps, sigma, beta, k, lam)
+            u3 = u + 0.5 * h * du2
+            v3 = v + 0.5 * h * dv2
+            du3 = du + 0.5 * h * k2u
+            dv3 = dv + 0.5 * h * k2v
+            k3u, k3v = _acc(fh, u3, v3, du3, dv3, eps, sigma, beta, k, lam)
+            u4 = u + h * du3
+            v4 = v + h * dv3
+            du4 = du + h * k3u
+            dv4 = dv + h * k3v
+            k4u, k4v = _acc(f1, u4, v4, du4, dv4, eps, sigma, beta, k, lam)
+            if tangent:
+                j1a, j1b = _tangent_acc(u - v, a, b, da, db, eps, sigma, beta, k, lam)
+                a2 = a + 0.5 * h * da
+                b2 = b + 0.5 * h * db
+                da2 = da + 0.5 * h * j1a
+                db2 = db + 0.5 * h * j1b
+                j2a, j2b = _tangent_acc(u2 - v2, a2, b2, da2, db2, eps, sigma, beta, k, lam)
+                a3 = a + 0.5 * h * da2
+                b3 = b + 0.5 * h * db2
+                da3 = da + 0.5 * h * j2a
+                db3 = db + 0.5 * h * j2b
+                j3a, j3b = _tangent_acc(u3 - v3, a3, b3, da3, db3, eps, sigma, beta, k, lam)
+                a4 = a + h * da3
+                b4 = b + h * db3
+                da4 = da + h * j3a
+                db4 = db + h * j3b
+                j4a, j4b = _tangent_acc(u4 - v4, a4, b4, da4, db4, eps, sigma, beta, k, lam)
+                a += h / 6.0 * (da + 2.0 * da2 + 2.0 * da3 + da4)
+                b += h / 6.0 * (db + 2.0 * db2 + 2.0 * db3 + db4)
+                da += h / 6.0 * (j1a + 2.0 * j2a + 2.0 * j3a + j4a)
+                db += h / 6.0 * (j1b + 2.0 * j2b + 2.0 * j3b + j4b)
+            u += h / 6.0 * (du + 2.0 * du2 + 2.0 * du3 + du4)
+            v += h / 6.0 * (dv + 2.0 * dv2 + 2.0 * dv3 + dv4)
+            du += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
+            dv += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+        rec[2 * n] = s1 / half
+        rec[2 * n + 1] = s2 / (spp - half)
+        n_done = n + 1
+        if tangent:
+            nrm = np.sqrt(a * a + b * b + da * da + db * db)
+            logsum += np.log(nrm)
+            a /= nrm
+            b /= nrm
+            da /= nrm
+            db /= nrm
+        scale = 1.0 + max(abs(u), abs(v), abs(du), abs(dv))
+        move = max(abs(u - u0), abs(v - v0), abs(du - du0), abs(dv - dv0))
+        if not np.isfinite(move) or scale > ESCAPE:
+            break
+        if move < tol * scale:
+            converged = 1.0
+            break
+    info[0] = n_done
+    info[1] = converged
+    n_tan = n_done - n_transient
+    info[2] = logsum / (n_tan * 2.0 * np.pi) if n_tan > 0 else np.nan
+    info[3], info[4], info[5], info[6] = u, v, du, dv

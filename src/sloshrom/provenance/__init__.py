@@ -1,0 +1,3 @@
+"""Provenance of the workflow's outputs: the manifest paper_figures/MANIFEST.json (:mod:`.manifest`)
+and its check by rebuilding (:mod:`.verify`).
+"""

@@ -1,0 +1,141 @@
+"""Basins of attraction of the full model (5) on a plane of initial states.
+
+For the cases where the paper claims coexisting responses (Fig. 11: A = 1.62, λ = 0.4; the marked
+points 2 and 3 of Fig. 6b; Fig. 12), a square grid of initial states on a plane of two of
+(u0, v0, u̇0, v̇0) — the other two held fixed — is integrated and each trajectory labelled by the
+attractor it reaches:
+
+* a periodic response, identified by its terminal stroboscopic amplitude φ₂ = ẇ + iw (9) at
+  τ = 2πn: trajectories closer than ``state_tol`` reach the same response; each response is
+  named ``"periodic N=<|φ₂| over the last period mean>"`` and matched to the nearest periodic
+  orbit of (5) found from the fixed points of (11) (:mod:`sloshrom.full.periodic_orbits`);
+* otherwise its regime (``"weak-qp"``, ``"smr"``, ``"irregular"``, :mod:`sloshrom.full.regimes`);
+  modulated attractors of one type are not told apart.
+
+The share of each attractor is the fraction of the grid's initial states that reach it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from ..model.params import Params, require
+from ..full.regimes import RegimeHorizon, RegimeThresholds, regime_statistics_many
+from ..full.simulation import SolverOptions
+
+__all__ = ["BasinSpec", "basin_spec_from_config", "initial_state_plane", "compute_basins", "basin_shares",
+           "basin_series"]
+
+AXES = ("u0", "v0", "du0", "dv0")
+
+
+@dataclass(frozen=True)
+class BasinSpec:
+    """A basin computation: parameters, the plane of initial states and the solver.
+
+    ``axes`` names the two varied coordinates among (u0, v0, du0, dv0); ``fixed`` gives all four
+    values, of which the two of ``axes`` are replaced by the grid.
+    """
+
+    name: str
+    params: Params
+    axes: tuple
+    x_range: tuple
+    y_range: tuple
+    n: int
+    fixed: tuple = (0.0, 0.0, 0.0, 0.0)
+    state_tol: float = 0.05
+    horizon: RegimeHorizon = field(default_factory=RegimeHorizon)
+    options: SolverOptions = field(default_factory=SolverOptions)
+    thresholds: RegimeThresholds = field(default_factory=RegimeThresholds)
+
+    def __post_init__(self):
+        require(len(self.axes) == 2 and all(a in AXES for a in self.axes) and self.axes[0] != self.axes[1], "axes",
+                self.axes, f"two different names among {AXES}", "basin plane of initial states of (5)")
+        require(self.n >= 2, "n", self.n, "n >= 2", "basin grid")
+        require(len(self.fixed) == 4, "fixed", self.fixed, "four values (u0, v0, du0, dv0)", "basin plane")
+
+
+def basin_spec_from_config(name: str, case: dict, common: dict) -> BasinSpec:
+    """A :class:`BasinSpec` from config.yaml ``regimes: basins: cases: <name>`` and ``regimes:``."""
+    p = Params(eps=case["eps"], sigma=case["sigma"], beta=case["beta"], k=case["k"], lam=case["lam"], A=case["A"])
+    b = common["basins"]
+    return BasinSpec(name=name, params=p, axes=tuple(b["axes"]), x_range=tuple(b["x_range"]),
+                     y_range=tuple(b["y_range"]), n=b["n"], fixed=tuple(b["fixed"]), state_tol=common["state_tol"],
+                     horizon=RegimeHorizon.from_mapping(common["horizon"]),
+                     options=SolverOptions(steps_per_period=common["steps_per_period"], samples_per_period=1),
+                     thresholds=RegimeThresholds.from_mapping(common["thresholds"]))
+
+
+def initial_state_plane(spec: BasinSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(x, y, Y0): the grid values of the two axes (flattened, x fastest) and the initial states."""
+    xs = np.linspace(*spec.x_range, spec.n)
+    ys = np.linspace(*spec.y_range, spec.n)
+    X, Y = np.meshgrid(xs, ys)
+    Y0 = np.tile(np.asarray(spec.fixed, dtype=float), (X.size, 1))
+    Y0[:, AXES.index(spec.axes[0])] = X.ravel()
+    Y0[:, AXES.index(spec.axes[1])] = Y.ravel()
+    return X.ravel(), Y.ravel(), Y0
+
+
+def compute_basins(spec: BasinSpec) -> pd.DataFrame:
+    """One row per initial state: x, y (the plane), the regime table of
+    :func:`~sloshrom.full.regimes.regime_statistics_many`, phi2_re/phi2_im (terminal φ₂), attractor."""
+    from ..full.periodic_orbits import orbits_from_averaged
+
+    x, y, Y0 = initial_state_plane(spec)
+    p = spec.params
+    P = np.tile([p.eps, p.sigma, p.beta, p.k, p.lam, p.A], (len(Y0), 1))
+    df = regime_statistics_many(P, Y0, spec.horizon, spec.options, spec.thresholds)
+    df.insert(0, spec.axes[1], y)
+    df.insert(0, spec.axes[0], x)
+    z = (df["du"] - df["dv"]).to_numpy() + 1j * (df["u"] - df["v"]).to_numpy()
+    df["phi2_re"], df["phi2_im"] = z.real, z.imag
+    orbits = [o for _, o in orbits_from_averaged(p, spec.options) if o is not None and o.stable]
+    labels = np.array(df["regime"], dtype=object)
+    per = np.nonzero(labels == "periodic")[0]
+    reps: list[tuple[complex, str]] = []
+    for idx in per:
+        for rep, name in reps:
+            if abs(z[idx] - rep) <= spec.state_tol:
+                labels[idx] = name
+                break
+        else:
+            members = per[np.abs(z[per] - z[idx]) <= spec.state_tol]
+            N = float(df["mean"].to_numpy()[members].mean())
+            name = f"periodic N={N:.3f}"
+            if orbits:
+                d = min(abs(o.phi2 - z[idx]) for o in orbits)
+                name += " (Floquet-stable orbit)" if d <= spec.state_tol else " (no orbit found from (11))"
+            reps.append((z[idx], name))
+            labels[idx] = name
+    df["attractor"] = labels
+    return df
+
+
+def basin_shares(df: pd.DataFrame) -> pd.DataFrame:
+    """Share of the initial states reaching each attractor (sorted by share, then name)."""
+    counts = df["attractor"].value_counts()
+    out = pd.DataFrame({"attractor": counts.index, "count": counts.to_numpy()})
+    out["share"] = out["count"] / len(df)
+    return out.sort_values(["share", "attractor"], ascending=[False, True], ignore_index=True)
+
+
+def basin_series(df: pd.DataFrame, panel: str, axes: tuple, marker_size: float = 2.0):
+    """Plotted series of one basin plane (:mod:`sloshrom.figures.plotting`): one marker set per attractor,
+    labelled with its share."""
+    from ..figures import plotting as pl
+
+    palette = ["#3182bd", "#fd8d3c", "#31a354", "#e31a1c", "#6a3d9a", "#8c564b", "#17becf"]
+    shares = basin_shares(df)
+    out = []
+    for n, (a, sh) in enumerate(zip(shares["attractor"], shares["share"])):
+        d = df[df["attractor"] == a]
+        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a"}.get(a, palette[n % len(palette)])
+        out.append(pl.Series(panel, a, d[axes[0]], d[axes[1]],
+                             dict(ls="none", marker="s", ms=marker_size, mew=0, color=color,
+                                  label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}")))
+    return out

@@ -1,0 +1,370 @@
+"""Regime maps: the full model (5) integrated over a (λ, A) plane, against the analysis of section 3.
+
+At every grid point the full model is started from several initial states — the tank at rest,
+``n_random`` seeded random states, one state on each fixed point of the averaged system (11),
+stable or not (mapped to (5) by (9) and (7), see :func:`~sloshrom.full.simulation.state_from_amplitudes`),
+and one near each *stable* periodic orbit of (5) found by Newton from those fixed points
+(:mod:`sloshrom.full.periodic_orbits`) — so that every periodic response the analysis predicts is
+tried directly, whether or not its basin contains the rest state — and each trajectory is
+classified by :mod:`sloshrom.full.regimes`.
+
+What the analysis predicts at a point (:func:`analytic_prediction`):
+
+* the number of stable fixed points of (11) (eqs. (12)–(14), stability from (22)): ``"1P"`` or
+  ``"2P"`` (one or two coexisting stable periodic responses), ``"M"`` when none is stable (a
+  modulated response: weak quasi-periodic after a Hopf bifurcation, or SMR);
+* ``"+M"`` added when some fixed point has lost stability to an oscillatory mode only (every
+  eigenvalue of (22) with positive real part is complex: an unstable focus past a Hopf point,
+  3.2.1), around which the analysis expects the limit cycle of a weakly quasi-periodic response
+  — a Hopf point on the saddle branch (a real positive eigenvalue as well) gives a saddle cycle
+  and predicts nothing observable;
+* whether SMR is possible: λ < 1/√3 and A > A_crit,SMR(λ, k) (45).
+
+What the simulation finds at a point (:func:`summarize_points`): the number of distinct periodic
+responses (terminal stroboscopic amplitudes φ₂ closer than ``state_tol`` are one response) and
+whether any modulated response (weak-qp, smr, irregular) was reached; written ``"1P"``, ``"2P"``,
+``"M"``, or ``"1P+M"``, ``"2P+M"`` for coexistence of periodic and modulated responses; ``"E"`` when
+every trajectory escaped to infinity (softening k < 0; escaped runs are counted apart, never as a
+modulated response).
+
+Agreement scores (:func:`agreement_scores`):
+
+* ``agreement``: share of points where the found class equals the predicted class (e.g. three
+  fixed points with two stable ⇔ two coexisting periodic responses found and nothing else);
+* ``agreement_floquet``: the same against the class predicted by the periodic orbits of the full
+  model itself and their Floquet multipliers (:func:`~sloshrom.full.periodic_orbits.floquet_prediction`),
+  which separates what the averaging (11) gets wrong from what any local analysis misses
+  (coexisting modulated responses, subcritical Hopf points);
+* ``periodic_existence``: share where "a periodic response is found" ⇔ "(11) has a stable fixed point";
+* ``bistability_found``: among points with two stable fixed points, share where two periodic
+  responses were found;
+* ``smr_necessary``: among points where SMR was found, share with A > A_crit,SMR (the claim
+  "A > A_crit,SMR is needed for SMR");
+* ``smr_found_where_possible``: among points with A > A_crit,SMR, share where SMR was found.
+
+Grid points are split into tiles of λ columns (column i belongs to tile i mod n_tiles) so that a
+workflow can compute the tiles as independent jobs (:func:`compute_tile`) and merge them.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from ..averaged.hopf import hopf_locus
+from ..model.params import Params, require
+from ..averaged.fixed_points import fixed_points
+from ..full.periodic_orbits import floquet_prediction, orbits_from_averaged
+from ..full.regimes import RegimeHorizon, RegimeThresholds, regime_statistics_many
+from ..averaged.saddle_node import sn_locus
+from ..full.simulation import SolverOptions, state_from_amplitudes
+from ..averaged.slow_invariant_manifold import a_smr_critical
+
+__all__ = [
+    "MapSpec",
+    "map_spec_from_config",
+    "grid",
+    "tile_columns",
+    "initial_conditions",
+    "analytic_prediction",
+    "compute_tile",
+    "summarize_points",
+    "agreement_scores",
+    "analytic_boundaries",
+    "LAMBDA_SMR_MAX",
+    "map_series",
+]
+
+log = logging.getLogger(__name__)
+
+#: λ above which the SIM (31) has no folds (32), hence no SMR by section 3.2.2: 1/√3.
+LAMBDA_SMR_MAX = 1.0 / math.sqrt(3.0)
+
+MODULATED = ("weak-qp", "smr", "irregular")
+
+#: Relative perturbation of a state started near a stable periodic orbit of (5).
+ORBIT_KICK = 1e-3
+
+
+@dataclass(frozen=True)
+class MapSpec:
+    """One regime map: the fixed parameters, the (λ, A) grid, the initial states and the solver.
+
+    ``base`` holds ε, σ, β, k (its λ, A are replaced at each grid point). ``ic_box`` gives the
+    half-widths of the uniform distribution of the random initial states (u0, v0, du0, dv0);
+    the random states of grid point (i, j) come from ``numpy.random.default_rng([seed, i, j])``,
+    so they do not depend on the tiling.
+    """
+
+    name: str
+    base: Params
+    lam_min: float
+    lam_max: float
+    n_lam: int
+    A_min: float
+    A_max: float
+    n_A: int
+    n_random: int = 2
+    seed: int = 0
+    ic_box: tuple = (1.0, 1.0, 1.0, 1.0)
+    fixed_point_ics: bool = True
+    state_tol: float = 0.05
+    horizon: RegimeHorizon = field(default_factory=RegimeHorizon)
+    options: SolverOptions = field(default_factory=SolverOptions)
+    thresholds: RegimeThresholds = field(default_factory=RegimeThresholds)
+
+    def __post_init__(self):
+        require(0.0 <= self.lam_min < self.lam_max, "lam_min, lam_max", (self.lam_min, self.lam_max),
+                "0 <= lam_min < lam_max", "regime map grid (lambda >= 0, eq. 6)")
+        require(0.0 <= self.A_min < self.A_max, "A_min, A_max", (self.A_min, self.A_max),
+                "0 <= A_min < A_max", "regime map grid (A >= 0, eq. 6)")
+        require(self.n_lam >= 2 and self.n_A >= 2, "n_lam, n_A", (self.n_lam, self.n_A), ">= 2 each",
+                "regime map grid")
+        require(self.n_random >= 0, "n_random", self.n_random, ">= 0", "regime map initial states")
+        require(len(self.ic_box) == 4 and all(b >= 0 for b in self.ic_box), "ic_box", self.ic_box,
+                "four half-widths >= 0 for (u0, v0, du0, dv0)", "regime map initial states")
+
+
+def map_spec_from_config(name: str, section: dict, common: dict) -> MapSpec:
+    """A :class:`MapSpec` from config.yaml: ``section`` = ``regimes: maps: <name>``, ``common`` =
+    ``regimes:`` (horizon, solver, thresholds, initial states shared by all maps)."""
+    base = Params(eps=section["eps"], sigma=section["sigma"], beta=section["beta"], k=section["k"],
+                  lam=section["lam_min"], A=section["A_min"])
+    return MapSpec(
+        name=name, base=base,
+        lam_min=section["lam_min"], lam_max=section["lam_max"], n_lam=section["n_lam"],
+        A_min=section["A_min"], A_max=section["A_max"], n_A=section["n_A"],
+        n_random=common["initial_states"]["n_random"], seed=common["initial_states"]["seed"],
+        ic_box=tuple(common["initial_states"]["box"]),
+        fixed_point_ics=common["initial_states"]["fixed_points"],
+        state_tol=common["state_tol"],
+        horizon=RegimeHorizon.from_mapping(common["horizon"]),
+        options=SolverOptions(steps_per_period=common["steps_per_period"], samples_per_period=1),
+        thresholds=RegimeThresholds.from_mapping(common["thresholds"]),
+    )
+
+
+def grid(spec: MapSpec) -> tuple[np.ndarray, np.ndarray]:
+    """The λ and A values of the map (inclusive linear grids)."""
+    return np.linspace(spec.lam_min, spec.lam_max, spec.n_lam), np.linspace(spec.A_min, spec.A_max, spec.n_A)
+
+
+def tile_columns(spec: MapSpec, tile: int, n_tiles: int) -> np.ndarray:
+    """λ-column indices of ``tile`` (0-based) out of ``n_tiles``: i ≡ tile (mod n_tiles), which
+    spreads the expensive (modulated) region over all tiles."""
+    require(isinstance(n_tiles, int) and n_tiles >= 1, "n_tiles", n_tiles, "an integer >= 1", "regime map tiling")
+    require(isinstance(tile, int) and 0 <= tile < n_tiles, "tile", tile, f"0 <= tile < {n_tiles}", "regime map tiling")
+    return np.arange(tile, spec.n_lam, n_tiles)
+
+
+def initial_conditions(spec: MapSpec, p: Params, i: int, j: int, fps=None, orbits=None) -> list[tuple[str, np.ndarray]]:
+    """(kind, y0) of the trajectories at grid point (i, j): ``"rest"``, ``"random"`` ×
+    ``n_random`` (seeded by (seed, i, j)), ``"fp<n>"`` on the n-th fixed point of (11) (sorted by N),
+    and ``"orbit<n>"`` near the periodic orbit of (5) that Newton found from it, if that orbit is
+    stable (``orbits``: the list of :func:`~sloshrom.full.periodic_orbits.orbits_from_averaged`,
+    computed if not given)."""
+    out = [("rest", np.zeros(4))]
+    rng = np.random.default_rng([spec.seed, i, j])
+    box = np.asarray(spec.ic_box, dtype=float)
+    for _ in range(spec.n_random):
+        out.append(("random", rng.uniform(-box, box)))
+    if spec.fixed_point_ics:
+        fps = fixed_points(p) if fps is None else fps
+        for n, f in enumerate(fps):
+            out.append((f"fp{n}", state_from_amplitudes(p, f.phi1, f.phi2)))
+        orbits = orbits_from_averaged(p, spec.options, fps) if orbits is None else orbits
+        for n, o in orbits:
+            if o is not None and o.stable:
+                # a relative kick of ORBIT_KICK, so that the run tests attraction, not just the fixed point
+                kick = ORBIT_KICK * (1.0 + np.max(np.abs(o.y))) * rng.standard_normal(4)
+                out.append((f"orbit{n}", o.y + kick))
+    return out
+
+
+def _oscillatory_unstable(ev: np.ndarray) -> bool:
+    """Unstable, and only through complex eigenvalues (an unstable focus past a Hopf point)."""
+    unstable = ev[ev.real > 0.0]
+    return bool(unstable.size and np.all(np.abs(unstable.imag) > 1e-12))
+
+
+def analytic_prediction(p: Params, fps=None) -> dict:
+    """What section 3 predicts at p: fixed points of (11) and their stability, the class
+    ``"1P"``/``"2P"``/``"M"`` (``"+M"`` for an unstable focus, see module docstring), and
+    A_crit,SMR (45) (NaN where λ ≥ 1/√3 or k ≤ 0: section 3.2.2 admits no SMR there)."""
+    fps = fixed_points(p) if fps is None else fps
+    n_stable = sum(f.stable for f in fps)
+    oscillatory = sum(_oscillatory_unstable(f.eigenvalues) for f in fps)
+    a_smr = a_smr_critical(p) if (p.k > 0 and p.lam < LAMBDA_SMR_MAX) else math.nan
+    predicted = "M" if n_stable == 0 else f"{n_stable}P" + ("+M" if oscillatory else "")
+    return {
+        "n_fixed": len(fps),
+        "n_stable": n_stable,
+        "n_oscillatory_unstable": oscillatory,
+        "predicted": predicted,
+        "a_smr": a_smr,
+        "smr_possible": bool(np.isfinite(a_smr) and p.A > a_smr),
+    }
+
+
+def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress_every: float = 30.0) -> pd.DataFrame:
+    """Every trajectory of the λ columns of ``tile``: one row per (grid point, initial state).
+
+    Columns: i, j, lam, A, ic (index at the point), kind, u0, v0, du0, dv0, the prediction of
+    :func:`analytic_prediction`, the table of :func:`~sloshrom.full.regimes.regime_statistics_many`,
+    and the terminal stroboscopic amplitude φ₂ = ẇ + iw (τ = 2πn, eq. 9) as phi2_re, phi2_im with
+    the index (fp_match) and distance (fp_dist) of the nearest fixed point of (11).
+    Progress is logged (module logger) every ``progress_every`` seconds.
+    """
+    lams, As = grid(spec)
+    cols = tile_columns(spec, tile, n_tiles)
+    parts = []
+    t0 = last = time.perf_counter()
+    for c, i in enumerate(cols):
+        rows, P, Y0, fp_phi = [], [], [], []
+        for j, A in enumerate(As):
+            p = spec.base.replace(lam=float(lams[i]), A=float(A))
+            fps = fixed_points(p)
+            orbits = orbits_from_averaged(p, spec.options, fps) if spec.fixed_point_ics else []
+            pred = analytic_prediction(p, fps)
+            pred.update(floquet_prediction(p, orbits=[o for _, o in orbits if o is not None]))
+            for ic, (kind, y0) in enumerate(initial_conditions(spec, p, i, j, fps, orbits)):
+                rows.append({"i": i, "j": j, "lam": p.lam, "A": p.A, "ic": ic, "kind": kind,
+                             "u0": y0[0], "v0": y0[1], "du0": y0[2], "dv0": y0[3], **pred})
+                P.append((p.eps, p.sigma, p.beta, p.k, p.lam, p.A))
+                Y0.append(y0)
+                fp_phi.append(np.array([f.phi2 for f in fps]))
+        res = regime_statistics_many(np.array(P), np.array(Y0), spec.horizon, spec.options, spec.thresholds)
+        df = pd.concat([pd.DataFrame(rows), res], axis=1)
+        phi2 = (df["du"] - df["dv"]).to_numpy() + 1j * (df["u"] - df["v"]).to_numpy()
+        match = np.array([int(np.argmin(np.abs(f - z))) for f, z in zip(fp_phi, phi2)])
+        df["phi2_re"], df["phi2_im"] = phi2.real, phi2.imag
+        df["fp_match"] = match
+        df["fp_dist"] = [float(np.abs(f[m] - z)) for f, m, z in zip(fp_phi, match, phi2)]
+        parts.append(df)
+        now = time.perf_counter()
+        if now - last >= progress_every or c == len(cols) - 1:
+            done = (c + 1) / len(cols)
+            log.info("map %s tile %d/%d: %d/%d lambda columns, %.0f s elapsed, ~%.0f s left",
+                     spec.name, tile + 1, n_tiles, c + 1, len(cols), now - t0, (now - t0) * (1 - done) / done)
+            last = now
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
+def _distinct(points: np.ndarray, tol: float) -> int:
+    """Number of clusters of complex ``points`` with single-linkage distance ``tol``."""
+    reps: list[complex] = []
+    for z in points:
+        if all(abs(z - r) > tol for r in reps):
+            reps.append(z)
+    return len(reps)
+
+
+def summarize_points(traj: pd.DataFrame, state_tol: float) -> pd.DataFrame:
+    """One row per grid point: prediction, what was found, and whether they agree (module docstring)."""
+    out = []
+    for (i, j), g in traj.groupby(["i", "j"], sort=True):
+        escaped = g["escaped"].astype(bool) if "escaped" in g else pd.Series(False, index=g.index)
+        per = g[(g["regime"] == "periodic") & ~escaped]
+        n_per = _distinct((per["phi2_re"] + 1j * per["phi2_im"]).to_numpy(), state_tol)
+        modulated = sorted(set(g[~escaped]["regime"]) & set(MODULATED))
+        found = "M" if n_per == 0 else f"{n_per}P" + ("+M" if modulated else "")
+        if n_per == 0 and not modulated:
+            found = "E"  # every trajectory escaped (unbounded response, softening k < 0)
+        first = g.iloc[0]
+        out.append({
+            "i": i, "j": j, "lam": first["lam"], "A": first["A"],
+            "n_fixed": first["n_fixed"], "n_stable": first["n_stable"],
+            "n_oscillatory_unstable": first["n_oscillatory_unstable"], "predicted": first["predicted"],
+            "n_orbits": first["n_orbits"], "n_stable_orbits": first["n_stable_orbits"],
+            "floquet_predicted": first["floquet_predicted"], "max_multiplier": first["max_multiplier"],
+            "a_smr": first["a_smr"], "smr_possible": first["smr_possible"],
+            "n_trajectories": len(g), "n_periodic_found": n_per,
+            "modulated_found": "+".join(modulated) if modulated else "none",
+            "smr_found": "smr" in modulated, "found": found, "agree": found == first["predicted"],
+            "agree_floquet": found == first["floquet_predicted"],
+            "n_unsettled": int((~g["settled"].astype(bool)).sum()),
+            "n_escaped": int(escaped.sum()),
+            "max_periods": int(g["periods_total"].max()),
+        })
+    return pd.DataFrame(out)
+
+
+def agreement_scores(points: pd.DataFrame) -> dict:
+    """The scores of the module docstring, each with its numerator and denominator."""
+    def share(mask, among=None):
+        among = np.ones(len(points), dtype=bool) if among is None else np.asarray(among, dtype=bool)
+        n = int(among.sum())
+        k = int((np.asarray(mask, dtype=bool) & among).sum())
+        return {"score": k / n if n else math.nan, "count": k, "of": n}
+
+    p = points
+    return {
+        "agreement": share(p["agree"]),
+        "agreement_floquet": share(p["agree_floquet"]),
+        "periodic_existence": share((p["n_periodic_found"] >= 1) == (p["n_stable"] >= 1)),
+        "bistability_found": share(p["n_periodic_found"] >= 2, p["n_stable"] == 2),
+        "smr_necessary": share(p["smr_possible"], p["smr_found"]),
+        "smr_found_where_possible": share(p["smr_found"], p["smr_possible"]),
+    }
+
+
+def analytic_boundaries(spec: MapSpec, n: int = 200) -> pd.DataFrame:
+    """The analytic curves over the map: SN (:func:`~sloshrom.averaged.saddle_node.sn_locus`), Hopf
+    (:func:`~sloshrom.averaged.hopf.hopf_locus`) of (11) and A_crit,SMR (45), at ``n`` values of λ.
+    Columns: curve (``"SN"``, ``"Hopf"``, ``"A_SMR"``), lam, A."""
+    rows = []
+    for lam in np.linspace(max(spec.lam_min, 1e-3), spec.lam_max, n):
+        p = spec.base.replace(lam=float(lam))
+        rows += [("SN", lam, a) for a in sn_locus(p)]
+        rows += [("Hopf", lam, a) for a in hopf_locus(p)]
+        if p.k > 0 and lam < LAMBDA_SMR_MAX:
+            rows.append(("A_SMR", lam, a_smr_critical(p)))
+    return pd.DataFrame(rows, columns=["curve", "lam", "A"])
+
+
+#: Marker colours of the found classes and of the modulated-response types (figures).
+CLASS_COLORS = {"1P": "#9ecae1", "2P": "#3182bd", "3P": "#08306b", "1P+M": "#fd8d3c", "2P+M": "#d94801",
+                "3P+M": "#7f2704", "M": "#31a354", "E": "#bdbdbd"}
+MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a",
+                    "smr+weak-qp": "#ff7f00", "irregular+smr": "#8c2d04", "irregular+weak-qp": "#9e9ac8",
+                    "irregular+smr+weak-qp": "#000000"}
+
+
+def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.DataFrame, marker_size: float = 2.0):
+    """Plotted series of a regime map (:mod:`sloshrom.figures.plotting`): panel ``a`` = class found per grid
+    point (``x`` marks disagreement with (11)), panel ``b`` = modulated response found; both with
+    the SN, Hopf and A_SMR curves of the analysis and the fold / Neimark–Sacker points of the full model."""
+    from ..figures import plotting as pl
+
+    series = []
+    for cls in sorted(set(points["found"]), key=lambda c: (c not in CLASS_COLORS, c)):
+        d = points[points["found"] == cls]
+        series.append(pl.Series("a", f"found {cls}", d["lam"], d["A"],
+                                dict(ls="none", marker="s", ms=marker_size, mew=0,
+                                     color=CLASS_COLORS.get(cls, "#777777"), label=cls)))
+    bad = points[~points["agree"].astype(bool)]
+    series.append(pl.Series("a", "disagrees with (11)", bad["lam"], bad["A"],
+                            dict(ls="none", marker="x", ms=marker_size * 0.9, mew=0.4, color="k",
+                                 label="found ≠ (11)")))
+    for mod in sorted(set(points["modulated_found"]), key=lambda m: (m != "none", m)):
+        d = points[points["modulated_found"] == mod]
+        color = MODULATED_COLORS.get(mod, "#ff7f00")
+        series.append(pl.Series("b", f"modulated {mod}", d["lam"], d["A"],
+                                dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod)))
+    styles = {"SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
+              "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
+              "A_SMR": dict(ls="-", lw=1.2, color="#f781bf", label=r"$A_{crit,SMR}$ (45)"),
+              "fold_full": dict(ls="none", marker="^", ms=2.6, mfc="none", mew=0.6, color="k", label="fold of (8)"),
+              "ns_full": dict(ls="none", marker="o", ms=2.6, mfc="none", mew=0.6, color="#b2182b", label="NS of (8)")}
+    curves = pd.concat([boundaries, full_model], ignore_index=True)
+    for panel in "ab":
+        for name, style in styles.items():
+            d = curves[curves["curve"] == name].sort_values("lam")
+            if len(d):
+                series.append(pl.Series(panel, name, d["lam"], d["A"], dict(style)))
+    return series

@@ -1,0 +1,82 @@
+"""The paper's three thresholds, each computed two independent ways.
+
+* λ_cr,SN: closed form (17) vs. the damping at which the numerical saddle-node
+  locus of (11) (:func:`~sloshrom.averaged.saddle_node.sn_locus`) becomes empty, by bisection;
+* λ_cr,H: closed form (25) vs. the damping at which the eigenvalue-based Hopf
+  locus (:func:`~sloshrom.averaged.hopf.hopf_locus`) becomes empty, by bisection;
+* A_cr,SMR: closed form (45) vs. the smallest A at which (43) is solvable,
+  found numerically (:func:`~sloshrom.averaged.slow_invariant_manifold.a_smr_critical_numeric`).
+
+``python -m sloshrom.studies.thresholds`` prints them for the paper's parameter sets.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from ..averaged.hopf import hopf_locus, lambda_hopf_critical
+from ..model.params import Params
+from ..averaged.saddle_node import lambda_sn_critical, sn_locus
+from ..averaged.slow_invariant_manifold import a_smr_critical, a_smr_critical_numeric
+
+__all__ = ["PAPER_SETS", "lambda_where_empty", "lambda_sn_critical_numeric",
+           "lambda_hopf_critical_numeric", "report"]
+
+#: Parameter sets of the paper at which it quotes thresholds: Figs. 6/8 (k = 4/3,
+#: σ = 5, ε = 0.05, β = 5) and Fig. 13 (k = 4/3, σ = 0, ε = 0.05, β = 1, λ = 0.2,
+#: A = 0.3). λ and A of the Fig. 6/8 set do not enter λ_cr (λ is scanned).
+PAPER_SETS = {
+    "fig6_8": Params(eps=0.05, sigma=5.0, beta=5.0, k=4.0 / 3.0, lam=0.4, A=1.62),
+    "fig13": Params(eps=0.05, sigma=0.0, beta=1.0, k=4.0 / 3.0, lam=0.2, A=0.3),
+}
+
+
+def lambda_where_empty(locus: Callable[[Params], np.ndarray], p: Params, lam_lo: float = 1e-3,
+                       xtol: float = 1e-7) -> float:
+    """Bisection for the damping λ at which ``locus(p.replace(lam=λ))`` becomes empty.
+
+    Assumes the locus is non-empty at ``lam_lo`` and empty for all large λ
+    (true for both loci: damping removes the folds and the Hopf points).
+    """
+    if locus(p.replace(lam=lam_lo)).size == 0:
+        raise ValueError(f"lam = {lam_lo} is not allowed as the lower bracket: the locus is already empty there")
+    lo, hi = lam_lo, 1.0
+    while locus(p.replace(lam=hi)).size:
+        lo, hi = hi, 2.0 * hi
+    while hi - lo > xtol:
+        mid = 0.5 * (lo + hi)
+        if locus(p.replace(lam=mid)).size:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def lambda_sn_critical_numeric(p: Params) -> float:
+    """λ at which :func:`~sloshrom.averaged.saddle_node.sn_locus` becomes empty (numerical λ_cr,SN)."""
+    return lambda_where_empty(sn_locus, p)
+
+
+def lambda_hopf_critical_numeric(p: Params) -> float:
+    """λ at which :func:`~sloshrom.averaged.hopf.hopf_locus` becomes empty (numerical λ_cr,H)."""
+    return lambda_where_empty(hopf_locus, p)
+
+
+def report() -> str:
+    """A table of the three thresholds, closed form and numerical, with the paper's quoted value."""
+    a, b = PAPER_SETS["fig6_8"], PAPER_SETS["fig13"]
+    rows = [
+        ("lambda_cr,SN", "(17)", 0.577, lambda_sn_critical(a), lambda_sn_critical_numeric(a), "bisection on sn_locus"),
+        ("lambda_cr,H", "(25)", 0.268, lambda_hopf_critical(a), lambda_hopf_critical_numeric(a), "bisection on hopf_locus"),
+        ("A_cr,SMR", "(45)", 0.176, a_smr_critical(b), a_smr_critical_numeric(b), "min A solving (43)"),
+    ]
+    lines = [f"{'threshold':<14}{'eq.':<6}{'paper':>7}{'closed form':>14}{'numerical':>14}  numerical route"]
+    for name, eq, paper, closed, num, how in rows:
+        lines.append(f"{name:<14}{eq:<6}{paper:>7.3f}{closed:>14.6f}{num:>14.6f}  {how}")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    print(report())

@@ -1,0 +1,154 @@
+"""The sympy derivation (sloshrom.derivation), its comparison with the printed forms, and ERRATA.md.
+
+The verdicts themselves are enforced by ``compare.records`` (a verdict must follow from its
+checks); here: that every printed equation is covered, that the table's test references exist,
+that the comparison can fail, and the main findings by routes independent of the algebra
+(quadrature, the eigenvalue route, the numeric fixed points of the library).
+"""
+import ast
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.integrate import quad
+
+from sloshrom import fixed_points
+from sloshrom.derivation import printed as PR
+from sloshrom.derivation import symbols as S
+from sloshrom.derivation.algebra import Check, compare
+from sloshrom.derivation.cache import cache_key, cached_derivation
+from sloshrom.derivation.compare import HOLDS, VERDICTS, Record, records
+from sloshrom.derivation.effects import sim_thresholds
+from sloshrom.derivation.errata import parameter_sets, render
+from sloshrom.averaged.hopf import hopf_points
+from sloshrom.averaged.slow_flow import averaged_rhs_complex
+
+from conftest import FIG8, FIG13
+
+ROOT = Path(__file__).resolve().parents[2]
+CFG = {
+    "parameter_sets": {
+        "fig6_8": FIG8.as_dict(),
+        "fig8c": FIG8.replace(lam=0.1, A=1.4).as_dict(),
+        "fig13": FIG13.as_dict(),
+        "sn_negative_base": FIG8.replace(sigma=-1.0, beta=0.0, lam=0.1, A=0.1).as_dict(),
+    },
+    "softening_beta_bar": 2.0,
+    "fig05": {"k": 4 / 3, "sigma_min": -4.0, "sigma_max": 4.0, "beta_bar_min": 0.0, "beta_bar_max": 2.0, "n_grid": 21},
+}
+
+
+@pytest.fixture(scope="module")
+def D():
+    return cached_derivation()
+
+
+@pytest.fixture(scope="module")
+def recs(D):
+    return records(D, parameter_sets(CFG))
+
+
+def test_every_equation_has_a_consistent_verdict(recs):
+    assert all(r.verdict in VERDICTS and r.consistent() for r in recs)
+    names = [r.eq for r in recs]
+    assert len(names) == len(set(names))
+    # every printed equation (or prose claim) is judged by a record of the same number
+    for key in PR.PRINTED:
+        parts = {key, key[:-1] + "a)", key[:-1] + "b)"}    # (24) is judged as (24a) and (24b)
+        assert any(n in parts or n.startswith(key + " ") for n in names), key
+    # the 14 entries of the hand-started table are all folded in
+    assert {r.hand_entry for r in recs if r.hand_entry} == set(range(1, 15))
+
+
+def test_a_verdict_that_does_not_follow_from_its_checks_is_inconsistent():
+    bad = Check(False, "exact", sp.Integer(1))
+    assert not Record("(x)", "0", HOLDS, "", [("c", bad)]).consistent()
+    assert Record("(x)", "0", "misprint without effect", "", [("c", bad)]).consistent()
+
+
+def test_compare_can_fail():
+    x = S.lam
+    assert compare((x + 1) ** 2, x**2 + 2 * x + 1).equal
+    assert not compare((x + 1) ** 2, x**2 + 2 * x + 1 + S.eps**7).equal                # exact route
+    assert not compare(sp.sqrt(x**2 + 1), sp.sqrt(x**2 + 1) + sp.Rational(1, 10**20)).equal  # random points
+    assert not compare(sp.Abs(S.k), S.k).equal                                         # k < 0 is sampled
+
+
+def test_table_test_references_exist(recs):
+    defined = {}
+    for f in (ROOT / "tests").rglob("test_*.py"):
+        tree = ast.parse(f.read_text())
+        defined[f.relative_to(ROOT).as_posix()] = {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+    for r in recs:
+        for ref in r.tests:
+            path, name = ref.split("::")
+            assert name in defined.get(path, set()), f"{r.eq}: {ref} does not exist"
+
+
+def test_printed_eq10_averaged_over_a_period_is_eq11_with_k_reversed(D):
+    """Quadrature of the printed (10) over τ at frozen φ (independent of the E⁰ extraction)."""
+    f = sp.lambdify(S.PARAMS + (S.phi1, S.phi1c, S.phi2, S.phi2c, S.E),
+                    PR.PRINTED["(10)"].forms["phi2_value"], modules="numpy")
+    p = FIG8
+    rng = np.random.default_rng(11)
+    for _ in range(3):
+        p1, p2 = rng.normal(size=2) + 1j * rng.normal(size=2)
+        args = (p.eps, p.sigma, p.beta, p.k, p.lam, p.A, p1, np.conj(p1), p2, np.conj(p2))
+        re = quad(lambda t: f(*args, np.exp(1j * t)).real, 0, 2 * np.pi, epsabs=1e-13, limit=200)[0]
+        im = quad(lambda t: f(*args, np.exp(1j * t)).imag, 0, 2 * np.pi, epsabs=1e-13, limit=200)[0]
+        mean = (re + 1j * im) / (2 * np.pi)
+        assert abs(mean - averaged_rhs_complex(0, (p1, p2), p.replace(k=-p.k))[1]) < 1e-11
+        assert abs(mean - averaged_rhs_complex(0, (p1, p2), p)[1]) > 1e-3
+
+
+@pytest.mark.parametrize("lam", [0.05, 0.1, 0.2])
+def test_uniform_sim_folds_are_the_hopf_points(D, lam):
+    """The folds of the untruncated SIM are the Hopf points of (11): compared with the eigenvalue route."""
+    p = FIG8.replace(lam=lam)
+    folds, _ = sim_thresholds(D, p, "uniform")
+    _, N_hopf = hopf_points(p)
+    assert len(N_hopf) == 2 and np.allclose(sorted(folds), sorted(N_hopf), rtol=1e-7)
+
+
+@pytest.mark.parametrize("p", [FIG8, FIG8.replace(lam=0.1, A=1.4), FIG13])
+def test_uniform_slow_flow_fixed_points_are_those_of_eq11(D, p):
+    """Without the truncation of (28) the slow-flow fixed points are the periodic solutions of (11)."""
+    H = D["generic.fixed_points"].subs(D["uniform.values"])   # e^{−iθ}H(Φ) = 0
+    th = sp.Symbol("th", real=True)
+    Hn = sp.lambdify(S.PARAMS + (S.N, th), H.subs(sp.Symbol("e_theta"), sp.exp(sp.I * th)), modules="numpy")
+    for fp in fixed_points(p):
+        val = Hn(p.eps, p.sigma, p.beta, p.k, p.lam, p.A, fp.N, fp.theta)
+        assert abs(val) < 1e-10
+    # the paper's (truncated) slow flow misses them by O(eps*beta): not a fixed point there
+    Hp = D["generic.fixed_points"].subs({**D["uniform.values"], S.beta: 0, S.eps: 0})
+    if p.beta > 0:
+        worst = max(abs(complex(Hp.subs({S.N: fp.N, S.k: p.k, S.lam: p.lam, S.A: p.A, S.sigma: p.sigma,
+                                         sp.Symbol("e_theta"): sp.exp(sp.I * fp.theta)}).evalf()))
+                    for fp in fixed_points(p))
+        assert worst > 1e-4
+
+
+def test_paper_order_thresholds_are_the_library_ones(D):
+    """(32) and (45) as derived equal the library's sim_folds / a_smr_critical at the Fig. 13 set."""
+    from sloshrom.averaged.slow_invariant_manifold import a_smr_critical, sim_folds
+    folds, As = sim_thresholds(D, FIG13, "paper")
+    assert np.allclose(folds, sim_folds(FIG13.lam, FIG13.k), rtol=1e-12)
+    assert math.isclose(min(As), a_smr_critical(FIG13), rel_tol=1e-12)
+
+
+def test_cache_key_depends_on_the_derivation_and_is_stable(monkeypatch):
+    k1 = cache_key()
+    assert k1 == cache_key() and len(k1) == 20
+    monkeypatch.setattr(sp, "__version__", sp.__version__ + "-other")
+    assert cache_key() != k1
+
+
+@pytest.mark.slow
+def test_errata_is_deterministic_and_lists_every_record(recs):
+    a, b = render(CFG), render(CFG)
+    assert a == b
+    for r in recs:
+        assert f"### {r.eq}\n" in a
+    assert "misprint that changes a result" in a and "GENERATED" in a

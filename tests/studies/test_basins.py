@@ -1,0 +1,33 @@
+"""Basins of attraction on a plane of initial states."""
+import numpy as np
+import pytest
+
+from sloshrom import ParameterError
+from sloshrom.studies.basins import BasinSpec, basin_shares, compute_basins, initial_state_plane
+from sloshrom.full.regimes import RegimeHorizon
+
+from conftest import FIG8
+
+
+def test_plane_layout():
+    s = BasinSpec("t", FIG8, ("u0", "du0"), (-1, 1), (-2, 2), 3, fixed=(0.0, 0.1, 0.0, 0.2))
+    x, y, Y0 = initial_state_plane(s)
+    assert Y0.shape == (9, 4) and np.allclose(Y0[:, 1], 0.1) and np.allclose(Y0[:, 3], 0.2)
+    assert np.allclose(Y0[:, 0], x) and np.allclose(Y0[:, 2], y) and x[1] == 0.0 and y[3] == 0.0
+    with pytest.raises(ParameterError, match="axes"):
+        BasinSpec("t", FIG8, ("u0", "u0"), (-1, 1), (-1, 1), 3)
+
+
+@pytest.mark.slow
+def test_fig11_has_two_periodic_attractors_with_the_paper_initial_states_in_different_basins():
+    """Fig. 11: (0, 0, 0, 0) and (0, 0, 0.5, 0) reach different periodic responses; both basins are
+    substantial. The grid (u0, du0) in {-0.5, 0, 0.5}^2 contains both initial states."""
+    s = BasinSpec("fig11", FIG8.replace(lam=0.4, A=1.62), ("u0", "du0"), (-0.5, 0.5), (-0.5, 0.5), 3,
+                  horizon=RegimeHorizon(300, 300, 1e-9, 1))
+    df = compute_basins(s)
+    shares = basin_shares(df)
+    assert len(shares) == 2 and all(a.startswith("periodic N=") for a in shares.attractor)
+    rest = df[(df.u0 == 0) & (df.du0 == 0)].attractor.item()
+    kicked = df[(df.u0 == 0) & (df.du0 == 0.5)].attractor.item()
+    assert rest != kicked
+    assert shares.share.sum() == pytest.approx(1.0)

@@ -1,0 +1,101 @@
+"""Regime maps: grid, tiling, initial states, the analytic prediction and the agreement scores."""
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from sloshrom import ParameterError, a_smr_critical, fixed_points, sn_locus
+from sloshrom.studies.regime_maps import (LAMBDA_SMR_MAX, MapSpec, agreement_scores, analytic_boundaries,
+                                  analytic_prediction, compute_tile, initial_conditions, summarize_points,
+                                  tile_columns)
+from sloshrom.full.regimes import RegimeHorizon
+
+from conftest import FIG8, FIG13
+
+
+def small_spec(**kw):
+    base = dict(name="t", base=FIG13, lam_min=0.1, lam_max=0.5, n_lam=3, A_min=0.1, A_max=0.6, n_A=3,
+                horizon=RegimeHorizon(150, 150, 1e-9, 0))
+    base.update(kw)
+    return MapSpec(**base)
+
+
+def test_tiles_partition_the_columns():
+    spec = small_spec(n_lam=11)
+    cols = [tile_columns(spec, t, 4) for t in range(4)]
+    allc = np.concatenate(cols)
+    assert sorted(allc.tolist()) == list(range(11)) and len(set(allc.tolist())) == 11
+    with pytest.raises(ParameterError, match="tile"):
+        tile_columns(spec, 4, 4)
+
+
+def test_initial_states_are_seeded_per_point_and_include_fixed_points():
+    spec = small_spec()
+    p = FIG8.replace(lam=0.4, A=1.62)  # three fixed points, two stable (Fig. 11)
+    a = initial_conditions(spec, p, 2, 5)
+    b = initial_conditions(spec, p, 2, 5)
+    kinds = [k for k, _ in a]
+    assert kinds[:3] == ["rest", "random", "random"]
+    assert [k for k in kinds if k.startswith("fp")] == ["fp0", "fp1", "fp2"]
+    assert [k for k in kinds if k.startswith("orbit")] == ["orbit0", "orbit2"]  # the stable ones
+    assert all(np.array_equal(x, y) for (_, x), (_, y) in zip(a, b))
+    c = initial_conditions(spec, p, 2, 6)
+    assert not np.array_equal(a[1][1], c[1][1])  # another point, other random states
+    assert np.all(np.abs(a[1][1]) <= 1.0)
+
+
+@pytest.mark.parametrize("p, expected", [
+    (FIG8.replace(lam=0.4, A=1.62), "2P"),    # Fig. 11: between the saddle-nodes
+    (FIG8.replace(lam=0.6, A=1.0), "1P"),     # Fig. 10
+    (FIG8.replace(lam=0.1, A=1.4), "1P+M"),   # Fig. 12: lower branch past its Hopf point
+    (FIG13, "M"),                             # Fig. 13: the only fixed point is unstable
+])
+def test_analytic_prediction(p, expected):
+    assert analytic_prediction(p)["predicted"] == expected
+
+
+def test_smr_threshold_in_prediction():
+    pr = analytic_prediction(FIG13)
+    assert pr["a_smr"] == pytest.approx(a_smr_critical(FIG13)) and pr["smr_possible"]
+    assert math.isnan(analytic_prediction(FIG13.replace(lam=0.6))["a_smr"])  # lam > 1/sqrt(3)
+    assert LAMBDA_SMR_MAX == pytest.approx(1 / np.sqrt(3))
+
+
+def test_summary_counts_distinct_periodic_responses():
+    rows = []
+    for ic, (reg, z) in enumerate([("periodic", 0.4 + 0.1j), ("periodic", 0.41 + 0.1j), ("periodic", 1.1 - 0.2j),
+                                   ("smr", 0.0)]):
+        rows.append({"i": 0, "j": 0, "lam": 0.2, "A": 0.3, "n_fixed": 3, "n_stable": 2,
+                     "n_oscillatory_unstable": 0, "predicted": "2P", "a_smr": 0.17, "smr_possible": True,
+                     "n_orbits": 3, "n_stable_orbits": 2, "floquet_predicted": "2P", "max_multiplier": 1.2,
+                     "regime": reg, "phi2_re": np.real(z), "phi2_im": np.imag(z), "settled": True,
+                     "periods_total": 100})
+    pts = summarize_points(pd.DataFrame(rows), state_tol=0.05)
+    assert pts.loc[0, "n_periodic_found"] == 2 and pts.loc[0, "found"] == "2P+M"
+    assert not pts.loc[0, "agree"] and pts.loc[0, "smr_found"]
+    s = agreement_scores(pts)
+    assert s["agreement"] == {"score": 0.0, "count": 0, "of": 1}
+    assert s["bistability_found"]["score"] == 1.0 and s["smr_necessary"]["score"] == 1.0
+
+
+def test_boundaries_are_the_loci_of_11():
+    spec = small_spec(base=FIG8, lam_min=0.1, lam_max=0.6, A_max=2.5)
+    b = analytic_boundaries(spec, n=3)
+    got = b[(b.curve == "SN") & (b.lam == 0.35)]["A"].to_numpy()
+    assert np.allclose(got, sn_locus(FIG8.replace(lam=0.35)))
+    assert set(b.curve) <= {"SN", "Hopf", "A_SMR"}
+
+
+@pytest.mark.slow
+def test_small_map_end_to_end():
+    """3 x 3 points of the SMR set: every point gets rest + 2 random + fixed-point initial states,
+    and inside the Hopf interval of (11) (lam = 0.3, A = 0.6: no stable fixed point) the map
+    finds a modulated response only, as predicted."""
+    spec = small_spec()
+    tr = compute_tile(spec, 0, 1)
+    pts = summarize_points(tr, spec.state_tol)
+    assert len(pts) == 9 and set(tr.groupby(["i", "j"]).size()) >= {4}
+    mid = pts[(pts.i == 1) & (pts.j == 2)].iloc[0]  # lam = 0.3, A = 0.6
+    assert mid.predicted == "M" and mid.found == "M"
+    assert fixed_points(FIG13.replace(lam=0.3, A=0.6))[0].stable is False
