@@ -51,3 +51,19 @@ def test_sigma_one_and_k_zero_are_valid_model_parameters():
     # (5), (8), (11) are fine at sigma = 1 and k = 0; only particular formulas break
     Params(**{**GOOD, "sigma": 1.0})
     Params(**{**GOOD, "k": 0.0})
+
+
+def test_from_mapping_reads_the_six_parameters_and_ignores_other_keys():
+    section = {"eps": 0.05, "sigma": 5.0, "beta": 5.0, "k": 4 / 3, "lam": 0.1, "A": 1.4, "periods": 1000}
+    p = Params.from_mapping(section)
+    assert p == Params(eps=0.05, sigma=5.0, beta=5.0, k=4 / 3, lam=0.1, A=1.4)
+    assert Params.from_mapping(section, lam=0.4).lam == 0.4
+
+
+def test_from_mapping_names_missing_and_unknown_keys():
+    with pytest.raises(ParameterError, match="lam, A"):
+        Params.from_mapping({"eps": 0.05, "sigma": 5.0, "beta": 5.0, "k": 1.0})
+    with pytest.raises(ParameterError, match="gamma"):
+        Params.from_mapping({"eps": 0.05, "sigma": 5.0, "beta": 5.0, "k": 1.0, "lam": 0.1, "A": 1.0}, gamma=2.0)
+    with pytest.raises(ParameterError, match="eps"):
+        Params.from_mapping({"eps": 2.0, "sigma": 5.0, "beta": 5.0, "k": 1.0, "lam": 0.1, "A": 1.0})

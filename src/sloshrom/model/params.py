@@ -19,7 +19,10 @@ import math
 from dataclasses import dataclass
 from numbers import Real
 
-__all__ = ["Params", "ParameterError", "require"]
+__all__ = ["Params", "ParameterError", "require", "PARAMETER_NAMES"]
+
+#: the parameters of eq. (6), in the order of :class:`Params`
+PARAMETER_NAMES = ("eps", "sigma", "beta", "k", "lam", "A")
 
 
 class ParameterError(ValueError):
@@ -120,6 +123,22 @@ class Params:
     def eta(self) -> float:
         """η = (1 + εσ)/(1 + ε) + β(1 + ε), defined below eq. (8)."""
         return (1.0 + self.eps * self.sigma) / (1.0 + self.eps) + self.beta * (1.0 + self.eps)
+
+    @classmethod
+    def from_mapping(cls, mapping, **overrides) -> "Params":
+        """The parameters (ε, σ, β, k, λ, A) read from a mapping with the keys ``eps, sigma, beta, k,
+        lam, A`` (a config section or parameter set; other keys are ignored), with ``overrides``
+        replacing or supplying values. A missing key is a :class:`ParameterError` naming it."""
+        values = {**{n: mapping[n] for n in PARAMETER_NAMES if n in mapping}, **overrides}
+        missing = [n for n in PARAMETER_NAMES if n not in values]
+        if missing:
+            raise _fail(", ".join(missing), None, f"a value for each of {', '.join(PARAMETER_NAMES)}", "eq. (6)",
+                        f"the mapping gives only {sorted(values)}")
+        unknown = sorted(set(overrides) - set(PARAMETER_NAMES))
+        if unknown:
+            raise _fail(", ".join(unknown), [overrides[n] for n in unknown], f"one of {', '.join(PARAMETER_NAMES)}",
+                        "eq. (6)", "not a parameter of the model")
+        return cls(**{n: values[n] for n in PARAMETER_NAMES})
 
     def replace(self, **changes) -> "Params":
         """A copy with some values changed, validated again."""
