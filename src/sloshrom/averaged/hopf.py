@@ -24,7 +24,7 @@ import numpy as np
 from .branch_scan import branch_roots, n_max
 from ..model.params import Params, require
 from .fixed_points import branch_F, branch_phi2
-from .stability import _gammas, eigenvalues
+from .stability import characteristic_coefficients, eigenvalues, paper_characteristic_coefficients
 
 __all__ = [
     "hopf_condition",
@@ -42,7 +42,8 @@ def hopf_condition(p: Params, N, printed: bool = False):
 
     ``printed=True`` uses Appendix C as printed (misprinted γ₂).
     """
-    g1, g2, g3, g4 = _gammas(p, N, printed=printed)
+    gammas = paper_characteristic_coefficients if printed else characteristic_coefficients
+    g1, g2, g3, g4 = gammas(p, N)
     return g3 * g3 - g1 * g2 * g3 + g4 * g1 * g1
 
 
