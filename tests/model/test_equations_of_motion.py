@@ -4,8 +4,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from sloshrom import Params
-from sloshrom.model.equations_of_motion import (Xw_to_uv, rhs_uv, rhs_Xw, state_uv_to_Xw, state_Xw_to_uv,
-                                          uv_to_Xw)
+from sloshrom.model.equations_of_motion import (Xw_to_uv, acceleration_uv, rhs_uv, rhs_Xw, state_uv_to_Xw,
+                                                state_Xw_to_uv, tangent_acceleration_uv, uv_to_Xw)
 
 rng = np.random.default_rng(20261212)
 P = [Params(eps=0.05, sigma=5, beta=5, k=4 / 3, lam=0.4, A=1.62),
@@ -54,3 +54,23 @@ def test_energy_balance_of_unforced_undamped_system():
     sol = solve_ivp(rhs_uv, (0, 200), [0.3, -0.4, 0.1, 0.8], args=(p,), method="DOP853", rtol=1e-12, atol=1e-12)
     E = np.array([energy(y) for y in sol.y.T])
     assert np.max(np.abs(E - E[0])) < 1e-9 * E[0]
+
+
+@pytest.mark.parametrize("p", P)
+def test_rhs_uv_is_velocity_and_acceleration_of_eq5(p):
+    for _ in range(20):
+        t, y = rng.uniform(0, 10), rng.normal(size=4)
+        ddu, ddv = acceleration_uv(p.eps * p.A * np.cos(t), *y, p.eps, p.sigma, p.beta, p.k, p.lam)
+        assert np.array_equal(rhs_uv(t, y, p), [y[2], y[3], ddu, ddv])
+
+
+@pytest.mark.parametrize("p", P)
+def test_variational_equation_is_the_jacobian_of_eq5(p):
+    # the tangent accelerations are linear in the perturbation d: central differences are exact up
+    # to O(dh^2) from the cubic term and round-off
+    dh, args = 1e-6, (p.eps, p.sigma, p.beta, p.k, p.lam)
+    for _ in range(20):
+        y, d = rng.normal(size=(2, 4))
+        fd = (np.array(acceleration_uv(0.3, *(y + dh * d), *args))
+              - np.array(acceleration_uv(0.3, *(y - dh * d), *args))) / (2 * dh)
+        assert np.allclose(tangent_acceleration_uv(y[0] - y[1], *d, *args), fd, rtol=1e-8, atol=1e-8)

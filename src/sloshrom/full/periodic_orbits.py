@@ -5,11 +5,12 @@ stability (eigenvalues of (22)). This module computes the same objects for the f
 no averaging: a 2π-periodic orbit of (5) is a fixed point of the stroboscopic (period) map
 y ↦ Φ(y), found by Newton's method on Φ(y) − y with the monodromy matrix M = ∂Φ/∂y from the
 variational equation of (5), both integrated with the same RK4 steps as the simulations
-(:mod:`sloshrom.full.simulation`). The Floquet multipliers μ are the eigenvalues of M, and the
-Floquet exponents ν = log(μ)/(2π) are what the eigenvalues of (22) approximate (the rotation
-e^{iτ} of (9) is 2π-periodic, so no frequency shift enters). A periodic response is stable when
-every |μ| < 1; it loses stability through μ = +1 (a fold, the saddle-node of 3.1.1) or through a
-complex pair crossing |μ| = 1 (Neimark–Sacker, the Hopf bifurcation of (11), 3.2.1).
+(:func:`sloshrom.full.kernels.rk4_step`, :func:`~sloshrom.full.kernels.rk4_tangent_step`). The
+Floquet multipliers μ are the eigenvalues of M, and the Floquet exponents ν = log(μ)/(2π) are what
+the eigenvalues of (22) approximate (the rotation e^{iτ} of (9) is 2π-periodic, so no frequency
+shift enters). A periodic response is stable when every |μ| < 1; it loses stability through
+μ = +1 (a fold, the saddle-node of 3.1.1) or through a complex pair crossing |μ| = 1
+(Neimark–Sacker, the Hopf bifurcation of (11), 3.2.1).
 
 Two routes: Newton started on each fixed point of (11), mapped to (5) by (9) and (7) (where the full
 model has no orbit near that fixed point, Newton fails or lands on another orbit, and that is
@@ -22,54 +23,37 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 
 from ..model.params import Params, require
 from ..averaged.fixed_points import fixed_points
-from .simulation import SolverOptions, _acc, _tangent_acc, state_from_amplitudes
+from .kernels import jit, rk4_step, rk4_tangent_step
+from .simulation import SolverOptions, state_from_amplitudes
 
 __all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
            "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping"]
 
 
-@numba.njit(cache=True)
+@jit()
 def _period_map(y0, spp, eps, sigma, beta, k, lam, A, y, M):
-    # RK4 over one forcing period for the state and the 4 columns of the monodromy matrix
+    # RK4 over one forcing period (tau: 0 -> 2 pi) for the state of (5) and, along the same steps, the
+    # 4 columns of the monodromy matrix by the variational equation of (5) (M starts at the identity)
     h = 2.0 * np.pi / spp
     u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
     for c in range(4):
         for r in range(4):
             M[r, c] = 1.0 if r == c else 0.0
     for s in range(spp):
+        # the step's forcing from its index (no accumulated t), as period_map always has
         t = s * h
         f0 = eps * A * np.cos(t)
         fh = eps * A * np.cos(t + 0.5 * h)
         f1 = eps * A * np.cos(t + h)
-        k1u, k1v = _acc(f0, u, v, du, dv, eps, sigma, beta, k, lam)
-        u2, v2, du2, dv2 = u + 0.5 * h * du, v + 0.5 * h * dv, du + 0.5 * h * k1u, dv + 0.5 * h * k1v
-        k2u, k2v = _acc(fh, u2, v2, du2, dv2, eps, sigma, beta, k, lam)
-        u3, v3, du3, dv3 = u + 0.5 * h * du2, v + 0.5 * h * dv2, du + 0.5 * h * k2u, dv + 0.5 * h * k2v
-        k3u, k3v = _acc(fh, u3, v3, du3, dv3, eps, sigma, beta, k, lam)
-        u4, v4, du4, dv4 = u + h * du3, v + h * dv3, du + h * k3u, dv + h * k3v
-        k4u, k4v = _acc(f1, u4, v4, du4, dv4, eps, sigma, beta, k, lam)
+        u1, v1, du1, dv1, r1, r2, r3, r4 = rk4_step(f0, fh, f1, h, u, v, du, dv, eps, sigma, beta, k, lam)
         for c in range(4):
-            a, b, da, db = M[0, c], M[1, c], M[2, c], M[3, c]
-            j1a, j1b = _tangent_acc(u - v, a, b, da, db, eps, sigma, beta, k, lam)
-            a2, b2, da2, db2 = a + 0.5 * h * da, b + 0.5 * h * db, da + 0.5 * h * j1a, db + 0.5 * h * j1b
-            j2a, j2b = _tangent_acc(u2 - v2, a2, b2, da2, db2, eps, sigma, beta, k, lam)
-            a3, b3, da3, db3 = a + 0.5 * h * da2, b + 0.5 * h * db2, da + 0.5 * h * j2a, db + 0.5 * h * j2b
-            j3a, j3b = _tangent_acc(u3 - v3, a3, b3, da3, db3, eps, sigma, beta, k, lam)
-            a4, b4, da4, db4 = a + h * da3, b + h * db3, da + h * j3a, db + h * j3b
-            j4a, j4b = _tangent_acc(u4 - v4, a4, b4, da4, db4, eps, sigma, beta, k, lam)
-            M[0, c] = a + h / 6.0 * (da + 2.0 * da2 + 2.0 * da3 + da4)
-            M[1, c] = b + h / 6.0 * (db + 2.0 * db2 + 2.0 * db3 + db4)
-            M[2, c] = da + h / 6.0 * (j1a + 2.0 * j2a + 2.0 * j3a + j4a)
-            M[3, c] = db + h / 6.0 * (j1b + 2.0 * j2b + 2.0 * j3b + j4b)
-        u += h / 6.0 * (du + 2.0 * du2 + 2.0 * du3 + du4)
-        v += h / 6.0 * (dv + 2.0 * dv2 + 2.0 * dv3 + dv4)
-        du += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
-        dv += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+            M[0, c], M[1, c], M[2, c], M[3, c] = rk4_tangent_step(r1, r2, r3, r4, h, M[0, c], M[1, c], M[2, c],
+                                                                  M[3, c], eps, sigma, beta, k, lam)
+        u, v, du, dv = u1, v1, du1, dv1
     y[0], y[1], y[2], y[3] = u, v, du, dv
 
 
@@ -246,6 +230,19 @@ class FullBranch:
                 t = c[i] / (c[i] - c[i + 1])
                 out.append(self.A[i] + t * (self.A[i + 1] - self.A[i]))
         return np.array(out)
+
+    def first_neimark_sacker_frequency(self) -> tuple[float, float]:
+        """(A, f) at the first Neimark–Sacker crossing along the branch (continuation order): A of the
+        last orbit before the crossing, and the frequency f = |arg μ|/(2π) (cycles per forcing period)
+        of its critical Floquet pair, the complex multiplier μ closest to the unit circle — the full
+        model's counterpart of the Hopf frequency (24). ValueError if the branch has no such crossing."""
+        c = np.array([_complex_abs_max(m) for m in self.multipliers]) - 1.0
+        i = next((j for j in range(len(c) - 1) if np.isfinite(c[j] * c[j + 1]) and c[j] * c[j + 1] < 0), None)
+        if i is None:
+            raise ValueError("the branch has no Neimark-Sacker point: no complex pair of multipliers crosses |mu| = 1")
+        mu = self.multipliers[i]
+        crit_mu = mu[np.argmin(np.where(np.abs(mu.imag) > 1e-12, np.abs(np.abs(mu) - 1.0), np.inf))]
+        return float(self.A[i]), abs(float(np.angle(crit_mu))) / (2 * np.pi)
 
 
 def _residual(p: Params, z: np.ndarray, options):

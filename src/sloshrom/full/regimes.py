@@ -42,7 +42,8 @@ import numba
 import numpy as np
 
 from ..model.params import Params, require
-from .simulation import ESCAPE, INFO_FIELDS, SolverOptions, _envelope_run
+from .kernels import jit
+from .simulation import ESCAPE, INFO_FIELDS, SolverOptions, envelope_run
 
 __all__ = [
     "REGIMES",
@@ -66,7 +67,7 @@ STAT_FIELDS = ("mean", "min", "max", "depth", "depth_first", "depth_second", "cy
                "period_cv", "peak_cv", "slope_ratio")
 
 
-@numba.njit(cache=True)
+@jit()
 def _parabolic_peak(x, i):
     # vertex of the parabola through x[i-1], x[i], x[i+1] (a sampled maximum is biased low)
     if i <= 0 or i >= x.size - 1:
@@ -79,7 +80,7 @@ def _parabolic_peak(x, i):
     return b - 0.25 * (a - c) * d
 
 
-@numba.njit(cache=True)
+@jit()
 def _envelope_stats(x, samples_per_period, out):
     m = x.size
     lo = np.inf
@@ -257,7 +258,7 @@ class RegimeHorizon:
         return cls(**dict(d))
 
 
-@numba.njit(cache=True)
+@jit()
 def _window_stats(rec, n, n_transient, out):
     # statistics of the window after the transient; a run that converged earlier is summarized
     # by its last 20 periods (a constant envelope: depth ~ 0)
@@ -269,12 +270,12 @@ def _window_stats(rec, n, n_transient, out):
         out[:] = np.nan
 
 
-@numba.njit(cache=True, parallel=True)
+@jit(parallel=True)
 def _statistics_many(Y0, P, spp, n_periods, n_transient, tol, info, stats):
     for j in numba.prange(Y0.shape[0]):
         rec = np.empty(2 * n_periods)
-        _envelope_run(Y0[j], spp, n_periods, n_transient, P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4], P[j, 5],
-                      tol, rec, info[j])
+        envelope_run(Y0[j], spp, n_periods, n_transient, P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4], P[j, 5],
+                     tol, rec, info[j])
         _window_stats(rec, int(info[j, 0]), n_transient, stats[j])
 
 
@@ -310,12 +311,12 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     """
     import pandas as pd
 
-    from .simulation import _check_y0
+    from .simulation import check_initial_state
 
     horizon = horizon or RegimeHorizon()
     options = options or SolverOptions()
     t = thresholds or RegimeThresholds()
-    Y0 = np.ascontiguousarray(_check_y0(Y0).reshape(-1, 4))
+    Y0 = np.ascontiguousarray(check_initial_state(Y0).reshape(-1, 4))
     P = np.ascontiguousarray(np.asarray(P, dtype=float).reshape(-1, 6))
     require(P.shape[0] == Y0.shape[0], "P", P.shape, f"({Y0.shape[0]}, 6): one row per initial state",
             "regime_statistics_many")
@@ -362,20 +363,20 @@ def regime_statistics(p: Params, y0, horizon: RegimeHorizon | None = None, optio
     """One trajectory of (5) from ``y0``: (its row of :func:`regime_statistics_many` as a dict,
     the envelope record). The record holds the half-period means of N = |φ₂| (9), two per forcing
     period, from τ = 0 to the end of the last pass."""
-    from .simulation import _check_y0
+    from .simulation import check_initial_state
 
     horizon = horizon or RegimeHorizon()
     options = options or SolverOptions()
     t = thresholds or RegimeThresholds()
-    y = _check_y0(y0).astype(float)
+    y = check_initial_state(y0).astype(float)
     records = []
     total = 0
     info = np.empty(len(INFO_FIELDS))
     stats = np.empty(len(STAT_FIELDS))
     for k in range(horizon.extensions + 1):
         rec = np.empty(2 * horizon.periods)
-        _envelope_run(y, options.steps_per_period, horizon.periods, horizon.transient, p.eps, p.sigma, p.beta,
-                      p.k, p.lam, p.A, horizon.tol, rec, info)
+        envelope_run(y, options.steps_per_period, horizon.periods, horizon.transient, p.eps, p.sigma, p.beta,
+                     p.k, p.lam, p.A, horizon.tol, rec, info)
         n = int(info[0])
         _window_stats(rec, n, horizon.transient, stats)
         records.append(rec[:2 * n])

@@ -1,8 +1,8 @@
 """Time integration of the full equations of motion (5) (equivalently (8)).
 
 A fixed-step classical Runge–Kutta method (RK4), compiled with numba, advances
-(5) in (u, v, u̇, v̇); many trajectories are integrated in parallel on all
-cores by :func:`simulate_many`. Results expose (u, v) and (X, w) of (7) and the
+(5) in (u, v, u̇, v̇) with the step of :mod:`sloshrom.full.kernels`; many trajectories
+are integrated in parallel on all cores by :func:`simulate_many`. Results expose (u, v) and (X, w) of (7) and the
 slow envelopes |φ₁|, |φ₂| of (9).
 
 All solver settings live in :class:`SolverOptions`.
@@ -16,8 +16,10 @@ import numba
 import numpy as np
 
 from ..model.params import Params, require
+from .kernels import jit, rk4_step, rk4_tangent_step
 
-__all__ = ["SolverOptions", "SimulationResult", "simulate", "simulate_many", "state_from_amplitudes"]
+__all__ = ["SolverOptions", "SimulationResult", "simulate", "simulate_many", "state_from_amplitudes",
+           "check_initial_state", "envelope_run", "INFO_FIELDS", "ESCAPE"]
 
 TWO_PI = 2.0 * np.pi
 
@@ -49,38 +51,24 @@ class SolverOptions:
                 "output sampling of the RK4 solution")
 
 
-@numba.njit(cache=True, inline="always")
-def _f(t, u, v, du, dv, eps, sigma, beta, k, lam, A):
-    # eq. (5); x*x*x rather than x**3 (faster in compiled code too)
-    r = u - v
-    r3 = r * r * r
-    ddu = eps * A * np.cos(t) - (1.0 + eps * sigma) * u - eps * eps * beta * r - eps * lam * (du - dv) - eps * k * r3
-    ddv = eps * beta * r + lam * (du - dv) + k * r3
-    return du, dv, ddu, ddv
-
-
-@numba.njit(cache=True)
+@jit()
 def _rk4(y0, t0, h, nsamples, stride, eps, sigma, beta, k, lam, A, out):
+    # (5) from tau = t0 with `stride` RK4 steps between stored samples; tau accumulates t += h and the
+    # forcing is evaluated as cos at each stage time, as simulate() always has (bit-for-bit results)
     u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
     out[0, 0], out[0, 1], out[0, 2], out[0, 3] = u, v, du, dv
     t = t0
     for i in range(1, nsamples):
         for _ in range(stride):
-            k1 = _f(t, u, v, du, dv, eps, sigma, beta, k, lam, A)
-            k2 = _f(t + 0.5 * h, u + 0.5 * h * k1[0], v + 0.5 * h * k1[1], du + 0.5 * h * k1[2], dv + 0.5 * h * k1[3],
-                    eps, sigma, beta, k, lam, A)
-            k3 = _f(t + 0.5 * h, u + 0.5 * h * k2[0], v + 0.5 * h * k2[1], du + 0.5 * h * k2[2], dv + 0.5 * h * k2[3],
-                    eps, sigma, beta, k, lam, A)
-            k4 = _f(t + h, u + h * k3[0], v + h * k3[1], du + h * k3[2], dv + h * k3[3], eps, sigma, beta, k, lam, A)
-            u += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
-            v += h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
-            du += h / 6.0 * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
-            dv += h / 6.0 * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3])
+            f0 = eps * A * np.cos(t)
+            fh = eps * A * np.cos(t + 0.5 * h)
+            f1 = eps * A * np.cos(t + h)
+            u, v, du, dv, _r1, _r2, _r3, _r4 = rk4_step(f0, fh, f1, h, u, v, du, dv, eps, sigma, beta, k, lam)
             t += h
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = u, v, du, dv
 
 
-@numba.njit(cache=True, parallel=True)
+@jit(parallel=True)
 def _rk4_many(Y0, t0, h, nsamples, stride, P, out):
     for j in numba.prange(Y0.shape[0]):
         _rk4(Y0[j], t0, h, nsamples, stride, P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4], P[j, 5], out[j])
@@ -136,7 +124,9 @@ def _grid(periods: float, options: SolverOptions):
     return TWO_PI / options.steps_per_period, stride, nsamples
 
 
-def _check_y0(y0) -> np.ndarray:
+def check_initial_state(y0) -> np.ndarray:
+    """``y0`` as a float array whose last axis is a finite state (u0, v0, u̇0, v̇0) of (5);
+    raises :class:`~sloshrom.model.params.ParameterError` otherwise."""
     y0 = np.asarray(y0, dtype=float)
     require(y0.shape[-1:] == (4,) and np.all(np.isfinite(y0)), "y0", y0.tolist(),
             "finite (u0, v0, du0, dv0)", "initial conditions of eq. (5)")
@@ -156,7 +146,7 @@ def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None
     options : SolverOptions, optional
     """
     options = options or SolverOptions()
-    y0 = _check_y0(y0)
+    y0 = check_initial_state(y0)
     h, stride, n = _grid(periods, options)
     out = np.empty((n, 4))
     _rk4(y0, float(tau0), h, n, stride, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, out)
@@ -191,7 +181,7 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
         (u, v, du, dv) at τ = 2π·i/samples_per_period.
     """
     options = options or SolverOptions()
-    Y0 = np.ascontiguousarray(_check_y0(Y0).reshape(-1, 4))
+    Y0 = np.ascontiguousarray(check_initial_state(Y0).reshape(-1, 4))
     plist = [params] * len(Y0) if isinstance(params, Params) else list(params)
     require(len(plist) == len(Y0), "params", len(plist), f"one Params or {len(Y0)} of them", "simulate_many")
     P = np.array([[q.eps, q.sigma, q.beta, q.k, q.lam, q.A] for q in plist], dtype=float)
@@ -205,7 +195,7 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
 # Envelope-record kernel: what the regime maps need, without storing whole trajectories.
 # --------------------------------------------------------------------------------------------
 
-#: Layout of the ``info`` vector written by :func:`_envelope_run` (one row per trajectory).
+#: Layout of the ``info`` vector written by :func:`envelope_run` (one row per trajectory).
 INFO_FIELDS = ("periods_run", "converged", "lle", "u", "v", "du", "dv")
 
 #: A run stops when max(|u|, |v|, |u'|, |v'|) exceeds this: an unbounded response (escape over the
@@ -213,38 +203,20 @@ INFO_FIELDS = ("periods_run", "converged", "lle", "u", "v", "du", "dv")
 ESCAPE = 1e6
 
 
-@numba.njit(cache=True, inline="always")
-def _acc(f, u, v, du, dv, eps, sigma, beta, k, lam):
-    # (5) with the forcing value f = eps*A*cos(t) precomputed: the step times are a fixed
-    # periodic grid, so cos comes from a table (no libm call, no drift of t).
-    r = u - v
-    r3 = r * r * r
-    ddu = f - (1.0 + eps * sigma) * u - eps * eps * beta * r - eps * lam * (du - dv) - eps * k * r3
-    ddv = eps * beta * r + lam * (du - dv) + k * r3
-    return ddu, ddv
-
-
-@numba.njit(cache=True, inline="always")
-def _tangent_acc(r, a, b, da, db, eps, sigma, beta, k, lam):
-    # variational equation of (5) about a state with u - v = r, for the perturbation (a, b, da, db)
-    q = a - b
-    dq = da - db
-    c3 = 3.0 * k * r * r
-    dda = -(1.0 + eps * sigma) * a - eps * eps * beta * q - eps * lam * dq - eps * c3 * q
-    ddb = eps * beta * q + lam * dq + c3 * q
-    return dda, ddb
-
-
-@numba.njit(cache=True)
-def _envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, tol, rec, info):
-    """RK4 on (5) from τ = 0 with h = 2π/spp; per half period the mean of N = |φ₂| (9) over the
-    step nodes goes to rec[2n], rec[2n+1]. Stops at the first period end n ≥ 1 where the
+@jit()
+def envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, tol, rec, info):
+    """RK4 (:func:`~sloshrom.full.kernels.rk4_step`) on (5) from τ = 0 with h = 2π/spp; per half
+    period the mean of N = |φ₂| (9) over the step nodes goes to rec[2n], rec[2n+1]. Stops at the first period end n ≥ 1 where the
     stroboscopic state moved by less than tol·(1 + |y|∞) (a T-periodic response reached), or
     where the state left the bounded region (|y|∞ > ESCAPE or not finite).
-    From period n_transient on, a tangent vector is carried along (renormalized each period)
-    for the largest Lyapunov exponent. Returns nothing; fills info (INFO_FIELDS)."""
+    From period n_transient on, a tangent vector (a, b, ȧ, ḃ), started at (1, 0, 0, 0), is carried
+    along by the variational equation of (5) (:func:`~sloshrom.full.kernels.rk4_tangent_step`) and
+    renormalized each period; the largest Lyapunov exponent is the mean log growth per unit τ.
+    Returns nothing; fills info (INFO_FIELDS)."""
     h = 2.0 * np.pi / spp
     half = spp // 2
+    # forcing eps*A*cos at the step nodes and midpoints: the step times are a fixed periodic grid, so
+    # cos comes from a table (no libm call per stage, no drift of an accumulated t)
     ftab = np.empty(2 * spp + 1)
     for i in range(2 * spp + 1):
         ftab[i] = eps * A * np.cos(0.5 * h * i)
@@ -267,47 +239,10 @@ def _envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, 
             f0 = ftab[2 * s]
             fh = ftab[2 * s + 1]
             f1 = ftab[2 * s + 2]
-            k1u, k1v = _acc(f0, u, v, du, dv, eps, sigma, beta, k, lam)
-            u2 = u + 0.5 * h * du
-            v2 = v + 0.5 * h * dv
-            du2 = du + 0.5 * h * k1u
-            dv2 = dv + 0.5 * h * k1v
-            k2u, k2v = _acc(fh, u2, v2, du2, dv2, eps, sigma, beta, k, lam)
-            u3 = u + 0.5 * h * du2
-            v3 = v + 0.5 * h * dv2
-            du3 = du + 0.5 * h * k2u
-            dv3 = dv + 0.5 * h * k2v
-            k3u, k3v = _acc(fh, u3, v3, du3, dv3, eps, sigma, beta, k, lam)
-            u4 = u + h * du3
-            v4 = v + h * dv3
-            du4 = du + h * k3u
-            dv4 = dv + h * k3v
-            k4u, k4v = _acc(f1, u4, v4, du4, dv4, eps, sigma, beta, k, lam)
+            u1, v1, du1, dv1, r1, r2, r3, r4 = rk4_step(f0, fh, f1, h, u, v, du, dv, eps, sigma, beta, k, lam)
             if tangent:
-                j1a, j1b = _tangent_acc(u - v, a, b, da, db, eps, sigma, beta, k, lam)
-                a2 = a + 0.5 * h * da
-                b2 = b + 0.5 * h * db
-                da2 = da + 0.5 * h * j1a
-                db2 = db + 0.5 * h * j1b
-                j2a, j2b = _tangent_acc(u2 - v2, a2, b2, da2, db2, eps, sigma, beta, k, lam)
-                a3 = a + 0.5 * h * da2
-                b3 = b + 0.5 * h * db2
-                da3 = da + 0.5 * h * j2a
-                db3 = db + 0.5 * h * j2b
-                j3a, j3b = _tangent_acc(u3 - v3, a3, b3, da3, db3, eps, sigma, beta, k, lam)
-                a4 = a + h * da3
-                b4 = b + h * db3
-                da4 = da + h * j3a
-                db4 = db + h * j3b
-                j4a, j4b = _tangent_acc(u4 - v4, a4, b4, da4, db4, eps, sigma, beta, k, lam)
-                a += h / 6.0 * (da + 2.0 * da2 + 2.0 * da3 + da4)
-                b += h / 6.0 * (db + 2.0 * db2 + 2.0 * db3 + db4)
-                da += h / 6.0 * (j1a + 2.0 * j2a + 2.0 * j3a + j4a)
-                db += h / 6.0 * (j1b + 2.0 * j2b + 2.0 * j3b + j4b)
-            u += h / 6.0 * (du + 2.0 * du2 + 2.0 * du3 + du4)
-            v += h / 6.0 * (dv + 2.0 * dv2 + 2.0 * dv3 + dv4)
-            du += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
-            dv += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+                a, b, da, db = rk4_tangent_step(r1, r2, r3, r4, h, a, b, da, db, eps, sigma, beta, k, lam)
+            u, v, du, dv = u1, v1, du1, dv1
         rec[2 * n] = s1 / half
         rec[2 * n + 1] = s2 / (spp - half)
         n_done = n + 1

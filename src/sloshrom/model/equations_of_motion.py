@@ -14,7 +14,48 @@ import numpy as np
 
 from .params import Params
 
-__all__ = ["rhs_uv", "rhs_Xw", "uv_to_Xw", "Xw_to_uv", "state_uv_to_Xw", "state_Xw_to_uv"]
+__all__ = ["acceleration_uv", "tangent_acceleration_uv", "rhs_uv", "rhs_Xw", "uv_to_Xw", "Xw_to_uv",
+           "state_uv_to_Xw", "state_Xw_to_uv"]
+
+
+def acceleration_uv(f, u, v, du, dv, eps, sigma, beta, k, lam):
+    """The accelerations (ü, v̈) of the equations of motion (5) at the state (u, v, u̇, v̇), given the
+    forcing value f = εA cos τ:
+
+    ü = f − (1 + εσ)u − ε²β(u − v) − ελ(u̇ − v̇) − εk(u − v)³,
+    v̈ = εβ(u − v) + λ(u̇ − v̇) + k(u − v)³.
+
+    Plain Python on floats: :func:`rhs_uv` calls it, and :mod:`sloshrom.full.kernels` compiles this
+    same function with numba for the RK4 integrators, so the two right-hand sides of (5) are one
+    source. The forcing enters as a value because the integrators take cos τ on their step grids
+    each in their own way. The order of the floating-point operations is part of the contract:
+    the regime maps and figures are reproduced bit for bit.
+    """
+    # x*x*x rather than x**3: exact same rounding in Python and compiled code, and faster there
+    r = u - v
+    r3 = r * r * r
+    ddu = f - (1.0 + eps * sigma) * u - eps * eps * beta * r - eps * lam * (du - dv) - eps * k * r3
+    ddv = eps * beta * r + lam * (du - dv) + k * r3
+    return ddu, ddv
+
+
+def tangent_acceleration_uv(r, a, b, da, db, eps, sigma, beta, k, lam):
+    """The accelerations (ä, b̈) of the variational equation of (5) about a state with u − v = r,
+    for the perturbation (a, b, ȧ, ḃ) of (u, v, u̇, v̇):
+
+    ä = −(1 + εσ)a − ε²β(a − b) − ελ(ȧ − ḃ) − 3εk r²(a − b),
+    b̈ = εβ(a − b) + λ(ȧ − ḃ) + 3k r²(a − b),
+
+    i.e. the Jacobian of :func:`acceleration_uv` applied to the perturbation (the forcing drops out;
+    the state enters only through r, since (5) is nonlinear only in u − v). Compiled by
+    :mod:`sloshrom.full.kernels` for the Lyapunov-exponent tangent vector and the monodromy matrix.
+    """
+    q = a - b
+    dq = da - db
+    c3 = 3.0 * k * r * r
+    dda = -(1.0 + eps * sigma) * a - eps * eps * beta * q - eps * lam * dq - eps * c3 * q
+    ddb = eps * beta * q + lam * dq + c3 * q
+    return dda, ddb
 
 
 def rhs_uv(t: float, y, p: Params) -> np.ndarray:
@@ -22,13 +63,12 @@ def rhs_uv(t: float, y, p: Params) -> np.ndarray:
 
     ü + (1 + εσ)u + ε²β(u − v) + ελ(u̇ − v̇) + εk(u − v)³ = εA cos τ,
     v̈ + εβ(v − u) + λ(v̇ − u̇) + k(v − u)³ = 0.
+
+    The accelerations are those of :func:`acceleration_uv`, the function the compiled integrators use.
     """
     u, v, du, dv = y
     e = p.eps
-    r = u - v
-    r3 = r * r * r
-    ddu = e * p.A * np.cos(t) - (1.0 + e * p.sigma) * u - e * e * p.beta * r - e * p.lam * (du - dv) - e * p.k * r3
-    ddv = e * p.beta * r + p.lam * (du - dv) + p.k * r3
+    ddu, ddv = acceleration_uv(e * p.A * np.cos(t), u, v, du, dv, e, p.sigma, p.beta, p.k, p.lam)
     return np.array([du, dv, ddu, ddv])
 
 
