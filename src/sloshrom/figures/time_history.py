@@ -8,21 +8,32 @@ trajectory to its slow part on the SIM plane (N, 4|C|²)
 (:func:`~sloshrom.averaged.fixed_points.fixed_points`) and the SIM (31) are added for reference.
 :func:`time_history_series` turns it into the plotted series of one run (see
 :mod:`sloshrom.figures.plotting`), :func:`draw_time_history` draws them.
+
+:func:`time_history_figure` is the whole figure of one notebook (Figs. 10–13, 14d, 15c): it runs
+:func:`time_history` once per initial state, draws each run as one column (time history above, SIM
+plane below), writes ``<output_stem>.png/.pdf/.csv`` and returns a :class:`TimeHistoryFigure`
+(the runs, the plotted table, the figure and a printable summary).
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 import numpy as np
+import pandas as pd
 
 from ..model.params import Params, require
 from ..averaged.fixed_points import FixedPoint, fixed_points
-from .plotting import COLORS, LABELS, Series, draw
+from .plotting import COLORS, LABELS, Series, draw, figure, save_figure, series_frame
 from ..full.simulation import SolverOptions, simulate
 from ..averaged.slow_invariant_manifold import sim_curve, sim_curve_averaged, sim_plane, trajectory_on_sim
 
-__all__ = ["TimeHistory", "time_history", "time_history_series", "draw_time_history", "sim_range"]
+__all__ = ["TimeHistory", "time_history", "time_history_series", "draw_time_history", "sim_range",
+           "TimeHistoryFigure", "time_history_figure"]
 
 
 @dataclass(frozen=True)
@@ -121,3 +132,128 @@ def draw_time_history(ax_time, ax_sim, frame, series: list[Series], prefix: str,
     ax_sim.legend(loc="best", fontsize=7, frameon=True, framealpha=0.9)
     if title:
         ax_time.set_title(title, loc="left")
+
+
+#: what the CSV header says the x and y of the two panels of a run are (``prefix + "time"``, ``prefix + "sim"``)
+AXES_MEANING = {
+    "time": ("tau, normalized time",
+             "w = u - v (7) [series w]; envelope N = |<phi_2>|, one-period moving mean [series N]"),
+    "sim": ("N = |<phi_2>|",
+            "4|C|^2, C = c21 <phi_1> + eps A/2 [slow trajectory, fixed points]; SIM (31) [series SIM (31)]"),
+}
+
+
+@dataclass(frozen=True)
+class TimeHistoryFigure:
+    """What :func:`time_history_figure` made: the runs (by panel prefix), every plotted series, the
+    table they were drawn from (= the CSV), the matplotlib figure and the paths PNG, PDF, CSV."""
+
+    runs: dict[str, TimeHistory]
+    series: list[Series]
+    frame: pd.DataFrame
+    figure: Figure
+    paths: list[Path]
+
+    @property
+    def summary(self) -> str:
+        """Per run: the initial state, the steady states of (11) with their stability, and the
+        envelope N over the last tenth of the run (min, max, final value)."""
+        lines = []
+        for pre, th in self.runs.items():
+            lines.append(f"run {pre!r}: y0 = {th.y0}; steady states of (11): "
+                         + ", ".join(f"N = {f.N:.4f} ({'stable' if f.stable else 'unstable'})" for f in th.fixed))
+            last = th.N[-len(th.N) // 10:]
+            lines.append(f"   envelope N over the last 10% of the run: min {last.min():.4f}, "
+                         f"max {last.max():.4f}; final {th.N[-1]:.4f}")
+        return "\n".join(lines)
+
+
+def _check_y0(prefix: str, y0) -> None:
+    try:
+        arr = np.asarray(y0, dtype=float)
+    except (TypeError, ValueError):
+        arr = None
+    ok = arr is not None and arr.shape == (4,) and bool(np.all(np.isfinite(arr)))
+    require(ok, f"y0 of run {prefix!r}", y0, "four finite numbers [u0, v0, du0/dtau, dv0/dtau]",
+            "initial state of (5)")
+
+
+def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, periods: int, steps_per_period: int,
+                        samples_per_period: int, slow_samples_per_period: int, title: str, output_stem, dpi: int,
+                        labels: Mapping[str, str] | None = None) -> TimeHistoryFigure:
+    """Simulate, draw and save one time-history figure; the notebooks of Figs. 10–13, 14d, 15c call it.
+
+    Parameters
+    ----------
+    p : Params
+        The model parameters (ε, σ, β, k, λ, A), e.g. ``Params.from_mapping(...)`` of a config section.
+    runs : mapping
+        Panel prefix → initial state ``y0 = (u0, v0, du0/dτ, dv0/dτ)``, one column of the figure per
+        run, in this order. The prefix names the run's two panels in the CSV (``prefix + "time"``,
+        ``prefix + "sim"``): ``{"": y0}`` for a single run, ``{"a_": y0_a, "b_": y0_b}`` for two.
+    periods, steps_per_period, samples_per_period, slow_samples_per_period : int
+        As in :func:`time_history`, the same for every run.
+    title : str
+        The figure's name, e.g. ``"Fig. 13: strongly modulated response"``; the CSV header's first
+        line is this title followed by the values of ``p``.
+    output_stem : str or Path
+        The figure is written to ``<output_stem>.png`` (``dpi``), ``.pdf`` and ``.csv``
+        (:func:`~sloshrom.figures.plotting.save_figure`).
+    dpi : int
+        PNG resolution (>= 200).
+    labels : mapping, optional
+        Panel prefix → title of the run's column (drawn above its time-history panel); default none.
+
+    Returns
+    -------
+    TimeHistoryFigure
+        The runs, series, table, figure and paths. The figure is closed in pyplot once saved, so a
+        notebook shows it where it displays ``.figure``.
+
+    Raises
+    ------
+    ParameterError
+        Naming the bad value: ``p`` not a :class:`Params`, no runs, a ``y0`` that is not four finite
+        numbers, a label for an unknown run, an empty title, ``dpi`` < 200, or a numerical setting
+        that :func:`time_history` rejects.
+    """
+    require(isinstance(p, Params), "p", p, "a sloshrom Params", "parameters (6) of the time history")
+    require(isinstance(runs, Mapping) and len(runs) >= 1 and all(isinstance(k, str) for k in runs), "runs", runs,
+            "a non-empty mapping panel prefix (str) -> y0", "time-history figure")
+    for pre, y0 in runs.items():
+        _check_y0(pre, y0)
+    labels = dict(labels or {})
+    unknown = sorted(set(labels) - set(runs))
+    require(not unknown, "labels", labels, f"keys among the run prefixes {list(runs)} (unknown: {unknown})",
+            "time-history figure")
+    require(isinstance(title, str) and title != "", "title", title, "a non-empty string", "figure CSV header")
+    require(isinstance(dpi, (int, np.integer)) and not isinstance(dpi, bool) and dpi >= 200, "dpi", dpi,
+            "an integer >= 200", "figure output (PNG resolution)")
+
+    done = {pre: time_history(p, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period)
+            for pre, y0 in runs.items()}
+    series = [x for pre, th in done.items() for x in time_history_series(th, pre)]
+    frame = series_frame(series)
+    ncols = len(done)
+    fig, axes = figure(2, ncols, width=4.5 if ncols == 1 else 4.2 * ncols, height=5.4, squeeze=False)
+    for j, pre in enumerate(done):
+        draw_time_history(axes[0, j], axes[1, j], frame, series, pre, labels.get(pre, ""))
+    meaning = {pre + panel: m for pre in done for panel, m in AXES_MEANING.items()}
+    # Two constrained-layout passes at the figure's own dpi before saving, as in a notebook that showed
+    # the figure before saving it (pyplot's redraw after the cell and the inline display: one pass each).
+    # A pass starts from the positions the previous one left (the legend above each time panel is placed
+    # relative to its axes) and uses that render's text metrics, so the saved layout depends, in the last
+    # digits, on the passes before it. These two keep the files byte-identical to such builds, and make
+    # them independent of whether and when a notebook shows the figure.
+    for _ in range(2):
+        fig.draw_without_rendering()
+    paths = save_figure(
+        fig, frame, output_stem, dpi,
+        title=f"{title}; eps = {p.eps}, k = {p.k}, sigma = {p.sigma}, beta = {p.beta}, lambda = {p.lam}, A = {p.A}",
+        axes_meaning=meaning,
+        notes=[f"RK4, {steps_per_period} steps per forcing period, {periods} periods; "
+               f"w kept at {samples_per_period} samples per period",
+               f"envelope and SIM-plane points: moving means of phi_1, phi_2 (9) over one forcing period, "
+               f"{slow_samples_per_period} per period"])
+    plt.close(fig)  # saved; a notebook shows it by displaying ``.figure``, once, where it asks
+    return TimeHistoryFigure(runs=done, series=series, frame=frame, figure=fig, paths=paths)
