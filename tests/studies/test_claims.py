@@ -1,4 +1,9 @@
-"""The claim ledger: verdict helpers, and CLAIMS.md built by the workflow on the CI overlay."""
+"""The claim ledger: the registry (ids, order, files only), verdicts that follow their result files, texts that
+do not depend on map names or config positions, the claim-input jobs, and CLAIMS.md built by the workflow."""
+import ast
+import copy
+import json
+import math
 import os
 import re
 import shutil
@@ -6,30 +11,346 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
 from sloshrom import a_smr_critical, lambda_hopf_critical, lambda_sn_critical
-from sloshrom.studies.claims import VERDICTS, _basin_attractors, _quoted_threshold, _share
+from sloshrom.studies import claim_inputs
+from sloshrom.studies.claims import CLAIMS, VERDICTS, Results, evaluate, render
+from sloshrom.studies.claims.maps import basin_attractors
+from sloshrom.studies.claims.registry import share
+from sloshrom.studies.claims.thresholds import quoted_threshold
 
 from conftest import FIG8, FIG13
 
 ROOT = Path(__file__).resolve().parents[2]
+CLAIMS_PACKAGE = ROOT / "src" / "sloshrom" / "studies" / "claims"
+
+#: the registered claims in the order of the ledger (the order of CLAIMS.md)
+LEDGER_ORDER = ["T1", "T2", "T3", "T1f", "T2f", "M1", "M2", "M3", "S1", "S2", "S3", "P1", "P2", "P3", "F8", "F10",
+                "F11", "F12", "F13", "F15c", "F14d", "AV", "H1", "X1", "X2"]
 
 
+# ----------------------------------------------------------------------------- a small fake results set
+def _grid(lams, As, **columns):
+    rows = [{"lam": lam, "A": A, "n_stable": 1, "n_periodic_found": 1, "predicted": "1P", "found": "1P",
+             "floquet_predicted": "1P", "modulated_found": "none", "smr_possible": False, "smr_found": False,
+             "a_smr": math.nan, "n_escaped": 0} for lam in lams for A in As]
+    return pd.DataFrame(rows).assign(**columns)
+
+
+def _set(name):
+    return {"fig6_8": dict(eps=0.05, k=4 / 3, sigma=5.0, beta=5.0), "fig13": dict(eps=0.05, k=4 / 3, sigma=0.0, beta=1.0),
+            "softening": dict(eps=0.05, k=-4 / 3, sigma=0.0, beta=1.0)}[name]
+
+
+def _shares(lam, A, attractors, params="fig6_8"):
+    n = len(attractors)
+    return pd.DataFrame({"case": "x", "attractor": attractors, "count": [1] * n, "share": [1 / n] * n,
+                         **_set(params), "lam": lam, "A": A})
+
+
+def fake_data():
+    """Result tables for which every claim but X1, X2 is confirmed, and the config values of the job."""
+    fig8 = _grid([0.1, 0.2, 0.4, 0.6], [0.1, 0.5, 1.0, 1.4])
+    bist = (fig8["lam"] == 0.4) & (fig8["A"] == 1.4)
+    fig8.loc[bist, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted"]] = [2, 2, "2P", "2P", "2P"]
+    hopf = (fig8["lam"] == 0.1) & (fig8["A"] >= 1.0)
+    fig8.loc[hopf, ["predicted", "found", "floquet_predicted", "modulated_found"]] = ["1P+M", "1P+M", "1P+M", "smr+weak-qp"]
+    smr = _grid([0.1, 0.2, 0.4, 0.6], [0.1, 0.3, 0.6, 1.0], a_smr=0.17)
+    smr.loc[smr["lam"] == 0.6, "a_smr"] = math.nan
+    smr["smr_possible"] = smr["A"] > smr["a_smr"]
+    on = smr["smr_possible"] & (smr["A"] >= 0.3) & (smr["lam"] < 0.5)
+    smr.loc[on, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted", "modulated_found",
+                 "smr_found"]] = [0, 0, "M", "M", "M", "smr", True]
+    soft = _grid([0.1, 0.4], [0.1, 0.5], found="E", n_escaped=1, n_periodic_found=0, n_stable=0)
+    cases = pd.DataFrame([
+        {"case": c, **_set(s), "lam": lam, "A": A, "regime": reg, "depth": d, "mean": mean, "lle": lle,
+         "n_stable_orbits": n, "converged": conv}
+        for c, s, lam, A, reg, d, mean, lle, n, conv in (
+            ("fig10", "fig6_8", 0.6, 1.62, "periodic", 0.0, 0.39, math.nan, 1, True),
+            ("fig11a", "fig6_8", 0.4, 1.62, "periodic", 0.0, 0.458, math.nan, 2, True),
+            ("fig11b", "fig6_8", 0.4, 1.62, "periodic", 0.0, 0.990, math.nan, 2, True),
+            ("fig12", "fig6_8", 0.1, 1.4, "weak-qp", 0.1, 1.1, -0.001, 0, False),
+            ("fig13", "fig13", 0.2, 0.3, "smr", 0.77, 0.555, -0.0157, 0, False),
+            ("fig14d", "fig6_8", 0.4, 0.3, "weak-qp", 0.47, 0.377, -0.0004, 0, False),
+            ("fig15c", "fig13", 0.2, 0.3, "smr", 0.77, 0.555, -0.0157, 0, False))])
+    data = {
+        "thresholds": {"lambda_hopf": {"closed": 0.268055, "numerical_11": 0.268055, "full_model": 0.27},
+                       "lambda_sn": {"closed": 0.577350, "numerical_11": 0.577350, "full_model": 0.5759},
+                       "a_smr": {"closed": 0.175950, "numerical": 0.175950, "lam": 0.2},
+                       "hopf_frequency": {"lam": 0.1, "A_ns_full": 1.3858, "derived": 0.1637, "printed": 0.1220,
+                                          "full_model_floquet": 0.125},
+                       "xtol_full_model": 1e-4},
+        "figure_cases": cases,
+        "avf_summary": pd.DataFrame({"case": cases["case"], "part_period": math.nan, "max_error_before_part": 0.05,
+                                     "final_error": 0.01, "median_ripple": 0.02, "part_tol": 0.1, "persist": 20}),
+        "avf_series": pd.DataFrame({"case": "fig12", "period": range(300), "N_avg": 1.0}),
+        "convergence": pd.DataFrame([{"map": "fig8_set", "variant": "step_halved", "trajectories": 10, "labels_changed": 0,
+                                      "share_changed": 0.0, "points_class_changed": 0, "points": 4,
+                                      "regular_modulated": 1, "regular_violations": 0,
+                                      "p99_rel_change_depth_regular": 1e-4, "p99_rel_change_period_regular": 1e-5,
+                                      "max_rel_change_depth_regular": 1e-4, "max_rel_change_period_regular": 1e-5,
+                                      "chaotic_modulated": 0, "max_rel_change_depth_chaotic": math.nan,
+                                      "changed_lam_max": math.nan}]),
+        "fig8_branches": pd.DataFrame([(0.4, "SN", 1.56), (0.4, "SN", 1.83), (0.4, "fold_full", 1.55),
+                                       (0.4, "fold_full", 1.81), (0.1, "SN", 0.40), (0.1, "SN", 1.56),
+                                       (0.1, "Hopf", 1.0), (0.1, "Hopf", 1.5), (0.1, "ns_full", 1.1),
+                                       (0.1, "ns_full", 1.45)], columns=["lam", "curve", "A"]),
+        "case_sensitivity": pd.DataFrame([(c, f, r) for c, r in zip(cases["case"], cases["regime"]) for f in (0.8, 1.2)],
+                                         columns=["case", "factor", "regime"]),
+        "points_fig8_set": fig8, "points_smr_set": smr, "points_softening": soft,
+        "shares_fig11": _shares(0.4, 1.62, ["periodic N=0.458", "periodic N=0.990"]),
+        "shares_fig6b_point1": _shares(0.1, 0.1, ["periodic N=0.025"]),
+        "shares_fig6b_point2": _shares(0.1, 1.0, ["weak-qp", "smr"]),
+        "shares_fig6b_point3": _shares(0.1, 1.4, ["periodic N=1.104", "smr", "weak-qp"]),
+        "shares_smr_coexistence": _shares(0.1, 0.15, ["periodic N=0.2", "smr"], "fig13"),
+    }
+    maps = {"fig8_set": _set("fig6_8"), "smr_set": _set("fig13"), "softening": _set("softening")}
+    prm = {"regimes": {"maps": maps, "basins": {"n": 6, "axes": ["u0", "du0"]}, "thresholds": {"periodic_depth": 1e-3},
+                       "state_tol": 0.05},
+           "fig06": {**_set("fig6_8"), "beta_points": 5.0, "lam_points": 0.1, "A_points": [0.1, 1.0, 1.4]},
+           "fig08": {**_set("fig6_8"), "lams": [0.6, 0.4, 0.1], "A_max": 2.5},
+           "fig13": {**_set("fig13"), "lam": 0.2, "A": 0.3}}
+    return data, prm
+
+
+def write(tmp_path, data):
+    files = {}
+    for name, obj in data.items():
+        path = tmp_path / (f"{name}.json" if isinstance(obj, dict) else f"{name}.csv")
+        if isinstance(obj, dict):
+            path.write_text(json.dumps(obj))
+        else:
+            obj.to_csv(path, index=False)
+        files[name] = str(path)
+    return files
+
+
+def verdicts(folder, data, prm):
+    folder.mkdir(exist_ok=True)
+    return {c.id: c.verdict for c in evaluate(write(folder, data), prm)}
+
+
+@pytest.fixture
+def fake():
+    return fake_data()
+
+
+# ----------------------------------------------------------------------------- the registry
+def test_registered_claims_have_unique_ids_in_ledger_order(tmp_path, fake):
+    ids = [c.id for c in CLAIMS]
+    assert len(ids) == len(set(ids))
+    assert ids == LEDGER_ORDER
+    files = write(tmp_path, fake[0])
+    got = [c.id for c in evaluate(files, fake[1])]
+    assert len(got) == len(set(got))
+    # the ledger is the registered claims' rows in registry order, each row's id extending its claim's id
+    R = Results(files, fake[1])
+    rows = [(entry.id, c.id) for entry in CLAIMS for c in entry(R)]
+    assert [cid for _, cid in rows] == got
+    assert all(cid == rid or (cid.startswith(rid) and entry.family)
+               for (rid, cid), entry in zip(rows, (e for e in CLAIMS for _ in e(R))))
+
+
+def test_every_claim_function_is_documented():
+    for c in CLAIMS:
+        assert c.func.__doc__ and len(c.func.__doc__.split()) >= 8, c.id
+
+
+def test_claims_read_only_files():
+    """The claim modules compute nothing: they import no sloshrom module outside the ledger package (no loci,
+    continuation or classifier), and every claim function takes the loaded results as its only argument."""
+    for f in CLAIMS_PACKAGE.glob("*.py"):
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                assert node.level == 1 or not (node.module or "").startswith("sloshrom"), f"{f.name}: {ast.unparse(node)}"
+                assert node.level <= 1, f"{f.name} imports from outside the ledger package: {ast.unparse(node)}"
+            elif isinstance(node, ast.Import):
+                assert not any(a.name.startswith("sloshrom") for a in node.names), f"{f.name}: {ast.unparse(node)}"
+    import inspect
+
+    for c in CLAIMS:
+        assert list(inspect.signature(c.func).parameters) == ["R"], c.id
+
+
+def test_fake_results_confirm_every_checkable_claim(tmp_path, fake):
+    v = verdicts(tmp_path / "a", *fake)
+    assert {i for i, x in v.items() if x != "confirmed"} == {"X1", "X2"}
+    assert all(x in VERDICTS for x in v.values())
+
+
+# ----------------------------------------------------------------------------- verdicts follow the files
+def _flip_threshold(d, p):
+    d["thresholds"]["lambda_hopf"]["closed"] = 0.2712
+
+
+def _flip_full_model(d, p):
+    d["thresholds"]["lambda_hopf"]["full_model"] = 0.2909
+
+
+def _flip_m1(d, p):
+    d["points_fig8_set"]["n_periodic_found"] = 3
+
+
+def _flip_m3(d, p):
+    pts = d["points_smr_set"]
+    pts.loc[pts["predicted"].str.contains("M"), ["found", "modulated_found"]] = ["1P", "none"]
+
+
+def _flip_s3(d, p):
+    d["points_softening"].loc[0, "smr_found"] = True
+
+
+def _flip_p2(d, p):
+    d["shares_fig6b_point2"] = _shares(0.1, 1.0, ["periodic N=1.068", "periodic N=0.268"])
+
+
+def _flip_p1(d, p):
+    d["shares_fig6b_point1"] = _shares(0.1, 0.1, ["periodic N=0.025", "weak-qp"])
+
+
+def _flip_s1(d, p):
+    pts = d["points_smr_set"]
+    pts.loc[(pts["A"] == 0.1) & (pts["lam"] == 0.1), "smr_found"] = True
+
+
+def _flip_f8c(d, p):
+    b = d["fig8_branches"]
+    d["fig8_branches"] = b[~((b["lam"] == 0.1) & (b["curve"] == "Hopf"))]
+
+
+def _flip_f10(d, p):
+    d["figure_cases"].loc[d["figure_cases"]["case"] == "fig10", "n_stable_orbits"] = 2
+
+
+def _flip_f12(d, p):
+    d["figure_cases"].loc[d["figure_cases"]["case"] == "fig12", "regime"] = "periodic"
+
+
+def _flip_av(d, p):
+    s = d["avf_summary"]
+    s.loc[s["case"] == "fig13", ["part_period", "final_error"]] = [103.0, 0.219]
+
+
+def _flip_h1(d, p):
+    d["thresholds"]["hopf_frequency"]["full_model_floquet"] = 0.1565
+
+
+@pytest.mark.parametrize("cid, flip, verdict", [
+    ("T1", _flip_threshold, "refuted"), ("T1f", _flip_full_model, "refuted"), ("M1-fig8_set", _flip_m1, "refuted"),
+    ("M3-smr_set", _flip_m3, "refuted"), ("S1", _flip_s1, "refuted"), ("S3", _flip_s3, "refuted"),
+    ("P1", _flip_p1, "refuted"), ("P2", _flip_p2, "refuted"),
+    ("F8c", _flip_f8c, "refuted"), ("F10", _flip_f10, "refuted"), ("F12", _flip_f12, "depends on initial conditions"),
+    ("AV-fig13", _flip_av, "refuted"), ("H1", _flip_h1, "refuted")])
+def test_a_claim_follows_its_result_file(tmp_path, fake, cid, flip, verdict):
+    data, prm = fake
+    assert verdicts(tmp_path / "a", data, prm)[cid] == "confirmed"
+    flip(data, prm)
+    after = verdicts(tmp_path / "b", data, prm)
+    assert after[cid] == verdict
+    # only the claim whose file changed (and the rows that read the same numbers) changes its verdict
+    assert sum(x != "confirmed" for i, x in after.items() if i not in ("X1", "X2")) <= 2
+
+
+def test_f12_is_refuted_when_no_state_reaches_weak_qp(tmp_path, fake):
+    data, prm = fake
+    _flip_f12(data, prm)
+    data["shares_fig6b_point3"] = _shares(0.1, 1.4, ["periodic N=1.104"])   # the basins at the Fig. 12 point
+    assert verdicts(tmp_path / "a", data, prm)["F12"] == "refuted"
+
+
+def test_a_label_that_depends_on_the_thresholds_is_reported(tmp_path, fake):
+    data, prm = fake
+    s = data["case_sensitivity"]
+    s.loc[(s["case"] == "fig14d") & (s["factor"] == 0.8), "regime"] = "smr"
+    row = {c.id: c for c in evaluate(write(tmp_path, data), prm)}["F14d"]
+    assert "label changes under ±20% thresholds: ['smr', 'weak-qp']" in row.evidence
+
+
+# ----------------------------------------------------------------------------- no text tied to names or positions
+def test_renamed_maps_and_basins_give_the_same_ledger(tmp_path, fake):
+    """Maps are found by their parameter set and basins by their (λ, A): renaming and reordering them (in the
+    files and the config) changes nothing but the map names in the text."""
+    data, prm = fake
+    before = render(write(tmp_path, data), prm)
+    rename = {"fig8_set": "big_beta", "smr_set": "no_detuning", "softening": "k_negative"}
+    data2, prm2 = copy.deepcopy(data), copy.deepcopy(prm)
+    for old, new in rename.items():
+        data2[f"points_{new}"] = data2.pop(f"points_{old}")
+    # the config lists the maps in another order, and the basin cases under other names
+    prm2["regimes"]["maps"] = {rename[m]: prm["regimes"]["maps"][m] for m in ("softening", "smr_set", "fig8_set")}
+    shares = {k: data2.pop(k) for k in [k for k in data2 if k.startswith("shares_")]}
+    for n, k in enumerate(reversed(list(shares))):
+        data2[f"shares_case{n}"] = shares[k]
+    data2["convergence"]["map"] = data2["convergence"]["map"].map(rename)
+    (tmp_path / "renamed").mkdir()
+    after = render(write(tmp_path / "renamed", data2), prm2)
+    for old, new in rename.items():
+        after = after.replace(new, old)
+    assert after == before
+
+
+def test_fig8_statements_follow_the_damping_not_the_panel(tmp_path, fake):
+    data, prm = fake
+    prm["fig08"]["lams"] = [0.1, 0.4, 0.6]
+    ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
+    assert ledger["F8a"].statement.startswith("λ = 0.1 < λ_cr,H: Hopf points")
+    assert ledger["F8c"].statement.startswith("λ = 0.6 > λ_cr,SN")
+    assert all(ledger[f"F8{x}"].verdict == "confirmed" for x in "abc")
+
+
+def test_fig6b_points_are_found_by_lambda_and_a(tmp_path, fake):
+    """The paper's point 2 (A = 1) is checked on the basins computed at A = 1, wherever the config lists it; a
+    point the config does not compute is not checkable, not silently another point."""
+    data, prm = fake
+    prm["fig06"]["A_points"] = [1.0, 1.4, 0.1]
+    (tmp_path / "a").mkdir()
+    ledger = {c.id: c for c in evaluate(write(tmp_path / "a", data), prm)}
+    assert ledger["P2"].verdict == "confirmed" and "basins of attraction at A = 1.0, λ = 0.1 " in ledger["P2"].check
+    del data["shares_fig6b_point2"]
+    (tmp_path / "b").mkdir()
+    ledger = {c.id: c for c in evaluate(write(tmp_path / "b", data), prm)}
+    assert ledger["P2"].verdict == "not checkable" and "A = 1.0" in ledger["P2"].evidence
+    assert ledger["P2"].statement == "point 2 (A = 1.0): coexistence of both weakly and strongly quasiperiodic regimes"
+
+
+# ----------------------------------------------------------------------------- helpers and the claim-input jobs
 def test_quoted_threshold_verdicts():
-    ok = _quoted_threshold("T", "w", "x", 0.268, 0.268055, 0.2680549, "(25)", "f")
-    bad = _quoted_threshold("T", "w", "x", 0.268, 0.2712, 0.2712, "(25)", "f")
+    ok = quoted_threshold("T", "w", "x", 0.268, 0.268055, 0.2680549, "(25)", "f")
+    bad = quoted_threshold("T", "w", "x", 0.268, 0.2712, 0.2712, "(25)", "f")
     assert ok.verdict == "confirmed" and bad.verdict == "refuted"
 
 
 def test_basin_attractor_kinds_add_up():
     sh = pd.DataFrame({"attractor": ["periodic N=0.4", "periodic N=1.1", "smr"], "share": [0.5, 0.3, 0.2]})
-    assert _basin_attractors(sh) == {"periodic": 0.8, "smr": 0.2}
+    assert basin_attractors(sh) == {"periodic": 0.8, "smr": 0.2}
 
 
 def test_share_counts():
-    assert _share([True, False, True], [True, True, False]) == (1, 2, 0.5)
+    assert share([True, False, True], [True, True, False]) == (1, 2, 0.5)
+
+
+def test_case_sensitivity_job(tmp_path):
+    """Depth 0.22 with a slope ratio of 2.1 is weak-qp at the nominal SMR depth 0.25, SMR at 0.8 × 0.25."""
+    row = {"case": "c", "converged": False, "lle": -1e-4, "depth": 0.22, "depth_first": 0.22, "depth_second": 0.22,
+           "cycles": 10.0, "period": 7.0, "period_cv": 0.01, "peak_cv": 0.01, "slope_ratio": 2.1}
+    pd.DataFrame([row]).to_csv(tmp_path / "cases.csv", index=False)
+    out = claim_inputs.case_sensitivity({"thresholds": {}}, [str(tmp_path / "cases.csv")])
+    assert list(out["factor"]) == [0.8, 1.2] and list(out["regime"]) == ["smr", "weak-qp"]
+
+
+def test_fig8_branches_job():
+    """At the Fig. 6/8 set: no SN above λ_cr,SN (17), two SN and no Hopf point between the thresholds, Hopf
+    points below λ_cr,H (25); the full model's folds lie near those of (11)."""
+    f8 = {**FIG8.as_dict(), "lams": [0.6, 0.4, 0.1], "A_max": 2.5}
+    b = claim_inputs.fig8_branches({"fig08": f8}, [])
+    at = lambda lam, c: sorted(b[(b["lam"] == lam) & (b["curve"] == c)]["A"])  # noqa: E731
+    assert b[b["lam"] == 0.6].empty
+    assert len(at(0.4, "SN")) == 2 and not at(0.4, "Hopf")
+    assert len(at(0.1, "Hopf")) == 2 and len(at(0.1, "ns_full")) == 2
+    assert np.allclose(at(0.4, "fold_full"), at(0.4, "SN"), atol=0.03)
 
 
 @pytest.mark.slow

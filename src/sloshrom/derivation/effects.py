@@ -27,7 +27,7 @@ import sympy as sp
 from . import printed as PR
 from . import symbols as S
 from .cache import cached_derivation
-from .compare import _subs
+from .compare import rational_subs
 
 __all__ = ["Effect", "EFFECTS", "effects_for", "hopf_amplitudes", "sim_thresholds", "figure_data"]
 
@@ -46,13 +46,13 @@ class Effect:
 
 
 def _num(expr, p, digits=30):
-    v = complex(sp.N(sp.sympify(expr).xreplace(_subs(p)), digits))
+    v = complex(sp.N(sp.sympify(expr).xreplace(rational_subs(p)), digits))
     return v.real if abs(v.imag) <= 1e-25 * max(1.0, abs(v)) else v
 
 
 def _pos_roots(poly_expr, var, p):
     """Real positive roots of a polynomial in ``var`` at ``p`` (sorted)."""
-    e = sp.numer(sp.together(sp.expand(sp.sympify(poly_expr).xreplace(_subs(p)))))
+    e = sp.numer(sp.together(sp.expand(sp.sympify(poly_expr).xreplace(rational_subs(p)))))
     if not e.has(var):
         return []
     rts = sp.Poly(e, var).nroots(n=30, maxsteps=200)
@@ -89,7 +89,7 @@ def hopf_merging_lambda(p, gammas: dict):
     """λ > 0 at which the two roots Z of (24) merge (discriminant zero), and the merged Z there."""
     g1, g2, g3, g4 = (gammas[f"gamma{i}"] for i in (1, 2, 3, 4))
     cond = sp.expand((g3**2 - g1 * g2 * g3 + g4 * g1**2).subs(S.N, sp.sqrt(S.Z)))
-    sub = {s: v for s, v in _subs(p).items() if s is not lam}
+    sub = {s: v for s, v in rational_subs(p).items() if s is not lam}
     qd = sp.Poly(sp.numer(sp.together(cond.xreplace(sub))), S.Z)
     a, b, c = qd.all_coeffs()
     disc = sp.factor(b**2 - 4 * a * c)
@@ -107,7 +107,7 @@ def _positive_root_lambdas(p, gammas: dict) -> str:
     """λ > 0 where the quadratic (24) in Z has two positive roots (sum > 0, product > 0, real), exactly."""
     g1, g2, g3, g4 = (gammas[f"gamma{i}"] for i in (1, 2, 3, 4))
     cond = sp.expand((g3**2 - g1 * g2 * g3 + g4 * g1**2).subs(S.N, sp.sqrt(S.Z)))
-    sub = {s: v for s, v in _subs(p).items() if s is not lam}
+    sub = {s: v for s, v in rational_subs(p).items() if s is not lam}
     a, b, c = sp.Poly(sp.numer(sp.together(cond.xreplace(sub))), S.Z).all_coeffs()
     lp = sp.Symbol("lp", positive=True)
     conds = [sp.cancel(-b / a), sp.cancel(c / a), sp.expand(b**2 - 4 * a * c)]
@@ -197,8 +197,8 @@ def _eq19(D, sets, cfg):
     p = sets["fig6_8"]
     bbv = sp.Rational(repr(p.beta_bar))
     bb = D["eq19.beta_bar"]
-    pr = PR.PRINTED["(19)"].forms["polynomial"].xreplace({PR.PRINTED["(19)"].forms["beta_bar"]: bbv, k: _subs(p)[k]})
-    de = D["eq19"].xreplace({bb: bbv, k: _subs(p)[k]})
+    pr = PR.PRINTED["(19)"].forms["polynomial"].xreplace({PR.PRINTED["(19)"].forms["beta_bar"]: bbv, k: rational_subs(p)[k]})
+    de = D["eq19"].xreplace({bb: bbv, k: rational_subs(p)[k]})
     a = sp.solve_univariate_inequality(pr < 0, sig, relational=False)
     b = sp.solve_univariate_inequality(de < 0, sig, relational=False)
     return [Effect("σ with saddle-nodes by (19)", f"k, β̄ of fig6_8 (β̄ = {float(bbv):g})", _set_str(a), _set_str(b),

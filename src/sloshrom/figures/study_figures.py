@@ -1,0 +1,85 @@
+"""Plotted series of the regime studies (:mod:`sloshrom.studies`): the regime maps, the basins of attraction
+and the averaged-vs-full comparison, as :class:`~sloshrom.figures.plotting.Series` whose CSV holds exactly the
+plotted data. The studies compute; this module only decides what is drawn and how.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from ..studies.basins import basin_shares
+from . import plotting as pl
+
+__all__ = ["CLASS_COLORS", "MODULATED_COLORS", "map_series", "basin_series", "comparison_series"]
+
+#: Marker colours of the found classes and of the modulated-response types (figures).
+CLASS_COLORS = {"1P": "#9ecae1", "2P": "#3182bd", "3P": "#08306b", "1P+M": "#fd8d3c", "2P+M": "#d94801",
+                "3P+M": "#7f2704", "M": "#31a354", "E": "#bdbdbd"}
+MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a",
+                    "smr+weak-qp": "#ff7f00", "irregular+smr": "#8c2d04", "irregular+weak-qp": "#9e9ac8",
+                    "irregular+smr+weak-qp": "#000000"}
+
+
+def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.DataFrame, marker_size: float = 2.0):
+    """Plotted series of a regime map (:mod:`sloshrom.figures.plotting`): panel ``a`` = class found per grid
+    point (``x`` marks disagreement with (11)), panel ``b`` = modulated response found; both with
+    the SN, Hopf and A_SMR curves of the analysis and the fold / Neimark–Sacker points of the full model."""
+    series = []
+    for cls in sorted(set(points["found"]), key=lambda c: (c not in CLASS_COLORS, c)):
+        d = points[points["found"] == cls]
+        series.append(pl.Series("a", f"found {cls}", d["lam"], d["A"],
+                                dict(ls="none", marker="s", ms=marker_size, mew=0,
+                                     color=CLASS_COLORS.get(cls, "#777777"), label=cls)))
+    bad = points[~points["agree"].astype(bool)]
+    series.append(pl.Series("a", "disagrees with (11)", bad["lam"], bad["A"],
+                            dict(ls="none", marker="x", ms=marker_size * 0.9, mew=0.4, color="k",
+                                 label="found ≠ (11)")))
+    for mod in sorted(set(points["modulated_found"]), key=lambda m: (m != "none", m)):
+        d = points[points["modulated_found"] == mod]
+        color = MODULATED_COLORS.get(mod, "#ff7f00")
+        series.append(pl.Series("b", f"modulated {mod}", d["lam"], d["A"],
+                                dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod)))
+    styles = {"SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
+              "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
+              "A_SMR": dict(ls="-", lw=1.2, color="#f781bf", label=r"$A_{crit,SMR}$ (45)"),
+              "fold_full": dict(ls="none", marker="^", ms=2.6, mfc="none", mew=0.6, color="k", label="fold of (8)"),
+              "ns_full": dict(ls="none", marker="o", ms=2.6, mfc="none", mew=0.6, color="#b2182b", label="NS of (8)")}
+    curves = pd.concat([boundaries, full_model], ignore_index=True)
+    for panel in "ab":
+        for name, style in styles.items():
+            d = curves[curves["curve"] == name].sort_values("lam")
+            if len(d):
+                series.append(pl.Series(panel, name, d["lam"], d["A"], dict(style)))
+    return series
+
+
+# ---------------------------------------------------------------- workflow jobs (sloshrom.pipeline.jobs)
+# prm: {"name": map name, "map": regimes: maps: <name>, "regimes": the keys of regimes: every job reads, ...}
+
+
+def basin_series(df: pd.DataFrame, panel: str, axes: tuple, marker_size: float = 2.0):
+    """Plotted series of one basin plane (:mod:`sloshrom.figures.plotting`): one marker set per attractor,
+    labelled with its share."""
+    palette = ["#3182bd", "#fd8d3c", "#31a354", "#e31a1c", "#6a3d9a", "#8c564b", "#17becf"]
+    shares = basin_shares(df)
+    out = []
+    for n, (a, sh) in enumerate(zip(shares["attractor"], shares["share"])):
+        d = df[df["attractor"] == a]
+        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a"}.get(a, palette[n % len(palette)])
+        out.append(pl.Series(panel, a, d[axes[0]], d[axes[1]],
+                             dict(ls="none", marker="s", ms=marker_size, mew=0, color=color,
+                                  label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}")))
+    return out
+
+
+def comparison_series(series: pd.DataFrame, case: str, periods: int | None = None):
+    """Plotted series (:mod:`sloshrom.figures.plotting`) of one case of the comparison table written by the
+    workflow (columns case, period, N_full, N_avg, error): panel ``case``, the two envelopes and
+    their difference, over the first ``periods`` periods (all if None)."""
+    d = series[series["case"] == case]
+    if periods is not None:
+        d = d[d["period"] < periods]
+    x = d["period"].to_numpy() + 0.5
+    return [pl.Series(case, "N_full", x, d["N_full"], dict(color="k", lw=0.9, label="(8): ⟨N⟩ per period")),
+            pl.Series(case, "N_avg", x, d["N_avg"], dict(color="#e31a1c", lw=0.9, ls="--", label="(11)")),
+            pl.Series(case, "error", x, d["error"], dict(color="#1f78b4", lw=0.7, label="|difference|"))]

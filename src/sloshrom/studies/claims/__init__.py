@@ -1,0 +1,32 @@
+"""The claim ledger CLAIMS.md: every quantitative or regime claim of the paper, its check, its verdict.
+
+Each claim is one small function of the workflow's result files (regime maps, basins, figure cases,
+the averaged-vs-full comparison, the thresholds, and the claim inputs of
+:mod:`sloshrom.studies.claim_inputs`), registered with its id (:mod:`.registry`) in the order of the
+ledger; it reads them only through one loaded :class:`~.results.Results` object, so every verdict comes
+from a computation done by a job, and only the paper's own words and numbers (the claims) are typed
+here. No text depends on the name of a regime map or on a position in a config list: maps are found by
+their parameter set, the marked points of Fig. 6b by their (λ, A), the statement of a Fig. 8 panel by
+where its λ lies. Verdicts:
+
+* ``confirmed`` — the computation finds what the paper says;
+* ``refuted`` — it finds something else (the row says what, and the last section of CLAIMS.md
+  says why, from the computed evidence);
+* ``depends on initial conditions`` — what the paper says is one of several coexisting responses:
+  its initial state reaches it, others do not (or the converse);
+* ``not checkable`` — nothing in the model can test it (comparisons with experiments).
+
+Tolerances of the verdicts are the constants of :mod:`.tolerances`, stated in CLAIMS.md. Modules:
+:mod:`.thresholds` (T*), :mod:`.maps` (M*, S*, P*, F8*), :mod:`.cases` (F10–F15c, AV-*, H1),
+:mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`, :func:`render`, the job :func:`ledger`).
+"""
+
+from .registry import CLAIMS, Claim, claim
+from .render import evaluate, ledger, render
+from .results import MissingResult, Results
+from .tolerances import (CONVERGENCE_DEPTH_ATOL, CONVERGENCE_LABELS, CONVERGENCE_STATS, MAP_AGREEMENT,
+                         SENSITIVITY, THRESHOLD_DIGITS, VERDICTS)
+
+__all__ = ["Claim", "CLAIMS", "claim", "evaluate", "render", "ledger", "Results", "MissingResult", "VERDICTS",
+           "MAP_AGREEMENT", "THRESHOLD_DIGITS", "SENSITIVITY", "CONVERGENCE_LABELS", "CONVERGENCE_STATS",
+           "CONVERGENCE_DEPTH_ATOL"]

@@ -1,0 +1,83 @@
+"""Claims T1–T3, T1f, T2f: the thresholds the paper quotes, on the averaged system (11) and on the full model (8).
+
+All numbers come from ``results/regimes/thresholds.json`` (closed forms, the numerical routes on (11) of
+:mod:`sloshrom.studies.thresholds`, and the full model's critical dampings by continuation).
+"""
+
+from __future__ import annotations
+
+from .registry import Claim, claim, number, verdict
+from .tolerances import THRESHOLD_DIGITS
+
+__all__ = ["quoted_threshold"]
+
+
+def quoted_threshold(cid, where, name, quoted, closed, numerical, eq, figure) -> Claim:
+    """A quoted threshold holds when its closed form ``eq`` and the independent numerical route on (11)
+    both round to the quoted value at :data:`THRESHOLD_DIGITS` decimals."""
+    ok = round(closed, THRESHOLD_DIGITS) == quoted and round(numerical, THRESHOLD_DIGITS) == quoted
+    return Claim(cid, where, f"{name} = {quoted}", f"closed form {eq} and an independent numerical route on the "
+                 "averaged system (11) (sloshrom.studies.thresholds)", verdict(ok),
+                 f"closed form {closed:.6f}, numerical {numerical:.6f}", figure)
+
+
+@claim("T1")
+def lambda_hopf_quoted(R):
+    """Figs. 7, 8 captions: λ_cr,H = 0.268 at k = 4/3, σ = 5, ε = 0.05, β = 5 — the damping above which (11)
+    has no Hopf point, closed form (25) and the damping where the Hopf locus (24) of (11) empties."""
+    th = R.thresholds["lambda_hopf"]
+    return quoted_threshold("T1", "Figs. 7, 8 captions; eq. (25)", "λ_cr,H", 0.268, th["closed"], th["numerical_11"],
+                            "(25)", R.fig8_map.figure)
+
+
+@claim("T2")
+def lambda_sn_quoted(R):
+    """Fig. 8 caption: λ_cr,SN = 0.577 — the damping above which (11) has no saddle-node, closed form (17)
+    (the cusp of the SN contour (16)) and the damping where the SN locus of (11) empties."""
+    th = R.thresholds["lambda_sn"]
+    return quoted_threshold("T2", "Fig. 8 caption; eq. (17)", "λ_cr,SN", 0.577, th["closed"], th["numerical_11"],
+                            "(17)", R.fig8_map.figure)
+
+
+@claim("T3")
+def a_smr_quoted(R):
+    """Fig. 13 caption: A_cr,SMR = 0.176 at λ = 0.2, k = 4/3 — the least forcing for strongly modulated
+    responses, closed form (45) and the least A at which (43) has folded singularities."""
+    th = R.thresholds["a_smr"]
+    k = R.prm["fig13"]["k"]
+    return quoted_threshold("T3", "Fig. 13 caption; eq. (45)", f"A_cr,SMR (λ = {number(th['lam'])}, k = {number(k)})",
+                            0.176, th["closed"], th["numerical"], "(45)", R.smr_map.figure)
+
+
+def _full_model_threshold(R, cid, key, name, quoted, eq, kind) -> Claim:
+    """λ_cr of (11) against the full model: the largest λ at which the periodic branch of (8) still has
+    the bifurcation ``kind`` ("Hopf": Neimark–Sacker points; "SN": folds) must be within 10^-(digits-1)."""
+    th = R.thresholds
+    full = th[key]["full_model"]
+    tol = 10 ** -(THRESHOLD_DIGITS - 1)
+    ok = abs(full - quoted) <= tol
+    what = "Neimark–Sacker points (the Hopf points of (11))" if kind == "Hopf" else "folds (saddle-nodes)"
+    f8 = R.prm["fig08"]
+    return Claim(
+        cid, f"sections 3.1.1, 3.2.1; eq. {eq}",
+        f"{name} = {quoted} is where the {kind} bifurcations of the system end",
+        f"largest λ at which the periodic branch of the full model (8) (pseudo-arclength continuation from rest, "
+        f"Floquet multipliers; no averaging) has {what}; bisection on λ to {th['xtol_full_model']}",
+        verdict(ok), f"full model: {full:.4f} vs {quoted} (tolerance {tol})", R.fig8_map.figure,
+        why=("" if ok else f"the full model still has {what} at λ = {full:.3f} > {quoted}: the averaged "
+             f"system (11) misplaces the bifurcation set by O(εβ, εσ) = ({f8['eps'] * f8['beta']:.2f}, "
+             f"{f8['eps'] * f8['sigma']:.2f}), which are not small at the Fig. 6/8 set"))
+
+
+@claim("T1f")
+def lambda_hopf_full_model(R):
+    """Sections 3.1.1, 3.2.1: λ_cr,H = 0.268 (25) is where the Hopf bifurcations end — checked on the full
+    model (8): its periodic branch must lose its last Neimark–Sacker point at that damping."""
+    return _full_model_threshold(R, "T1f", "lambda_hopf", "λ_cr,H", 0.268, "(25)", "Hopf")
+
+
+@claim("T2f")
+def lambda_sn_full_model(R):
+    """Sections 3.1.1, 3.2.1: λ_cr,SN = 0.577 (17) is where the saddle-node bifurcations end — checked on the
+    full model (8): its periodic branch must lose its last fold at that damping."""
+    return _full_model_threshold(R, "T2f", "lambda_sn", "λ_cr,SN", 0.577, "(17)", "SN")
