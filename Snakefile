@@ -1,8 +1,16 @@
 # sloshrom: rebuild every figure of Farid & Gendelman from config.yaml.
 #   snakemake -c2                 every target (figures, errata, regimes, ...)
 #   snakemake -c2 paper_figures   the paper's figures only
-# Each stage lives in workflow/rules/<stage>.smk and appends its final files to ALL_TARGETS.
+# Each stage lives in workflow/rules/<stage>.smk and appends its final files to ALL_TARGETS; the
+# plumbing the rule files share (config resolution, dependencies, jobs, commands) is the tested
+# Python package sloshrom.pipeline of this checkout.
+import sys
+from pathlib import Path
+
 from snakemake.utils import min_version
+
+# this checkout's library (the rules declare its files as inputs), before any installed sloshrom
+sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 
 min_version("8.0")
 
@@ -14,9 +22,11 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/render.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/regimes_common.smk"
 include: "workflow/rules/regimes.smk"
+include: "workflow/rules/claims.smk"
 include: "workflow/rules/provenance.smk"
 include: "workflow/rules/errata.smk"
 

@@ -6,6 +6,33 @@
 # The file is validated at load against workflow/schemas/config.schema.yaml; a bad value stops the
 # run before any job. Changing one figure's section reruns only that figure.
 # k = 4/3 is written as 1.3333333333333333 (YAML has no fractions).
+# The paper's parameter sets (eps, k, sigma, beta) are written once, in `parameter_sets`; a section
+# states `parameter_set: <name>` and its own values (lam, A, grids, ...). A section takes from the set
+# only the keys it has (sloshrom.pipeline.config; e.g. fig05 takes k and eps), and a value it states
+# itself replaces the set's. Changing a set reruns every output made from it.
+
+# The paper's parameter sets.
+parameter_sets:
+  fig6_8:                   # Figs. 4-8, 10-12: k = 4/3, sigma = 5, eps = 0.05, beta = 5
+    eps: 0.05
+    k: 1.3333333333333333   # 4/3
+    sigma: 5.0
+    beta: 5.0
+  fig13:                    # Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1
+    eps: 0.05
+    k: 1.3333333333333333   # 4/3
+    sigma: 0.0
+    beta: 1.0
+  fig14d:                   # Fig. 14d: eps = 0.1, k = 5, sigma = -0.2
+    eps: 0.1
+    k: 5.0
+    sigma: -0.2
+    beta: 0.0               # CHOICE: beta is not stated for Fig. 14d (0: the cubic-NES limit)
+  softening:                # "SMR exists only for hardening k > 0": the Fig. 13 set with k = -4/3
+    eps: 0.05
+    k: -1.3333333333333333
+    sigma: 0.0
+    beta: 1.0
 
 # Output settings shared by every figure (a change reruns them all).
 figure_output:
@@ -21,18 +48,15 @@ fig02:
 
 # Fig. 4 — SN contour (16) on (A, lambda) with the one- and three-solution zones.
 fig04:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  beta: 5.0
-  sigma: 5.0
+  parameter_set: fig6_8     # eps, k, beta, sigma
   A_max: 2.5                # NUM: A range drawn
   lam_max: 0.7              # NUM: lambda range drawn
   n_lam: 300                # NUM: dampings sampled from 0 to the cusp (17)
 
 # Fig. 5a/b — isoclines of A_SN,cr (18) and lambda_SN,cr (17) over (sigma, beta_bar), k = 4/3.
 fig05:
-  k: 1.3333333333333333     # 4/3
-  eps: 0.05                 # (17), (18) depend on beta only via beta_bar = eps*beta: any eps, same map
+  parameter_set: fig6_8     # k = 4/3 and eps (sigma, beta are the axes); (17), (18) depend on beta only
+                            # via beta_bar = eps*beta: any eps, same map
   levels_A: [0.01, 0.5, 1.0]        # 5a: solid red, dashed blue, dash-dot
   levels_lambda: [0.01, 0.2, 0.5]   # 5b: solid red, dashed blue, dash-dot
   sigma_min: -4.0           # CHOICE: sigma range not stated in the paper
@@ -43,9 +67,7 @@ fig05:
 
 # Fig. 6a/b — SN (solid) and Hopf (dashed) loci of (11) on (A, lambda); k = 4/3, sigma = 5, eps = 0.05.
 fig06:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 5.0
+  parameter_set: fig6_8     # eps, k, sigma (beta varies: betas, beta_points)
   betas: [0.0, 5.0, 10.0]   # 6a: red, blue, black
   beta_points: 5.0          # 6b: beta of the three marked points
   A_points: [0.1, 1.0, 1.4] # 6b: points 1, 2, 3
@@ -58,8 +80,7 @@ fig06:
 
 # Fig. 7 — isoclines of lambda_H,cr (25) over (sigma, beta_bar), eps = 0.05.
 fig07:
-  eps: 0.05
-  k: 1.3333333333333333     # (25) needs only k != 0
+  parameter_set: fig6_8     # eps, k ((25) needs only k != 0; sigma, beta_bar are the axes)
   levels: [0.1, 0.268, 0.5] # solid red, dashed blue, dash-dotted black
   sigma_min: -6.0           # CHOICE: sigma range not stated in the paper
   sigma_max: 6.0
@@ -71,10 +92,7 @@ fig07:
 
 # Fig. 8a-c — N0 versus A on the fixed-point branch of (11); k = 4/3, sigma = 5, eps = 0.05, beta = 5.
 fig08:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 5.0
-  beta: 5.0
+  parameter_set: fig6_8
   lams: [0.6, 0.4, 0.1]     # panels a, b, c
   N_max: 1.3                # NUM: branch sampled on 0 < N0 <= N_max
   A_max: 2.5                # NUM: and drawn for A <= A_max
@@ -82,7 +100,7 @@ fig08:
 
 # Fig. 9 — the SIM (31) on (N, 4|C|^2); k = 4/3, lambda = 0.2.
 fig09:
-  k: 1.3333333333333333     # 4/3
+  parameter_set: fig13      # k (the SIM (31) depends on k and lam only)
   lam: 0.2
   N_max: 1.4                # NUM: N range drawn
   n_points: 1000            # NUM
@@ -94,10 +112,7 @@ fig09:
 # (NUM): samples per period kept of the envelope and the SIM-plane trajectory (one-period moving
 # means); must divide samples_per_period.
 fig10:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 5.0
-  beta: 5.0
+  parameter_set: fig6_8
   lam: 0.6
   A: 1.62                   # CHOICE: A is not stated for Fig. 10; Fig. 11's A (Figs. 10, 11 differ in lambda only)
   y0: [0.0, 0.0, 0.0, 0.0]
@@ -107,10 +122,7 @@ fig10:
   slow_samples_per_period: 4
 
 fig11:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 5.0
-  beta: 5.0
+  parameter_set: fig6_8
   lam: 0.4
   A: 1.62
   y0_a: [0.0, 0.0, 0.0, 0.0]
@@ -121,10 +133,7 @@ fig11:
   slow_samples_per_period: 4
 
 fig12:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 5.0
-  beta: 5.0
+  parameter_set: fig6_8
   lam: 0.1
   A: 1.4
   y0: [0.0, 0.0, 0.5, 0.0]
@@ -134,10 +143,7 @@ fig12:
   slow_samples_per_period: 4
 
 fig13:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 0.0
-  beta: 1.0
+  parameter_set: fig13
   lam: 0.2
   A: 0.3
   y0: [0.29, -0.5, 0.9, -0.15]
@@ -148,10 +154,7 @@ fig13:
 
 # Fig. 14d — nonlinear beatings; lambda = 0.4, A = 0.3, sigma = -0.2, eps = 0.1, k = 5.
 fig14d:
-  eps: 0.1
-  k: 5.0
-  sigma: -0.2
-  beta: 0.0                 # CHOICE: beta is not stated for Fig. 14d (0: the cubic-NES limit)
+  parameter_set: fig14d     # beta: CHOICE (see parameter_sets)
   lam: 0.4
   A: 0.3
   y0: [0.0, 0.0, 0.0, 0.0]  # CHOICE: initial conditions not stated (at rest)
@@ -162,10 +165,7 @@ fig14d:
 
 # Fig. 15c — SMR; lambda = 0.2, A = 0.3, beta = 1, sigma = 0, eps = 0.05, k = 4/3 (Fig. 13's set).
 fig15c:
-  eps: 0.05
-  k: 1.3333333333333333     # 4/3
-  sigma: 0.0
-  beta: 1.0
+  parameter_set: fig13
   lam: 0.2
   A: 0.3
   y0: [0.29, -0.5, 0.9, -0.15]  # CHOICE: not stated for Fig. 15c; Fig. 13's initial conditions
@@ -174,7 +174,7 @@ fig15c:
   samples_per_period: 16
   slow_samples_per_period: 4
 
-# Regimes (issue 5) — every regime claim of the paper tested on the full model (5)/(8).
+# Regimes — every regime claim of the paper tested on the full model (5)/(8).
 # Read by workflow/rules/regimes.smk; the measurements behind each NUM choice are in
 # results/regimes/convergence.csv (rebuilt by the workflow) and in the docstrings named.
 regimes:
@@ -212,10 +212,7 @@ regimes:
     xtol: 1.0e-4            # NUM: bisection tolerance of the full-model critical dampings
   maps:
     fig8_set:               # Figs. 6/8: k = 4/3, sigma = 5, eps = 0.05, beta = 5
-      eps: 0.05
-      k: 1.3333333333333333
-      sigma: 5.0
-      beta: 5.0
+      parameter_set: fig6_8
       lam_min: 0.05
       lam_max: 0.7
       n_lam: 100
@@ -223,10 +220,7 @@ regimes:
       A_max: 2.5
       n_A: 100
     smr_set:                # Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1
-      eps: 0.05
-      k: 1.3333333333333333
-      sigma: 0.0
-      beta: 1.0
+      parameter_set: fig13
       lam_min: 0.01
       lam_max: 0.6           # beyond 1/sqrt(3) = 0.577, where section 3.2.2 admits no SMR
       n_lam: 100
@@ -234,10 +228,7 @@ regimes:
       A_max: 1.0             # A_crit,SMR(lambda) <= 0.65 on the lambda range; above the upper Hopf curve
       n_A: 100
     softening:              # "SMR exists only for hardening k > 0": the SMR set with k = -4/3
-      eps: 0.05
-      k: -1.3333333333333333
-      sigma: 0.0
-      beta: 1.0
+      parameter_set: softening
       lam_min: 0.01
       lam_max: 0.6
       n_lam: 30
@@ -252,7 +243,7 @@ regimes:
     n: 100                  # NUM: n x n initial states
     # cases: fig11 (config fig11), fig12 (config fig12), fig6b points 1-3 (config fig06: beta_points,
     # A_points, lam_points), and this extra one where the SMR-set map finds periodic + SMR coexisting:
-    smr_coexistence: {eps: 0.05, k: 1.3333333333333333, sigma: 0.0, beta: 1.0, lam: 0.1, A: 0.15}  # CHOICE
+    smr_coexistence: {parameter_set: fig13, lam: 0.1, A: 0.15}  # CHOICE
   averaged_vs_full:         # sloshrom.studies.averaged_vs_full, for each figure case (Figs. 10-13, 14d, 15c)
     periods: 1000           # NUM
     part_tol: 0.1           # CHOICE: they part where the period-mean N differs by > 0.1 ...
@@ -260,14 +251,14 @@ regimes:
   convergence:              # the map classification repeated with the step halved and the horizon doubled
     n: 25                   # NUM: n x n points of each map set for this check
 
-# ERRATA.md and the errata comparison figure (issue 4): every printed equation against its sympy
+# ERRATA.md and the errata comparison figure: every printed equation against its sympy
 # derivation (sloshrom.derivation). The table evaluates printed and derived forms at these sets;
 # the set names are used by the table and by notebooks/errata_comparison.ipynb.
 errata:
   parameter_sets:
-    fig6_8: {eps: 0.05, sigma: 5.0, beta: 5.0, k: 1.3333333333333333, lam: 0.4, A: 1.62}   # Figs. 6, 8(b), 11
-    fig8c: {eps: 0.05, sigma: 5.0, beta: 5.0, k: 1.3333333333333333, lam: 0.1, A: 1.4}     # Figs. 8(c), 12
-    fig13: {eps: 0.05, sigma: 0.0, beta: 1.0, k: 1.3333333333333333, lam: 0.2, A: 0.3}     # Figs. 9, 13, 15(c)
+    fig6_8: {parameter_set: fig6_8, lam: 0.4, A: 1.62}   # Figs. 6, 8(b), 11
+    fig8c: {parameter_set: fig6_8, lam: 0.1, A: 1.4}     # Figs. 8(c), 12
+    fig13: {parameter_set: fig13, lam: 0.2, A: 0.3}      # Figs. 9, 13, 15(c)
     # CHOICE: the case of [48] cited after (20) (eps*beta = 0, sigma < 0, k > 0), where (18) as printed is not real
     sn_negative_base: {eps: 0.05, sigma: -1.0, beta: 0.0, k: 1.3333333333333333, lam: 0.1, A: 0.1}
   softening_beta_bar: 2.0   # CHOICE: beta_bar > 1 at which the stated k < 0 region after (20) is compared

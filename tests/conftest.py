@@ -1,12 +1,14 @@
-"""Shared fixtures: the paper's parameter sets, stated once."""
+"""Shared fixtures: the paper's parameter sets, as config.yaml states them (section parameter_sets)."""
 import pytest
 
-from sloshrom import Params
+from sloshrom.pipeline.config import paper_params, read_config
 
-#: Figs. 4, 6, 8, 10-12: k = 4/3, sigma = 5, eps = 0.05, beta = 5 (lam, A vary)
-FIG8 = Params(eps=0.05, sigma=5.0, beta=5.0, k=4.0 / 3.0, lam=0.4, A=1.62)
-#: Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1, lam = 0.2, A = 0.3
-FIG13 = Params(eps=0.05, sigma=0.0, beta=1.0, k=4.0 / 3.0, lam=0.2, A=0.3)
+CONFIG = read_config()  # config.yaml of this checkout, validated, parameter sets filled in
+
+#: Figs. 4, 6, 8, 10-12: k = 4/3, sigma = 5, eps = 0.05, beta = 5 (set fig6_8), at the point of Figs. 8b, 11
+FIG8 = paper_params(CONFIG, "fig6_8", lam=0.4, A=1.62)
+#: Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1 (set fig13), at the point of Fig. 13
+FIG13 = paper_params(CONFIG, "fig13", lam=0.2, A=0.3)
 
 
 @pytest.fixture

@@ -53,3 +53,17 @@ def test_bad_arguments():
         compare_averaged_full(FIG13, (0, 0, 0, 0), 10, part_tol=0.0)
     with pytest.raises(ParameterError, match="tau"):
         averaged_solution(FIG13, (0j, 0j), np.array([1.0, 0.5]))
+
+
+def test_figure_cases_are_the_time_history_figures():
+    from sloshrom import Params
+    from sloshrom.studies.cases import FIGURE_CASE_SECTIONS, figure_cases
+
+    from conftest import CONFIG
+
+    cases = figure_cases(CONFIG)
+    assert [c[0] for c in cases] == ["fig10", "fig11a", "fig11b", "fig12", "fig13", "fig14d", "fig15c"]
+    assert FIGURE_CASE_SECTIONS == ("fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c")
+    by_name = {n: (p, y0) for n, p, y0 in cases}
+    assert by_name["fig11b"] == (Params.from_mapping(CONFIG["fig11"]), CONFIG["fig11"]["y0_b"])
+    assert by_name["fig13"][0] == Params(eps=0.05, sigma=0.0, beta=1.0, k=4 / 3, lam=0.2, A=0.3)

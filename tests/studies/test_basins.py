@@ -31,3 +31,18 @@ def test_fig11_has_two_periodic_attractors_with_the_paper_initial_states_in_diff
     kicked = df[(df.u0 == 0) & (df.du0 == 0.5)].attractor.item()
     assert rest != kicked
     assert shares.share.sum() == pytest.approx(1.0)
+
+
+def test_basin_cases_are_named_once_and_read_from_the_config():
+    from sloshrom.studies.cases import basin_case_names, basin_cases
+
+    from conftest import CONFIG
+
+    cases = basin_cases(CONFIG)
+    names = basin_case_names(len(CONFIG["fig06"]["A_points"]))
+    assert list(cases) == names == ["fig11", "fig12", "fig6b_point1", "fig6b_point2", "fig6b_point3", "smr_coexistence"]
+    f6 = CONFIG["fig06"]
+    assert cases["fig6b_point2"] == {"eps": f6["eps"], "k": f6["k"], "sigma": f6["sigma"], "beta": f6["beta_points"],
+                                     "lam": f6["lam_points"], "A": f6["A_points"][1]}
+    assert cases["smr_coexistence"] == CONFIG["regimes"]["basins"]["smr_coexistence"]
+    assert cases["fig11"] == {k: CONFIG["fig11"][k] for k in ("eps", "k", "sigma", "beta", "lam", "A")}

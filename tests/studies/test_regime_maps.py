@@ -99,3 +99,31 @@ def test_small_map_end_to_end():
     mid = pts[(pts.i == 1) & (pts.j == 2)].iloc[0]  # lam = 0.3, A = 0.6
     assert mid.predicted == "M" and mid.found == "M"
     assert fixed_points(FIG13.replace(lam=0.3, A=0.6))[0].stable is False
+
+
+def test_tile_and_merge_jobs_are_compute_tile_and_summarize_points(tmp_path):
+    """The jobs through the runner: a tiny map, tiled in two, merged; the same as the library calls."""
+    from sloshrom.pipeline import jobs
+    from sloshrom.studies.regime_maps import map_spec_from_config
+
+    from conftest import CONFIG
+
+    reg = {**{k: CONFIG["regimes"][k] for k in ("steps_per_period", "thresholds", "state_tol")},
+           "horizon": {"transient": 40, "window": 40, "tol": 1e-9, "extensions": 0},
+           "initial_states": {"n_random": 1, "seed": 1, "box": [0.5, 0.5, 0.5, 0.5], "fixed_points": False}}
+    m = dict(CONFIG["regimes"]["maps"]["smr_set"], n_lam=3, n_A=2, lam_min=0.1, lam_max=0.5)
+    prm = {"name": "tiny", "map": m, "regimes": reg, "n_tiles": 2}
+    tiles = [str(tmp_path / f"tile_{t}.csv") for t in range(2)]
+    for t, path in enumerate(tiles):
+        jobs.run("regime_map_tile", {**prm, "tile": t}, [], [path])
+    out = [str(tmp_path / "points.csv"), str(tmp_path / "scores.json")]
+    jobs.run("regime_map_merge", prm, tiles, out)
+    spec = map_spec_from_config("tiny", m, reg)
+    traj = compute_tile(spec, 0, 1)
+    pts = pd.read_csv(out[0])
+    assert len(pts) == 6 and pts["found"].tolist() == summarize_points(traj, spec.state_tol)["found"].tolist()
+    import json
+
+    scores = json.loads(open(out[1]).read())
+    assert scores["trajectories"] == len(traj) == 12
+    assert sum(scores["regime_counts"].values()) == 12

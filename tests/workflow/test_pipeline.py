@@ -1,7 +1,9 @@
 """The figure workflow: notebooks, config and schema, rule dependencies, and an end-to-end build.
 
-Fast tests check the stored notebooks, the config/schema pair, the lint and the refusal of a bad
-config. The slow end-to-end test builds everything in a temporary copy of the repository (as a
+Fast tests check the stored notebooks, the config/schema pair, the lint, the refusal of a bad
+config, that the rules' inputs and parameters are what sloshrom.pipeline computes (one dry run),
+and which Python the commands call (plain and under --sdm conda). The plumbing itself is tested
+in tests/pipeline/. The slow end-to-end test builds everything in a temporary copy of the repository (as a
 fresh clone would), checks the CSVs against the library, then checks the rebuild behaviour: no-op,
 params- and library-triggered reruns of exactly the affected figures, a failing notebook that
 leaves no figure, and a byte-identical forced rebuild.
@@ -13,6 +15,7 @@ import hashlib
 import json
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -28,9 +31,14 @@ from sloshrom.averaged.hopf import hopf_points_closed
 from sloshrom.averaged.fixed_points import branch_forcing
 from sloshrom.figures.plotting import read_figure_csv
 from sloshrom.averaged.saddle_node import sn_forcing_closed
+from sloshrom.pipeline import config as pipeline_config
+from sloshrom.pipeline.dependencies import module_sources, notebook_sources
+from sloshrom.pipeline.jobs import job_sources
 
 ROOT = Path(__file__).resolve().parents[2]
-CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())
+#: config.yaml as written (the schema validates this) and as the rules read it (parameter sets filled in)
+RAW_CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())
+CONFIG = pipeline_config.read_config(ROOT / "config.yaml")
 SCHEMA = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("fig*.ipynb"))
 #: figure (config section, rule) -> notebook stem, as in workflow/rules/figures.smk
@@ -88,14 +96,16 @@ def test_notebook_defaults_are_the_config_section(fig):
         assert type(value) is type(expected[name]), name  # plain typed: 1.0 stays a float
 
 
-def test_config_validates_and_figure_sections_are_strict():
-    jsonschema.validate(CONFIG, SCHEMA)
-    bad = json.loads(json.dumps(CONFIG))
+def test_config_validates_and_every_section_is_strict():
+    jsonschema.validate(RAW_CONFIG, SCHEMA)
+    jsonschema.validate(CONFIG, SCHEMA)  # the resolved form too: every section complete
+    bad = json.loads(json.dumps(RAW_CONFIG))
     bad["fig09"]["N_mx"] = 1.0
     with pytest.raises(jsonschema.ValidationError, match="N_mx"):
         jsonschema.validate(bad, SCHEMA)
-    other = {**CONFIG, "some_other_stage": {"anything": 1}}  # other stages add their sections
-    jsonschema.validate(other, SCHEMA)
+    other = {**RAW_CONFIG, "some_other_stage": {"anything": 1}}  # a new stage adds its section to the schema
+    with pytest.raises(jsonschema.ValidationError, match="'some_other_stage' was unexpected"):
+        jsonschema.validate(other, SCHEMA)
 
 
 def _run(args, cwd, env=None, check=True):
@@ -119,21 +129,140 @@ def _jobs(dry_run_output: str) -> dict[str, int]:
     return {r[0]: int(r[1]) for r in rows if len(r) == 2 and r[0] != "total"}
 
 
-def test_library_dependencies_of_the_rules():
+def test_library_dependencies_of_the_notebooks():
     """A notebook depends on the sloshrom modules it uses, transitively, and on no others."""
-    out = _run(["-n", "--nolock", "--forceall", "fig08", "fig13", "fig02"], ROOT).stdout
-    inputs = {}
+    lib = lambda m: f"src/sloshrom/{m}.py"  # noqa: E731
+    src = lambda fig: set(notebook_sources(ROOT, f"notebooks/{FIGURES[fig]}.ipynb"))  # noqa: E731
+    fig08, fig13, fig02 = src("fig08"), src("fig13"), src("fig02")
+    assert {lib("averaged/bifurcation_diagram"), lib("averaged/stability"), lib("averaged/hopf"),
+            lib("figures/plotting")} <= fig08
+    assert lib("full/simulation") not in fig08 and lib("figures/time_history") not in fig08
+    assert {lib("full/simulation"), lib("figures/time_history"), lib("averaged/slow_invariant_manifold")} <= fig13
+    assert fig02 & {lib(m) for m in ("full/simulation", "averaged/hopf", "averaged/fixed_points")} == set()
+    assert all(not p.endswith("__init__.py") for p in fig08 | fig13 | fig02)
+
+
+def _dry_run_jobs(out: str) -> dict[str, dict]:
+    """rule -> {"input": [...], "args": shell command split} of a `snakemake -n -p` output (first job of each rule)."""
+    jobs = {}
     for block in out.split("\nrule ")[1:]:
         name = block.split(":")[0].strip()
-        m = re.search(r"input: (.*)", block)
-        inputs[name] = set(m.group(1).split(", ")) if m else set()
-    lib = lambda m: f"src/sloshrom/{m}.py"  # noqa: E731
-    assert {lib("averaged/bifurcation_diagram"), lib("averaged/stability"), lib("averaged/hopf"),
-            lib("figures/plotting")} <= inputs["fig08"]
-    assert lib("full/simulation") not in inputs["fig08"] and lib("figures/time_history") not in inputs["fig08"]
-    assert {lib("full/simulation"), lib("figures/time_history"), lib("averaged/slow_invariant_manifold")} <= inputs["fig13"]
-    assert inputs["fig02"] & {lib(m) for m in ("full/simulation", "averaged/hopf", "averaged/fixed_points")} == set()
-    assert all(lib("__init__") not in v for v in inputs.values())
+        m, cmd = re.search(r"input: (.*)", block), re.search(r"Shell command: (.*)", block)
+        jobs.setdefault(name, {"input": m.group(1).split(", ") if m else [],
+                               "args": shlex.split(cmd.group(1)) if cmd else []})
+    return jobs
+
+
+def _arg(args, flag):
+    return args[args.index(flag) + 1]
+
+
+def test_the_rules_take_what_the_pipeline_computes():
+    """End to end (one dry run): the rules' inputs are the notebook or job and the library files
+    sloshrom.pipeline computes for it, their parameters the config sections with the sets filled in."""
+    targets = ["fig08", "fig13", "fig02", "fig09", "regime_thresholds", "regime_figure_cases", "errata"]
+    out = _run(["-n", "-p", "--nolock", "--forceall", *targets], ROOT).stdout
+    jobs = _dry_run_jobs(out)
+    assert set(targets) <= set(jobs)
+    for fig in ("fig08", "fig13", "fig02", "fig09"):
+        nb = f"notebooks/{FIGURES[fig]}.ipynb"
+        assert jobs[fig]["input"] == [nb, *notebook_sources(ROOT, nb)], fig
+        expected = {**CONFIG[fig], "dpi": CONFIG["figure_output"]["dpi"], "output_stem": f"paper_figures/{fig}"}
+        assert json.loads(_arg(jobs[fig]["args"], "-y")) == expected, fig
+    assert json.loads(_arg(jobs["fig13"]["args"], "-y"))["beta"] == RAW_CONFIG["parameter_sets"]["fig13"]["beta"]
+    assert "sigma" not in json.loads(_arg(jobs["fig09"]["args"], "-y"))  # fig09 takes only k from its set
+    for job in ("regime_thresholds", "regime_figure_cases"):
+        assert jobs[job]["input"] == job_sources(ROOT, job), job
+        assert jobs[job]["args"][jobs[job]["args"].index("-m") + 1:][:2] == ["sloshrom.pipeline.jobs", job]
+    prm = json.loads(_arg(jobs["regime_thresholds"]["args"], "--params"))
+    assert prm["fig08"] == CONFIG["fig08"] and prm["fig13"] == CONFIG["fig13"]
+    assert prm["regimes"]["maps"] == CONFIG["regimes"]["maps"]
+    assert jobs["errata"]["input"] == module_sources(ROOT, ["sloshrom.derivation.errata"])
+
+
+def test_every_notebook_rule_passes_only_parameters_its_notebook_takes():
+    """papermill gets, for every notebook rule, exactly keys of the notebook's parameters cell (no unknown
+    parameter, e.g. a set's sigma for the Fig. 5 isoclines, which take only k and eps from it)."""
+    out = _run(["-n", "-p", "--nolock", "--forceall"], ROOT).stdout
+    seen = 0
+    for block in out.split("\nrule ")[1:]:
+        cmd = re.search(r"Shell command: (.*)", block)
+        if not cmd or " -m papermill " not in cmd.group(1):
+            continue
+        args = shlex.split(cmd.group(1))
+        notebook = args[args.index("python3", args.index("-k")) + 1]
+        takes = set(_parameters(json.loads((ROOT / notebook).read_text())))
+        given = set(json.loads(_arg(args, "-y")))
+        assert given <= takes, (notebook, sorted(given - takes))
+        seen += 1
+    assert seen == len(PAPER_FIGURES) + 1 + len(CONFIG["regimes"]["maps"]) + 2  # figures, errata, maps, basins, avf
+
+
+def _stub_conda(folder: Path) -> Path:
+    """A `conda` that answers only the questions a dry run asks and fails (logging it) on anything else,
+    e.g. creating an environment."""
+    folder.mkdir(parents=True, exist_ok=True)
+    calls = folder / "calls.log"
+    stub = folder / "conda"
+    stub.write_text(f"""#!/bin/sh
+case "$*" in
+  "--version") echo "conda 24.9.0";;
+  "info --json") echo '{{"conda_prefix": "{folder}", "root_prefix": "{folder}", "envs_dirs": ["{folder}/envs"], "pkgs_dirs": ["{folder}/pkgs"], "platform": "linux-64", "conda_version": "24.9.0"}}';;
+  "config --get channel_priority --json") echo '{{"get": {{"channel_priority": "strict"}}}}';;
+  *) echo "$*" >> {shlex.quote(str(calls))}; echo "stub conda: refusing $*" >&2; exit 1;;
+esac
+""")
+    stub.chmod(0o755)
+    return calls
+
+
+def _commands(out: str) -> dict[str, list[str]]:
+    return {name: job["args"] for name, job in _dry_run_jobs(out).items() if job["args"]}
+
+
+CONDA_TARGETS = ["fig02", "regime_thresholds", "errata", "results/notebooks/fig02_modal_masses.html"]
+
+
+def _interpreters(cmds):
+    """The interpreter of each command: the word before `-m`."""
+    return {name: args[args.index("-m") - 1] for name, args in cmds.items()}
+
+
+def test_commands_run_the_absolute_interpreter_without_conda():
+    cmds = _commands(_run(["-n", "-p", "--nolock", "--forceall", *CONDA_TARGETS], ROOT).stdout)
+    assert set(cmds) == {"fig02", "regime_thresholds", "errata", "render_notebook"}
+    assert set(_interpreters(cmds).values()) == {sys.executable}
+
+
+def _assert_conda_commands(proc, calls=None):
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    cmds = _commands(proc.stdout)
+    assert set(cmds) == {"fig02", "regime_thresholds", "errata", "render_notebook"}
+    assert set(_interpreters(cmds).values()) == {"python"}  # the activated environment's python
+    assert "--conda-create-envs-only" not in proc.stdout
+    if calls is not None:
+        assert not calls.exists(), calls.read_text()  # no environment was created (or anything else asked)
+
+
+def test_commands_run_the_environments_python_under_sdm_conda(tmp_path):
+    """With --sdm conda every command calls `python` of the rule's activated environment (dry run)."""
+    if shutil.which("conda") is None:
+        pytest.skip("conda is not installed: `snakemake -n --sdm conda` checks the conda installation before "
+                    "it prints any command (the stub-conda test below checks the commands without it)")
+    proc = _run(["-n", "-p", "--nolock", "--forceall", "--sdm", "conda", "--conda-prefix", str(tmp_path / "envs"),
+                 "--", *CONDA_TARGETS], ROOT, check=False)
+    _assert_conda_commands(proc)
+
+
+def test_commands_under_sdm_conda_with_a_stub_conda(tmp_path):
+    """The same dry run where conda is a stub that only reports its version and settings: the commands call
+    `python`, and no environment is built (the stub fails any other request and logs it)."""
+    calls = _stub_conda(tmp_path / "bin")
+    env = {**os.environ, "PATH": f"{tmp_path / 'bin'}{os.pathsep}{os.environ['PATH']}"}
+    proc = _run(["-n", "-p", "--nolock", "--forceall", "--sdm", "conda", "--conda-prefix", str(tmp_path / "envs"),
+                 "--", *CONDA_TARGETS], ROOT, env=env, check=False)
+    _assert_conda_commands(proc, calls)
+    assert not (tmp_path / "envs").exists() or not any((tmp_path / "envs").iterdir())
 
 
 def test_bad_config_is_refused_before_any_job(tmp_path):
@@ -144,6 +273,21 @@ def test_bad_config_is_refused_before_any_job(tmp_path):
     assert proc.returncode != 0
     assert "config key fig08.lams.0 = -0.6 is invalid" in msg and "read by rule fig08" in msg
     assert "minimum" in msg and "no job was run" in msg
+
+
+def test_an_unknown_parameter_set_or_section_is_refused_naming_it(tmp_path):
+    overlay = tmp_path / "bad.yaml"
+    overlay.write_text("fig13:\n  parameter_set: fig31\nregimes:\n  basins:\n    smr_coexistence: {parameter_set: nope}\n")
+    proc = _run(["-n", "--nolock", "--configfile", "config.yaml", str(overlay)], ROOT, check=False)
+    msg = proc.stdout + proc.stderr
+    assert proc.returncode != 0 and "no job was run" in msg
+    known = ", ".join(sorted(RAW_CONFIG["parameter_sets"]))
+    assert f'config key fig13.parameter_set = "fig31" names no parameter set; the parameter sets (config section ' \
+           f"parameter_sets) are: {known}" in msg
+    assert 'regimes.basins.smr_coexistence.parameter_set = "nope" names no parameter set' in msg
+    overlay.write_text("fig13_extra:\n  lam: 0.1\n")
+    proc = _run(["-n", "--nolock", "--configfile", "config.yaml", str(overlay)], ROOT, check=False)
+    assert proc.returncode != 0 and "'fig13_extra' was unexpected" in proc.stdout + proc.stderr
 
 
 # ------------------------------------------------------------------ end to end (slow)
@@ -297,9 +441,9 @@ def test_rebuild_behaviour(built, tmp_path):
     assert figure_jobs(_run(["-n"] + args + [str(overlay)], repo, env).stdout) == set(FIGURES)
 
     # a library module changed: exactly the figures importing it rerun
-    for module, expected in [("bifurcation_diagram", {"fig08"}),
-                             ("simulation", {"fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c"}),
-                             ("linear_sloshing", {"fig02"})]:
+    for module, expected in [("averaged/bifurcation_diagram", {"fig08"}),
+                             ("full/simulation", {"fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c"}),
+                             ("model/linear_sloshing", {"fig02"})]:
         src = repo / "src" / "sloshrom" / f"{module}.py"
         text = src.read_text()
         # a content change: Snakemake ignores a newer mtime when the file's checksum is unchanged

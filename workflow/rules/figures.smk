@@ -2,8 +2,10 @@
 #
 # For figure F (a key of FIGURES) the rule F executes notebooks/<notebook>.ipynb with the config
 # section F (plus figure_output) as papermill parameters, writes paper_figures/F.{png,pdf,csv}
-# and keeps the executed copy in results/notebooks/; rule render_notebook turns that into HTML.
-# Rerun triggers: the section (params), the notebook and the sloshrom files it imports (input).
+# and keeps the executed copy in results/notebooks/; rule render_notebook (common.smk) turns that
+# into HTML. A section naming a parameter set gets the set's values (CONFIG, common.smk).
+# Rerun triggers: the section and its set (params), the notebook and the sloshrom files it imports
+# (input).
 
 #: figure → notebook (notebooks/<name>.ipynb); the config section and the rule are named after the figure
 FIGURES = {
@@ -30,41 +32,29 @@ for _fig, _nb in FIGURES.items():
             _fig
         input:
             notebook=f"notebooks/{_nb}.ipynb",
-            library=sloshrom_sources(f"notebooks/{_nb}.ipynb"),
+            library=notebook_sources(f"notebooks/{_nb}.ipynb"),
         output:
-            png=report(f"paper_figures/{_fig}.png", caption=f"../report/{_fig}.rst", category="Paper figures"),
+            png=report(
+                f"paper_figures/{_fig}.png",
+                caption=f"../report/{_fig}.rst",
+                category="Paper figures",
+            ),
             pdf=f"paper_figures/{_fig}.pdf",
             csv=f"paper_figures/{_fig}.csv",
             notebook=f"results/notebooks/{_nb}.ipynb",
-        params:
-            parameters=figure_parameters(_fig),
         log:
             f"results/logs/{_fig}.log",
         conda:
             "../envs/sloshrom.yaml"
+        params:
+            parameters=figure_parameters(_fig),
         shell:
             PAPERMILL
 
 
-rule render_notebook:
-    input:
-        "results/notebooks/{notebook}.ipynb",
-    output:
-        "results/notebooks/{notebook}.html",
-    params:
-        outdir=lambda wc, output: os.path.dirname(output[0]),
-        name=lambda wc, output: os.path.basename(output[0]),
-    wildcard_constraints:
-        notebook="|".join(FIGURES.values()),
-    log:
-        "results/logs/render_{notebook}.log",
-    conda:
-        "../envs/sloshrom.yaml"
-    shell:
-        NBCONVERT
-
-
-_FIGURE_FILES = [f"paper_figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf", "csv")]
+_FIGURE_FILES = [
+    f"paper_figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf", "csv")
+]
 _FIGURE_FILES += [f"results/notebooks/{nb}.html" for nb in FIGURES.values()]
 PAPER_FIGURE_TARGETS.extend(_FIGURE_FILES)
 ALL_TARGETS.extend(_FIGURE_FILES)

@@ -6,21 +6,28 @@
 # (dirty flag), Python, packages and platform (sloshrom.provenance.manifest). `python -m sloshrom.provenance.verify`
 # rebuilds into a temporary directory and compares with it.
 
+
 rule manifest:
     input:
         files=lambda wc: [e["path"] for e in manifest_entries()],
     output:
         "paper_figures/MANIFEST.json",
-    params:
-        entries=lambda wc: manifest_entries(),
-        # the files the config came from: those given on the command line (which replace the
-        # Snakefile's `configfile:`), else the Snakefile's
-        config_files=list(dict.fromkeys(os.path.relpath(f) for f in (workflow.overwrite_configfiles or workflow.configfiles))),
     log:
         "results/logs/manifest.log",
     conda:
         "../envs/sloshrom.yaml"
+    params:
+        entries=lambda wc: manifest_entries(),
+        # the files the config came from: those given on the command line (which replace the
+        # Snakefile's `configfile:`), else the Snakefile's
+        config_files=list(
+            dict.fromkeys(
+                os.path.relpath(f)
+                for f in (workflow.overwrite_configfiles or workflow.configfiles)
+            )
+        ),
     script:
         "../scripts/manifest.py"
+
 
 ALL_TARGETS.append("paper_figures/MANIFEST.json")

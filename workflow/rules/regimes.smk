@@ -1,4 +1,4 @@
-# Stage "regimes" (issue 5): the paper's regime claims tested on the full model (5)/(8).
+# Stage "regimes": the paper's regime claims tested on the full model (5)/(8).
 #
 #   regime maps     results/regimes/maps/<map>/tile_<t>.csv  (one job per tile of lambda columns)
 #                   -> points.csv, scores.json; boundaries.csv (analysis), full_model.csv (folds/NS of (8))
@@ -6,11 +6,12 @@
 #   basins          results/regimes/basins/<case>.csv -> paper_figures/basins.*   (notebooks/basins.ipynb)
 #   averaged vs full results/regimes/averaged_vs_full*.csv -> paper_figures/averaged_vs_full.*
 #   thresholds, figure cases, convergence check -> results/regimes/*.{json,csv}
-#   CLAIMS.md       the claim ledger (sloshrom.studies.claims), from all of the above
+#   (CLAIMS.md, the claim ledger read from all of the above: workflow/rules/claims.smk)
 #
-# Every job gets the config sections it reads as one JSON parameter (a change reruns exactly those
-# jobs) and the sloshrom files it imports as inputs (a library change reruns them too). The
-# computations live in sloshrom; workflow/scripts/regimes.py only reads and writes files.
+# Every computing job is a library function run by `python -m sloshrom.pipeline.jobs <job>`
+# (registry sloshrom.pipeline.jobs.JOBS; the job is named after its rule). It gets the config
+# sections it reads as one JSON parameter (a change reruns exactly those jobs), its data files as
+# input.data and the library files its module imports as input.library (a library change reruns it).
 
 
 wildcard_constraints:
@@ -21,88 +22,81 @@ wildcard_constraints:
 
 rule regime_map_tile:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "tile"),
+        library=job_sources("regime_map_tile"),
+        data=[],
     output:
         "results/regimes/maps/{map}/tile_{tile}.csv",
-    params:
-        cmd="tile",
-        p=lambda wc: reg_map_params(wc, tile=int(wc.tile), n_tiles=REG["tiles"]),
-        inputs="",
-    threads: 1
-    resources:
-        runtime=30,
     log:
         "results/logs/regimes/{map}_tile_{tile}.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    resources:
+        runtime=30,
+    params:
+        parameters=lambda wc: reg_map_params(
+            wc, tile=int(wc.tile), n_tiles=REG["tiles"]
+        ),
     shell:
-        REG_SHELL
+        job_shell("regime_map_tile")
 
 
 rule regime_map_merge:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "merge"),
-        tiles=expand("results/regimes/maps/{{map}}/tile_{tile}.csv", tile=REG_TILES),
+        library=job_sources("regime_map_merge"),
+        data=expand("results/regimes/maps/{{map}}/tile_{tile}.csv", tile=REG_TILES),
     output:
         "results/regimes/maps/{map}/points.csv",
         "results/regimes/maps/{map}/scores.json",
-    params:
-        cmd="merge",
-        p=lambda wc: reg_map_params(wc),
-        inputs=lambda wc, input: " ".join(shlex.quote(f) for f in input.tiles),
-    threads: 1
     log:
         "results/logs/regimes/{map}_merge.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=lambda wc: reg_map_params(wc),
     shell:
-        REG_SHELL
+        job_shell("regime_map_merge")
 
 
 rule regime_map_boundaries:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "boundaries"),
+        library=job_sources("regime_map_boundaries"),
+        data=[],
     output:
         "results/regimes/maps/{map}/boundaries.csv",
-    params:
-        cmd="boundaries",
-        p=lambda wc: reg_params(["boundaries_n_lam"], name=wc.map, map=REG["maps"][wc.map]),
-        inputs="",
-    threads: 1
     log:
         "results/logs/regimes/{map}_boundaries.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=lambda wc: reg_map_params(wc, ["boundaries_n_lam"]),
     shell:
-        REG_SHELL
+        job_shell("regime_map_boundaries")
 
 
 rule regime_map_full_model:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "full_model"),
+        library=job_sources("regime_map_full_model"),
+        data=[],
     output:
         "results/regimes/maps/{map}/full_model.csv",
-    params:
-        cmd="full_model",
-        p=lambda wc: reg_params(["full_model"], name=wc.map, map=REG["maps"][wc.map]),
-        inputs="",
-    threads: 1
     log:
         "results/logs/regimes/{map}_full_model.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=lambda wc: reg_map_params(wc, ["full_model"]),
     shell:
-        REG_SHELL
+        job_shell("regime_map_full_model")
 
 
 rule regime_map_figure:
     input:
         notebook="notebooks/regime_map.ipynb",
-        library=sloshrom_sources("notebooks/regime_map.ipynb"),
+        library=notebook_sources("notebooks/regime_map.ipynb"),
         points="results/regimes/maps/{map}/points.csv",
         scores="results/regimes/maps/{map}/scores.json",
         boundaries="results/regimes/maps/{map}/boundaries.csv",
@@ -112,80 +106,74 @@ rule regime_map_figure:
         pdf="paper_figures/regime_map_{map}.pdf",
         csv="paper_figures/regime_map_{map}.csv",
         notebook="results/notebooks/regime_map_{map}.ipynb",
-    params:
-        parameters=map_figure_parameters,
     log:
         "results/logs/regime_map_{map}.log",
     conda:
         "../envs/sloshrom.yaml"
+    params:
+        parameters=map_figure_parameters,
     shell:
         PAPERMILL
 
 
 rule regime_thresholds:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "thresholds"),
+        library=job_sources("regime_thresholds"),
+        data=[],
     output:
         "results/regimes/thresholds.json",
-    params:
-        cmd="thresholds",
-        p=reg_params(["maps", "full_model"], ["fig08", "fig13"]),
-        inputs="",
-    threads: 1
     log:
         "results/logs/regimes/thresholds.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=reg_params(["maps", "full_model"], ["fig08", "fig13"]),
     shell:
-        REG_SHELL
+        job_shell("regime_thresholds")
 
 
 rule regime_figure_cases:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "figure_cases"),
+        library=job_sources("regime_figure_cases"),
+        data=[],
     output:
         "results/regimes/figure_cases.csv",
-    params:
-        cmd="figure_cases",
-        p=reg_params([], REG_FIGURE_CASE_SECTIONS),
-        inputs="",
-    threads: 1
     log:
         "results/logs/regimes/figure_cases.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=reg_params([], REG_FIGURE_CASE_SECTIONS),
     shell:
-        REG_SHELL
+        job_shell("regime_figure_cases")
 
 
 rule regime_basins:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "basins"),
+        library=job_sources("regime_basins"),
+        data=[],
     output:
         "results/regimes/basins/{case}.csv",
         "results/regimes/basins/{case}_shares.csv",
-    params:
-        cmd="basins",
-        p=lambda wc: reg_params(["basins"], ["fig06", "fig11", "fig12"], case=wc.case),
-        inputs="",
-    threads: 2
-    resources:
-        runtime=30,
     log:
         "results/logs/regimes/basins_{case}.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 2
+    resources:
+        runtime=30,
+    params:
+        parameters=lambda wc: reg_params(["basins"], REG_BASIN_SECTIONS, case=wc.case),
     shell:
-        REG_SHELL
+        job_shell("regime_basins")
 
 
 rule regime_basins_figure:
     input:
         notebook="notebooks/basins.ipynb",
-        library=sloshrom_sources("notebooks/basins.ipynb"),
+        library=notebook_sources("notebooks/basins.ipynb"),
         basins=expand("results/regimes/basins/{case}.csv", case=REG_BASIN_CASES),
         shares=expand("results/regimes/basins/{case}_shares.csv", case=REG_BASIN_CASES),
     output:
@@ -193,43 +181,48 @@ rule regime_basins_figure:
         pdf="paper_figures/basins.pdf",
         csv="paper_figures/basins.csv",
         notebook="results/notebooks/basins.ipynb",
-    params:
-        parameters=lambda wc, input: json.dumps({
-            "cases": REG_BASIN_CASES, "basin_csvs": list(input.basins), "share_csvs": list(input.shares),
-            "axes": REG["basins"]["axes"], "dpi": config["figure_output"]["dpi"],
-            "output_stem": "paper_figures/basins"}, sort_keys=True),
     log:
         "results/logs/basins_figure.log",
     conda:
         "../envs/sloshrom.yaml"
+    params:
+        parameters=lambda wc, input: json.dumps(
+            {
+                "cases": REG_BASIN_CASES,
+                "basin_csvs": list(input.basins),
+                "share_csvs": list(input.shares),
+                "axes": REG["basins"]["axes"],
+                "dpi": CONFIG["figure_output"]["dpi"],
+                "output_stem": "paper_figures/basins",
+            },
+            sort_keys=True,
+        ),
     shell:
         PAPERMILL
 
 
 rule regime_averaged_vs_full:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "averaged_vs_full"),
+        library=job_sources("regime_averaged_vs_full"),
+        data=[],
     output:
         "results/regimes/averaged_vs_full.csv",
         "results/regimes/averaged_vs_full_summary.csv",
-    params:
-        cmd="averaged_vs_full",
-        p=reg_params(["averaged_vs_full"], REG_FIGURE_CASE_SECTIONS),
-        inputs="",
-    threads: 1
     log:
         "results/logs/regimes/averaged_vs_full.log",
     conda:
         "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=reg_params(["averaged_vs_full"], REG_FIGURE_CASE_SECTIONS),
     shell:
-        REG_SHELL
+        job_shell("regime_averaged_vs_full")
 
 
 rule regime_averaged_vs_full_figure:
     input:
         notebook="notebooks/averaged_vs_full.ipynb",
-        library=sloshrom_sources("notebooks/averaged_vs_full.ipynb"),
+        library=notebook_sources("notebooks/averaged_vs_full.ipynb"),
         series="results/regimes/averaged_vs_full.csv",
         summary="results/regimes/averaged_vs_full_summary.csv",
     output:
@@ -237,75 +230,39 @@ rule regime_averaged_vs_full_figure:
         pdf="paper_figures/averaged_vs_full.pdf",
         csv="paper_figures/averaged_vs_full.csv",
         notebook="results/notebooks/averaged_vs_full.ipynb",
-    params:
-        parameters=lambda wc, input: json.dumps({
-            "series_csv": input.series, "summary_csv": input.summary, "dpi": config["figure_output"]["dpi"],
-            "output_stem": "paper_figures/averaged_vs_full"}, sort_keys=True),
     log:
         "results/logs/averaged_vs_full_figure.log",
     conda:
         "../envs/sloshrom.yaml"
+    params:
+        parameters=lambda wc, input: json.dumps(
+            {
+                "series_csv": input.series,
+                "summary_csv": input.summary,
+                "dpi": CONFIG["figure_output"]["dpi"],
+                "output_stem": "paper_figures/averaged_vs_full",
+            },
+            sort_keys=True,
+        ),
     shell:
         PAPERMILL
 
 
 rule regime_convergence:
     input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "convergence"),
+        library=job_sources("regime_convergence"),
+        data=[],
     output:
         "results/regimes/convergence.csv",
-    params:
-        cmd="convergence",
-        p=reg_params(["maps"], n=REG["convergence"]["n"]),
-        inputs="",
-    threads: 2
     log:
         "results/logs/regimes/convergence.log",
     conda:
         "../envs/sloshrom.yaml"
-    shell:
-        REG_SHELL
-
-
-rule claims:
-    input:
-        script=REG_SCRIPT,
-        library=regime_sources(REG_SCRIPT, "claims"),
-        results=list(REG_CLAIM_INPUTS.values()),
-        figures=REG_EVIDENCE_FIGURES,
-    output:
-        "CLAIMS.md",
+    threads: 2
     params:
-        cmd="claims",
-        p=reg_params(["maps", "basins", "averaged_vs_full", "convergence"],
-                     ["fig06", "fig08", "fig10", "fig13"], input_names=list(REG_CLAIM_INPUTS)),
-        inputs=" ".join(shlex.quote(f) for f in REG_CLAIM_INPUTS.values()),
-    threads: 1
-    log:
-        "results/logs/regimes/claims.log",
-    conda:
-        "../envs/sloshrom.yaml"
+        parameters=reg_params(["maps"], n=REG["convergence"]["n"]),
     shell:
-        REG_SHELL
-
-
-rule render_regime_notebook:
-    input:
-        "results/notebooks/{regime_notebook}.ipynb",
-    output:
-        "results/notebooks/{regime_notebook}.html",
-    params:
-        outdir=lambda wc, output: os.path.dirname(output[0]),
-        name=lambda wc, output: os.path.basename(output[0]),
-    wildcard_constraints:
-        regime_notebook="|".join(REG_NOTEBOOKS),
-    log:
-        "results/logs/render_{regime_notebook}.log",
-    conda:
-        "../envs/sloshrom.yaml"
-    shell:
-        NBCONVERT
+        job_shell("regime_convergence")
 
 
 rule regimes:
@@ -316,15 +273,21 @@ rule regimes:
 
 ALL_TARGETS.extend(REG_TARGETS)
 
-# provenance (paper_figures/MANIFEST.json): every regime-stage file depends on section `regimes`;
-# CLAIMS.md and the basins/averaged-vs-full figures also on the figure sections their jobs read
-_REG_CLAIM_SECTIONS = sorted({"regimes", "fig06", "fig08", "fig11", "fig12", "fig13", *REG_FIGURE_CASE_SECTIONS})
-MANIFEST_ENTRIES.append({"path": "CLAIMS.md", "notebook": f"{REG_SCRIPT} claims", "sections": _REG_CLAIM_SECTIONS})
+# provenance (paper_figures/MANIFEST.json): every regime-stage figure depends on section `regimes`;
+# the basins/averaged-vs-full figures also on the figure sections their jobs read (and on
+# parameter_sets, which these sections name); CLAIMS.md: workflow/rules/claims.smk
+REG_MANIFEST_SECTIONS = {
+    "basins": ["regimes", "fig06", "fig11", "fig12", "figure_output"],
+    "averaged_vs_full": sorted({"regimes", "figure_output", *REG_FIGURE_CASE_SECTIONS}),
+}
 MANIFEST_ENTRIES.extend(
-    {"path": f"paper_figures/{nb}.{ext}", "notebook": f"notebooks/{'regime_map' if nb.startswith('regime_map') else nb}.ipynb",
-     "sections": {"basins": ["regimes", "fig06", "fig11", "fig12", "figure_output"],
-                  "averaged_vs_full": sorted({"regimes", "figure_output", *REG_FIGURE_CASE_SECTIONS})}.get(
-                      nb, ["regimes", "figure_output"])}
+    {
+        "path": f"paper_figures/{nb}.{ext}",
+        "notebook": f"notebooks/{'regime_map' if nb.startswith('regime_map') else nb}.ipynb",
+        "sections": manifest_sections(
+            *REG_MANIFEST_SECTIONS.get(nb, ["regimes", "figure_output"])
+        ),
+    }
     for nb in REG_NOTEBOOKS
     for ext in ("png", "pdf", "csv")
 )

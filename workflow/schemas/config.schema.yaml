@@ -1,10 +1,14 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  config.yaml of sloshrom. One strictly validated top-level section per figure (figNN) plus the
-  sections of other stages (errata, regimes, ...), each described by its own property below.
-  Unknown top-level sections are allowed so that stages can be added independently; inside a
-  known section every key is required and no other key is allowed.
+  config.yaml of sloshrom. One strictly validated top-level section per figure (figNN), the
+  sections of the other stages (errata, regimes) and the paper's parameter sets (parameter_sets),
+  each described by its own property below. No other section and, inside a section, no other key
+  is allowed; every key is required, except that a section (or a nested mapping) stating
+  `parameter_set: <name>` takes the values of that set that it defines (eps, k, sigma, beta).
+  sloshrom.pipeline.config checks that every named set exists and validates the config again
+  with the sets filled in.
 type: object
+additionalProperties: false
 
 $defs:
   eps:
@@ -42,6 +46,22 @@ $defs:
     items: {type: number}
     minItems: 4
     maxItems: 4
+  parameter_set:
+    description: "name of a set of section parameter_sets whose values (eps, k, sigma, beta) the mapping takes"
+    type: string
+    pattern: "^[a-z][a-z0-9_]*$"
+  parameter_values:
+    description: "a parameter set of the paper: eps, k, sigma, beta (and optionally lam, A)"
+    type: object
+    additionalProperties: false
+    required: [eps, k, sigma, beta]
+    properties:
+      eps: {$ref: "#/$defs/eps"}
+      k: {$ref: "#/$defs/k"}
+      sigma: {$ref: "#/$defs/sigma"}
+      beta: {$ref: "#/$defs/beta"}
+      lam: {$ref: "#/$defs/lam"}
+      A: {$ref: "#/$defs/A"}
   levels:
     type: array
     items: {type: number, exclusiveMinimum: 0}
@@ -50,8 +70,11 @@ $defs:
     description: "a time-history figure of the full model (5)/(8)"
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, beta, lam, A, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period]
+    required: [lam, A, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [eps, k, sigma, beta]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       sigma: {$ref: "#/$defs/sigma"}
@@ -65,6 +88,14 @@ $defs:
       slow_samples_per_period: {type: integer, minimum: 1, description: "samples of the period means kept per period"}
 
 properties:
+  parameter_sets:
+    description: "the paper's parameter sets, named; sections refer to them by `parameter_set: <name>`"
+    type: object
+    minProperties: 1
+    additionalProperties: false
+    patternProperties:
+      "^[a-z][a-z0-9_]*$": {$ref: "#/$defs/parameter_values"}
+
   figure_output:
     type: object
     additionalProperties: false
@@ -85,8 +116,11 @@ properties:
   fig04:
     type: object
     additionalProperties: false
-    required: [eps, k, beta, sigma, A_max, lam_max, n_lam]
+    required: [A_max, lam_max, n_lam]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [eps, k, beta, sigma]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       beta: {$ref: "#/$defs/beta"}
@@ -98,8 +132,11 @@ properties:
   fig05:
     type: object
     additionalProperties: false
-    required: [k, eps, levels_A, levels_lambda, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
+    required: [levels_A, levels_lambda, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [k, eps]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       k: {$ref: "#/$defs/k"}
       eps: {$ref: "#/$defs/eps"}
       levels_A: {$ref: "#/$defs/levels"}
@@ -113,8 +150,11 @@ properties:
   fig06:
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam, grid_points]
+    required: [betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam, grid_points]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [eps, k, sigma]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       sigma: {$ref: "#/$defs/sigma"}
@@ -130,8 +170,11 @@ properties:
   fig07:
     type: object
     additionalProperties: false
-    required: [eps, k, levels, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid, point_sigma, point_beta_bar]
+    required: [levels, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid, point_sigma, point_beta_bar]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [eps, k]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       levels: {$ref: "#/$defs/levels"}
@@ -146,8 +189,11 @@ properties:
   fig08:
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, beta, lams, N_max, A_max, n_points]
+    required: [lams, N_max, A_max, n_points]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [eps, k, sigma, beta]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       sigma: {$ref: "#/$defs/sigma"}
@@ -160,8 +206,11 @@ properties:
   fig09:
     type: object
     additionalProperties: false
-    required: [k, lam, N_max, n_points]
+    required: [lam, N_max, n_points]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [k]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       k: {$ref: "#/$defs/k"}
       lam: {$ref: "#/$defs/lam"}
       N_max: {$ref: "#/$defs/positive"}
@@ -171,8 +220,11 @@ properties:
   fig11:
     type: object
     additionalProperties: false
-    required: [eps, k, sigma, beta, lam, A, y0_a, y0_b, periods, steps_per_period, samples_per_period, slow_samples_per_period]
+    required: [lam, A, y0_a, y0_b, periods, steps_per_period, samples_per_period, slow_samples_per_period]
+    if: {not: {required: [parameter_set]}}
+    then: {required: [eps, k, sigma, beta]}
     properties:
+      parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
       k: {$ref: "#/$defs/k"}
       sigma: {$ref: "#/$defs/sigma"}
@@ -191,7 +243,7 @@ properties:
   fig15c: {$ref: "#/$defs/time_history"}
 
   regimes:
-    description: "issue 5: regime maps, basins, averaged-vs-full, CLAIMS.md (workflow/rules/regimes.smk)"
+    description: "regime maps, basins, averaged-vs-full, CLAIMS.md (workflow/rules/regimes.smk)"
     type: object
     additionalProperties: false
     required: [steps_per_period, horizon, thresholds, initial_states, state_tol, tiles, boundaries_n_lam,
@@ -248,8 +300,11 @@ properties:
         additionalProperties:
           type: object
           additionalProperties: false
-          required: [eps, k, sigma, beta, lam_min, lam_max, n_lam, A_min, A_max, n_A]
+          required: [lam_min, lam_max, n_lam, A_min, A_max, n_A]
+          if: {not: {required: [parameter_set]}}
+          then: {required: [eps, k, sigma, beta]}
           properties:
+            parameter_set: {$ref: "#/$defs/parameter_set"}
             eps: {$ref: "#/$defs/eps"}
             k: {$ref: "#/$defs/k"}
             sigma: {$ref: "#/$defs/sigma"}
@@ -277,8 +332,11 @@ properties:
           smr_coexistence:
             type: object
             additionalProperties: false
-            required: [eps, k, sigma, beta, lam, A]
+            required: [lam, A]
+            if: {not: {required: [parameter_set]}}
+            then: {required: [eps, k, sigma, beta]}
             properties:
+              parameter_set: {$ref: "#/$defs/parameter_set"}
               eps: {$ref: "#/$defs/eps"}
               k: {$ref: "#/$defs/k"}
               sigma: {$ref: "#/$defs/sigma"}
@@ -316,8 +374,11 @@ properties:
           "^[a-z][a-z0-9_]*$":
             type: object
             additionalProperties: false
-            required: [eps, k, sigma, beta, lam, A]
+            required: [lam, A]
+            if: {not: {required: [parameter_set]}}
+            then: {required: [eps, k, sigma, beta]}
             properties:
+              parameter_set: {$ref: "#/$defs/parameter_set"}
               eps: {$ref: "#/$defs/eps"}
               k: {$ref: "#/$defs/k"}
               sigma: {$ref: "#/$defs/sigma"}

@@ -1,4 +1,6 @@
 """Plumbing of the Snakemake workflow, as tested Python that the rule files import (in the manner of
-showyourwork): which library files a job depends on (:mod:`.dependencies`) and the registry and
-runner of the workflow's computing jobs (:mod:`.jobs`). No mathematics lives here.
+showyourwork): config.yaml validated and its parameter sets resolved (:mod:`.config`), which library files
+a job depends on (:mod:`.dependencies`), the registry and runner of the workflow's computing jobs
+(:mod:`.jobs`) and the rules' shell commands (:mod:`.commands`); :mod:`.thresholds` prints the thresholds
+table at config.yaml's parameter sets. No mathematics lives here.
 """

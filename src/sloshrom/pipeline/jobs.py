@@ -34,6 +34,21 @@ log = logging.getLogger("sloshrom.jobs")
 
 #: job name -> "module:function" of the library function that computes it
 JOBS: dict[str, str] = {
+    # regime maps (workflow/rules/regimes.smk)
+    "regime_map_tile": "sloshrom.studies.regime_maps:tile_job",
+    "regime_map_merge": "sloshrom.studies.regime_maps:merge_job",
+    "regime_map_boundaries": "sloshrom.studies.regime_maps:boundaries_job",
+    "regime_map_full_model": "sloshrom.studies.regime_maps:full_model_job",
+    # thresholds, figure cases, basins, averaged vs full, convergence
+    "regime_thresholds": "sloshrom.studies.quoted_thresholds:thresholds_job",
+    "regime_figure_cases": "sloshrom.studies.regime_maps:figure_cases_job",
+    "regime_basins": "sloshrom.studies.basins:basins_job",
+    "regime_averaged_vs_full": "sloshrom.studies.averaged_vs_full:averaged_vs_full_job",
+    "regime_convergence": "sloshrom.studies.convergence:convergence_job",
+    # claim ledger (workflow/rules/claims.smk)
+    "claim_fig8_branches": "sloshrom.studies.claim_inputs:fig8_branches",
+    "claim_case_sensitivity": "sloshrom.studies.claim_inputs:case_sensitivity",
+    "claims": "sloshrom.studies.claims.render:ledger",
 }
 
 

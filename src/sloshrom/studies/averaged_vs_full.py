@@ -30,7 +30,7 @@ from ..full.simulation import SolverOptions, simulate
 from ..averaged.slow_flow import averaged_rhs_real, complex_amplitudes, to_complex, to_real
 
 __all__ = ["initial_amplitudes", "averaged_solution", "AveragingComparison", "compare_averaged_full",
-           "comparison_series"]
+           "comparison_series", "averaged_vs_full_job"]
 
 
 def initial_amplitudes(p: Params, y0, tau: float = 0.0) -> tuple[complex, complex]:
@@ -143,3 +143,20 @@ def comparison_series(series: pd.DataFrame, case: str, periods: int | None = Non
     return [pl.Series(case, "N_full", x, d["N_full"], dict(color="k", lw=0.9, label="(8): ⟨N⟩ per period")),
             pl.Series(case, "N_avg", x, d["N_avg"], dict(color="#e31a1c", lw=0.9, ls="--", label="(11)")),
             pl.Series(case, "error", x, d["error"], dict(color="#1f78b4", lw=0.7, label="|difference|"))]
+
+
+def averaged_vs_full_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Workflow job (sloshrom.pipeline.jobs): :func:`compare_averaged_full` for every figure case
+    (:func:`~sloshrom.studies.cases.figure_cases`): the series of all cases and one summary row per case."""
+    from .cases import figure_cases
+
+    reg = prm["regimes"]
+    av = reg["averaged_vs_full"]
+    options = SolverOptions(steps_per_period=reg["steps_per_period"], samples_per_period=1)
+    series, summary = [], []
+    for name, p, y0 in figure_cases(prm):
+        c = compare_averaged_full(p, y0, av["periods"], av["part_tol"], av["persist"], options)
+        series.append(pd.DataFrame({"case": name, "period": c.period, "N_full": c.N_full, "N_avg": c.N_avg,
+                                    "error": c.error, "ripple": c.ripple}))
+        summary.append({"case": name, **c.summary()})
+    return pd.concat(series, ignore_index=True), pd.DataFrame(summary)

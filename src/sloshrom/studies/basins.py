@@ -27,7 +27,7 @@ from ..full.regimes import RegimeHorizon, RegimeThresholds, regime_statistics_ma
 from ..full.simulation import SolverOptions
 
 __all__ = ["BasinSpec", "basin_spec_from_config", "initial_state_plane", "compute_basins", "basin_shares",
-           "basin_series"]
+           "basin_series", "basins_job"]
 
 AXES = ("u0", "v0", "du0", "dv0")
 
@@ -61,7 +61,7 @@ class BasinSpec:
 
 def basin_spec_from_config(name: str, case: dict, common: dict) -> BasinSpec:
     """A :class:`BasinSpec` from config.yaml ``regimes: basins: cases: <name>`` and ``regimes:``."""
-    p = Params(eps=case["eps"], sigma=case["sigma"], beta=case["beta"], k=case["k"], lam=case["lam"], A=case["A"])
+    p = Params.from_mapping(case)
     b = common["basins"]
     return BasinSpec(name=name, params=p, axes=tuple(b["axes"]), x_range=tuple(b["x_range"]),
                      y_range=tuple(b["y_range"]), n=b["n"], fixed=tuple(b["fixed"]), state_tol=common["state_tol"],
@@ -139,3 +139,23 @@ def basin_series(df: pd.DataFrame, panel: str, axes: tuple, marker_size: float =
                              dict(ls="none", marker="s", ms=marker_size, mew=0, color=color,
                                   label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}")))
     return out
+
+
+def basins_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Workflow job (sloshrom.pipeline.jobs): the basins of case ``prm["case"]`` (one of
+    :func:`~sloshrom.studies.cases.basin_case_names`) and their shares, with the case's parameters."""
+    import logging
+    import time
+
+    from .cases import basin_cases
+
+    case = prm["case"]
+    spec = basin_spec_from_config(case, basin_cases(prm)[case], prm["regimes"])
+    t0 = time.perf_counter()
+    df = compute_basins(spec)
+    logging.getLogger(__name__).info("basins %s: %d initial states in %.0f s", case, len(df), time.perf_counter() - t0)
+    sh = basin_shares(df)
+    sh.insert(0, "case", case)
+    for k, v in spec.params.as_dict().items():
+        sh[k] = v
+    return df, sh

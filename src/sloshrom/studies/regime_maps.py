@@ -78,6 +78,11 @@ __all__ = [
     "analytic_boundaries",
     "LAMBDA_SMR_MAX",
     "map_series",
+    "tile_job",
+    "merge_job",
+    "boundaries_job",
+    "full_model_job",
+    "figure_cases_job",
 ]
 
 log = logging.getLogger(__name__)
@@ -133,8 +138,7 @@ class MapSpec:
 def map_spec_from_config(name: str, section: dict, common: dict) -> MapSpec:
     """A :class:`MapSpec` from config.yaml: ``section`` = ``regimes: maps: <name>``, ``common`` =
     ``regimes:`` (horizon, solver, thresholds, initial states shared by all maps)."""
-    base = Params(eps=section["eps"], sigma=section["sigma"], beta=section["beta"], k=section["k"],
-                  lam=section["lam_min"], A=section["A_min"])
+    base = Params.from_mapping(section, lam=section["lam_min"], A=section["A_min"])
     return MapSpec(
         name=name, base=base,
         lam_min=section["lam_min"], lam_max=section["lam_max"], n_lam=section["n_lam"],
@@ -368,3 +372,75 @@ def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.Da
             if len(d):
                 series.append(pl.Series(panel, name, d["lam"], d["A"], dict(style)))
     return series
+
+
+# ---------------------------------------------------------------- workflow jobs (sloshrom.pipeline.jobs)
+# prm: {"name": map name, "map": regimes: maps: <name>, "regimes": the keys of regimes: every job reads, ...}
+
+
+def _job_spec(prm: dict) -> MapSpec:
+    return map_spec_from_config(prm["name"], prm["map"], prm["regimes"])
+
+
+def tile_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """Trajectories of tile ``prm["tile"]`` of ``prm["n_tiles"]`` of the map (:func:`compute_tile`)."""
+    return compute_tile(_job_spec(prm), prm["tile"], prm["n_tiles"])
+
+
+def merge_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, dict]:
+    """The tiles ``inputs`` merged: the points (:func:`summarize_points`) and the agreement scores with the
+    trajectory counts."""
+    spec = _job_spec(prm)
+    traj = pd.concat([pd.read_csv(f) for f in inputs], ignore_index=True).sort_values(["i", "j", "ic"])
+    pts = summarize_points(traj, spec.state_tol)
+    scores = agreement_scores(pts)
+    scores["trajectories"] = int(len(traj))
+    scores["unsettled_trajectories"] = int((~traj["settled"].astype(bool)).sum())
+    scores["regime_counts"] = {k: int(v) for k, v in traj["regime"].value_counts().sort_index().items()}
+    return pts, scores
+
+
+def boundaries_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """The analytic curves drawn over the map (:func:`analytic_boundaries`)."""
+    return analytic_boundaries(_job_spec(prm), prm["regimes"]["boundaries_n_lam"])
+
+
+def full_model_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """Folds and Neimark-Sacker points of the full model along λ (continuation, no averaging)."""
+    from ..full.periodic_orbits import full_model_bifurcations
+
+    spec = _job_spec(prm)
+    fm = prm["regimes"]["full_model"]
+    rows = []
+    t0 = time.perf_counter()
+    for n, lam in enumerate(np.linspace(max(spec.lam_min, 1e-3), spec.lam_max, fm["n_lam"])):
+        r = full_model_bifurcations(spec.base.replace(lam=float(lam)), spec.A_max, spec.options)
+        rows += [("fold_full", lam, a) for a in r["folds"] if a >= spec.A_min]
+        rows += [("ns_full", lam, a) for a in r["ns"] if a >= spec.A_min]
+        if (n + 1) % 10 == 0:
+            log.info("full model %s: %d/%d lambda values, %.0f s", spec.name, n + 1, fm["n_lam"],
+                     time.perf_counter() - t0)
+    return pd.DataFrame(rows, columns=["curve", "lam", "A"])
+
+
+def figure_cases_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """Every time-history figure case (:func:`~sloshrom.studies.cases.figure_cases`) classified on the full
+    model, with the predictions of the analysis (:func:`analytic_prediction`) and of the Floquet
+    multipliers (:func:`~sloshrom.full.periodic_orbits.floquet_prediction`)."""
+    from ..full.regimes import STAT_FIELDS, regime_statistics
+    from .cases import figure_cases
+
+    reg = prm["regimes"]
+    horizon = RegimeHorizon.from_mapping(reg["horizon"])
+    thr = RegimeThresholds.from_mapping(reg["thresholds"])
+    rows = []
+    for name, p, y0 in figure_cases(prm):
+        options = SolverOptions(steps_per_period=reg["steps_per_period"], samples_per_period=1)
+        d, _ = regime_statistics(p, y0, horizon, options, thr)
+        row = {"case": name, **p.as_dict(), "u0": y0[0], "v0": y0[1], "du0": y0[2], "dv0": y0[3]}
+        row.update({k: d[k] for k in ("regime", "settled", "converged", "periods_total", "lle") + STAT_FIELDS})
+        row.update(analytic_prediction(p))
+        row.update(floquet_prediction(p, SolverOptions(steps_per_period=reg["steps_per_period"], samples_per_period=1)))
+        rows.append(row)
+        log.info("figure case %s: %s", name, d["regime"])
+    return pd.DataFrame(rows)

@@ -7,7 +7,11 @@
 * A_cr,SMR: closed form (45) vs. the smallest A at which (43) is solvable,
   found numerically (:func:`~sloshrom.averaged.slow_invariant_manifold.a_smr_critical_numeric`).
 
-``python -m sloshrom.studies.thresholds`` prints them for the paper's parameter sets.
+:func:`report` tabulates them for the paper's parameter sets (config.yaml, ``parameter_sets``:
+``python -m sloshrom.pipeline.thresholds`` prints it). The workflow's job
+(results/regimes/thresholds.json), which adds the full model's counterparts, is
+:func:`sloshrom.studies.quoted_thresholds.thresholds_job` (apart, so that what imports this module does
+not depend on the full model).
 """
 
 from __future__ import annotations
@@ -21,16 +25,7 @@ from ..model.params import Params
 from ..averaged.saddle_node import lambda_sn_critical, sn_locus
 from ..averaged.slow_invariant_manifold import a_smr_critical, a_smr_critical_numeric
 
-__all__ = ["PAPER_SETS", "lambda_where_empty", "lambda_sn_critical_numeric",
-           "lambda_hopf_critical_numeric", "report"]
-
-#: Parameter sets of the paper at which it quotes thresholds: Figs. 6/8 (k = 4/3,
-#: σ = 5, ε = 0.05, β = 5) and Fig. 13 (k = 4/3, σ = 0, ε = 0.05, β = 1, λ = 0.2,
-#: A = 0.3). λ and A of the Fig. 6/8 set do not enter λ_cr (λ is scanned).
-PAPER_SETS = {
-    "fig6_8": Params(eps=0.05, sigma=5.0, beta=5.0, k=4.0 / 3.0, lam=0.4, A=1.62),
-    "fig13": Params(eps=0.05, sigma=0.0, beta=1.0, k=4.0 / 3.0, lam=0.2, A=0.3),
-}
+__all__ = ["lambda_where_empty", "lambda_sn_critical_numeric", "lambda_hopf_critical_numeric", "report"]
 
 
 def lambda_where_empty(locus: Callable[[Params], np.ndarray], p: Params, lam_lo: float = 1e-3,
@@ -64,9 +59,11 @@ def lambda_hopf_critical_numeric(p: Params) -> float:
     return lambda_where_empty(hopf_locus, p)
 
 
-def report() -> str:
-    """A table of the three thresholds, closed form and numerical, with the paper's quoted value."""
-    a, b = PAPER_SETS["fig6_8"], PAPER_SETS["fig13"]
+def report(sets) -> str:
+    """A table of the three thresholds, closed form and numerical, with the paper's quoted value, at the
+    paper's parameter sets ``sets["fig6_8"]`` (Figs. 6/8: λ and A do not enter λ_cr, λ is scanned) and
+    ``sets["fig13"]`` (Fig. 13, whose λ enters A_cr,SMR), both :class:`Params`."""
+    a, b = sets["fig6_8"], sets["fig13"]
     rows = [
         ("lambda_cr,SN", "(17)", 0.577, lambda_sn_critical(a), lambda_sn_critical_numeric(a), "bisection on sn_locus"),
         ("lambda_cr,H", "(25)", 0.268, lambda_hopf_critical(a), lambda_hopf_critical_numeric(a), "bisection on hopf_locus"),
@@ -79,4 +76,4 @@ def report() -> str:
 
 
 if __name__ == "__main__":  # pragma: no cover
-    print(report())
+    raise SystemExit("the table reads the paper's parameter sets from config.yaml: python -m sloshrom.pipeline.thresholds")

@@ -1,0 +1,101 @@
+"""sloshrom.pipeline.dependencies on a tiny fake checkout built in tmp_path (src/sloshrom/...)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from sloshrom.pipeline.dependencies import (DependencyError, module_closure, module_file, module_sources,
+                                            notebook_modules, notebook_sources)
+
+#: the fake library: relative imports at one, two and three levels, an import inside a function, names
+#: re-exported by the package's __init__.py, a module nobody imports
+FILES = {
+    "__init__.py": "from .a.x import f\nfrom .b.y import g as gee\n",
+    "a/__init__.py": '"""package a: documents only"""\n',
+    "a/x.py": "from . import z\nfrom ..b import y\n\ndef f():\n    return z.h() + y.g()\n",
+    "a/z.py": "def h():\n    from ..c.w import k  # inside a function\n    return k()\n",
+    "b/__init__.py": "",
+    "b/y.py": "import numpy as np\n\ndef g():\n    return 1\n",
+    "c/__init__.py": "",
+    "c/w.py": "from .deep.v import one\n\ndef k():\n    return one\n",
+    "c/deep/__init__.py": "",
+    "c/deep/v.py": "from ...model import m\none = 1\n",
+    "model.py": "m = 0\n",
+    "unused.py": "from .model import m\n",
+}
+
+
+def lib(*parts):
+    return "src/sloshrom/" + "/".join(parts)
+
+
+@pytest.fixture
+def root(tmp_path):
+    for rel, text in FILES.items():
+        f = tmp_path / "src" / "sloshrom" / rel
+        f.parent.mkdir(parents=True, exist_ok=True)
+        f.write_text(text)
+    return tmp_path
+
+
+def notebook(root, *cells):
+    nb = {"cells": [{"cell_type": "code", "source": c.splitlines(keepends=True), "metadata": {}, "outputs": [],
+                     "execution_count": None} for c in cells]
+                   + [{"cell_type": "markdown", "source": ["import sloshrom.unused\n"], "metadata": {}}],
+          "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    path = root / "notebooks" / "nb.ipynb"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(json.dumps(nb))
+    return "notebooks/nb.ipynb"
+
+
+def test_module_file_finds_modules_and_packages(root):
+    assert module_file(root, "sloshrom.a.x") == root / lib("a", "x.py")
+    assert module_file(root, "sloshrom.a") == root / lib("a", "__init__.py")
+    assert module_file(root, "sloshrom.nothing") is None
+
+
+def test_relative_imports_at_every_level_and_inside_functions(root):
+    # x: `from . import z` (level 1, a module named by from-import), `from ..b import y` (level 2);
+    # z: `from ..c.w import k` inside a function; w: `from .deep.v` ; v: `from ...model` (level 3)
+    assert module_closure(root, ["sloshrom.a.x"]) == {"sloshrom.a.x", "sloshrom.a.z", "sloshrom.b.y", "sloshrom.c.w",
+                                                      "sloshrom.c.deep.v", "sloshrom.model"}
+    assert module_sources(root, ["sloshrom.a.x"]) == sorted(
+        [lib("a", "x.py"), lib("a", "z.py"), lib("b", "y.py"), lib("c", "w.py"), lib("c", "deep", "v.py"),
+         lib("model.py")])
+    assert module_sources(root, ["sloshrom.c.deep.v"]) == [lib("c", "deep", "v.py"), lib("model.py")]
+
+
+def test_names_re_exported_by_the_package_count_as_their_module(root):
+    nb = notebook(root, "import sloshrom as s\n", "s.f()\n")
+    assert notebook_modules(root, "import sloshrom as s\ns.f()\n") == {"sloshrom.a.x"}
+    assert lib("a", "x.py") in notebook_sources(root, nb)
+    assert lib("unused.py") not in notebook_sources(root, nb)  # markdown cells do not count
+    assert all(not p.endswith("__init__.py") for p in notebook_sources(root, nb))
+    # an alias of the re-export, from-import of the package's name
+    assert notebook_modules(root, "from sloshrom import gee\n") == {"sloshrom.b.y"}
+    assert notebook_sources(root, notebook(root, "from sloshrom import gee\n")) == [lib("b", "y.py")]
+    # an absolute module import, and a module taken by from-import from its package
+    assert notebook_modules(root, "import sloshrom.model\nfrom sloshrom.c import w\n") == {"sloshrom.model",
+                                                                                         "sloshrom.c.w"}
+
+
+def test_a_missing_module_is_a_dependency_error(root):
+    (root / lib("b", "y.py")).write_text("from .gone import thing\n")
+    with pytest.raises(DependencyError, match=r"sloshrom\.b\.gone"):
+        module_sources(root, ["sloshrom.a.x"])
+    with pytest.raises(DependencyError, match=r"sloshrom\.missing"):
+        notebook_sources(root, notebook(root, "import sloshrom.missing\n"))
+
+
+def test_the_real_library():
+    """The checkout's notebooks and jobs resolve, and depend on the layers they use only."""
+    root = Path(__file__).resolve().parents[2]
+    fig02 = notebook_sources(root, "notebooks/fig02_modal_masses.ipynb")
+    assert "src/sloshrom/model/linear_sloshing.py" in fig02
+    assert not [p for p in fig02 if "/full/" in p or "/averaged/" in p]
+    fig08 = notebook_sources(root, "notebooks/fig08_bifurcation_diagrams.ipynb")
+    assert {"src/sloshrom/averaged/bifurcation_diagram.py", "src/sloshrom/figures/plotting.py"} <= set(fig08)
+    assert "src/sloshrom/full/simulation.py" not in fig08
