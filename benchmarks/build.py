@@ -11,7 +11,7 @@ In a temporary copy of the repository (no outputs, no caches: what a fresh clone
    executed notebooks: imports cell, and computation + plotting + saving (all other cells).
 
 Prints wall times and ratios against the baseline. A notebook job costs about baseline + imports +
-work; the kernel start-up share is (number of notebooks × baseline) / Σ(baseline + imports + work). Targets of issue 3
+work; the kernel start-up share is (number of notebooks × baseline) / Σ(baseline + imports + work). Targets
 on 2 cores: clean build <= 60 s, no-op <= 3 s.
 """
 from __future__ import annotations

@@ -14,7 +14,7 @@ One run, printed as ratios against a baseline measured in the same process:
    (NUMBA_NUM_THREADS, 2 here), run in-process exactly as the workflow's tiles do; with
    ``--map-fraction f`` only a fraction f of the λ columns (evenly spread) and the time scaled up.
 
-Targets (issue 5): >= 100x solve_ivp; the maps <= 10 min on 2 cores.
+Targets: >= 100x solve_ivp; the maps <= 10 min on 2 cores.
 """
 
 from __future__ import annotations
@@ -25,11 +25,11 @@ from pathlib import Path
 
 import numba
 import numpy as np
-import yaml
 from scipy.integrate import solve_ivp
 
 from sloshrom import Params, SolverOptions, simulate
 from sloshrom.model.equations_of_motion import rhs_uv
+from sloshrom.pipeline.config import read_config
 from sloshrom.studies.regime_maps import compute_tile, map_spec_from_config
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,9 +50,9 @@ def main():
     ap.add_argument("--maps", nargs="*", default=["fig8_set", "smr_set"])
     ap.add_argument("--map-fraction", type=float, default=1.0)
     a = ap.parse_args()
-    cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
+    cfg = read_config(ROOT / "config.yaml")  # validated, parameter sets resolved
     reg, c13 = cfg["regimes"], cfg["fig13"]
-    p = Params(eps=c13["eps"], sigma=c13["sigma"], beta=c13["beta"], k=c13["k"], lam=c13["lam"], A=c13["A"])
+    p = Params.from_mapping(c13)
     y0 = c13["y0"]
     spp = reg["steps_per_period"]
     T = 2 * np.pi * a.periods

@@ -2,7 +2,7 @@
 # Stages put coarse settings for heavy computations here, e.g.
 #   regimes:
 #     grid: 20
-regimes:                    # issue 5: coarse grids and short horizons (the full ones: config.yaml)
+regimes:                    # coarse grids and short horizons (the full ones: config.yaml)
   horizon: {transient: 200, window: 200, tol: 1.0e-9, extensions: 1}
   tiles: 2
   boundaries_n_lam: 20

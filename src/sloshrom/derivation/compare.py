@@ -32,7 +32,7 @@ from .algebra import Check, compare, average
 from .cache import cached_derivation
 from .equations import Om, k2, m, u, ud, udd, v, vd, vdd, w1, w2
 from .multiple_scales import T0, T1
-from .sim import ETH, _conj_eth
+from .sim import ETH, conj_eth
 from .stability import C_SYMBOLS
 
 __all__ = ["VERDICTS", "HOLDS", "NO_EFFECT", "CHANGES", "APPROXIMATION", "UNDECIDED", "Record", "Context",
@@ -1009,7 +1009,7 @@ def _printed_G_flow(p35, Gs, Gsc, x, xc):
     Gc = S.conj(G.xreplace({x: S.phi2, xc: S.phi2c})).xreplace({S.phi2: x, S.phi2c: xc})
     d1 = p35["D1Phi_value"].subs({Gs: G, Gsc: Gc})
     rot = sp.cancel(d1.xreplace({x: S.N * ETH, xc: S.N / ETH}) / ETH)
-    return sp.cancel((rot + _conj_eth(rot)) / 2)
+    return sp.cancel((rot + conj_eth(rot)) / 2)
 
 
 def _rank_one_mod_g(xi, rho, g) -> bool:

@@ -26,7 +26,7 @@ import sympy as sp
 from . import symbols as S
 from .multiple_scales import T1, hierarchy
 
-__all__ = ["derive", "slow_flow", "ETH", "C2", "sim_lhs"]
+__all__ = ["derive", "slow_flow", "ETH", "C2", "sim_lhs", "conj_eth"]
 
 ETH = sp.Symbol("e_theta")   # e^{iθ}
 C2 = sp.Symbol("C2", nonnegative=True)   # |C(T₁)|²
@@ -34,7 +34,7 @@ _cos = (ETH + 1 / ETH) / 2
 _sin = (ETH - 1 / ETH) / (2 * sp.I)
 
 
-def _conj_eth(expr):
+def conj_eth(expr):
     """Complex conjugate of an expression in ETH with real parameters and N: ETH ↦ 1/ETH, i ↦ −i."""
     return sp.sympify(expr).xreplace({ETH: 1 / ETH}).xreplace({sp.I: -sp.I})
 
@@ -78,8 +78,8 @@ def slow_flow(co: dict, cb: dict, expansion: str):
     # (36): Φ = N e^{iθ}; N' = Re(e^{−iθ}D₁Φ), θ' = Im(e^{−iθ}D₁Φ)/N
     polar = {x: S.N * ETH, xc: S.N / ETH}
     rot = sp.cancel(D1Phi.xreplace(polar) / ETH)
-    Nd = sp.cancel((rot + _conj_eth(rot)) / 2)
-    thd = sp.cancel((rot - _conj_eth(rot)) / (2 * sp.I * S.N))
+    Nd = sp.cancel((rot + conj_eth(rot)) / 2)
+    thd = sp.cancel((rot - conj_eth(rot)) / (2 * sp.I * S.N))
     den = sp.factor(sp.denom(sp.together(Nd)))
     return dict(on_sim=on_sim, P=P, Q=Q, G=G, D1Phi=D1Phi, Nd=Nd, thd=thd, den=den, symbols=(d, dc, x, xc))
 
@@ -112,7 +112,7 @@ def slow_flow_generic() -> dict:
     Nd, th = sp.symbols("N_d theta_d")
     Kd = (a + sp.I * (b - c * Z)) * (Nd + sp.I * S.N * th) - 2 * sp.I * c * Z * Nd
     H = (h3r + sp.I * h3i) * S.N + h4 * Z * S.N + S.A / 2 * (sp.I / 2) / ETH   # e^{−iθ}·H(Φ), c̄₅ = i/2
-    eqs = [sp.expand((Kd - H + _conj_eth(Kd - H)) / 2), sp.expand((Kd - H - _conj_eth(Kd - H)) / (2 * sp.I))]
+    eqs = [sp.expand((Kd - H + conj_eth(Kd - H)) / 2), sp.expand((Kd - H - conj_eth(Kd - H)) / (2 * sp.I))]
     M = sp.Matrix([[sp.expand(e).coeff(Nd) for e in eqs], [sp.expand(e).coeff(th) for e in eqs]]).T
     rhs = -sp.Matrix([sp.expand(e.subs({Nd: 0, th: 0})) for e in eqs])
     det = sp.factor(M.det())

@@ -188,7 +188,7 @@ def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
     Returns the three paths.
     """
     require(isinstance(dpi, (int, np.integer)) and dpi >= 200, "dpi", dpi, "an integer >= 200",
-            "figure output (issue: PNG at >= 200 dpi)")
+            "figure output: PNG at >= 200 dpi")
     missing = sorted(set(frame["panel"]) - set(axes_meaning))
     require(not missing, "axes_meaning", sorted(axes_meaning), f"an entry for every panel (missing {missing})",
             "figure CSV header")

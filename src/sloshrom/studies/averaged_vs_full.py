@@ -29,8 +29,7 @@ from ..model.params import Params, require
 from ..full.simulation import SolverOptions, simulate
 from ..averaged.slow_flow import averaged_rhs_real, complex_amplitudes, to_complex, to_real
 
-__all__ = ["initial_amplitudes", "averaged_solution", "AveragingComparison", "compare_averaged_full",
-           "comparison_series", "averaged_vs_full_job"]
+__all__ = ["initial_amplitudes", "averaged_solution", "AveragingComparison", "compare_averaged_full", "averaged_vs_full_job"]
 
 
 def initial_amplitudes(p: Params, y0, tau: float = 0.0) -> tuple[complex, complex]:
@@ -128,21 +127,6 @@ def compare_averaged_full(p: Params, y0, periods: int, part_tol: float, persist:
                                ripple=Nf.max(axis=1) - Nf.min(axis=1), error=err,
                                part_period=_first_run(err > part_tol, persist), part_tol=float(part_tol),
                                persist=int(persist))
-
-
-def comparison_series(series: pd.DataFrame, case: str, periods: int | None = None):
-    """Plotted series (:mod:`sloshrom.figures.plotting`) of one case of the comparison table written by the
-    workflow (columns case, period, N_full, N_avg, error): panel ``case``, the two envelopes and
-    their difference, over the first ``periods`` periods (all if None)."""
-    from ..figures import plotting as pl
-
-    d = series[series["case"] == case]
-    if periods is not None:
-        d = d[d["period"] < periods]
-    x = d["period"].to_numpy() + 0.5
-    return [pl.Series(case, "N_full", x, d["N_full"], dict(color="k", lw=0.9, label="(8): ⟨N⟩ per period")),
-            pl.Series(case, "N_avg", x, d["N_avg"], dict(color="#e31a1c", lw=0.9, ls="--", label="(11)")),
-            pl.Series(case, "error", x, d["error"], dict(color="#1f78b4", lw=0.7, label="|difference|"))]
 
 
 def averaged_vs_full_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame]:

@@ -26,8 +26,7 @@ from ..model.params import Params, require
 from ..full.regimes import RegimeHorizon, RegimeThresholds, regime_statistics_many
 from ..full.simulation import SolverOptions
 
-__all__ = ["BasinSpec", "basin_spec_from_config", "initial_state_plane", "compute_basins", "basin_shares",
-           "basin_series", "basins_job"]
+__all__ = ["BasinSpec", "basin_spec_from_config", "initial_state_plane", "compute_basins", "basin_shares", "basins_job"]
 
 AXES = ("u0", "v0", "du0", "dv0")
 
@@ -122,23 +121,6 @@ def basin_shares(df: pd.DataFrame) -> pd.DataFrame:
     out = pd.DataFrame({"attractor": counts.index, "count": counts.to_numpy()})
     out["share"] = out["count"] / len(df)
     return out.sort_values(["share", "attractor"], ascending=[False, True], ignore_index=True)
-
-
-def basin_series(df: pd.DataFrame, panel: str, axes: tuple, marker_size: float = 2.0):
-    """Plotted series of one basin plane (:mod:`sloshrom.figures.plotting`): one marker set per attractor,
-    labelled with its share."""
-    from ..figures import plotting as pl
-
-    palette = ["#3182bd", "#fd8d3c", "#31a354", "#e31a1c", "#6a3d9a", "#8c564b", "#17becf"]
-    shares = basin_shares(df)
-    out = []
-    for n, (a, sh) in enumerate(zip(shares["attractor"], shares["share"])):
-        d = df[df["attractor"] == a]
-        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a"}.get(a, palette[n % len(palette)])
-        out.append(pl.Series(panel, a, d[axes[0]], d[axes[1]],
-                             dict(ls="none", marker="s", ms=marker_size, mew=0, color=color,
-                                  label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}")))
-    return out
 
 
 def basins_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame]:

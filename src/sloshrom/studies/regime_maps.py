@@ -77,7 +77,6 @@ __all__ = [
     "agreement_scores",
     "analytic_boundaries",
     "LAMBDA_SMR_MAX",
-    "map_series",
     "tile_job",
     "merge_job",
     "boundaries_job",
@@ -329,53 +328,6 @@ def analytic_boundaries(spec: MapSpec, n: int = 200) -> pd.DataFrame:
         if p.k > 0 and lam < LAMBDA_SMR_MAX:
             rows.append(("A_SMR", lam, a_smr_critical(p)))
     return pd.DataFrame(rows, columns=["curve", "lam", "A"])
-
-
-#: Marker colours of the found classes and of the modulated-response types (figures).
-CLASS_COLORS = {"1P": "#9ecae1", "2P": "#3182bd", "3P": "#08306b", "1P+M": "#fd8d3c", "2P+M": "#d94801",
-                "3P+M": "#7f2704", "M": "#31a354", "E": "#bdbdbd"}
-MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a",
-                    "smr+weak-qp": "#ff7f00", "irregular+smr": "#8c2d04", "irregular+weak-qp": "#9e9ac8",
-                    "irregular+smr+weak-qp": "#000000"}
-
-
-def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.DataFrame, marker_size: float = 2.0):
-    """Plotted series of a regime map (:mod:`sloshrom.figures.plotting`): panel ``a`` = class found per grid
-    point (``x`` marks disagreement with (11)), panel ``b`` = modulated response found; both with
-    the SN, Hopf and A_SMR curves of the analysis and the fold / Neimark–Sacker points of the full model."""
-    from ..figures import plotting as pl
-
-    series = []
-    for cls in sorted(set(points["found"]), key=lambda c: (c not in CLASS_COLORS, c)):
-        d = points[points["found"] == cls]
-        series.append(pl.Series("a", f"found {cls}", d["lam"], d["A"],
-                                dict(ls="none", marker="s", ms=marker_size, mew=0,
-                                     color=CLASS_COLORS.get(cls, "#777777"), label=cls)))
-    bad = points[~points["agree"].astype(bool)]
-    series.append(pl.Series("a", "disagrees with (11)", bad["lam"], bad["A"],
-                            dict(ls="none", marker="x", ms=marker_size * 0.9, mew=0.4, color="k",
-                                 label="found ≠ (11)")))
-    for mod in sorted(set(points["modulated_found"]), key=lambda m: (m != "none", m)):
-        d = points[points["modulated_found"] == mod]
-        color = MODULATED_COLORS.get(mod, "#ff7f00")
-        series.append(pl.Series("b", f"modulated {mod}", d["lam"], d["A"],
-                                dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod)))
-    styles = {"SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
-              "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
-              "A_SMR": dict(ls="-", lw=1.2, color="#f781bf", label=r"$A_{crit,SMR}$ (45)"),
-              "fold_full": dict(ls="none", marker="^", ms=2.6, mfc="none", mew=0.6, color="k", label="fold of (8)"),
-              "ns_full": dict(ls="none", marker="o", ms=2.6, mfc="none", mew=0.6, color="#b2182b", label="NS of (8)")}
-    curves = pd.concat([boundaries, full_model], ignore_index=True)
-    for panel in "ab":
-        for name, style in styles.items():
-            d = curves[curves["curve"] == name].sort_values("lam")
-            if len(d):
-                series.append(pl.Series(panel, name, d["lam"], d["A"], dict(style)))
-    return series
-
-
-# ---------------------------------------------------------------- workflow jobs (sloshrom.pipeline.jobs)
-# prm: {"name": map name, "map": regimes: maps: <name>, "regimes": the keys of regimes: every job reads, ...}
 
 
 def _job_spec(prm: dict) -> MapSpec:

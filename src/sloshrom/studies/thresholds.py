@@ -73,7 +73,3 @@ def report(sets) -> str:
     for name, eq, paper, closed, num, how in rows:
         lines.append(f"{name:<14}{eq:<6}{paper:>7.3f}{closed:>14.6f}{num:>14.6f}  {how}")
     return "\n".join(lines)
-
-
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit("the table reads the paper's parameter sets from config.yaml: python -m sloshrom.pipeline.thresholds")
