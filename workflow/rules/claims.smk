@@ -24,7 +24,9 @@ CLAIM_INPUTS = {
     "fig8_branches": "results/regimes/claims/fig8_branches.csv",
     "case_sensitivity": "results/regimes/claims/case_sensitivity.csv",
     **{f"points_{m}": f"results/regimes/maps/{m}/points.csv" for m in REG_MAPS},
-    **{f"shares_{c}": f"results/regimes/basins/{c}_shares.csv" for c in REG_BASIN_CASES},
+    **{
+        f"shares_{c}": f"results/regimes/basins/{c}_shares.csv" for c in REG_BASIN_CASES
+    },
 }
 
 #: the figures CLAIMS.md cites as evidence (inputs, so that the ledger is not older than its evidence)
@@ -56,7 +58,12 @@ rule claim_fig8_branches:
     threads: 1
     params:
         parameters=json.dumps(
-            {"fig08": {k: CONFIG["fig08"][k] for k in ("eps", "sigma", "beta", "k", "lams", "A_max")}},
+            {
+                "fig08": {
+                    k: CONFIG["fig08"][k]
+                    for k in ("eps", "sigma", "beta", "k", "lams", "A_max")
+                }
+            },
             sort_keys=True,
         ),
     shell:
@@ -93,7 +100,9 @@ rule claims:
         "../envs/sloshrom.yaml"
     threads: 1
     params:
-        parameters=json.dumps({**CLAIM_PARAMETERS, "input_names": list(CLAIM_INPUTS)}, sort_keys=True),
+        parameters=json.dumps(
+            {**CLAIM_PARAMETERS, "input_names": list(CLAIM_INPUTS)}, sort_keys=True
+        ),
     shell:
         job_shell("claims")
 
@@ -106,7 +115,17 @@ MANIFEST_ENTRIES.append(
         "path": "CLAIMS.md",
         "notebook": "python -m sloshrom.pipeline.jobs claims",
         "sections": manifest_sections(
-            *sorted({"regimes", "fig06", "fig08", "fig11", "fig12", "fig13", *REG_FIGURE_CASE_SECTIONS})
+            *sorted(
+                {
+                    "regimes",
+                    "fig06",
+                    "fig08",
+                    "fig11",
+                    "fig12",
+                    "fig13",
+                    *REG_FIGURE_CASE_SECTIONS,
+                }
+            )
         ),
     }
 )
