@@ -8,6 +8,10 @@ Public API (the names code outside the package uses):
   :func:`lambda_hopf_critical` (25), :func:`a_smr_critical` (45);
 * :func:`fixed_points` — steady states of the averaged system (11) with stability, (12)–(14), (22);
 * numerical loci of (11): :func:`sn_locus`, :func:`hopf_locus`;
+* the two-parameter bifurcation structure of (11): :func:`bifurcation_curves` (fold and Hopf curves in
+  (λ, A) by pseudo-arclength continuation), :func:`codim2_points` (cusp, Bautin, fold–Hopf,
+  Bogdanov–Takens), :func:`hopf_lambda_max` (the largest λ of the Hopf set, against (25)),
+  :func:`hopf_criticality` (first Lyapunov coefficient l₁ of each Hopf point at p.lam);
 * :func:`simulate` — the full equations of motion (5);
 * :func:`classify_regime` — the response regime of (5) from an initial state (periodic, weak-qp,
   smr, irregular), :mod:`~sloshrom.full.regimes`.
@@ -20,6 +24,8 @@ Each concept has its own module: :mod:`~sloshrom.model.equations_of_motion` (5)�
 """
 
 from ._version import __version__
+from .averaged.continuation import bifurcation_curves, codim2_points, hopf_lambda_max
+from .averaged.criticality import hopf_criticality
 from .averaged.hopf import hopf_locus, lambda_hopf_critical
 from .model.params import Params, ParameterError
 from .averaged.fixed_points import FixedPoint, fixed_points
@@ -40,6 +46,10 @@ __all__ = [
     "a_smr_critical",
     "sn_locus",
     "hopf_locus",
+    "bifurcation_curves",
+    "codim2_points",
+    "hopf_lambda_max",
+    "hopf_criticality",
     "simulate",
     "classify_regime",
     "SimulationResult",
