@@ -27,6 +27,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/regimes_common.smk"
 include: "workflow/rules/regimes.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/validation.smk"
 include: "workflow/rules/provenance.smk"
 include: "workflow/rules/errata.smk"
 

@@ -24,6 +24,8 @@ def _project_requirements():
     proj = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     reqs = [Requirement(r) for r in proj["dependencies"]]
     for extra, items in proj["optional-dependencies"].items():
+        if extra == "validation":  # bifpy: the optional AUTO-07p cross-check, installed by .ci/run outside the lock
+            continue
         reqs += [Requirement(r) for r in items if not r.startswith("sloshrom[")]
     return reqs
 
