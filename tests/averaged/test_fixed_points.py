@@ -136,3 +136,17 @@ def test_one_fixed_point_outside_the_sn_region(args, where, side):
     assert fixed_point_residual(q, fps[0].phi1, fps[0].phi2) < 1e-10
     if q.A > 0:
         assert cubic_discriminant(q) < 0
+
+
+def test_undamped_unforced_linear_resonance_is_refused():
+    """lam = 0, k = 0, s = sigma/(1-sigma) + eps*beta = 0 and A = 0: F(Z) = 0 for every Z, so every N0 is a
+    fixed point of (11); fixed_points used to return N0 = 0 alone."""
+    p = Params(eps=0.05, sigma=0.0, beta=0.0, k=0.0, lam=0.0, A=0.0)
+    with pytest.raises(ParameterError, match=r"A = 0\.0.*lam = 0, k = 0.*\(13\)-\(14\).*non-isolated"):
+        fixed_points(p)
+    # independently: (12) holds on a whole plane of (phi1, phi2) = (phi1(phi2), phi2)
+    from sloshrom.averaged.fixed_points import branch_phi1
+    for phi2 in [0.3, 0.7 - 0.2j, 1.5j]:
+        assert fixed_point_residual(p, complex(branch_phi1(p, phi2)), phi2) < 1e-15
+    # with damping the only steady state of the unforced system is the rest state
+    assert [f.N for f in fixed_points(p.replace(lam=0.1))] == [0.0]

@@ -112,3 +112,19 @@ def test_bad_input_errors():
         a_sn_critical(FIG8.replace(k=-1.0))
     assert sn_locus(FIG8.replace(k=0.0)).size == 0
     assert sn_locus(FIG8.replace(lam=0.6)).size == 0
+
+
+@pytest.mark.parametrize("changes", [dict(k=-1.0), dict(sigma=0.5), dict(sigma=2.0, beta=0.0, k=-1.0)])
+def test_printed_eq18_refuses_where_no_saddle_node_exists_for_any_lambda(changes):
+    """(18) as printed is A_SN,cr too: where k*s >= 0 (19) it refuses, as a_sn_critical does, though its
+    base sigma - eps*beta*(sigma - 1) is positive there (so it used to return a number)."""
+    p = FIG8.replace(**changes)
+    s = p.sigma / (1 - p.sigma) + p.beta_bar
+    assert p.k * s > 0 and p.sigma - p.beta_bar * (p.sigma - 1) > 0
+    with pytest.raises(ParameterError, match=rf"sigma = {p.sigma!r}".replace(".", r"\.") + r".*\(19\).*no fold"):
+        paper_a_sn_critical(p)
+    with pytest.raises(ParameterError, match=r"\(19\)"):
+        a_sn_critical(p)
+    # independently: the numerical locus of (11) is empty at every damping
+    for lam in np.concatenate([[0.0, 1e-3], np.linspace(0.01, 3.0, 40)]):
+        assert sn_locus(p.replace(lam=float(lam))).size == 0

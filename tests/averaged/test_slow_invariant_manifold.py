@@ -161,3 +161,15 @@ def test_sim_stability_is_the_sign_of_the_determinant_of_the_fast_flow_29():
         stable = np.all(np.linalg.eigvals(J).real < 0)
         assert stable == bool(sim_stable(N, lam, k))
         assert stable == (not (N1 < N < N2))
+
+
+def test_sim_folds_refuse_negative_damping():
+    """sim_folds takes lambda as a bare number: lambda < 0 is outside (6) (and would make (44)-(45) negative)."""
+    with pytest.raises(ParameterError, match=r"lam = -0\.1.*lam >= 0.*\(6\)"):
+        sim_folds(-0.1, 4 / 3)
+    with pytest.raises(ParameterError, match=r"lam = nan.*lam >= 0"):
+        sim_folds(float("nan"), 4 / 3)
+    # lambda = 0 is allowed: the folds of (31) at lambda = 0 are where d/dZ of Z(1 - 3kZ/4)^2 vanishes
+    N1, N2 = sim_folds(0.0, 4 / 3)
+    assert slow_flow_denominator(N1, FIG13.replace(lam=0.0)) == pytest.approx(0.0, abs=1e-12)
+    assert slow_flow_denominator(N2, FIG13.replace(lam=0.0)) == pytest.approx(0.0, abs=1e-12)

@@ -155,6 +155,9 @@ def _roots_of_F(p: Params) -> list[float]:
     l, S, a = _scaled(p)
     target = p.A * p.A
     if target == 0.0:
+        if l == 0.0 and a == 0.0 and S == 0.0:
+            require(False, "A", p.A, "A > 0 when lam = 0, k = 0 and sigma/(1 - sigma) + eps*beta = 0",
+                    "eqs. (13)-(14)", "then F(Z) = 0 for every Z: every N0 is a (non-isolated) fixed point of (11)")
         if l == 0.0 and a != 0.0 and -S / a > 0.0:
             require(False, "A", p.A, "A > 0 when lam = 0",
                     "eq. (13)", "with A = 0 and lambda = 0 the fixed points with N^2 = "

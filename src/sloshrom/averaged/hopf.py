@@ -29,6 +29,7 @@ from .stability import characteristic_coefficients, eigenvalues, paper_character
 __all__ = [
     "hopf_condition",
     "hopf_frequency",
+    "hopf_linear_coefficient",
     "paper_hopf_frequency",
     "hopf_points_closed",
     "lambda_hopf_critical",
@@ -47,13 +48,49 @@ def hopf_condition(p: Params, N, printed: bool = False):
     return g3 * g3 - g1 * g2 * g3 + g4 * g1 * g1
 
 
+def hopf_linear_coefficient(p: Params) -> float:
+    """u = εβ(1+ε) + εσ − 1, which fixes the sign of the roots of (24) in Z = N₀².
+
+    Dividing (24) by −γ₁²·ε(1+εσ)²/(16(1+ε)²) (γ₁ = λ(1+ε) ≠ 0) leaves, with y = k(1+ε)Z,
+
+        (27/16)y² + 3u·y + u² + λ²(1+ε)² = 0.
+
+    Its discriminant is (9/4)(u² − 3λ²(1+ε)²): real roots iff λ ≤ |u|/(√3(1+ε)) = λ_H,cr (25).
+    Their product (16/27)(u² + λ²(1+ε)²) is positive and their sum −16u/9 has the sign of −u,
+    so Z = y/(k(1+ε)) > 0 needs k·u < 0: only then has the fixed-point branch of (11) Hopf
+    points (two, for 0 < λ < λ_H,cr). For k·u > 0 both roots are negative and for u = 0
+    complex, at every λ > 0.
+    """
+    return p.beta_bar * (1.0 + p.eps) + p.eps * p.sigma - 1.0
+
+
+def _require_hopf_set(p: Params, what: str) -> float:
+    """Refuse parameter sets whose branch of (11) has no Hopf point for any λ > 0; return u."""
+    require(p.k != 0.0, "k", p.k, "k != 0", "eq. (24): with k = 0 the Jacobian (22) is constant along the branch")
+    u = hopf_linear_coefficient(p)
+    where = ("negative (or complex, for lambda > |u|/(sqrt(3)(1 + eps)))" if p.k * u > 0.0 else "complex")
+    require(p.k * u < 0.0, "k", p.k, "k*(eps*beta*(1 + eps) + eps*sigma - 1) < 0",
+            "eqs. (24), (25)",
+            f"here eps*beta*(1 + eps) + eps*sigma - 1 = {u:g} (eps = {p.eps:g}, sigma = {p.sigma:g}, "
+            f"beta = {p.beta:g}), so k*u = {p.k * u:g}: the roots N0^2 of (24) are {where} for every "
+            f"lambda > 0 and the fixed-point branch of (11) has no Hopf point, hence no {what}")
+    return u
+
+
 def hopf_frequency(p: Params) -> float:
-    """Ω_H = √(γ₃/γ₁) = ½√(ε(1+εσ²)/(1+ε)), from (23) at μ = ±iΩ_H (24, corrected)."""
+    """Ω_H = √(γ₃/γ₁) = ½√(ε(1+εσ²)/(1+ε)), from (23) at μ = ±iΩ_H (24, corrected).
+
+    The imaginary part a pair of eigenvalues of (22) has wherever it is on the imaginary axis
+    with λ > 0, i.e. the frequency of every Hopf point of (11). It depends on ε and σ only (not
+    on k, β, λ, A) and is returned for every parameter set, also where the branch has no Hopf
+    point (k = 0, k·(εβ(1+ε) + εσ − 1) ≥ 0 or λ ≥ λ_H,cr; see :func:`lambda_hopf_critical`,
+    which refuses those sets): it is then the frequency √(γ₃/γ₁) a Hopf point would have.
+    """
     return 0.5 * math.sqrt(p.eps * (1.0 + p.eps * p.sigma**2) / (1.0 + p.eps))
 
 
 def paper_hopf_frequency(p: Params) -> float:
-    """Ω_H as printed in (24): ½√(ε(1+εσ)/(1+ε))."""
+    """Ω_H as printed in (24): ½√(ε(1+εσ)/(1+ε)) (every parameter set, as :func:`hopf_frequency`)."""
     return 0.5 * math.sqrt(p.eps * (1.0 + p.eps * p.sigma) / (1.0 + p.eps))
 
 
@@ -87,11 +124,16 @@ def hopf_points_closed(p: Params, printed: bool = False) -> np.ndarray:
 def lambda_hopf_critical(p: Params) -> float:
     """λ_H,cr = (1/√3)|εβ + (εσ − 1)/(1 + ε)| (25): the largest damping with Hopf points.
 
-    It is where the two roots of (24) in N₀² coincide. Raises
-    :class:`~sloshrom.model.params.ParameterError` if k = 0 (no Hopf point: the
-    Jacobian (22) does not depend on N₀).
+    It is where the two roots of (24) in N₀² coincide; for 0 < λ < λ_H,cr they are positive and
+    distinct (two Hopf points) only where k·(εβ(1+ε) + εσ − 1) < 0 (:func:`hopf_linear_coefficient`).
+
+    Raises
+    ------
+    ParameterError
+        k = 0 (no Hopf point: the Jacobian (22) does not depend on N₀); k·(εβ(1+ε) + εσ − 1) ≥ 0
+        (the roots of (24) are negative or complex for every λ > 0: no Hopf point for any damping).
     """
-    require(p.k != 0.0, "k", p.k, "k != 0", "eq. (24): with k = 0 the Jacobian (22) is constant along the branch")
+    _require_hopf_set(p, "critical damping lambda_H,cr")
     return abs(p.beta_bar + (p.eps * p.sigma - 1.0) / (1.0 + p.eps)) / math.sqrt(3.0)
 
 

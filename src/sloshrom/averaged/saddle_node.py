@@ -121,10 +121,12 @@ def paper_a_sn_critical(p: Params) -> float:
     Raises
     ------
     ParameterError
-        σ − εβ(σ−1) < 0, where the printed power has no real value.
+        σ = 1 or k = 0 (1/|k(σ−1)|); k·s ≥ 0 (no saddle-node for any λ, (19), as in
+        :func:`a_sn_critical`); σ − εβ(σ−1) < 0, where the printed power has no real value.
     """
     require(p.sigma != 1.0, "sigma", p.sigma, "sigma != 1", "eq. (18): 1/|k(sigma - 1)|")
     require(p.k != 0.0, "k", p.k, "k != 0", "eq. (18): 1/|k(sigma - 1)|")
+    lambda_sn_critical(p)  # existence (19): the printed (18) too is the largest A of a saddle-node
     S = p.sigma - p.beta_bar * (p.sigma - 1.0)
     require(S >= 0.0, "sigma", p.sigma, "sigma - eps*beta*(sigma - 1) >= 0",
             "eq. (18) as printed: (sigma - eps*beta*(sigma-1))^(3/2)", f"here it is {S:g}")

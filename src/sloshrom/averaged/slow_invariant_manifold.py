@@ -62,6 +62,7 @@ def sim_curve(N, lam: float, k: float):
 
 
 def _check_folds(lam: float, k: float) -> None:
+    require(lam >= 0.0, "lam", lam, "lam >= 0", "eq. (6): lambda = c/(m Omega), c >= 0; (44)-(45) are linear in lambda")
     require(k > 0.0, "k", k, "k > 0",
             "eqs. (32), (41): the folds Z_1,2 = (8 +- 4 sqrt(1 - 3 lambda^2))/(9k) are positive only for hardening k > 0")
     require(lam < 1.0 / math.sqrt(3.0), "lam", lam, f"lam < 1/sqrt(3) = {1 / math.sqrt(3):.6f}",
@@ -71,7 +72,7 @@ def _check_folds(lam: float, k: float) -> None:
 def sim_folds(lam: float, k: float) -> tuple[float, float]:
     """Fold amplitudes (N₁, N₂), N₁ < N₂, of the SIM: eqs. (32) and (41).
 
-    Raises :class:`ParameterError` if k ≤ 0 or λ ≥ 1/√3 (no real folds).
+    Raises :class:`ParameterError` if k ≤ 0 or λ ≥ 1/√3 (no real folds), or λ < 0 (eq. 6).
     """
     _check_folds(lam, k)
     q = math.sqrt(1.0 - 3.0 * lam * lam)
