@@ -343,3 +343,18 @@ def test_meaningless_parameters_raise():
         cusp_point(FIG8, lam_max=0.5)
     c = cusp_point(FIG8)
     assert c.lam == pytest.approx(lambda_sn_critical(FIG8), abs=1e-8) and c.A == pytest.approx(a_sn_critical(FIG8), abs=1e-8)
+
+
+def test_a_set_without_hopf_points_has_no_hopf_curve():
+    """Softening k = −4/3 at the Fig. 13 (σ, β, ε): k·u > 0 in (24), so (11) has no Hopf point for any λ
+    (lambda_hopf_critical refuses); the continuation finds no Hopf curve and no Hopf-type codim-2 point,
+    while the fold curve (k·s < 0, (19)) and its cusp (17), (18) are there."""
+    p = FIG13.replace(k=-FIG13.k)
+    with pytest.raises(ParameterError):
+        lambda_hopf_critical(p)
+    c = bifurcation_curves(p)
+    assert c.hopf == [] and len(c.fold) == 1
+    pts = codim2_points(p, c)
+    assert _kinds(pts) == ["cusp"]
+    assert pts[0].lam == pytest.approx(lambda_sn_critical(p), abs=1e-10)
+    assert pts[0].A == pytest.approx(a_sn_critical(p), abs=1e-10)

@@ -312,6 +312,11 @@ def test_hopf_frequencies_are_eq24b_derived_and_printed(p):
 @SETTINGS
 @given(p=params())
 def test_lambda_hopf_critical_is_eq25_derived(p):
+    """(25) where (11) has Hopf points (k*u < 0, u the linear coefficient of (24)); a refusal elsewhere."""
+    if p.k * hopf.hopf_linear_coefficient(p) >= 0:
+        with pytest.raises(ParameterError, match="no Hopf point"):
+            hopf.lambda_hopf_critical(p)
+        return
     assert close(hopf.lambda_hopf_critical(p), lam("eq25", D["eq25"][0])(*at(p)))
 
 

@@ -56,7 +56,7 @@ import numpy as np
 from ..model.params import Params, require
 from .criticality import complexify2, complexify3, first_lyapunov_coefficient
 from .fixed_points import branch_phi1, branch_phi2
-from .hopf import hopf_points, lambda_hopf_critical
+from .hopf import hopf_linear_coefficient, hopf_points, lambda_hopf_critical
 from .saddle_node import lambda_sn_critical, sn_exists, sn_points
 from .slow_flow import coefficients
 from .stability import jacobian_real
@@ -836,7 +836,9 @@ def bifurcation_curves(p: Params, lam_max: float = 1.0, A_max: float = 5.0, lam_
             if u[5] > A_max or _on_curves(folds, "fold", u[4], u[5]):
                 continue
             folds.append(continue_fold(vf, u, box, hmax=h_max))
-    lam0 = min(0.5 * lambda_hopf_critical(p), 0.5 * (lam_min + lam_max))
+    # (24): Hopf points exist (for 0 < lambda < (25)) only where k*u < 0; elsewhere there is no Hopf curve
+    lam0 = (min(0.5 * lambda_hopf_critical(p), 0.5 * (lam_min + lam_max))
+            if p.k != 0.0 and p.k * hopf_linear_coefficient(p) < 0.0 else 0.0)
     if lam0 > 0.0:
         for u in hopf_points_at(vf, lam0):
             if u[14] > A_max or _on_curves(hopfs, "hopf", u[13], u[14]):
