@@ -28,8 +28,8 @@ ROOT = Path(__file__).resolve().parents[2]
 CLAIMS_PACKAGE = ROOT / "src" / "sloshrom" / "studies" / "claims"
 
 #: the registered claims in the order of the ledger (the order of CLAIMS.md)
-LEDGER_ORDER = ["T1", "T2", "T3", "T1f", "T2f", "M1", "M2", "M3", "S1", "S2", "S3", "P1", "P2", "P3", "F8", "F10",
-                "F11", "F12", "F13", "F15c", "F14d", "AV", "H1", "X1", "X2"]
+LEDGER_ORDER = ["T1", "T2", "T3", "T1f", "T2f", "B1", "B1f", "B2", "B3", "M1", "M2", "M3", "S1", "S2", "S3", "P1", "P2",
+                "P3", "F8", "F10", "F11", "F12", "F13", "F15c", "F14d", "AV", "H1", "X1", "X2"]
 
 
 # ----------------------------------------------------------------------------- a small fake results set
@@ -49,6 +49,38 @@ def _shares(lam, A, attractors, params="fig6_8"):
     n = len(attractors)
     return pd.DataFrame({"case": "x", "attractor": attractors, "count": [1] * n, "share": [1 / n] * n,
                          **_set(params), "lam": lam, "A": A})
+
+
+def _segment(lo, hi, A_lo=1.3, A_hi=1.65, start="end", end="end"):
+    return {"lam_lo": lo, "lam_hi": hi, "A_lo": A_lo, "A_hi": A_hi, "start": start, "end": end, "lam_start": lo,
+            "A_start": A_lo, "lam_end": hi, "A_end": A_hi}
+
+
+def _structure_set(name, lam_h, A_h):
+    """A set of bifurcation_structure.json for which B1, B1f, B2, B3 are confirmed: the Hopf curve of (11) and the
+    NS curve of (8) supercritical off the saddle branch over their whole λ-range, no Bautin or fold–Hopf point,
+    the Hopf set ending at (25)."""
+    return {"name": name, **_set(name), "lambda_hopf_closed": lam_h,
+            "averaged": {"lam_range": [0.001, 1.0], "A_max": 5.0, "hopf_curves": 1, "fold_curves": 1,
+                         "hopf_lam_min": 0.001, "hopf_lambda_max": {"lam": lam_h, "A": A_h, "N": 0.6, "residual": 1e-15},
+                         "codim2": [{"kind": "cusp", "lam": 0.5774, "A": 2.18, "N": 0.82, "residual": 1e-16}],
+                         "supercritical_segments": [_segment(0.001, lam_h)]},
+            "full": {"lam_range": [0.05, 0.7], "A_max": 2.5, "error": None, "lam_max_ns": lam_h + 0.02,
+                     "lam_max_fold": 0.576, "ns_points": 30, "ns_lam_min": 0.05, "max_step_lam": 0.02,
+                     "ends": {}, "supercritical_segments": [_segment(0.05, lam_h + 0.02)]}}
+
+
+def _hopf_rows(kind="supercritical", l1=-1.5, d=-2.5):
+    """hopf_criticality.csv: at λ = 0.1 of the Fig. 6/8 set (the sections fig06, fig08, fig12), one Hopf point
+    of (11) and one NS point of (8) off the saddle branch, and one of each on it."""
+    rows = []
+    for section in ("fig06", "fig08", "fig12"):
+        for model, A, coef, saddle in (("averaged", 1.37, l1, False), ("averaged", 1.50, 0.58, True),
+                                       ("full", 1.40, d, False), ("full", 1.48, 1.09, True)):
+            rows.append({"model": model, "section": section, **_set("fig6_8"), "lam": 0.1, "A": A, "N": 0.4,
+                         "omega": 0.12, "l1": coef, "kind": kind if not saddle else "subcritical", "saddle": saddle,
+                         "note": ""})
+    return pd.DataFrame(rows)
 
 
 def fake_data():
@@ -100,6 +132,9 @@ def fake_data():
                                        (0.1, "ns_full", 1.45)], columns=["lam", "curve", "A"]),
         "case_sensitivity": pd.DataFrame([(c, f, r) for c, r in zip(cases["case"], cases["regime"]) for f in (0.8, 1.2)],
                                          columns=["case", "factor", "regime"]),
+        "bifurcation_structure": {"sets": [_structure_set("fig6_8", 0.268055, 1.648),
+                                           _structure_set("fig13", 0.520990, 0.647)]},
+        "hopf_criticality": _hopf_rows(),
         "points_fig8_set": fig8, "points_smr_set": smr, "points_softening": soft,
         "shares_fig11": _shares(0.4, 1.62, ["periodic N=0.458", "periodic N=0.990"]),
         "shares_fig6b_point1": _shares(0.1, 0.1, ["periodic N=0.025"]),
@@ -238,8 +273,33 @@ def _flip_h1(d, p):
     d["thresholds"]["hopf_frequency"]["full_model_floquet"] = 0.1565
 
 
+def _structure(d, name="fig6_8"):
+    return next(s for s in d["bifurcation_structure"]["sets"] if s["name"] == name)
+
+
+def _flip_b1(d, p):
+    # the Hopf curve of (11) supercritical off the saddle branch only between a fold–Hopf and a Bautin point
+    _structure(d)["averaged"]["supercritical_segments"] = [_segment(0.2495, 0.268055, start="fold-hopf",
+                                                                    end="bautin")]
+
+
+def _flip_b1f(d, p):
+    _structure(d)["full"]["supercritical_segments"] = []
+
+
+def _flip_b2(d, p):
+    _structure(d, "fig13")["averaged"]["codim2"].append({"kind": "bautin", "lam": 0.187, "A": 0.893, "N": 0.94,
+                                                         "residual": 1e-14})
+
+
+def _flip_b3(d, p):
+    _structure(d)["averaged"]["hopf_lambda_max"]["lam"] = 0.2712
+
+
 @pytest.mark.parametrize("cid, flip, verdict", [
-    ("T1", _flip_threshold, "refuted"), ("T1f", _flip_full_model, "refuted"), ("M1-fig8_set", _flip_m1, "refuted"),
+    ("T1", _flip_threshold, "refuted"), ("T1f", _flip_full_model, "refuted"),
+    ("B1-fig6_8", _flip_b1, "refuted"), ("B1f-fig6_8", _flip_b1f, "refuted"), ("B2-fig13", _flip_b2, "refuted"),
+    ("B3-fig6_8", _flip_b3, "refuted"), ("M1-fig8_set", _flip_m1, "refuted"),
     ("M3-smr_set", _flip_m3, "refuted"), ("S1", _flip_s1, "refuted"), ("S3", _flip_s3, "refuted"),
     ("P1", _flip_p1, "refuted"), ("P2", _flip_p2, "refuted"),
     ("F8c", _flip_f8c, "refuted"), ("F10", _flip_f10, "refuted"), ("F12", _flip_f12, "depends on initial conditions"),
@@ -252,6 +312,41 @@ def test_a_claim_follows_its_result_file(tmp_path, fake, cid, flip, verdict):
     assert after[cid] == verdict
     # only the claim whose file changed (and the rows that read the same numbers) changes its verdict
     assert sum(x != "confirmed" for i, x in after.items() if i not in ("X1", "X2")) <= 2
+
+
+def test_b1_reads_the_dampings_of_the_figures(tmp_path, fake):
+    """B1 says whether the figures' damping (λ = 0.1 of Figs. 6b, 8c, 12) lies in a supercritical interval, from
+    the files; a set whose full model was not computed has no B1f row, and B1 says so."""
+    data, prm = fake
+    ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
+    assert "λ = 0.1 inside" in ledger["B1-fig6_8"].evidence
+    _flip_b1(data, prm)
+    _structure(data, "fig13")["full"] = {"lam_range": [0.05, 0.7], "A_max": 2.5, "error": "LinAlgError: NaN"}
+    (tmp_path / "b").mkdir()
+    ledger = {c.id: c for c in evaluate(write(tmp_path / "b", data), prm)}
+    assert "λ = 0.1 outside" in ledger["B1-fig6_8"].evidence
+    assert "from fold–Hopf to Bautin" in ledger["B1-fig6_8"].evidence
+    assert "B1f-fig13" not in ledger and "B1f-fig6_8" in ledger
+    assert "not computed (LinAlgError: NaN)" in ledger["M3-smr_set"].evidence
+
+
+def test_hopf_rows_state_the_criticality_from_the_file(tmp_path, fake):
+    """M3, F8c, F12, P2, P3 state l₁ / d and the kind of the Hopf / NS points they rest on, as the files say."""
+    data, prm = fake
+    data["hopf_criticality"] = _hopf_rows("subcritical", l1=3.87, d=13.4)
+    _flip_b1(data, prm)
+    text = render(write(tmp_path, data), prm)
+    assert "which a local analysis cannot tell" not in text
+    ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
+    for cid in ("F8c", "F12", "P2", "P3"):
+        assert "(11) Hopf at λ = 0.1: A = 1.370: l₁ = +3.87, subcritical" in ledger[cid].evidence, cid
+        assert "(8) NS at λ = 0.1: A = 1.400: d = +13.4, subcritical" in ledger[cid].evidence, cid
+    assert "A = 1.500: l₁ = +0.58, subcritical (saddle branch)" in ledger["F8c"].evidence
+    assert "from fold–Hopf to Bautin" in ledger["M3-fig8_set"].evidence
+    data["hopf_criticality"] = _hopf_rows("supercritical", l1=-3.87, d=-13.4)
+    (tmp_path / "b").mkdir()
+    ledger = {c.id: c for c in evaluate(write(tmp_path / "b", data), prm)}
+    assert "A = 1.370: l₁ = -3.87, supercritical" in ledger["F12"].evidence
 
 
 def test_f12_is_refuted_when_no_state_reaches_weak_qp(tmp_path, fake):
@@ -351,6 +446,63 @@ def test_fig8_branches_job():
     assert len(at(0.4, "SN")) == 2 and not at(0.4, "Hopf")
     assert len(at(0.1, "Hopf")) == 2 and len(at(0.1, "ns_full")) == 2
     assert np.allclose(at(0.4, "fold_full"), at(0.4, "SN"), atol=0.03)
+
+
+def test_supercritical_segments():
+    """Runs of l₁ < 0 off the saddle branch, cut where l₁ changes sign (Bautin) or the curve passes onto the
+    saddle branch (fold–Hopf); an end is the exact codim-2 point of its kind within the step, else interpolated;
+    a turning point inside a run widens its λ-range."""
+    lam = np.array([0.10, 0.20, 0.30, 0.40, 0.30, 0.20])
+    A = np.array([1.0, 1.1, 1.2, 1.3, 1.4, 1.5])
+    l1 = np.array([1.0, -1.0, -1.0, -1.0, -1.0, -1.0])
+    sad = np.array([-1.0, -1.0, -1.0, -1.0, 1.0, 1.0])
+    segs = claim_inputs.supercritical_segments(lam, A, l1, sad, ("bautin", "fold-hopf"),
+                                               exact=[("fold-hopf", 0.33, 1.36)], turns=[(0.42, 1.31)])
+    assert len(segs) == 1
+    g = segs[0]
+    assert (g["start"], g["end"]) == ("bautin", "fold-hopf")
+    assert math.isclose(g["lam_start"], 0.15) and math.isclose(g["A_start"], 1.05)    # l₁ interpolated to 0
+    assert (g["lam_end"], g["A_end"]) == (0.33, 1.36)                                    # the exact point
+    assert math.isclose(g["lam_lo"], 0.15) and math.isclose(g["lam_hi"], 0.42)
+    # on the saddle branch a supercritical Hopf point starts no segment
+    sad2 = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0])
+    segs = claim_inputs.supercritical_segments(lam, A, l1, sad2, ("bautin", "fold-hopf"))
+    assert [(g["start"], g["end"]) for g in segs] == [("bautin", "fold-hopf"), ("fold-hopf", "end")]
+
+
+def test_bifurcation_structure_job():
+    """On the real (11) at the Fig. 6/8 set: the Hopf points at λ = 0.1 with the l₁ and kinds (subcritical) that
+    :func:`~sloshrom.averaged.criticality.hopf_criticality` gives; the Hopf set ending at (25); the supercritical
+    non-saddle part of the Hopf curve bounded by the codimension-two points of (11); the full model's NS points
+    at λ = 0.1 and its NS curve."""
+    from sloshrom.averaged.continuation import codim2_points
+    from sloshrom.averaged.criticality import hopf_criticality
+
+    s8 = {key: getattr(FIG8, key) for key in ("eps", "sigma", "beta", "k")}
+    prm = {"parameter_sets": [{"name": "fig6_8", **s8}], "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
+           "fig08": {**s8, "lams": [0.4, 0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1}}
+    structure, points = claim_inputs.bifurcation_structure(prm, [])
+    lib = hopf_criticality(FIG8.replace(lam=0.1))
+    assert len(lib) == 2 and {h.kind for h in lib} == {"subcritical"}
+    for section in ("fig06", "fig08", "fig12"):
+        got = points[(points["model"] == "averaged") & (points["section"] == section) & (points["lam"] == 0.1)]
+        assert list(got["kind"]) == [h.kind for h in lib]
+        assert np.allclose(got["A"], [h.A for h in lib], rtol=1e-10)
+        assert np.allclose(got["l1"], [h.l1 for h in lib], rtol=1e-8)
+        assert list(got["saddle"]) == [h.saddle for h in lib]
+    assert points[(points["model"] == "averaged") & (points["lam"] == 0.4)].empty   # λ_cr,H < 0.4: no Hopf point
+    full = points[(points["model"] == "full") & (points["section"] == "fig08") & (points["lam"] == 0.1)]
+    assert len(full) == 2 and set(full["kind"]) <= {"subcritical", "supercritical"}
+    s = structure["sets"][0]
+    assert s["name"] == "fig6_8" and math.isclose(s["lambda_hopf_closed"], lambda_hopf_critical(FIG8))
+    assert abs(s["averaged"]["hopf_lambda_max"]["lam"] - lambda_hopf_critical(FIG8)) < 1e-8
+    c2 = {q.kind: q for q in codim2_points(FIG8)}
+    segs = s["averaged"]["supercritical_segments"]
+    ends = {(x["start"], round(x["lam_start"], 10)) for x in segs} | {(x["end"], round(x["lam_end"], 10)) for x in segs}
+    assert ("bautin", round(c2["bautin"].lam, 10)) in ends and ("fold-hopf", round(c2["fold-hopf"].lam, 10)) in ends
+    # λ = 0.1, where the paper puts its Hopf scenario, lies in no supercritical non-saddle interval
+    assert all(not (x["lam_lo"] <= 0.1 <= x["lam_hi"]) for x in segs)
+    assert s["full"]["error"] is None and s["full"]["lam_max_ns"] > lambda_hopf_critical(FIG8)
 
 
 @pytest.mark.slow

@@ -4,6 +4,11 @@
 #                           SN/Hopf points of (11) and folds/NS points of (8) at the dampings of Fig. 8
 #   claim_case_sensitivity  results/regimes/claims/case_sensitivity.csv
 #                           figure-case labels with the SMR/regularity thresholds changed by +-20%
+#   claim_bifurcation_structure
+#                           results/regimes/claims/bifurcation_structure.json, hopf_criticality.csv
+#                           codim-2 points, largest Hopf damping and supercritical non-saddle intervals of
+#                           the Hopf curve of (11) and the NS curve of (8) at the Fig. 6/8 and Fig. 13 sets;
+#                           l1 / d of the Hopf / NS points at the dampings of Figs. 6b, 8, 12
 #   claims                  CLAIMS.md from these and the results of the regimes stage
 #
 # Every job is a library function run by `python -m sloshrom.pipeline.jobs <job>` (job named after its
@@ -23,6 +28,8 @@ CLAIM_INPUTS = {
     "convergence": "results/regimes/convergence.csv",
     "fig8_branches": "results/regimes/claims/fig8_branches.csv",
     "case_sensitivity": "results/regimes/claims/case_sensitivity.csv",
+    "bifurcation_structure": "results/regimes/claims/bifurcation_structure.json",
+    "hopf_criticality": "results/regimes/claims/hopf_criticality.csv",
     **{f"points_{m}": f"results/regimes/maps/{m}/points.csv" for m in REG_MAPS},
     **{
         f"shares_{c}": f"results/regimes/basins/{c}_shares.csv" for c in REG_BASIN_CASES
@@ -34,6 +41,7 @@ CLAIM_EVIDENCE_FIGURES = [
     *(f"paper_figures/regime_map_{m}.png" for m in REG_MAPS),
     "paper_figures/basins.png",
     "paper_figures/averaged_vs_full.png",
+    # paper_figures/atlas.png (rows B*) is cited too; it is listed here once a rule makes it
 ]
 
 #: what the ledger reads of the config: the map and basin settings (maps are found by their parameter
@@ -85,6 +93,51 @@ rule claim_case_sensitivity:
         parameters=json.dumps({"thresholds": REG["thresholds"]}, sort_keys=True),
     shell:
         job_shell("claim_case_sensitivity")
+
+
+#: the parameter sets of the bifurcation-structure claims, in this order: those of the Fig. 6/8 and
+#: Fig. 13 sections (config parameter_sets, named by the sections' parameter_set)
+CLAIM_STRUCTURE_SETS = [
+    {
+        "name": config[s]["parameter_set"],
+        **CONFIG["parameter_sets"][config[s]["parameter_set"]],
+    }
+    for s in ("fig08", "fig13")
+]
+
+
+rule claim_bifurcation_structure:
+    input:
+        library=job_sources("claim_bifurcation_structure"),
+        data=[],
+    output:
+        "results/regimes/claims/bifurcation_structure.json",
+        "results/regimes/claims/hopf_criticality.csv",
+    log:
+        "results/logs/claims/bifurcation_structure.log",
+    conda:
+        "../envs/sloshrom.yaml"
+    threads: 1
+    params:
+        parameters=json.dumps(
+            {
+                "parameter_sets": CLAIM_STRUCTURE_SETS,
+                "fig06": {
+                    k: CONFIG["fig06"][k]
+                    for k in ("eps", "sigma", "k", "beta_points", "lam_points")
+                },
+                "fig08": {
+                    k: CONFIG["fig08"][k]
+                    for k in ("eps", "sigma", "beta", "k", "lams", "A_max")
+                },
+                "fig12": {
+                    k: CONFIG["fig12"][k] for k in ("eps", "sigma", "beta", "k", "lam")
+                },
+            },
+            sort_keys=True,
+        ),
+    shell:
+        job_shell("claim_bifurcation_structure")
 
 
 rule claims:

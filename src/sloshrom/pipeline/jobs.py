@@ -48,7 +48,10 @@ JOBS: dict[str, str] = {
     # claim ledger (workflow/rules/claims.smk)
     "claim_fig8_branches": "sloshrom.studies.claim_inputs:fig8_branches",
     "claim_case_sensitivity": "sloshrom.studies.claim_inputs:case_sensitivity",
+    "claim_bifurcation_structure": "sloshrom.studies.claim_inputs:bifurcation_structure",
     "claims": "sloshrom.studies.claims.render:ledger",
+    # validation (workflow/rules/validation.smk)
+    "validation_auto07p": "sloshrom.validation.compare:auto07p_job",
 }
 
 

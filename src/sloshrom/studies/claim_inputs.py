@@ -8,23 +8,34 @@ by jobs of :mod:`sloshrom.pipeline.jobs` (rules of ``workflow/rules/claims.smk``
   periodic branch (claims F8a–c);
 * :func:`case_sensitivity` — the regime label of every figure case re-decided with the SMR and
   regularity thresholds changed by ±:data:`SENSITIVITY` (the figure-case claims F10–F15c say when a
-  label depends on that choice).
+  label depends on that choice);
+* :func:`bifurcation_structure` — the two-parameter bifurcation structure of (11) (codimension-two
+  points, the largest λ of the Hopf set, the λ-intervals where the Hopf curve is supercritical and off
+  the saddle branch) and of the full model's Neimark–Sacker curve, at the paper's parameter sets, and
+  the criticality of the Hopf / NS points at the dampings of the rows that rest on them (claims B*, and
+  the criticality stated in M3, F8c, F12, P2, P3).
 
-Each is ``f(prm, inputs) -> DataFrame`` (written as CSV by the job runner).
+Each is ``f(prm, inputs) -> DataFrame`` (written as CSV by the job runner), or a tuple of results.
 """
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pandas as pd
 
-from ..averaged.hopf import hopf_locus
+from ..averaged.continuation import bifurcation_curves, codim2_points, hopf_turning_points
+from ..averaged.criticality import hopf_criticality
+from ..averaged.hopf import hopf_locus, lambda_hopf_critical
 from ..averaged.saddle_node import sn_locus
 from ..full.periodic_orbits import full_model_bifurcations
 from ..full.regimes import RegimeThresholds, classify_statistics
 from ..model.params import Params
 from .claims.tolerances import SENSITIVITY
 
-__all__ = ["SENSITIVITY", "FIG8_CURVES", "fig8_branches", "case_sensitivity"]
+__all__ = ["SENSITIVITY", "FIG8_CURVES", "fig8_branches", "case_sensitivity", "bifurcation_structure",
+           "supercritical_segments", "HOPF_POINT_SECTIONS"]
 
 #: the curves of :func:`fig8_branches`: SN and Hopf points of (11), folds and NS points of the full model
 FIG8_CURVES = ("SN", "Hopf", "fold_full", "ns_full")
@@ -72,3 +83,202 @@ def case_sensitivity(prm: dict, inputs: list[str]) -> pd.DataFrame:
                                                "max_peak_cv": thr.max_peak_cv * factor})
             rows.append((st["case"], factor, classify_statistics(st, bool(st["converged"]), st["lle"], t)))
     return pd.DataFrame(rows, columns=["case", "factor", "regime"])
+
+
+# ----------------------------------------------------------------------------- bifurcation structure (claims B*)
+#: the config sections whose dampings the criticality rows are computed at: section -> (the key of its
+#: β, the key of its damping or list of dampings) — Fig. 6b's points (β = beta_points, λ = lam_points),
+#: the panels of Fig. 8 (lams), the case of Fig. 12 (lam)
+HOPF_POINT_SECTIONS = {"fig06": ("beta_points", "lam_points"), "fig08": ("beta", "lams"), "fig12": ("beta", "lam")}
+
+#: the columns of the criticality table (second output of :func:`bifurcation_structure`)
+HOPF_POINT_COLUMNS = ["model", "section", "eps", "sigma", "beta", "k", "lam", "A", "N", "omega", "l1", "kind",
+                      "saddle", "note"]
+
+
+def supercritical_segments(lam, A, crit, saddle_test, names, exact=(), turns=()) -> list[dict]:
+    """The maximal runs of consecutive points of a bifurcation curve (in continuation order: ``lam``,
+    ``A``) where it is supercritical (``crit`` < 0: l₁ of (11), or the NS coefficient d of (8)) and not
+    on the saddle branch (``saddle_test`` ≤ 0: the largest real part of the non-critical eigenvalues of
+    (11), or the largest modulus − 1 of the non-critical multipliers of (8)).
+
+    A run ends where ``crit`` changes sign (``names[0]``: a Bautin / degenerate NS point) or
+    ``saddle_test`` does (``names[1]``: a fold–Hopf / fold–NS point), or at an end of the curve
+    ("end"). The end point is the nearest point of ``exact`` (codimension-two points (kind, λ, A) solved
+    from their own defining systems) of that kind within the bracketing step, else the linear
+    interpolation of the test function that changed sign. ``turns`` ((λ, A) of turning points in λ) inside
+    a run widen its λ-range. Each segment: lam_lo, lam_hi, A_lo, A_hi, start, end (the kinds of its ends),
+    and the λ, A of its ends."""
+    lam, A = np.asarray(lam, float), np.asarray(A, float)
+    crit, sad = np.asarray(crit, float), np.asarray(saddle_test, float)
+    good = (crit < 0) & (sad <= 0)
+    segs = []
+
+    def end_point(i, j):
+        # the transition between the points i (good) and j (not good)
+        kind = names[1] if (sad[i] <= 0) != (sad[j] <= 0) else names[0]
+        test = sad if kind == names[1] else crit
+        lo_l, hi_l = sorted((lam[i], lam[j]))
+        lo_a, hi_a = sorted((A[i], A[j]))
+        step = math.hypot(lam[j] - lam[i], A[j] - A[i])
+        near = [(math.hypot(el - 0.5 * (lam[i] + lam[j]), ea - 0.5 * (A[i] + A[j])), el, ea)
+                for k, el, ea in exact if k == kind]
+        near = [x for x in near if x[0] <= step]
+        if near:
+            _, el, ea = min(near)
+            return kind, float(el), float(ea)
+        ti, tj = test[i], test[j]
+        s = ti / (ti - tj) if np.isfinite(ti) and np.isfinite(tj) and ti != tj else 0.5
+        return kind, float(lam[i] + s * (lam[j] - lam[i])), float(A[i] + s * (A[j] - A[i]))
+
+    i = 0
+    n = len(lam)
+    while i < n:
+        if not good[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and good[j + 1]:
+            j += 1
+        start = ("end", float(lam[i]), float(A[i])) if i == 0 else end_point(i, i - 1)
+        end = ("end", float(lam[j]), float(A[j])) if j == n - 1 else end_point(j, j + 1)
+        ls = [start[1], end[1], *lam[i:j + 1]]
+        As = [start[2], end[2], *A[i:j + 1]]
+        for tl, ta in turns:
+            if min(As) - 1e-9 <= ta <= max(As) + 1e-9 and min(ls) - 0.05 <= tl:
+                ls.append(tl)
+        segs.append({"lam_lo": float(min(ls)), "lam_hi": float(max(ls)), "A_lo": float(min(As)),
+                     "A_hi": float(max(As)), "start": start[0], "end": end[0], "lam_start": start[1],
+                     "A_start": start[2], "lam_end": end[1], "A_end": end[2]})
+        i = j + 1
+    return segs
+
+
+def _noncritical_multipliers(mu) -> np.ndarray:
+    """The multipliers of a Neimark–Sacker point other than its critical pair (the pair whose product is
+    nearest 1, i.e. nearest the unit circle as a complex-conjugate pair)."""
+    mu = np.asarray(mu, complex)
+    pairs = [(i, j) for i in range(len(mu)) for j in range(i + 1, len(mu))]
+    i, j = min(pairs, key=lambda ij: abs(mu[ij[0]] * mu[ij[1]] - 1) + abs(mu[ij[0]] - np.conj(mu[ij[1]])))
+    return np.delete(mu, [i, j])
+
+
+def _averaged_structure(p) -> dict:
+    """Codim-2 points, the largest λ of the Hopf set and the supercritical non-saddle segments of (11)."""
+    from ..averaged.continuation import SlowFlowField
+
+    curves = bifurcation_curves(p)
+    pts = codim2_points(p, curves)
+    vf = SlowFlowField(p)
+    n = vf.n
+    turns = [t for c in curves.hopf_curves for t in hopf_turning_points(c, 0)]
+    segs, lam_min = [], math.inf
+    for c in curves.hopf_curves:
+        lam, A, l1 = c.data[:, 0], c.data[:, 1], c.data[:, 4]
+        lam_min = min(lam_min, float(lam.min()))
+        sad = []
+        for u in c.u:
+            y, om, a = u[:n], u[3 * n], u[3 * n + 1:]
+            ev = np.linalg.eigvals(vf.jac(y, a))
+            other = sorted(ev, key=lambda m: abs(abs(m.imag) - om) + abs(m.real))[2:]
+            sad.append(max(m.real for m in other))
+        segs += supercritical_segments(lam, A, l1, sad, ("bautin", "fold-hopf"),
+                                       exact=[(q.kind, q.lam, q.A) for q in pts], turns=[(t.lam, t.A) for t in turns])
+    top = max(turns, key=lambda t: t.lam) if turns else None
+    return {"lam_range": list(curves.lam_range), "A_max": curves.A_max, "hopf_curves": len(curves.hopf_curves),
+            "fold_curves": len(curves.fold_curves), "hopf_lam_min": lam_min if curves.hopf_curves else math.nan,
+            "hopf_lambda_max": ({"lam": top.lam, "A": top.A, "N": top.N, "residual": top.residual} if top else None),
+            "codim2": [{"kind": q.kind, "lam": q.lam, "A": q.A, "N": q.N, "residual": q.residual} for q in pts],
+            "supercritical_segments": sorted(segs, key=lambda s: s["lam_lo"])}
+
+
+def _full_structure(p, A_max: float) -> dict:
+    """The full model's NS curve in (λ, A) (:func:`~sloshrom.full.bifurcation_curves.full_bifurcation_curves`),
+    the NS coefficient d and the non-critical multipliers at each of its points, and its supercritical
+    non-saddle segments; ``error`` if the computation failed."""
+    from ..full.bifurcation_curves import full_bifurcation_curves, ns_lyapunov_coefficient
+    from ..full.periodic_orbits import period_map
+
+    lam_range = (0.05, 0.7)
+    out = {"lam_range": list(lam_range), "A_max": A_max, "error": None}
+    try:
+        c = full_bifurcation_curves(p, lam_range, A_max)
+        ns = c.ns
+        d, sad = [], []
+        for _, r in ns.iterrows():
+            q = p.replace(lam=float(r["lam"]), A=float(r["A"]))
+            y = r[["u", "v", "du", "dv"]].to_numpy(float)
+            d.append(ns_lyapunov_coefficient(q, y)[0])
+            sad.append(float(np.max(np.abs(_noncritical_multipliers(np.linalg.eigvals(period_map(q, y)[1]))))) - 1.0)
+        lam, A = ns["lam"].to_numpy(float), ns["A"].to_numpy(float)
+        turns = [(c.lam_max_ns, float(A[np.argmax(lam)]))] if len(lam) and np.isfinite(c.lam_max_ns) else []
+        segs = supercritical_segments(lam, A, d, sad, ("degenerate-ns", "fold-ns"), turns=turns)
+        out.update(lam_max_ns=c.lam_max_ns, lam_max_fold=c.lam_max_fold, ns_points=len(ns),
+                   ns_lam_min=float(lam.min()) if len(lam) else math.nan,
+                   max_step_lam=float(np.max(np.abs(np.diff(lam)))) if len(lam) > 1 else math.nan,
+                   ends={k: list(v) for k, v in c.ends.items()}, supercritical_segments=segs)
+    except Exception as exc:  # noqa: BLE001 - the ledger states that the full model was not computed, and why
+        out["error"] = f"{type(exc).__name__}: {exc}"
+    return out
+
+
+def _hopf_rows(p, section: str, A_max: float) -> list[dict]:
+    """The Hopf points of (11) (l₁, kind, saddle: :func:`~sloshrom.averaged.criticality.hopf_criticality`)
+    and the NS points of (8) with their coefficient d (:func:`~sloshrom.full.bifurcation_curves.neimark_sacker_points`)
+    at λ = p.lam, all A ≤ A_max."""
+    from ..full.bifurcation_curves import neimark_sacker_points
+
+    base = {"section": section, "eps": p.eps, "sigma": p.sigma, "beta": p.beta, "k": p.k, "lam": p.lam}
+    rows = [{**base, "model": "averaged", "A": h.A, "N": h.N, "omega": h.omega, "l1": h.l1, "kind": h.kind,
+             "saddle": h.saddle, "note": ""} for h in hopf_criticality(p) if h.A <= A_max]
+    try:
+        for q in neimark_sacker_points(p, A_max):
+            if not (q.converged and q.complex_pair):
+                continue
+            sad = bool(np.any(np.abs(_noncritical_multipliers(q.multipliers)) > 1.0))
+            rows.append({**base, "model": "full", "A": q.A, "N": q.N, "omega": q.theta, "l1": q.lyapunov,
+                         "kind": q.criticality, "saddle": sad, "note": ""})
+    except Exception as exc:  # noqa: BLE001
+        rows.append({**base, "model": "full", "A": math.nan, "N": math.nan, "omega": math.nan, "l1": math.nan,
+                     "kind": "not computed", "saddle": False, "note": f"{type(exc).__name__}: {exc}"})
+    return rows
+
+
+def bifurcation_structure(prm: dict, inputs: list[str]):
+    """The bifurcation structure behind the Hopf rows of the ledger. Two results:
+
+    1. (JSON) ``{"sets": [...]}``, one entry per parameter set of ``prm["parameter_sets"]`` (a list of
+       {name, ε, σ, β, k}, in order: the sets of Figs. 6/8 and 13 from config ``parameter_sets``), with its
+       name and values and: the closed form λ_H,cr (25)
+       (``lambda_hopf_closed``); ``averaged`` — for (11), on the box of
+       :func:`~sloshrom.averaged.continuation.bifurcation_curves` (its defaults), the codimension-two
+       points (cusp, Bautin, fold–Hopf, Bogdanov–Takens; :func:`~sloshrom.averaged.continuation.codim2_points`),
+       the largest λ of the Hopf set (turning point of the Hopf curve, as
+       :func:`~sloshrom.averaged.continuation.hopf_lambda_max`), and the segments of the Hopf curve where it is
+       supercritical (l₁ < 0) and not on the saddle branch (:func:`supercritical_segments`) — the only places
+       where a small stable limit cycle of (11), a weakly quasi-periodic response of (8), is born from a
+       stable periodic response; ``full`` — the same for the Neimark–Sacker curve of the full model (8),
+       λ ∈ [0.05, 0.7], A ≤ ``fig08.A_max`` (NS coefficient d, non-critical multipliers), with
+       ``error`` set if it could not be computed.
+    2. (CSV) the Hopf points of (11) and the NS points of (8) with their criticality at the dampings of the
+       sections of :data:`HOPF_POINT_SECTIONS` (``prm["fig06"]``, ``prm["fig08"]``, ``prm["fig12"]``), each at
+       that section's own set; columns :data:`HOPF_POINT_COLUMNS` (``omega``: ω of (11), θ of (8); ``l1``:
+       l₁ of (11), d of (8)).
+    """
+    from ..model.params import Params
+
+    A_max = float(prm["fig08"]["A_max"])
+    sets = []
+    for values in prm["parameter_sets"]:
+        p = Params.from_mapping(values, lam=0.1, A=1.0)  # λ, A are the axes: 0.1, 1.0 only complete the set
+        sets.append({"name": values["name"], **{key: float(values[key]) for key in ("eps", "sigma", "beta", "k")},
+                     "lambda_hopf_closed": lambda_hopf_critical(p), "averaged": _averaged_structure(p),
+                     "full": _full_structure(p, A_max)})
+    rows = []
+    for section, (beta_key, lam_key) in HOPF_POINT_SECTIONS.items():
+        sec = prm[section]
+        lams = sec[lam_key] if isinstance(sec[lam_key], list) else [sec[lam_key]]
+        for lam in lams:
+            p = Params.from_mapping(sec, beta=float(sec[beta_key]), lam=float(lam), A=1.0)
+            rows += _hopf_rows(p, section, A_max)
+    return {"sets": sets}, pd.DataFrame(rows, columns=HOPF_POINT_COLUMNS)

@@ -12,6 +12,7 @@ import numpy as np
 
 from .maps import basin_attractors, describe_basins
 from .registry import Claim, claim, fmt, verdict
+from .structure import criticality_text, local_reason
 from .tolerances import DEPENDS, REFUTED, SENSITIVITY
 
 __all__ = ["case_stats", "averaged_modulation"]
@@ -74,16 +75,20 @@ def fig12_weakly_quasi_periodic(R):
     ok = R.figure_cases.loc["fig12", "regime"] == "weak-qp"
     avg_mod = averaged_modulation(R, "fig12")
     periodic_depth = R.prm["regimes"]["thresholds"]["periodic_depth"]
+    point = R.figure_cases.loc["fig12"].to_dict()
     return Claim(
         "F12", "Fig. 12 and section 4", "coexistence of a periodic solution and a weakly quasi-periodic regime; "
         "the state u̇0 = 0.5 shows the quasi-periodic one", "classifier from the stated state; basins; (11) from the "
         "same state", verdict(ok) if ok else (DEPENDS if "weak-qp" in basin_attractors(sh) else REFUTED),
         f"{case_stats(R, 'fig12')}; basins: {describe_basins(sh)}; (11) from the same state: envelope depth "
-        f"{avg_mod:.2e} over its last 200 periods", "paper_figures/averaged_vs_full.png",
+        f"{avg_mod:.2e} over its last 200 periods; {criticality_text(R, point, point['lam'])}",
+        "paper_figures/averaged_vs_full.png",
         why="" if ok else ("the full model has no weakly quasi-periodic attractor here: the periodic orbit next to the "
                            "lower fixed point of (11) is stable in (8) (Floquet, row M3), and the averaged system itself "
                            f"{'settles on a fixed point' if avg_mod < periodic_depth else 'modulates'} from the same "
-                           "state — the transient modulation of the figure decays onto the upper periodic response"))
+                           "state — the transient modulation of the figure decays onto the upper periodic response; "
+                           f"{local_reason(R, point, point['lam'])}, so no small stable modulation is born at "
+                           "this damping (row B1)"))
 
 
 def _smr_case(R, case: str, cid: str) -> Claim:

@@ -1,5 +1,8 @@
 """Claims M1–M3, S1–S3, P1–P3, F8a–c: the paper's statements about the (λ, A) plane, on the regime maps.
 
+The rows on the Hopf scenario (M3, P2, P3, F8c) also state the criticality of the Hopf points of (11) and the NS
+points of (8) they rest on (:mod:`.structure`).
+
 Each grid point of a map (``points.csv``) holds the prediction of the averaged system (11) (its fixed
 points and their stability: ``n_stable``, ``predicted``; A_crit,SMR (45): ``a_smr``, ``smr_possible``),
 that of the full model's own periodic orbits (Floquet: ``floquet_predicted``), and what trajectories of
@@ -15,6 +18,7 @@ import math
 import numpy as np
 
 from .registry import Claim, claim, fmt, nearest, number, share, verdict
+from .structure import criticality_text, local_reason, structure_text
 from .tolerances import MAP_AGREEMENT, NOT_CHECKABLE
 
 __all__ = ["FIG6B_POINTS", "basin_attractors", "describe_basins"]
@@ -84,6 +88,7 @@ def hopf_gives_quasi_periodic_response(R):
         kq, _, _ = share(pts["modulated_found"].str.contains("weak-qp"), pred_mod)
         kf, nf, shf = share(pts["floquet_predicted"].str.contains("M"), pred_mod)
         ok = sh >= MAP_AGREEMENT
+        crit = structure_text(R, m.spec)
         why = ""
         if not ok:
             # the full model's own Floquet analysis tells a displaced Hopf curve from a subcritical bifurcation
@@ -91,15 +96,17 @@ def hopf_gives_quasi_periodic_response(R):
                    f"model's own periodic orbit is oscillatory-unstable at {kf} ({shf:.0%}; the rest: the Hopf curve "
                    "of (11) is displaced, see the full-model Neimark–Sacker points on the figure), yet a modulated "
                    f"response is reached at only {k}: where the orbit is unstable, trajectories jump to the other "
-                   "periodic branch — the bifurcation is subcritical (no stable torus nearby), which a local analysis "
-                   "cannot tell")
+                   "periodic branch — the bifurcation is subcritical (no stable torus nearby): "
+                   + (f"the Hopf curve of (11) and the NS curve of (8) are supercritical off the saddle branch only on "
+                      f"{crit} (rows B1, B1f), and elsewhere subcritical (l₁ > 0, d > 0) or on the saddle branch"
+                      if crit else "no criticality was computed at this set"))
         out.append(Claim(
             f"M3-{m.name}", "section 3.2.1, Figs. 6, 8", "past a Hopf point the periodic solution loses stability "
             "and a (weakly) quasi-periodic response forms",
             f"{m.name} map: among points where (11) has an unstable focus or no stable fixed point, share where a "
             "modulated response (weak-qp, smr or irregular) is found", verdict(ok),
-            f"{k}/{n} points ({sh:.1%}); weak-qp at {kq}; full-model orbits oscillatory-unstable at {kf}/{nf}",
-            m.figure, why=why))
+            f"{k}/{n} points ({sh:.1%}); weak-qp at {kq}; full-model orbits oscillatory-unstable at {kf}/{nf}"
+            + (f"; supercritical off the saddle branch: {crit}" if crit else ""), m.figure, why=why))
     return out
 
 
@@ -192,11 +199,13 @@ def _fig6b_point(R, number_: int, A: float, text: str, want: frozenset, only: bo
         f"CHOICE) on a {reg['basins']['n']}² plane of ({', '.join(reg['basins']['axes'])}); and the {m.name} map row "
         f"A = {row['A'].iloc[0]:.3f}, all λ", verdict(ok),
         f"attractors: {describe_basins(sh)}; map row: λ with {'+'.join(sorted(want))} found: "
-        f"{lam_ok[:8] if lam_ok else 'none'}", "paper_figures/basins.png",
+        f"{lam_ok[:8] if lam_ok else 'none'}" + (f"; {criticality_text(R, point, lam)}" if modulated else ""),
+        "paper_figures/basins.png",
         why="" if ok else (f"no modulated response reaches the plane of initial states at this point, and along the "
                            f"whole map row A = {row['A'].iloc[0]:.3f} {'none' if not lam_ok else 'only few'} of the "
-                           "λ values shows the claimed combination; the zones of Fig. 6b are read from the local "
-                           "SN/Hopf curves of (11), which do not tell where modulated responses exist (rows M3)"))
+                           "λ values shows the claimed combination; the zones of Fig. 6b are read from the SN/Hopf "
+                           f"curves of (11), but {local_reason(R, point, lam)}: no small stable modulation is born "
+                           "there (rows M3, B1)"))
 
 
 def _register_fig6b_point(n: int, A: float, text: str, want: frozenset, only: bool) -> None:
@@ -244,10 +253,11 @@ def _fig8_panel(R, letter: str, lam: float, loci) -> Claim:
         km, nm, shm = share(col["found"].str.contains("M"), col["predicted"].str.contains("M"))
         ok = bool(hopf) and shm >= MAP_AGREEMENT
         ev = (f"(11): Hopf at A = {hopf}; map column λ = {lam_c:.3f}: modulated response found "
-              f"at {km}/{nm} points between them")
+              f"at {km}/{nm} points between them; {criticality_text(R, R.prm['fig08'], lam)}")
         why = "" if ok else ("in the full model the lower branch loses stability later (its NS points differ from the "
                              "Hopf points of (11)) and no stable modulated response exists where it is unstable: "
-                             "trajectories leave for the upper periodic branch (rows M3, F12)")
+                             f"trajectories leave for the upper periodic branch — {local_reason(R, R.prm['fig08'], lam)} "
+                             "(rows M3, F12, B1)")
     return Claim(f"F8{letter}", f"Fig. 8{letter}", stmt, "SN/Hopf loci of (11) at that λ, the full model's "
                  "branch (continuation), and the full model on the nearest map column", verdict(ok),
                  ev + "; " + full, m.figure, why=why)

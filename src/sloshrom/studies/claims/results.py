@@ -2,8 +2,9 @@
 
 The files come as a mapping name → path (the names the rule ``claims`` lists, see
 ``workflow/rules/claims.smk``): ``thresholds`` (JSON), ``figure_cases``, ``avf_summary``, ``avf_series``,
-``convergence``, ``fig8_branches``, ``case_sensitivity`` (CSV), ``points_<map>`` for every regime map and
-``shares_<case>`` for every basin computation. Map and basin names are only keys: a claim never picks
+``convergence``, ``fig8_branches``, ``case_sensitivity`` (CSV), ``bifurcation_structure`` (JSON) and
+``hopf_criticality`` (CSV) (:func:`sloshrom.studies.claim_inputs.bifurcation_structure`), ``points_<map>`` for
+every regime map and ``shares_<case>`` for every basin computation. Map and basin names are only keys: a claim never picks
 a result by its name. Which map holds the parameter set of a figure is found by the map's parameters
 (``prm["regimes"]["maps"]``, the config passed to the job), which basins belong to a point by the
 parameters written in the basins file.
@@ -15,6 +16,7 @@ import json
 import math
 from dataclasses import dataclass
 
+import numpy as np
 import pandas as pd
 
 __all__ = ["Results", "RegimeMap", "MissingResult", "SET_KEYS", "POINT_KEYS"]
@@ -25,7 +27,7 @@ SET_KEYS = ("eps", "sigma", "beta", "k")
 POINT_KEYS = ("eps", "sigma", "beta", "k", "lam", "A")
 
 _SINGLE = {"thresholds", "figure_cases", "avf_summary", "avf_series", "convergence", "fig8_branches",
-           "case_sensitivity"}
+           "case_sensitivity", "bifurcation_structure", "hopf_criticality"}
 _INDEXED = {"figure_cases": "case", "avf_summary": "case"}
 
 
@@ -35,6 +37,11 @@ class MissingResult(LookupError):
 
 def _same(a, b) -> bool:
     return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=1e-12)
+
+
+def _close(column, x):
+    """Element-wise :func:`_same` of a column and a value (a boolean array)."""
+    return np.isclose(np.asarray(column, dtype=float), float(x), rtol=1e-12, atol=1e-12)
 
 
 @dataclass(eq=False)
@@ -120,6 +127,27 @@ class Results:
             if all(m is not o for o in out):
                 out.append(m)
         return out
+
+    # ---- the bifurcation structure (claims B*), found by the parameter set
+    def structure_sets(self) -> list[dict]:
+        """The parameter sets of bifurcation_structure.json, in the order of the file."""
+        return list(self.bifurcation_structure["sets"])
+
+    def structure_at(self, values: dict) -> dict | None:
+        """The entry of bifurcation_structure.json at the set (ε, σ, β, k) of ``values``; None if none."""
+        for s in self.bifurcation_structure["sets"]:
+            if all(_same(s[key], values[key]) for key in SET_KEYS):
+                return s
+        return None
+
+    def hopf_points_at(self, values: dict, lam: float, model: str) -> pd.DataFrame:
+        """The Hopf points of (11) (``model`` "averaged") or NS points of (8) ("full") with their criticality
+        at the set of ``values`` and damping ``lam`` (hopf_criticality.csv; once each, sorted by A)."""
+        h = self.hopf_criticality
+        keep = (h["model"] == model).to_numpy() & _close(h["lam"], lam)
+        for key in SET_KEYS:
+            keep &= _close(h[key], values[key])
+        return h[keep].drop_duplicates(subset=["A", "kind"]).sort_values("A")
 
     # ---- basins, found by the parameters written in their files
     def basins_at(self, values: dict) -> pd.DataFrame | None:

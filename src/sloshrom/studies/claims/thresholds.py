@@ -57,13 +57,17 @@ def _full_model_threshold(R, cid, key, name, quoted, eq, kind) -> Claim:
     tol = 10 ** -(THRESHOLD_DIGITS - 1)
     ok = abs(full - quoted) <= tol
     what = "Neimark–Sacker points (the Hopf points of (11))" if kind == "Hopf" else "folds (saddle-nodes)"
+    curve = "Neimark–Sacker" if kind == "Hopf" else "fold"
     f8 = R.prm["fig08"]
+    second = th[key].get("full_model_bisection")
+    also = (f"; second route, bisection on λ of \"the branch has {what}\" to {th['xtol_full_model']}: "
+            f"{second:.4f}" if second is not None else "")
     return Claim(
         cid, f"sections 3.1.1, 3.2.1; eq. {eq}",
         f"{name} = {quoted} is where the {kind} bifurcations of the system end",
-        f"largest λ at which the periodic branch of the full model (8) (pseudo-arclength continuation from rest, "
-        f"Floquet multipliers; no averaging) has {what}; bisection on λ to {th['xtol_full_model']}",
-        verdict(ok), f"full model: {full:.4f} vs {quoted} (tolerance {tol})", R.fig8_map.figure,
+        f"largest λ of the full model's {curve} curve of 2π-periodic orbits of (8), continued in (λ, A) on its "
+        f"defining system (Floquet multipliers; no averaging) through its turning point in λ",
+        verdict(ok), f"full model: {full:.4f} vs {quoted} (tolerance {tol}){also}", R.fig8_map.figure,
         why=("" if ok else f"the full model still has {what} at λ = {full:.3f} > {quoted}: the averaged "
              f"system (11) misplaces the bifurcation set by O(εβ, εσ) = ({f8['eps'] * f8['beta']:.2f}, "
              f"{f8['eps'] * f8['sigma']:.2f}), which are not small at the Fig. 6/8 set"))

@@ -7,7 +7,7 @@ on the rest of the ledger.
 from __future__ import annotations
 
 __all__ = ["VERDICTS", "CONFIRMED", "REFUTED", "DEPENDS", "NOT_CHECKABLE", "MAP_AGREEMENT", "THRESHOLD_DIGITS",
-           "SENSITIVITY", "CONVERGENCE_LABELS", "CONVERGENCE_STATS", "CONVERGENCE_DEPTH_ATOL"]
+           "SENSITIVITY", "CONVERGENCE_LABELS", "CONVERGENCE_STATS", "CONVERGENCE_DEPTH_ATOL", "BIFURCATION_LAMBDA_TOL"]
 
 CONFIRMED = "confirmed"
 REFUTED = "refuted"
@@ -28,3 +28,6 @@ CONVERGENCE_LABELS = 0.01
 CONVERGENCE_STATS = 1e-2
 #: absolute part of the depth tolerance (small modulations next to a Neimark-Sacker point drift slowly)
 CONVERGENCE_DEPTH_ATOL = 5e-3
+#: the claims on the bifurcation structure (B*): two dampings agree (λ_cr,H (25) and the turning point of the
+#: continued Hopf curve of (11), both solved to ~1e-13), and an interval reaches a damping, within this
+BIFURCATION_LAMBDA_TOL = 1e-8
