@@ -80,7 +80,7 @@ fig06:
 
 # Fig. 7 — isoclines of lambda_H,cr (25) over (sigma, beta_bar), eps = 0.05.
 fig07:
-  parameter_set: fig6_8     # eps, k ((25) needs only k != 0; sigma, beta_bar are the axes)
+  parameter_set: fig6_8     # eps, k (the sign of k selects where (24) has Hopf points; sigma, beta_bar are the axes)
   levels: [0.1, 0.268, 0.5] # solid red, dashed blue, dash-dotted black
   sigma_min: -6.0           # CHOICE: sigma range not stated in the paper
   sigma_max: 6.0
@@ -173,6 +173,32 @@ fig15c:
   steps_per_period: 128
   samples_per_period: 16
   slow_samples_per_period: 4
+
+# Atlas (not in the paper) — the bifurcation curves of (11) in (lambda, A), one panel per parameter set: the
+# fold curve, the Hopf curve split by the sign of the first Lyapunov coefficient l1 (subcritical l1 > 0,
+# supercritical l1 < 0), the codimension-two points (cusp, Bautin, fold-Hopf, Bogdanov-Takens), the largest
+# lambda of the Hopf curve with lambda_cr,H (25), A_crit,SMR (45), and the full model's fold and Neimark-Sacker
+# curves (sloshrom.full.bifurcation_curves). notebooks/atlas_bifurcations.ipynb -> paper_figures/atlas.*
+atlas:
+  panels:                   # panel name -> its parameter set and ranges (panels in the order of the names)
+    a:
+      parameter_set: fig6_8 # Figs. 4-8, 10-12: k = 4/3, sigma = 5, eps = 0.05, beta = 5
+      lam_max: 0.7          # NUM: lambda continued and drawn from lam_min to lam_max (beyond the cusp 0.577)
+      A_max: 2.5            # NUM: A continued and drawn from 0 to A_max (the range of Fig. 8)
+      zoom: [0.235, 0.3, 1.58, 1.7]   # CHOICE: inset [lam_lo, lam_hi, A_lo, A_hi] on the tip of the Hopf curves,
+                            # where the Bautin and fold-Hopf points and the largest lambda lie within 0.02
+    b:
+      parameter_set: fig13  # Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1 (no fold: (19))
+      lam_max: 0.6          # NUM: beyond lambda_cr,H (25) = 0.521 and 1/sqrt(3), where (45) ends
+      A_max: 1.0            # NUM: above the Hopf curve (A <= 0.95)
+      zoom: []              # no inset
+  lam_min: 0.002            # NUM: smallest lambda of the continuation of (11) (lambda = 0 is degenerate, (22))
+  h_max: 0.01               # NUM: largest pseudo-arclength step of the continuation of (11)
+  n_lam_smr: 300            # NUM: lambda samples of A_crit,SMR (45), from lam_min to lam_max
+  full_model: true          # draw the full model's (5) fold and Neimark-Sacker curves
+  full_lam_min: 0.05        # NUM: smallest lambda of the full model's continuation (its default range)
+  tol_digits: 9             # NUM: largest accepted difference of the continued curves from (16)-(18), (24), (25):
+                            # 10^-tol_digits (an integer: papermill reads a JSON 1e-09 as a string)
 
 # Regimes — every regime claim of the paper tested on the full model (5)/(8).
 # Read by workflow/rules/regimes.smk; the measurements behind each NUM choice are in
@@ -277,3 +303,25 @@ errata:
     sigma_min: -4.0         # the sigma range of fig05
     sigma_max: 4.0
     n_sigma: 801            # NUM
+
+# Stage "validation" (optional, not part of `all`: `snakemake -c2 validation`): sloshrom against AUTO-07p,
+# run through bifpy (needs gfortran and `pip install -e ".[validation]"`), workflow/rules/validation.smk ->
+# results/validation/auto07p.csv and AUTO07P.md (sloshrom.validation).
+validation:
+  parameter_sets:           # the sets (eps, k, sigma, beta) at which both are run
+    fig6_8: {parameter_set: fig6_8}    # the paper's Figs. 6/8 set
+    # CHOICE: two sets the paper never uses, each with folds and Hopf points of (11) and of (5) at every
+    # damping below: eps = 0.1 (twice the paper's), and the two orders of the critical dampings
+    hardening_eps01: {eps: 0.1, k: 1.0, sigma: 3.0, beta: 2.0}    # lambda_H,cr 0.25 < lambda_SN,cr 0.75, as fig6_8
+    negative_sigma: {eps: 0.1, k: 1.0, sigma: -2.0, beta: 1.0}    # sigma < 0; lambda_SN,cr 0.33 < lambda_H,cr 0.57
+  averaged:                 # the averaged system (11)
+    lams: [0.05, 0.1, 0.2]  # CHOICE: dampings of the continuations in A (folds LP, Hopf points HB)
+    A_max: 6.0              # NUM: continuations in A from A = 0 to A_max
+    codim2_lam_start: 0.1   # CHOICE: the fold and Hopf curves in (lambda, A) start from the LP/HB at this damping
+    lam_min: 0.005          # NUM: codimension-two points compared for lam_min < lambda < lam_max (lambda = 0 is
+    lam_max: 2.0            # degenerate for (11): AUTO's curves stop there)
+  full:                     # the full model (5), its 2 pi-periodic orbits (folds LP, torus points TR)
+    lams: [0.1, 0.2]        # CHOICE: dampings of the continuations in A (0.1: Fig. 8c and ledger rows F8c, H1)
+    A_max: 2.0              # NUM: continuations in A from A = 0 to A_max
+    ntst: 40                # NUM: AUTO's collocation mesh intervals per period (4 points each); 100 gives the
+                            # same folds and torus points to 10 digits (hardening_eps01, lambda = 0.2)

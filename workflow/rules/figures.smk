@@ -22,6 +22,7 @@ FIGURES = {
     "fig13": "fig13_smr",
     "fig14d": "fig14d_beatings",
     "fig15c": "fig15c_smr",
+    "atlas": "atlas_bifurcations",  # not in the paper: bifurcation atlas of (11) in (lambda, A)
 }
 
 

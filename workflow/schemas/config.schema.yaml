@@ -242,6 +242,45 @@ properties:
   fig14d: {$ref: "#/$defs/time_history"}
   fig15c: {$ref: "#/$defs/time_history"}
 
+  atlas:
+    description: >
+      The bifurcation atlas of (11) (rule atlas, notebooks/atlas_bifurcations.ipynb; not a figure of the paper):
+      one (lambda, A) panel per entry of panels, each naming a parameter set.
+    type: object
+    additionalProperties: false
+    required: [panels, lam_min, h_max, n_lam_smr, full_model, full_lam_min, tol_digits]
+    properties:
+      panels:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        patternProperties:
+          "^[a-z]$":
+            type: object
+            additionalProperties: false
+            required: [lam_max, A_max, zoom]
+            if: {not: {required: [parameter_set]}}
+            then: {required: [eps, k, sigma, beta]}
+            properties:
+              parameter_set: {$ref: "#/$defs/parameter_set"}
+              eps: {$ref: "#/$defs/eps"}
+              k: {$ref: "#/$defs/k"}
+              sigma: {$ref: "#/$defs/sigma"}
+              beta: {$ref: "#/$defs/beta"}
+              lam_max: {$ref: "#/$defs/positive"}
+              A_max: {$ref: "#/$defs/positive"}
+              zoom:
+                description: "inset [lam_lo, lam_hi, A_lo, A_hi], or [] for none"
+                type: array
+                items: {type: number, minimum: 0}
+                anyOf: [{maxItems: 0}, {minItems: 4, maxItems: 4}]
+      lam_min: {$ref: "#/$defs/positive"}
+      h_max: {$ref: "#/$defs/positive"}
+      n_lam_smr: {$ref: "#/$defs/count"}
+      full_model: {type: boolean}
+      full_lam_min: {$ref: "#/$defs/positive"}
+      tol_digits: {type: integer, minimum: 1, maximum: 15}
+
   regimes:
     description: "regime maps, basins, averaged-vs-full, CLAIMS.md (workflow/rules/regimes.smk)"
     type: object
@@ -416,3 +455,44 @@ properties:
           sigma_min: {type: number}
           sigma_max: {type: number}
           n_sigma: {$ref: "#/$defs/count"}
+
+  validation:
+    description: >
+      The optional AUTO-07p cross-check (rule validation, workflow/rules/validation.smk; not part of all):
+      AUTO-07p through bifpy against sloshrom at these parameter sets and dampings (sloshrom.validation).
+    type: object
+    additionalProperties: false
+    required: [parameter_sets, averaged, full]
+    properties:
+      parameter_sets:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          if: {not: {required: [parameter_set]}}
+          then: {required: [eps, k, sigma, beta]}
+          properties:
+            parameter_set: {$ref: "#/$defs/parameter_set"}
+            eps: {$ref: "#/$defs/eps"}
+            k: {$ref: "#/$defs/k"}
+            sigma: {$ref: "#/$defs/sigma"}
+            beta: {$ref: "#/$defs/beta"}
+      averaged:
+        type: object
+        additionalProperties: false
+        required: [lams, A_max, codim2_lam_start, lam_min, lam_max]
+        properties:
+          lams: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+          A_max: {$ref: "#/$defs/positive"}
+          codim2_lam_start: {$ref: "#/$defs/positive"}
+          lam_min: {$ref: "#/$defs/positive"}
+          lam_max: {$ref: "#/$defs/positive"}
+      full:
+        type: object
+        additionalProperties: false
+        required: [lams, A_max, ntst]
+        properties:
+          lams: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+          A_max: {$ref: "#/$defs/positive"}
+          ntst: {type: integer, minimum: 10}
