@@ -91,7 +91,7 @@ def test_the_fig13_set_is_written_once():
     refs = pc.references(RAW)
     assert {p for p, name in refs.items() if name == "fig13"} == {
         ("fig09",), ("fig13",), ("fig15c",), ("regimes", "maps", "smr_set"), ("regimes", "basins", "smr_coexistence"),
-        ("errata", "parameter_sets", "fig13")}
+        ("errata", "parameter_sets", "fig13"), ("atlas", "panels", "b")}
 
 
 def test_schema_rejects_unknown_sections_and_keys_naming_them():

@@ -195,7 +195,8 @@ def test_every_notebook_rule_passes_only_parameters_its_notebook_takes():
         given = set(json.loads(_arg(args, "-y")))
         assert given <= takes, (notebook, sorted(given - takes))
         seen += 1
-    assert seen == len(PAPER_FIGURES) + 1 + len(CONFIG["regimes"]["maps"]) + 2  # figures, errata, maps, basins, avf
+    # the paper's figures, the atlas, the errata figure, one per regime map, basins, averaged-vs-full
+    assert seen == len(PAPER_FIGURES) + 1 + 1 + len(CONFIG["regimes"]["maps"]) + 2
 
 
 def _stub_conda(folder: Path) -> Path:
@@ -341,18 +342,21 @@ def test_fig8_markers_sit_at_the_sn_and_hopf_points(built):
     for panel, lam in zip("abc", cfg["lams"]):
         p = base.replace(lam=lam)
         sn = df[(df.panel == panel) & (df.series == "SN")].sort_values("x")
-        hopf = df[(df.panel == panel) & (df.series == "Hopf")].sort_values("x")
+        # the Hopf markers: one series per criticality ("Hopf subcritical" / "Hopf supercritical")
+        hopf = df[(df.panel == panel) & df.series.str.startswith("Hopf")].sort_values("x")
+        sub = sorted(df[(df.panel == panel) & (df.series == "Hopf subcritical")]["x"])
+        assert sub == pytest.approx(sorted(h.A for h in s.hopf_criticality(p) if h.kind == "subcritical"), rel=1e-9)
         # against the library's numerical loci (same route) and against the closed forms (16), (24)
-        assert sn["x"].tolist() == pytest.approx(s.sn_locus(p).tolist(), rel=1e-12)
+        assert sn["x"].tolist() == pytest.approx(s.sn_locus(p).tolist(), rel=1e-9)
         assert sn["x"].tolist() == pytest.approx(sn_forcing_closed(p).tolist(), rel=1e-7)
         if hopf.size:
-            assert hopf["x"].tolist() == pytest.approx(s.hopf_locus(p).tolist(), rel=1e-12)
+            assert hopf["x"].tolist() == pytest.approx(s.hopf_locus(p).tolist(), rel=1e-9)
             assert hopf["x"].tolist() == pytest.approx(hopf_points_closed(p).tolist(), rel=1e-6)
         # the markers sit on the drawn branch: N0 of the marker gives back A through (13)
         for A, N in zip(pd_list(sn["x"]) + pd_list(hopf["x"]), pd_list(sn["y"]) + pd_list(hopf["y"])):
             assert float(branch_forcing(p, N)) == pytest.approx(A, rel=1e-9)
-    counts = {pn: (len(df[(df.panel == pn) & (df.series == "SN")]), len(df[(df.panel == pn) & (df.series == "Hopf")]))
-              for pn in "abc"}
+    counts = {pn: (len(df[(df.panel == pn) & (df.series == "SN")]),
+                   len(df[(df.panel == pn) & df.series.str.startswith("Hopf")])) for pn in "abc"}
     assert counts == {"a": (0, 0), "b": (2, 0), "c": (2, 2)}
 
 

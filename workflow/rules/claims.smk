@@ -41,7 +41,7 @@ CLAIM_EVIDENCE_FIGURES = [
     *(f"paper_figures/regime_map_{m}.png" for m in REG_MAPS),
     "paper_figures/basins.png",
     "paper_figures/averaged_vs_full.png",
-    # paper_figures/atlas.png (rows B*) is cited too; it is listed here once a rule makes it
+    "paper_figures/atlas.png",
 ]
 
 #: what the ledger reads of the config: the map and basin settings (maps are found by their parameter

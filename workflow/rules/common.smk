@@ -25,7 +25,7 @@ ROOT = workflow.basedir
 #: which rules read a config section (for the validation message); default: the rule of that name
 CONFIG_SECTION_READERS = {
     "parameter_sets": "every rule whose config section names a parameter set",
-    "figure_output": "every figure rule (fig02 ... fig15c)",
+    "figure_output": "every figure rule (fig02 ... fig15c, atlas, and the stage figures)",
     "errata": "the rules of workflow/rules/errata.smk",
     "regimes": "the rules of workflow/rules/regimes.smk",
 }
