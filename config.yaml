@@ -51,7 +51,11 @@ fig04:
   parameter_set: fig6_8     # eps, k, beta, sigma
   A_max: 2.5                # NUM: A range drawn
   lam_max: 0.7              # NUM: lambda range drawn
-  n_lam: 300                # NUM: dampings sampled from 0 to the cusp (17)
+  n_lam: 300                # NUM: dampings sampled from lam_min to the cusp (17), checked against (16)
+  lam_min: 0.001            # NUM: the fold curve is continued from here (at lambda 0 the system is degenerate)
+  h_max: 0.01               # NUM: largest continuation step
+  cusp_margin: 0.0001       # NUM: sampled dampings stop this far below the cusp, where the two folds merge
+  tol_digits: 9             # NUM: the continued curve agrees with (16)-(18) to 10^-tol_digits
 
 # Fig. 5a/b — isoclines of A_SN,cr (18) and lambda_SN,cr (17) over (sigma, beta_bar), k = 4/3.
 fig05:
@@ -77,6 +81,9 @@ fig06:
   lam_max: 1.0              # NUM: largest lambda searched for the cusps
   n_lam: 60                 # NUM: dampings per locus, refined towards its cusp
   grid_points: 1000         # NUM: branch grid of the numerical root search
+  A_box: 5.0                # NUM: A range of the continuation (every curve ends inside it, checked)
+  h_max: 0.01               # NUM: largest continuation step
+  tol_digits: 9             # NUM: the continued curves agree with (16), (17), (24), (25) to 10^-tol_digits
 
 # Fig. 7 — isoclines of lambda_H,cr (25) over (sigma, beta_bar), eps = 0.05.
 fig07:
@@ -97,6 +104,8 @@ fig08:
   N_max: 1.3                # NUM: branch sampled on 0 < N0 <= N_max
   A_max: 2.5                # NUM: and drawn for A <= A_max
   n_points: 3000            # NUM: samples of N0
+  lam_max_curves: 0.7       # NUM: lambda range of the continuation (beyond the largest panel lambda)
+  tol_digits: 9             # NUM: the continued points agree with (16), (24) to 10^-tol_digits
 
 # Fig. 9 — the SIM (31) on (N, 4|C|^2); k = 4/3, lambda = 0.2.
 fig09:
@@ -197,6 +206,7 @@ atlas:
   n_lam_smr: 300            # NUM: lambda samples of A_crit,SMR (45), from lam_min to lam_max
   full_model: true          # draw the full model's (5) fold and Neimark-Sacker curves
   full_lam_min: 0.05        # NUM: smallest lambda of the full model's continuation (its default range)
+  full_ds_max: 0.005        # NUM: largest continuation step of the full model's curves (smooth near their lambda turn)
   tol_digits: 9             # NUM: largest accepted difference of the continued curves from (16)-(18), (24), (25):
                             # 10^-tol_digits (an integer: papermill reads a JSON 1e-09 as a string)
 

@@ -116,7 +116,7 @@ properties:
   fig04:
     type: object
     additionalProperties: false
-    required: [A_max, lam_max, n_lam]
+    required: [A_max, lam_max, n_lam, lam_min, h_max, cusp_margin, tol_digits]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, beta, sigma]}
     properties:
@@ -128,6 +128,10 @@ properties:
       A_max: {$ref: "#/$defs/positive"}
       lam_max: {$ref: "#/$defs/positive"}
       n_lam: {$ref: "#/$defs/count"}
+      lam_min: {$ref: "#/$defs/positive"}
+      h_max: {$ref: "#/$defs/positive"}
+      cusp_margin: {$ref: "#/$defs/positive"}
+      tol_digits: {type: integer, minimum: 1, maximum: 15}
 
   fig05:
     type: object
@@ -150,7 +154,7 @@ properties:
   fig06:
     type: object
     additionalProperties: false
-    required: [betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam, grid_points]
+    required: [betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam, grid_points, A_box, h_max, tol_digits]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, sigma]}
     properties:
@@ -166,6 +170,9 @@ properties:
       lam_max: {$ref: "#/$defs/positive"}
       n_lam: {$ref: "#/$defs/count"}
       grid_points: {type: integer, minimum: 100}
+      A_box: {$ref: "#/$defs/positive"}
+      h_max: {$ref: "#/$defs/positive"}
+      tol_digits: {type: integer, minimum: 1, maximum: 15}
 
   fig07:
     type: object
@@ -189,7 +196,7 @@ properties:
   fig08:
     type: object
     additionalProperties: false
-    required: [lams, N_max, A_max, n_points]
+    required: [lams, N_max, A_max, n_points, lam_max_curves, tol_digits]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, sigma, beta]}
     properties:
@@ -202,6 +209,8 @@ properties:
       N_max: {$ref: "#/$defs/positive"}
       A_max: {$ref: "#/$defs/positive"}
       n_points: {$ref: "#/$defs/count"}
+      lam_max_curves: {$ref: "#/$defs/positive"}
+      tol_digits: {type: integer, minimum: 1, maximum: 15}
 
   fig09:
     type: object
@@ -248,7 +257,7 @@ properties:
       one (lambda, A) panel per entry of panels, each naming a parameter set.
     type: object
     additionalProperties: false
-    required: [panels, lam_min, h_max, n_lam_smr, full_model, full_lam_min, tol_digits]
+    required: [panels, lam_min, h_max, n_lam_smr, full_model, full_lam_min, full_ds_max, tol_digits]
     properties:
       panels:
         type: object
@@ -279,6 +288,7 @@ properties:
       n_lam_smr: {$ref: "#/$defs/count"}
       full_model: {type: boolean}
       full_lam_min: {$ref: "#/$defs/positive"}
+      full_ds_max: {$ref: "#/$defs/positive"}
       tol_digits: {type: integer, minimum: 1, maximum: 15}
 
   regimes:
