@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -24,18 +23,9 @@ import numpy as np  # noqa: E402
 
 from sloshrom import Params, hopf_locus, lambda_sn_critical, sn_locus  # noqa: E402
 from sloshrom.averaged.continuation import bifurcation_curves, codim2_points, hopf_lambda_max  # noqa: E402
+from timing import best_of  # noqa: E402  (benchmarks/timing.py)
 
 FIG6_8 = Params(eps=0.05, sigma=5.0, beta=5.0, k=4.0 / 3.0, lam=0.4, A=1.62)
-
-
-def best_of(f, n):
-    t = []
-    out = None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = f()
-        t.append(time.perf_counter() - t0)
-    return min(t), out
 
 
 def main():

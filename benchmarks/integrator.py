@@ -31,17 +31,9 @@ from sloshrom import Params, SolverOptions, simulate
 from sloshrom.model.equations_of_motion import rhs_uv
 from sloshrom.pipeline.config import read_config
 from sloshrom.studies.regime_maps import compute_tile, map_spec_from_config
+from timing import best_of  # noqa: E402  (benchmarks/timing.py)
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def best_of(f, n=3):
-    t = []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = f()
-        t.append(time.perf_counter() - t0)
-    return min(t), out
 
 
 def main():
