@@ -243,9 +243,9 @@ regimes:
   state_tol: 0.05           # NUM: terminal phi_2 closer than this = the same periodic response
   tiles: 8                  # NUM: Snakemake jobs per map (lambda columns i = tile mod tiles)
   boundaries_n_lam: 200     # NUM: lambda samples of the analytic SN/Hopf/A_SMR curves drawn over the maps
-  full_model:               # periodic branch of the full model by continuation (sloshrom.full.periodic_orbits)
-    n_lam: 100              # NUM: lambda samples of the full-model fold / Neimark-Sacker curves
-    xtol: 1.0e-4            # NUM: bisection tolerance of the full-model critical dampings
+  full_model:               # the full model's fold and Neimark-Sacker curves (sloshrom.full.bifurcation_curves)
+    ds_max: 0.01            # NUM: largest continuation step of the curves drawn over the maps
+    xtol: 1.0e-4            # NUM: bisection tolerance of the second route to the full-model critical dampings
   maps:
     fig8_set:               # Figs. 6/8: k = 4/3, sigma = 5, eps = 0.05, beta = 5
       parameter_set: fig6_8

@@ -6,7 +6,7 @@ regimes:                    # coarse grids and short horizons (the full ones: co
   horizon: {transient: 200, window: 200, tol: 1.0e-9, extensions: 1}
   tiles: 2
   boundaries_n_lam: 20
-  full_model: {n_lam: 6, xtol: 0.01}
+  full_model: {ds_max: 0.03, xtol: 0.01}
   maps:
     fig8_set: {n_lam: 8, n_A: 8}
     smr_set: {n_lam: 8, n_A: 8}

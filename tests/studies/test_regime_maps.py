@@ -127,3 +127,29 @@ def test_tile_and_merge_jobs_are_compute_tile_and_summarize_points(tmp_path):
     scores = json.loads(open(out[1]).read())
     assert scores["trajectories"] == len(traj) == 12
     assert sum(scores["regime_counts"].values()) == 12
+
+
+def test_full_model_job_writes_the_continued_curves_inside_the_map(tmp_path):
+    """The full model's fold and NS points drawn over a map are the continued curves' points inside the
+    map's (λ, A) range: each solves its defining system (a multiplier +1 / a complex pair on |μ| = 1)."""
+    from sloshrom.full.bifurcation_curves import fold_points, neimark_sacker_points
+    from sloshrom.pipeline import jobs
+
+    from conftest import CONFIG
+
+    reg = {k: CONFIG["regimes"][k] for k in ("steps_per_period", "horizon", "thresholds", "initial_states",
+                                             "state_tol")}
+    reg["full_model"] = {"ds_max": 0.03, "xtol": 0.01}
+    m = dict(CONFIG["regimes"]["maps"]["fig8_set"], lam_min=0.05, lam_max=0.3)
+    out = str(tmp_path / "full_model.csv")
+    jobs.run("regime_map_full_model", {"name": "fig8_set", "map": m, "regimes": reg}, [], [out])
+    df = pd.read_csv(out)
+    assert set(df["curve"]) == {"fold_full", "ns_full"}
+    assert df["lam"].between(m["lam_min"] - 0.03, m["lam_max"]).all() and df["A"].between(m["A_min"], m["A_max"]).all()
+    # at λ = 0.1 the curves pass through the points located at fixed λ (to the curves' sampling)
+    p = FIG8.replace(lam=0.1)
+    for curve, pts in (("fold_full", fold_points(p, m["A_max"])), ("ns_full", neimark_sacker_points(p, m["A_max"], criticality=False))):
+        d = df[df["curve"] == curve]
+        near = d[(d["lam"] - 0.1).abs() < 0.03]
+        for q in pts:
+            assert (near["A"] - q.A).abs().min() < 0.05, (curve, q.A)

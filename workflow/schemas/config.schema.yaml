@@ -339,9 +339,9 @@ properties:
       full_model:
         type: object
         additionalProperties: false
-        required: [n_lam, xtol]
+        required: [ds_max, xtol]
         properties:
-          n_lam: {$ref: "#/$defs/count"}
+          ds_max: {$ref: "#/$defs/positive"}
           xtol: {$ref: "#/$defs/positive"}
       maps:
         type: object

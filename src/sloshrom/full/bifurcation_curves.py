@@ -473,14 +473,31 @@ def _both_ways(p, kind, start, lam_range, A_max, options, **kw):
     return df, tu + td, (ed, eu)
 
 
+def _passes_through(df: pd.DataFrame, lam: float, A: float, rtol: float = 1e-3) -> bool:
+    """Whether the traced curve ``df`` (continuation order) crosses λ = ``lam`` at A within rtol·(1 + A)."""
+    if len(df) < 2:
+        return False
+    lam_c, A_c = df["lam"].to_numpy(), df["A"].to_numpy()
+    for i in range(len(df) - 1):
+        d0, d1 = lam_c[i] - lam, lam_c[i + 1] - lam
+        if d0 == 0.0 and abs(A_c[i] - A) <= rtol * (1 + A):
+            return True
+        if d0 * d1 < 0:
+            a = A_c[i] + (A_c[i + 1] - A_c[i]) * d0 / (d0 - d1)
+            if abs(a - A) <= rtol * (1 + A):
+                return True
+    return False
+
+
 def full_bifurcation_curves(p: Params, lam_range=(0.05, 0.7), A_max: float = 2.5,
                             options: SolverOptions | None = None, lam_start: float | None = None,
                             **continuation) -> BifurcationCurves:
     """The full model's fold and Neimark–Sacker curves in (λ, A), by pseudo-arclength continuation of
     their defining systems (module docstring) from the points of the branch at λ = ``lam_start``
-    (default: lam_range[0] + 0.05; the first fold / first NS point in A), in both directions, through
-    turning points in λ, within lam_range and 0 < A ≤ A_max. The largest λ on each curve is the full
-    model's counterpart of λ_SN,cr (17) (fold) and λ_H,cr (25) (NS)."""
+    (default: lam_range[0] + 0.05), in both directions, through turning points in λ, within lam_range and
+    0 < A ≤ A_max: from the first fold / NS point in A, and from every further one that no curve traced
+    so far passes through (column ``segment`` numbers the curves). The largest λ on the curves is the
+    full model's counterpart of λ_SN,cr (17) (fold) and λ_H,cr (25) (NS)."""
     lam0 = lam_range[0] + 0.05 if lam_start is None else lam_start
     q = p.replace(lam=float(lam0))
     out, lam_max, ends, starts = {}, {}, {}, {}
@@ -491,9 +508,19 @@ def full_bifurcation_curves(p: Params, lam_range=(0.05, 0.7), A_max: float = 2.5
             out[kind], lam_max[kind], ends[kind] = pd.DataFrame(), np.nan, ("no_point_at_lam_start",)
             continue
         starts[kind] = pts[0]
-        df, turns, e = _both_ways(p, kind, pts[0], lam_range, A_max, options, **continuation)
-        out[kind], ends[kind] = df, e
-        lam_max[kind] = max(turns) if turns else np.nan
+        # every point at lam_start starts a curve unless a curve traced from an earlier one passes through
+        # it (two folds joined at the cusp are one curve; a cusp outside lam_range leaves two)
+        frames, all_turns, all_ends = [], [], []
+        for s in pts:
+            if any(_passes_through(df, lam0, s.A) for df in frames):
+                continue
+            df, turns, e = _both_ways(p, kind, s, lam_range, A_max, options, **continuation)
+            frames.append(df.assign(segment=len(frames)))
+            all_turns += list(turns)
+            all_ends.append(e)
+        out[kind] = pd.concat(frames, ignore_index=True)
+        ends[kind] = all_ends[0] if len(all_ends) == 1 else tuple(all_ends)
+        lam_max[kind] = max(all_turns) if all_turns else np.nan
     return BifurcationCurves(fold=out["fold"], ns=out["ns"], lam_max_fold=lam_max["fold"],
                              lam_max_ns=lam_max["ns"], ends=ends, start=starts)
 

@@ -358,20 +358,21 @@ def boundaries_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
 
 
 def full_model_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
-    """Folds and Neimark-Sacker points of the full model along λ (continuation, no averaging)."""
-    from ..full.periodic_orbits import full_model_bifurcations
+    """The full model's fold and Neimark–Sacker curves over the map's (λ, A) range, continued on their
+    defining systems with no averaging (:func:`~sloshrom.full.bifurcation_curves.full_bifurcation_curves`,
+    largest step ``regimes: full_model: ds_max``): one row per continuation point with A ≥ A_min."""
+    from ..full.bifurcation_curves import full_bifurcation_curves
 
     spec = _job_spec(prm)
     fm = prm["regimes"]["full_model"]
-    rows = []
     t0 = time.perf_counter()
-    for n, lam in enumerate(np.linspace(max(spec.lam_min, 1e-3), spec.lam_max, fm["n_lam"])):
-        r = full_model_bifurcations(spec.base.replace(lam=float(lam)), spec.A_max, spec.options)
-        rows += [("fold_full", lam, a) for a in r["folds"] if a >= spec.A_min]
-        rows += [("ns_full", lam, a) for a in r["ns"] if a >= spec.A_min]
-        if (n + 1) % 10 == 0:
-            log.info("full model %s: %d/%d lambda values, %.0f s", spec.name, n + 1, fm["n_lam"],
-                     time.perf_counter() - t0)
+    curves = full_bifurcation_curves(spec.base, (max(spec.lam_min, 1e-3), spec.lam_max), spec.A_max, spec.options,
+                                     ds_max=fm["ds_max"])
+    # a set may have no such curve in the range (an empty table, as the softening map's folds)
+    rows = [(name, float(lam), float(A)) for name, df in (("fold_full", curves.fold), ("ns_full", curves.ns))
+            if len(df) for lam, A in zip(df["lam"], df["A"]) if A >= spec.A_min]
+    log.info("full model %s: %d fold and %d Neimark-Sacker points in %.0f s", spec.name, len(curves.fold),
+             len(curves.ns), time.perf_counter() - t0)
     return pd.DataFrame(rows, columns=["curve", "lam", "A"])
 
 
