@@ -533,3 +533,41 @@ def test_claims_md_from_the_ci_workflow(tmp_path):
     assert summary and sum(map(int, summary.groups()[:4])) == int(summary.group(5)) == len(rows)
     n_bad = int(summary.group(2)) + int(summary.group(3))
     assert text.count("\n- **") == n_bad  # each claim that did not hold is explained
+
+
+def test_bifurcation_structure_job_tabulates_the_full_model_against_11():
+    """The distance table of the job: at each drawn λ the full model's folds / NS points (refined on their
+    defining systems) against the SN (16) and Hopf (24) points of (11), paired in order of A; and the strong
+    resonances of the full model's NS curve (none at the Fig. 6/8 set: θ stays near 1)."""
+    from sloshrom.averaged.hopf import hopf_points_closed
+    from sloshrom.averaged.saddle_node import sn_forcing_closed
+    from sloshrom.full.bifurcation_curves import fold_points
+
+    s8 = {key: getattr(FIG8, key) for key in ("eps", "sigma", "beta", "k")}
+    prm = {"parameter_sets": [{"name": "fig6_8", **s8}], "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
+           "fig08": {**s8, "lams": [0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1}}
+    s = claim_inputs.bifurcation_structure(prm, [])[0]["sets"][0]
+    rows = s["distance"]
+    p = FIG8.replace(lam=0.1)
+    fold = [r for r in rows if r["kind"] == "fold"]
+    ns = [r for r in rows if r["kind"] == "ns"]
+    assert [r["A_averaged"] for r in fold] == pytest.approx(sorted(sn_forcing_closed(p)), rel=1e-7)
+    assert [r["A_averaged"] for r in ns] == pytest.approx(sorted(hopf_points_closed(p)), rel=1e-7)
+    assert [r["A_full"] for r in fold] == pytest.approx([q.A for q in fold_points(p, 2.5)], rel=1e-9)
+    assert all(r["dA"] == pytest.approx(r["A_full"] - r["A_averaged"]) for r in rows)
+    assert s["full"]["resonances"] == [] and 0.5 < s["full"]["theta_range"][0] < s["full"]["theta_range"][1] < 2.0
+
+
+def test_the_distance_section_renders_the_table_and_the_resonances(tmp_path, fake):
+    d, prm = fake
+    st = _structure(d)
+    st["distance"] = [{"lam": 0.1, "kind": "fold", "index": 0, "A_full": 0.3977, "A_averaged": 0.3995,
+                       "dA": -0.0018, "dA_rel": -0.0045},
+                      {"lam": 0.1, "kind": "ns", "index": 1, "A_full": 1.5, "A_averaged": None, "dA": None,
+                       "dA_rel": None}]
+    st["full"]["resonances"] = [{"q": 3, "lam": 0.2, "A": 1.6, "theta": 2.0943951}]
+    text = render(write(tmp_path, d), prm)
+    sec = text[text.index("## The full model's bifurcation points"):]
+    assert "| fig6_8 | 0.1 | fold / SN | 0.39770 | 0.39950 | -0.00180 | -0.45% |" in sec
+    assert "| fig6_8 | 0.1 | NS / Hopf | 1.50000 | — | — | — |" in sec
+    assert "1:3 at (λ, A) = (0.2000, 1.6000)" in sec

@@ -20,6 +20,8 @@ Each is ``f(prm, inputs) -> DataFrame`` (written as CSV by the job runner), or a
 
 from __future__ import annotations
 
+import json
+
 import math
 
 import numpy as np
@@ -196,7 +198,7 @@ def _full_structure(p, A_max: float) -> dict:
     """The full model's NS curve in (λ, A) (:func:`~sloshrom.full.bifurcation_curves.full_bifurcation_curves`),
     the NS coefficient d and the non-critical multipliers at each of its points, and its supercritical
     non-saddle segments; ``error`` if the computation failed."""
-    from ..full.bifurcation_curves import full_bifurcation_curves, ns_lyapunov_coefficient
+    from ..full.bifurcation_curves import full_bifurcation_curves, ns_lyapunov_coefficient, strong_resonances
     from ..full.periodic_orbits import period_map
 
     lam_range = (0.05, 0.7)
@@ -216,10 +218,23 @@ def _full_structure(p, A_max: float) -> dict:
         out.update(lam_max_ns=c.lam_max_ns, lam_max_fold=c.lam_max_fold, ns_points=len(ns),
                    ns_lam_min=float(lam.min()) if len(lam) else math.nan,
                    max_step_lam=float(np.max(np.abs(np.diff(lam)))) if len(lam) > 1 else math.nan,
-                   ends={k: list(v) for k, v in c.ends.items()}, supercritical_segments=segs)
+                   ends={k: list(v) for k, v in c.ends.items()}, supercritical_segments=segs,
+                   theta_range=[float(ns["theta"].min()), float(ns["theta"].max())] if len(ns) else [],
+                   resonances=strong_resonances(ns).to_dict("records"))
     except Exception as exc:  # noqa: BLE001 - the ledger states that the full model was not computed, and why
         out["error"] = f"{type(exc).__name__}: {exc}"
     return out
+
+
+def _distance(p, prm: dict, A_max: float) -> list[dict]:
+    """How far the full model's folds and NS points lie from the SN and Hopf points of (11) at the dampings
+    the paper draws (Figs. 6b, 8, 12: ``fig06.lam_points``, ``fig08.lams``, ``fig12.lam``), paired in order of A
+    (:func:`~sloshrom.full.bifurcation_curves.distance_to_averaged`)."""
+    from ..full.bifurcation_curves import distance_to_averaged
+
+    lams = sorted({float(x) for x in [*prm["fig08"]["lams"], prm["fig06"]["lam_points"], prm["fig12"]["lam"]]})
+    df = distance_to_averaged(p, lams, A_max)
+    return json.loads(df.to_json(orient="records", double_precision=15))  # NaN (no partner) as null
 
 
 def _hopf_rows(p, section: str, A_max: float) -> list[dict]:
@@ -273,7 +288,7 @@ def bifurcation_structure(prm: dict, inputs: list[str]):
         p = Params.from_mapping(values, lam=0.1, A=1.0)  # λ, A are the axes: 0.1, 1.0 only complete the set
         sets.append({"name": values["name"], **{key: float(values[key]) for key in ("eps", "sigma", "beta", "k")},
                      "lambda_hopf_closed": lambda_hopf_critical(p), "averaged": _averaged_structure(p),
-                     "full": _full_structure(p, A_max)})
+                     "full": _full_structure(p, A_max), "distance": _distance(p, prm, A_max)})
     rows = []
     for section, (beta_key, lam_key) in HOPF_POINT_SECTIONS.items():
         sec = prm[section]

@@ -55,6 +55,38 @@ def _convergence_section(conv: pd.DataFrame) -> list[str]:
     return lines
 
 
+def _fmt(x, spec: str) -> str:
+    return "—" if x is None or x != x else format(x, spec)
+
+
+def _curve_distance_section(R) -> list[str]:
+    """The full model's fold and Neimark–Sacker points against the SN and Hopf points of (11), at the dampings
+    the paper draws, and the strong resonances on the full model's NS curve (bifurcation_structure.json)."""
+    lines = ["", "## The full model's bifurcation points against those of (11)", "",
+             "Folds and Neimark–Sacker points of the 2π-periodic orbits of (8), located on their defining systems "
+             "(`sloshrom.full.bifurcation_curves`), against the SN and Hopf points of (11), paired in order of A "
+             "(— where one of the two has no partner); and the strong resonances (1:1 to 1:4, θ = 2π/q) on the full "
+             "model's Neimark–Sacker curve.", "",
+             "| set | λ | kind | A of (8) | A of (11) | ΔA | ΔA / A |", "|---|---|---|---|---|---|---|"]
+    notes = []
+    for s in R.structure_sets():
+        for row in s.get("distance", []):
+            lines.append(f"| {s['name']} | {row['lam']:g} | {'fold / SN' if row['kind'] == 'fold' else 'NS / Hopf'} | "
+                         f"{_fmt(row['A_full'], '.5f')} | {_fmt(row['A_averaged'], '.5f')} | {_fmt(row['dA'], '+.5f')} | "
+                         f"{_fmt(row['dA_rel'], '+.2%')} |")
+        full = s.get("full", {})
+        if full.get("error"):
+            notes.append(f"- {s['name']}: the full model's NS curve was not computed ({full['error']}).")
+        elif "resonances" in full:
+            res = full["resonances"]
+            th = full.get("theta_range") or []
+            span = f"θ ∈ [{th[0]:.4f}, {th[1]:.4f}] along it" if th else "no point"
+            notes.append(f"- {s['name']}: " + ("no strong resonance on the NS curve of (8) (" + span + ")" if not res else
+                         "strong resonances on the NS curve of (8): " + "; ".join(
+                             f"1:{int(q['q'])} at (λ, A) = ({q['lam']:.4f}, {q['A']:.4f})" for q in res)) + ".")
+    return lines + [""] + notes
+
+
 def render(files: dict, prm: dict) -> str:
     """CLAIMS.md: summary, the ledger table, the tolerances, the convergence check, and the claims that did not
     hold and why."""
@@ -83,6 +115,7 @@ def render(files: dict, prm: dict) -> str:
         lines.append("| " + " | ".join(x.replace("|", "\\|").replace("\n", " ") for x in cells) + " |")
     # the convergence table is evidence for every map claim, not a claim of the paper: it follows the ledger
     lines += _convergence_section(R.convergence)
+    lines += _curve_distance_section(R)
     lines += ["", "## Claims that did not hold, and why", ""]
     bad = [c for c in cl if c.verdict in (REFUTED, DEPENDS)]
     if not bad:
