@@ -446,6 +446,16 @@ def test_fig8_branches_job():
     assert len(at(0.4, "SN")) == 2 and not at(0.4, "Hopf")
     assert len(at(0.1, "Hopf")) == 2 and len(at(0.1, "ns_full")) == 2
     assert np.allclose(at(0.4, "fold_full"), at(0.4, "SN"), atol=0.03)
+    # (11) as the closed forms (16), (24) give it; the full model's points on their defining systems
+    from sloshrom.averaged.hopf import hopf_points_closed
+    from sloshrom.averaged.saddle_node import sn_forcing_closed
+    from sloshrom.full.bifurcation_curves import neimark_sacker_points
+
+    p = FIG8.replace(lam=0.1)
+    assert at(0.1, "SN") == pytest.approx(sorted(sn_forcing_closed(p)), rel=1e-9)
+    assert at(0.1, "Hopf") == pytest.approx(sorted(hopf_points_closed(p)), rel=1e-9)
+    assert at(0.1, "ns_full") == pytest.approx([q.A for q in neimark_sacker_points(p, 2.5, criticality=False)],
+                                               rel=1e-12)
 
 
 def test_supercritical_segments():

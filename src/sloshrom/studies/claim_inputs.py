@@ -29,9 +29,7 @@ import pandas as pd
 
 from ..averaged.continuation import bifurcation_curves, codim2_points, hopf_turning_points
 from ..averaged.criticality import hopf_criticality
-from ..averaged.hopf import hopf_locus, lambda_hopf_critical
-from ..averaged.saddle_node import sn_locus
-from ..full.periodic_orbits import full_model_bifurcations
+from ..averaged.hopf import lambda_hopf_critical
 from ..full.regimes import RegimeThresholds, classify_statistics
 from ..model.params import Params
 from .claims.tolerances import SENSITIVITY
@@ -47,21 +45,30 @@ def fig8_branches(prm: dict, inputs: list[str]) -> pd.DataFrame:
     """Bifurcation points along A at each damping λ of Fig. 8 (``prm["fig08"]``: ε, σ, β, k, ``lams``, ``A_max``).
 
     Rows (λ, curve, A), λ in the order of ``fig08.lams`` (the panels a, b, c), for 0 < A ≤ ``A_max``
-    (the range Fig. 8 is drawn on): ``SN`` — the saddle-nodes of (11), roots of (16) at that λ
-    (:func:`~sloshrom.averaged.saddle_node.sn_locus`); ``Hopf`` — the Hopf points of (11), condition (24)
-    (:func:`~sloshrom.averaged.hopf.hopf_locus`); ``fold_full``, ``ns_full`` — the folds and
-    Neimark–Sacker points of the periodic branch of the full model (8), by continuation from rest with
-    Floquet multipliers (:func:`~sloshrom.full.periodic_orbits.full_model_bifurcations`; no averaging).
+    (the range Fig. 8 is drawn on): ``SN``, ``Hopf`` — the saddle-nodes and Hopf points of (11) at that λ, on
+    its fold and Hopf curves continued in (λ, A) (:func:`~sloshrom.averaged.continuation.bifurcation_curves`,
+    as Fig. 8 draws them; they solve (16) and (24)); ``fold_full``, ``ns_full`` — the folds and
+    Neimark–Sacker points of the 2π-periodic orbits of the full model (8), each solved on its defining system
+    (:func:`~sloshrom.full.bifurcation_curves.fold_points`, :func:`~sloshrom.full.bifurcation_curves.
+    neimark_sacker_points`; no averaging, no interpolation between continuation steps).
     """
+    from ..full.bifurcation_curves import fold_points, neimark_sacker_points
+
     f8 = prm["fig08"]
     A_max = float(f8["A_max"])
+    lams = [float(lam) for lam in f8["lams"]]
+    # A does not enter the loci (they are values of A); 1.0 only completes the parameter set
+    base = Params.from_mapping(f8, lam=lams[0], A=1.0)
+    avg = bifurcation_curves(base, lam_max=max(lams) + 0.1, A_max=A_max)
     rows = []
-    for lam in f8["lams"]:
-        # A does not enter the loci (they are values of A); 1.0 only completes the parameter set
-        p = Params.from_mapping(f8, lam=float(lam), A=1.0)
-        full = full_model_bifurcations(p, A_max)
-        curves = {"SN": sn_locus(p), "Hopf": hopf_locus(p), "fold_full": full["folds"], "ns_full": full["ns"]}
-        rows += [(float(lam), name, float(a)) for name in FIG8_CURVES for a in sorted(curves[name])]
+    for lam in lams:
+        p = base.replace(lam=lam)
+        sn = avg.fold_at(lam)[:, 0] if lam > 0 else np.empty(0)
+        hopf = avg.hopf_at(lam)[:, 0] if lam > 0 else np.empty(0)
+        folds = [q.A for q in fold_points(p, A_max) if q.converged]
+        ns = [q.A for q in neimark_sacker_points(p, A_max, criticality=False) if q.converged and q.complex_pair]
+        curves = {"SN": sn, "Hopf": hopf, "fold_full": folds, "ns_full": ns}
+        rows += [(lam, name, float(a)) for name in FIG8_CURVES for a in sorted(curves[name]) if 0 < a <= A_max]
     return pd.DataFrame(rows, columns=["lam", "curve", "A"])
 
 
