@@ -51,8 +51,10 @@ def test_manifest_covers_every_output_with_its_sections(built):
     assert "ERRATA.md" in files and "CLAIMS.md" in files
     cfg = _config(repo)
     assert files["paper_figures/fig08.csv"]["notebook"] == "notebooks/fig08_bifurcation_diagrams.ipynb"
+    # fig08 names a parameter set, so the set's section is recorded too (a change of the set is a change of Fig. 8)
     assert files["paper_figures/fig08.csv"]["config_sections"] == {
-        "fig08": section_hash(cfg["fig08"]), "figure_output": section_hash(cfg["figure_output"])}
+        "fig08": section_hash(cfg["fig08"]), "figure_output": section_hash(cfg["figure_output"]),
+        "parameter_sets": section_hash(cfg["parameter_sets"])}
     assert m["software"]["commit"] and m["software"]["dirty"] is False
     assert m["config_files"] == CONFIGS
     assert m["environment"]["packages"]["numpy"]
