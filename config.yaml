@@ -246,6 +246,8 @@ regimes:
   full_model:               # the full model's fold and Neimark-Sacker curves (sloshrom.full.bifurcation_curves)
     ds_max: 0.01            # NUM: largest continuation step of the curves drawn over the maps
     xtol: 1.0e-4            # NUM: bisection tolerance of the second route to the full-model critical dampings
+    lam_min: 0.05           # NUM: smallest lambda of the full model's NS curve in the thresholds and the ledger
+    lam_max: 0.7            # NUM: largest lambda of the full model's NS curve in the ledger (beyond its turn)
   maps:
     fig8_set:               # Figs. 6/8: k = 4/3, sigma = 5, eps = 0.05, beta = 5
       parameter_set: fig6_8

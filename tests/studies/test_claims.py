@@ -490,7 +490,8 @@ def test_bifurcation_structure_job():
 
     s8 = {key: getattr(FIG8, key) for key in ("eps", "sigma", "beta", "k")}
     prm = {"parameter_sets": [{"name": "fig6_8", **s8}], "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
-           "fig08": {**s8, "lams": [0.4, 0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1}}
+           "fig08": {**s8, "lams": [0.4, 0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1},
+           "full_model": {"lam_min": 0.05, "lam_max": 0.7}}
     structure, points = claim_inputs.bifurcation_structure(prm, [])
     lib = hopf_criticality(FIG8.replace(lam=0.1))
     assert len(lib) == 2 and {h.kind for h in lib} == {"subcritical"}
@@ -555,7 +556,8 @@ def test_bifurcation_structure_job_tabulates_the_full_model_against_11():
 
     s8 = {key: getattr(FIG8, key) for key in ("eps", "sigma", "beta", "k")}
     prm = {"parameter_sets": [{"name": "fig6_8", **s8}], "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
-           "fig08": {**s8, "lams": [0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1}}
+           "fig08": {**s8, "lams": [0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1},
+           "full_model": {"lam_min": 0.05, "lam_max": 0.7}}
     s = claim_inputs.bifurcation_structure(prm, [])[0]["sets"][0]
     rows = s["distance"]
     p = FIG8.replace(lam=0.1)

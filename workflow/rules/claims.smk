@@ -133,6 +133,9 @@ rule claim_bifurcation_structure:
                 "fig12": {
                     k: CONFIG["fig12"][k] for k in ("eps", "sigma", "beta", "k", "lam")
                 },
+                "full_model": {
+                    k: REG["full_model"][k] for k in ("lam_min", "lam_max")
+                },
             },
             sort_keys=True,
         ),

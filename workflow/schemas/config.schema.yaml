@@ -339,10 +339,12 @@ properties:
       full_model:
         type: object
         additionalProperties: false
-        required: [ds_max, xtol]
+        required: [ds_max, xtol, lam_min, lam_max]
         properties:
           ds_max: {$ref: "#/$defs/positive"}
           xtol: {$ref: "#/$defs/positive"}
+          lam_min: {$ref: "#/$defs/positive"}
+          lam_max: {$ref: "#/$defs/positive"}
       maps:
         type: object
         minProperties: 1

@@ -201,14 +201,14 @@ def _averaged_structure(p) -> dict:
             "supercritical_segments": sorted(segs, key=lambda s: s["lam_lo"])}
 
 
-def _full_structure(p, A_max: float) -> dict:
+def _full_structure(p, A_max: float, full_model: dict) -> dict:
     """The full model's NS curve in (λ, A) (:func:`~sloshrom.full.bifurcation_curves.full_bifurcation_curves`),
     the NS coefficient d and the non-critical multipliers at each of its points, and its supercritical
     non-saddle segments; ``error`` if the computation failed."""
     from ..full.bifurcation_curves import full_bifurcation_curves, ns_lyapunov_coefficient, strong_resonances
     from ..full.periodic_orbits import period_map
 
-    lam_range = (0.05, 0.7)
+    lam_range = (float(full_model["lam_min"]), float(full_model["lam_max"]))
     out = {"lam_range": list(lam_range), "A_max": A_max, "error": None}
     try:
         c = full_bifurcation_curves(p, lam_range, A_max)
@@ -280,7 +280,8 @@ def bifurcation_structure(prm: dict, inputs: list[str]):
        supercritical (l₁ < 0) and not on the saddle branch (:func:`supercritical_segments`) — the only places
        where a small stable limit cycle of (11), a weakly quasi-periodic response of (8), is born from a
        stable periodic response; ``full`` — the same for the Neimark–Sacker curve of the full model (8),
-       λ ∈ [0.05, 0.7], A ≤ ``fig08.A_max`` (NS coefficient d, non-critical multipliers), with
+       λ ∈ [``full_model.lam_min``, ``full_model.lam_max``] (config ``regimes: full_model``), A ≤ ``fig08.A_max``
+       (NS coefficient d, non-critical multipliers), with
        ``error`` set if it could not be computed.
     2. (CSV) the Hopf points of (11) and the NS points of (8) with their criticality at the dampings of the
        sections of :data:`HOPF_POINT_SECTIONS` (``prm["fig06"]``, ``prm["fig08"]``, ``prm["fig12"]``), each at
@@ -295,7 +296,7 @@ def bifurcation_structure(prm: dict, inputs: list[str]):
         p = Params.from_mapping(values, lam=0.1, A=1.0)  # λ, A are the axes: 0.1, 1.0 only complete the set
         sets.append({"name": values["name"], **{key: float(values[key]) for key in ("eps", "sigma", "beta", "k")},
                      "lambda_hopf_closed": lambda_hopf_critical(p), "averaged": _averaged_structure(p),
-                     "full": _full_structure(p, A_max), "distance": _distance(p, prm, A_max)})
+                     "full": _full_structure(p, A_max, prm["full_model"]), "distance": _distance(p, prm, A_max)})
     rows = []
     for section, (beta_key, lam_key) in HOPF_POINT_SECTIONS.items():
         sec = prm[section]

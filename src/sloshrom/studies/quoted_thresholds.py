@@ -37,7 +37,7 @@ def thresholds_job(prm: dict, inputs: list[str]) -> dict:
     m8, m13 = reg["maps"]["fig8_set"], reg["maps"]["smr_set"]
     fm = reg["full_model"]
     curves8 = full_bifurcation_curves(p8, (m8["lam_min"], m8["lam_max"]), m8["A_max"], opts)
-    curves13 = full_bifurcation_curves(p13, (max(m13["lam_min"], 0.05), m13["lam_max"]), m13["A_max"], opts)
+    curves13 = full_bifurcation_curves(p13, (max(m13["lam_min"], fm["lam_min"]), m13["lam_max"]), m13["A_max"], opts)
     out = {
         "lambda_sn": {"closed": lambda_sn_critical(p8), "numerical_11": lambda_sn_critical_numeric(p8),
                       "full_model": curves8.lam_max_fold,
@@ -50,7 +50,7 @@ def thresholds_job(prm: dict, inputs: list[str]) -> dict:
         "lambda_hopf_smr_set": {
             "closed": lambda_hopf_critical(p13), "numerical_11": lambda_hopf_critical_numeric(p13),
             "full_model": curves13.lam_max_ns,
-            "full_model_bisection": crit(p13, "ns", m13["A_max"], max(m13["lam_min"], 0.05), m13["lam_max"],
+            "full_model_bisection": crit(p13, "ns", m13["A_max"], max(m13["lam_min"], fm["lam_min"]), m13["lam_max"],
                                          fm["xtol"], opts)},
         "a_smr": {"closed": a_smr_critical(p13), "numerical": a_smr_critical_numeric(p13), "lam": p13.lam},
         "params_fig8": p8.as_dict(), "params_fig13": p13.as_dict(), "xtol_full_model": fm["xtol"],
