@@ -169,34 +169,6 @@ def test_config_section_resolves_and_rejects_unknown_keys():
 
 
 # --------------------------------------------------------------------------------------------------
-# refined full-model points
-# --------------------------------------------------------------------------------------------------
-
-def test_refined_points_satisfy_their_defining_conditions():
-    from sloshrom.full.periodic_orbits import full_branch, periodic_orbit
-    from sloshrom.validation.refine import ns_orbits, orbit_on_secant, refined_folds, refined_ns
-
-    p = Params(**FIG6_8, lam=0.1, A=0.0)
-    b = full_branch(p, 2.0)
-    ns = refined_ns(p, b)
-    assert ns.size == 2
-    for A, y, _ in ns_orbits(p, b):
-        # the orbit at the refined point, found again by Newton: a complex pair on the unit circle
-        mu = periodic_orbit(p.replace(A=float(A)), y, tol=1e-13).multipliers
-        c = mu[np.abs(mu.imag) > 1e-12]
-        assert abs(np.max(np.abs(c)) - 1.0) < 1e-9
-    # the interpolated values of the branch are off by more than 1e-4; the refined ones are within
-    assert np.max(np.abs(np.sort(b.neimark_sacker()) - np.sort(ns)) / ns) > 1e-4
-    folds = refined_folds(p, b)
-    assert folds.size == 2 and np.all(np.isfinite(folds))
-    # at a fold the branch turns: A on the secant through it is at most the fold's
-    i = int(np.argmin(np.abs(b.A - folds.max())))
-    for s in (0.25, 0.5, 0.75):
-        assert orbit_on_secant(p, np.append(b.y[i - 1], b.A[i - 1]), np.append(b.y[i + 1], b.A[i + 1]), s)[1] \
-            <= folds.max() + 1e-10
-
-
-# --------------------------------------------------------------------------------------------------
 # AUTO-07p itself
 # --------------------------------------------------------------------------------------------------
 

@@ -51,7 +51,7 @@ import numpy as np
 import pandas as pd
 
 from ..model.params import ParameterError, Params, require
-from .periodic_orbits import full_branch, period_map
+from .periodic_orbits import complex_abs_max, full_branch, period_map
 from .simulation import SolverOptions
 
 __all__ = ["bialternate", "fold_system", "ns_system", "BifurcationPoint", "refine_point", "fold_points",
@@ -206,12 +206,6 @@ def refine_point(p: Params, kind: str, y_guess, A_guess: float, options=None, to
     return _point(kind, p, x, p.lam, borders, options, ok, A_guess)
 
 
-def _complex_abs_max(mu):
-    # max |mu| of the complex multipliers (as FullBranch.neimark_sacker uses), NaN if none
-    c = mu[np.abs(mu.imag) > 1e-12]
-    return float(np.max(np.abs(c))) if c.size else np.nan
-
-
 def _guesses(p, kind, A_max, options):
     b = full_branch(p, A_max, options)
     A_int = b.folds() if kind == "fold" else b.neimark_sacker()
@@ -225,7 +219,7 @@ def _guesses(p, kind, A_max, options):
             turns = [i + 1 for i in range(len(d) - 1) if d[i] * d[i + 1] < 0]
             i = min(turns, key=lambda t: abs(b.A[t] - a))
         else:
-            c = np.array([_complex_abs_max(m) for m in b.multipliers]) - 1.0
+            c = np.array([complex_abs_max(m) for m in b.multipliers]) - 1.0
             cross = [j for j in range(len(c) - 1) if np.isfinite(c[j] * c[j + 1]) and c[j] * c[j + 1] < 0]
             j = min(cross, key=lambda t: abs(b.A[t] - a))
             i = j if abs(c[j]) < abs(c[j + 1]) else j + 1

@@ -31,7 +31,8 @@ from .kernels import jit, rk4_step, rk4_tangent_step
 from .simulation import SolverOptions, state_from_amplitudes
 
 __all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
-           "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping"]
+           "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping",
+           "complex_abs_max"]
 
 
 @jit()
@@ -177,7 +178,9 @@ def floquet_prediction(p: Params, options: SolverOptions | None = None, fps=None
     }
 
 
-def _complex_abs_max(mu: np.ndarray) -> float:
+def complex_abs_max(mu: np.ndarray) -> float:
+    """max |μ| over the complex (non-real) Floquet multipliers ``mu``; NaN if all are real. Its crossing of 1
+    along a branch is a Neimark–Sacker point."""
     c = mu[np.abs(mu.imag) > 1e-12]
     return float(np.max(np.abs(c))) if c.size else np.nan
 
@@ -223,7 +226,7 @@ class FullBranch:
     def neimark_sacker(self) -> np.ndarray:
         """A where a complex pair of multipliers crosses |μ| = 1 (on any part of the branch, as the
         Hopf points of :func:`~sloshrom.averaged.hopf.hopf_locus` may lie on the saddle branch)."""
-        c = np.array([_complex_abs_max(m) for m in self.multipliers]) - 1.0
+        c = np.array([complex_abs_max(m) for m in self.multipliers]) - 1.0
         out = []
         for i in range(len(c) - 1):
             if np.isfinite(c[i]) and np.isfinite(c[i + 1]) and c[i] * c[i + 1] < 0:
@@ -236,7 +239,7 @@ class FullBranch:
         last orbit before the crossing, and the frequency f = |arg μ|/(2π) (cycles per forcing period)
         of its critical Floquet pair, the complex multiplier μ closest to the unit circle — the full
         model's counterpart of the Hopf frequency (24). ValueError if the branch has no such crossing."""
-        c = np.array([_complex_abs_max(m) for m in self.multipliers]) - 1.0
+        c = np.array([complex_abs_max(m) for m in self.multipliers]) - 1.0
         i = next((j for j in range(len(c) - 1) if np.isfinite(c[j] * c[j + 1]) and c[j] * c[j + 1] < 0), None)
         if i is None:
             raise ValueError("the branch has no Neimark-Sacker point: no complex pair of multipliers crosses |mu| = 1")

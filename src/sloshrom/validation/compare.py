@@ -10,11 +10,10 @@ sloshrom's values:
 
 * (11), one parameter: folds :func:`~sloshrom.averaged.saddle_node.sn_points`, Hopf points
   :func:`~sloshrom.averaged.hopf.hopf_points_closed` ((24), corrected Appendix C);
-* (11), codimension two: :func:`sloshrom.averaged.continuation.codim2_points` where that module exists,
-  else the cusp (17), (18) alone (``sloshrom_method`` says which);
-* (5): folds and Neimark–Sacker points of the continued branch, refined from the bracketing continuation
-  steps (:mod:`.refine`); the interpolated values of ``FullBranch.folds()``/``.neimark_sacker()`` miss
-  1e-4 and are reported in ``note``.
+* (11), codimension two: :func:`sloshrom.averaged.continuation.codim2_points`;
+* (5): folds and Neimark–Sacker points of the 2π-periodic orbits on their defining systems
+  (:func:`~sloshrom.full.bifurcation_curves.fold_points`, :func:`~sloshrom.full.bifurcation_curves.neimark_sacker_points`);
+  the values interpolated between continuation steps, which miss 1e-4, are reported in ``note``.
 """
 
 from __future__ import annotations
@@ -160,18 +159,13 @@ def summary_markdown(df: pd.DataFrame, meta: dict) -> str:
 # --------------------------------------------------------------------------------------------------
 
 def _sloshrom_codim2(p: Params, lam_min: float, lam_max: float, A_max: float):
-    """sloshrom's codimension-two points (kind, λ, A) and the method used."""
-    try:
-        cont = importlib.import_module("sloshrom.averaged.continuation")
-    except ImportError:
-        cont = None
-    if cont is not None and hasattr(cont, "codim2_points"):
-        pts = cont.codim2_points(p, lam_min=lam_min, lam_max=lam_max, A_max=A_max)
-        keep = ("cusp", "bautin", "fold-hopf", "bogdanov-takens")
-        return ([(q.kind, float(q.lam), float(q.A)) for q in pts if q.kind in keep],
-                "sloshrom.averaged.continuation.codim2_points")
-    from ..averaged.saddle_node import a_sn_critical, lambda_sn_critical
-    return [("cusp", lambda_sn_critical(p), a_sn_critical(p))], "cusp (17), (18) (continuation.py absent)"
+    """sloshrom's codimension-two points (kind, λ, A) of (11) and the method used."""
+    from ..averaged.continuation import codim2_points
+
+    pts = codim2_points(p, lam_min=lam_min, lam_max=lam_max, A_max=A_max)
+    keep = ("cusp", "bautin", "fold-hopf", "bogdanov-takens")
+    return ([(q.kind, float(q.lam), float(q.A)) for q in pts if q.kind in keep],
+            "sloshrom.averaged.continuation.codim2_points")
 
 
 def _bautin_explainer(p: Params, auto_points):
@@ -201,7 +195,7 @@ def auto07p_job(prm: dict, inputs: list[str]):
     dampings and compare with sloshrom. Returns [the table, the Markdown summary]. Stops with
     :class:`~sloshrom.validation.auto07p.AutoUnavailable` (install hint) where gfortran or bifpy is missing."""
     from . import auto07p
-    from .refine import refined_bifurcations
+    from ..full.bifurcation_curves import fold_points, neimark_sacker_points
     from ..averaged.hopf import hopf_points_closed
     from ..averaged.saddle_node import sn_points
 
@@ -232,22 +226,23 @@ def auto07p_job(prm: dict, inputs: list[str]):
         for lam in fu["lams"]:
             q = p.replace(lam=float(lam))
             got = auto07p.full_one_parameter(q, [lam], fu["A_max"], ntst=fu["ntst"])
-            ref = refined_bifurcations(q, fu["A_max"])
-            for kind, key in (("fold", "folds"), ("torus", "ns")):
-                interp = ref[f"interpolated_{key}"]
-                ours = ref[key]
-                nts = [f"interpolated between continuation steps: {interp[np.argmin(abs(interp - a))]:.6f}"
-                       if interp.size else "" for a in ours]
-                rows += point_rows("full", name, kind, lam, ours, [a.A for a in got if a.kind == kind],
-                                   "full_branch + refine (validation.refine)", nts)
+            # sloshrom's points on their defining systems (full.bifurcation_curves), and the values interpolated
+            # between continuation steps that they replace (A_guess), for the note column
+            found = {"fold": [s for s in fold_points(q, fu["A_max"]) if s.converged],
+                     "torus": [s for s in neimark_sacker_points(q, fu["A_max"], criticality=False)
+                               if s.converged and s.complex_pair]}
+            for kind, pts in found.items():
+                nts = [f"interpolated between continuation steps: {s.A_guess:.6f}" for s in pts]
+                rows += point_rows("full", name, kind, lam, [s.A for s in pts], [a.A for a in got if a.kind == kind],
+                                   "full.bifurcation_curves (defining systems)", nts)
     df = table(rows)
     try:
         from importlib.metadata import version
         bv = f"(bifpy {version('bifpy')})"
     except Exception:  # pragma: no cover
         bv = ""
-    notes.append("sloshrom's full-model values are refined from the bracketing continuation steps "
-                 "(validation.refine): Brent on max|mu| - 1 for Neimark-Sacker points, Newton on "
-                 "(Phi(y) - y, det(M - I)) for folds; the interpolated values of FullBranch are in the note column.")
+    notes.append("sloshrom's full-model values solve the fold / Neimark-Sacker defining systems by Newton "
+                 "(sloshrom.full.bifurcation_curves: bordered det(M - I), bialternate product); the values "
+                 "interpolated between continuation steps that they replace are in the note column.")
     md = summary_markdown(df, {"bifpy": bv, "seconds": time.time() - t0, "notes": notes})
     return [df, md]
