@@ -74,7 +74,7 @@ def test_coordinates_of_eq7():
 def test_bad_input_errors():
     with pytest.raises(ParameterError, match=r"y0 = .*finite"):
         simulate(FIG13, (0, 0, np.nan, 0), 10)
-    with pytest.raises(ParameterError, match=r"periods = 0.*periods > 0"):
+    with pytest.raises(ParameterError, match=r"periods = 0.*a finite number > 0"):
         simulate(FIG13, Y13, 0)
     with pytest.raises(ParameterError, match=r"samples_per_period = 7.*divisor"):
         SolverOptions(128, 7)

@@ -19,7 +19,7 @@ from ..model.params import Params, require
 from .kernels import jit, rk4_step, rk4_tangent_step
 
 __all__ = ["SolverOptions", "SimulationResult", "simulate", "simulate_many", "state_from_amplitudes",
-           "check_initial_state", "envelope_run", "INFO_FIELDS", "ESCAPE"]
+           "check_initial_state", "check_bounded", "physical_memory", "envelope_run", "INFO_FIELDS", "ESCAPE"]
 
 TWO_PI = 2.0 * np.pi
 
@@ -117,20 +117,65 @@ class SimulationResult:
         return np.hypot(self.dX, self.X)
 
 
-def _grid(periods: float, options: SolverOptions):
-    require(periods > 0, "periods", periods, "periods > 0", "integration horizon tau = 2 pi * periods")
+def _grid(periods: float, options: SolverOptions, n_trajectories: int = 1):
+    """(h, stride, nsamples) of a run of ``periods`` forcing periods; refuses a horizon that is not a
+    finite positive number, or whose stored samples (4 float64 each, ``n_trajectories`` of them) would
+    not fit in this machine's memory — named in GiB, before anything is allocated."""
+    require(isinstance(periods, (int, float, np.integer, np.floating)) and not isinstance(periods, bool)
+            and np.isfinite(periods) and periods > 0, "periods", periods, "a finite number > 0",
+            "integration horizon tau = 2 pi * periods")
     stride = options.steps_per_period // options.samples_per_period
     nsamples = int(round(periods * options.samples_per_period)) + 1
+    need = 32.0 * nsamples * n_trajectories          # bytes of the (n_trajectories, nsamples, 4) output
+    have = physical_memory()
+    require(need <= have, "periods", periods,
+            f"a horizon whose samples fit in memory ({have / 2**30:.1f} GiB here)",
+            "integration horizon tau = 2 pi * periods",
+            f"{n_trajectories} x {nsamples} samples x 4 float64 would need {need / 2**30:.3g} GiB; lower "
+            "periods or samples_per_period")
     return TWO_PI / options.steps_per_period, stride, nsamples
 
 
-def check_initial_state(y0) -> np.ndarray:
-    """``y0`` as a float array whose last axis is a finite state (u0, v0, u̇0, v̇0) of (5);
-    raises :class:`~sloshrom.model.params.ParameterError` otherwise."""
-    y0 = np.asarray(y0, dtype=float)
-    require(y0.shape[-1:] == (4,) and np.all(np.isfinite(y0)), "y0", y0.tolist(),
-            "finite (u0, v0, du0, dv0)", "initial conditions of eq. (5)")
+def physical_memory() -> float:
+    """This machine's physical memory in bytes (the bound of :func:`simulate`'s output)."""
+    import os
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):   # no sysconf (not POSIX): no bound known
+        return float("inf")
+
+
+def check_initial_state(y0, many: bool = False) -> np.ndarray:
+    """``y0`` as a float array holding one finite state (u0, v0, u̇0, v̇0) of (5), shape (4,) — or, with
+    ``many``, shape (4,) or (m, 4), one state a row; raises :class:`~sloshrom.model.params.ParameterError`
+    otherwise (naming the shape it got)."""
+    try:
+        y0 = np.asarray(y0, dtype=float)
+    except (TypeError, ValueError):
+        require(False, "y0", y0, "finite (u0, v0, du0, dv0)", "initial conditions of eq. (5)")
+    shapes = "shape (4,) or (m, 4)" if many else "shape (4,)"
+    require(y0.shape == (4,) or (many and y0.ndim == 2 and y0.shape[1] == 4 and len(y0) > 0), "y0",
+            f"an array of shape {y0.shape}", f"4 numbers (u0, v0, du0, dv0), {shapes}",
+            "initial conditions of eq. (5)")
+    require(bool(np.all(np.isfinite(y0))), "y0", y0.tolist(), "finite (u0, v0, du0, dv0)",
+            "initial conditions of eq. (5)")
     return y0
+
+
+def check_bounded(out: np.ndarray, tau, p: Params, options: SolverOptions) -> None:
+    """Refuse a trajectory of (5) that left the floating-point range (inf/NaN), naming where: either the
+    response is unbounded (escape over the barrier of a softening spring, k < 0) or the fixed RK4 step
+    h = 2π/steps_per_period is unstable for the stiffness 1 + k·w² the response reaches (large A).
+    ``out``: samples (n, 4) of one trajectory at times ``tau``."""
+    finite = np.isfinite(out).all(axis=1)
+    if finite.all():
+        return
+    first = int(np.argmin(finite))
+    raise FloatingPointError(
+        f"the trajectory of eq. (5) is no longer finite at tau = {float(tau[first]):.6g} (eps={p.eps}, "
+        f"sigma={p.sigma}, beta={p.beta}, k={p.k}, lam={p.lam}, A={p.A}): the response is unbounded, or the "
+        f"RK4 step 2 pi/{options.steps_per_period} is unstable for the stiffness it reaches (raise "
+        "steps_per_period, or lower A); sloshrom.full.regimes.classify_regime labels such runs 'escape'")
 
 
 def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None, tau0: float = 0.0) -> SimulationResult:
@@ -151,6 +196,7 @@ def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None
     out = np.empty((n, 4))
     _rk4(y0, float(tau0), h, n, stride, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, out)
     tau = tau0 + h * stride * np.arange(n)
+    check_bounded(out, tau, p, options)
     return SimulationResult(p, tau, out[:, 0], out[:, 1], out[:, 2], out[:, 3])
 
 
@@ -181,13 +227,16 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
         (u, v, du, dv) at τ = 2π·i/samples_per_period.
     """
     options = options or SolverOptions()
-    Y0 = np.ascontiguousarray(check_initial_state(Y0).reshape(-1, 4))
+    Y0 = np.ascontiguousarray(check_initial_state(Y0, many=True).reshape(-1, 4))
     plist = [params] * len(Y0) if isinstance(params, Params) else list(params)
     require(len(plist) == len(Y0), "params", len(plist), f"one Params or {len(Y0)} of them", "simulate_many")
     P = np.array([[q.eps, q.sigma, q.beta, q.k, q.lam, q.A] for q in plist], dtype=float)
-    h, stride, n = _grid(periods, options)
+    h, stride, n = _grid(periods, options, len(Y0))
     out = np.empty((len(Y0), n, 4))
     _rk4_many(Y0, 0.0, h, n, stride, P, out)
+    if not np.all(np.isfinite(out)):
+        j = int(np.argmin(np.isfinite(out).reshape(len(out), -1).all(axis=1)))
+        check_bounded(out[j], h * stride * np.arange(n), plist[j], options)
     return out
 
 
