@@ -316,7 +316,7 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     horizon = horizon or RegimeHorizon()
     options = options or SolverOptions()
     t = thresholds or RegimeThresholds()
-    Y0 = np.ascontiguousarray(check_initial_state(Y0).reshape(-1, 4))
+    Y0 = np.ascontiguousarray(check_initial_state(Y0, many=True).reshape(-1, 4))
     P = np.ascontiguousarray(np.asarray(P, dtype=float).reshape(-1, 6))
     require(P.shape[0] == Y0.shape[0], "P", P.shape, f"({Y0.shape[0]}, 6): one row per initial state",
             "regime_statistics_many")
