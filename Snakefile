@@ -30,6 +30,16 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/provenance.smk"
 include: "workflow/rules/errata.smk"
+include: "workflow/rules/publish.smk"
+include: "workflow/rules/notebooks.smk"
+
+
+# no target may lie outside the checkout (config names are restricted by the schema; this is the last check)
+if checkout.outside(ALL_TARGETS, os.getcwd()):
+    raise WorkflowError(
+        "targets outside the checkout, refused: "
+        + ", ".join(checkout.outside(ALL_TARGETS, os.getcwd()))
+    )
 
 
 rule all:

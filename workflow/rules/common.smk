@@ -1,8 +1,12 @@
 # Shared definitions of the workflow; included first by the Snakefile. The plumbing is tested
 # Python in src/sloshrom/pipeline/ (the Snakefile puts this checkout's src/ on sys.path):
-# - CONFIG: config.yaml validated against workflow/schemas/config.schema.yaml and with its
-#   parameter sets filled in (sloshrom.pipeline.config), before any job is planned; rules read
-#   CONFIG, the manifest hashes the sections as written (`config`);
+# - a checkout that cannot be written is refused first, saying what to do instead
+#   (sloshrom.pipeline.checkout; Snakemake would fail later with a raw OSError about .snakemake);
+# - CONFIG: config.yaml (and any --configfile overlay, merged into it as Snakemake does) validated
+#   against workflow/schemas/config.schema.yaml and with its parameter sets filled in
+#   (sloshrom.pipeline.config), before any job is planned; every config file is read again strictly
+#   (a key written twice is an error), and a message names the file its bad value came from; rules
+#   read CONFIG, the manifest hashes the sections as written (`config`);
 # - ALL_TARGETS: every rule file appends its final outputs (rule `all` takes them);
 # - PAPER_FIGURE_TARGETS: the paper's figures only (rule `paper_figures`);
 # - MANIFEST_ENTRIES: outputs other than the paper's figures that paper_figures/MANIFEST.json
@@ -17,10 +21,14 @@ import os
 
 from snakemake.exceptions import WorkflowError
 
-from sloshrom.pipeline import commands, dependencies, jobs
+from sloshrom.pipeline import checkout, commands, dependencies, jobs
 from sloshrom.pipeline import config as pipeline_config
 
 ROOT = workflow.basedir
+
+_UNWRITABLE = checkout.unwritable(os.getcwd())
+if _UNWRITABLE:
+    raise WorkflowError(checkout.read_only_message(os.getcwd(), _UNWRITABLE))
 
 #: which rules read a config section (for the validation message); default: the rule of that name
 CONFIG_SECTION_READERS = {
@@ -30,15 +38,22 @@ CONFIG_SECTION_READERS = {
     "regimes": "the rules of workflow/rules/regimes.smk",
 }
 
+_config_files = "the config"
 try:
+    #: the config files (and --config) in the order Snakemake merged them, each read strictly
+    CONFIG_LAYERS = pipeline_config.config_layers(workflow)
+    _config_files = (
+        " + ".join(dict.fromkeys(l for l, _ in CONFIG_LAYERS)) or _config_files
+    )
     CONFIG = pipeline_config.resolve_config(
         config,
         pipeline_config.load_schema(f"{ROOT}/workflow/schemas/config.schema.yaml"),
         CONFIG_SECTION_READERS,
+        pipeline_config.key_sources(CONFIG_LAYERS, config),
     )
 except pipeline_config.ConfigError as exc:
     raise WorkflowError(
-        "config.yaml does not validate against workflow/schemas/config.schema.yaml; "
+        f"{_config_files} does not validate against workflow/schemas/config.schema.yaml; "
         "no job was run.\n" + "\n".join(exc.lines)
     ) from None
 
@@ -47,11 +62,15 @@ PAPER_FIGURE_TARGETS = []
 MANIFEST_ENTRIES = []
 
 #: the interpreter of every command: the conda environment's python under --sdm conda, else the
-#: absolute path of the Python running Snakemake (the project's venv)
-PYTHON = commands.python_command(commands.conda_deployment(workflow))
+#: Python running Snakemake (the project's venv); no command names the checkout's location
+#: (sloshrom.pipeline.commands), so a moved checkout is not "changed"
+PYTHON = commands.python_command(
+    commands.conda_deployment(workflow), workdir=os.getcwd()
+)
 
-#: shell command of a notebook rule (input.notebook, output.notebook, params.parameters, log)
-PAPERMILL = commands.papermill_command(PYTHON, ROOT)
+#: shell command of a notebook rule (input.notebook, output.notebook, params.parameters, log); an
+#: unknown parameter fails the job (sloshrom.pipeline.notebook)
+PAPERMILL = commands.papermill_command(PYTHON)
 
 #: shell command rendering an executed notebook {input} to {output} (HTML) for reading
 NBCONVERT = commands.nbconvert_command(PYTHON)
@@ -59,12 +78,18 @@ NBCONVERT = commands.nbconvert_command(PYTHON)
 
 def job_shell(job):
     """Shell command of library job ``job`` (sloshrom.pipeline.jobs): params.parameters, input.data."""
-    return commands.job_command(PYTHON, ROOT, job)
+    return commands.job_command(PYTHON, job)
 
 
 def module_shell(module, args):
     """Shell command running ``python -m module args`` on this checkout's library."""
-    return commands.module_command(PYTHON, ROOT, module, args)
+    return commands.module_command(PYTHON, module, args)
+
+
+def name_alternatives(names):
+    """``wildcard_constraints`` value matching exactly one of ``names`` (map names, basin cases), each
+    escaped: a name from config.yaml is a literal, never a pattern."""
+    return pipeline_config.wildcard_alternatives(names)
 
 
 def notebook_sources(notebook):

@@ -6,11 +6,24 @@ description: >
   is allowed; every key is required, except that a section (or a nested mapping) stating
   `parameter_set: <name>` takes the values of that set that it defines (eps, k, sigma, beta).
   sloshrom.pipeline.config checks that every named set exists and validates the config again
-  with the sets filled in.
+  with the sets filled in. Every section is required. Names chosen in the config (parameter sets,
+  regime maps, atlas panels, errata and validation sets) become parts of output paths and
+  wildcards: each must match $defs/name (propertyNames), so that no name can lead outside the
+  checkout. `x-compare` (checked by sloshrom.pipeline.config, not by JSON Schema): [lhs, op, rhs,
+  why] with op <, <= or divides, paths relative to the mapping (/-separated, * for every key or
+  item) - the ranges and divisibilities that one key alone cannot state. NaN and infinities are
+  refused everywhere, and an integer is an int (300, not 300.0).
 type: object
 additionalProperties: false
+required: [parameter_sets, figure_output, fig02, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12,
+           fig13, fig14d, fig15c, atlas, regimes, errata, validation]
 
 $defs:
+  name:
+    description: "a name that becomes part of output paths and wildcards: a letter, then letters, digits or _"
+    type: string
+    pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+    maxLength: 64
   eps:
     description: "epsilon = m/M, eq. (6): 0 < eps < 1"
     type: number
@@ -73,6 +86,9 @@ $defs:
     required: [lam, A, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, sigma, beta]}
+    x-compare:
+      - [samples_per_period, divides, steps_per_period, "every kept sample is an RK4 step, sloshrom.full.simulation"]
+      - [slow_samples_per_period, divides, samples_per_period, "the period means are taken over whole samples, sloshrom.figures.time_history"]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
@@ -93,6 +109,7 @@ properties:
     type: object
     minProperties: 1
     additionalProperties: false
+    propertyNames: {$ref: "#/$defs/name"}
     patternProperties:
       "^[a-z][a-z0-9_]*$": {$ref: "#/$defs/parameter_values"}
 
@@ -107,6 +124,7 @@ properties:
     type: object
     additionalProperties: false
     required: [h_over_R_min, h_over_R_max, n_points, n_modes_sum]
+    x-compare: [[h_over_R_min, "<", h_over_R_max, "the h/R axis drawn"]]
     properties:
       h_over_R_min: {$ref: "#/$defs/positive"}
       h_over_R_max: {$ref: "#/$defs/positive"}
@@ -119,6 +137,7 @@ properties:
     required: [A_max, lam_max, n_lam, lam_min, h_max, cusp_margin, tol_digits]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, beta, sigma]}
+    x-compare: [[lam_min, "<", lam_max, "the lambda range of the fold curve"]]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
@@ -139,6 +158,9 @@ properties:
     required: [levels_A, levels_lambda, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid]
     if: {not: {required: [parameter_set]}}
     then: {required: [k, eps]}
+    x-compare:
+      - [sigma_min, "<", sigma_max, "the sigma axis of the isoclines"]
+      - [beta_bar_min, "<", beta_bar_max, "the beta_bar axis of the isoclines"]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       k: {$ref: "#/$defs/k"}
@@ -157,6 +179,7 @@ properties:
     required: [betas, beta_points, A_points, lam_points, lam_min, lam_max, n_lam, grid_points, A_box, h_max, tol_digits]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, sigma]}
+    x-compare: [[lam_min, "<", lam_max, "the lambda range of the loci"]]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
@@ -180,6 +203,9 @@ properties:
     required: [levels, sigma_min, sigma_max, beta_bar_min, beta_bar_max, n_grid, point_sigma, point_beta_bar]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k]}
+    x-compare:
+      - [sigma_min, "<", sigma_max, "the sigma axis of the isoclines"]
+      - [beta_bar_min, "<", beta_bar_max, "the beta_bar axis of the isoclines"]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
@@ -199,6 +225,7 @@ properties:
     required: [lams, N_max, A_max, n_points, lam_max_curves, tol_digits]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, sigma, beta]}
+    x-compare: [["lams/*", "<", lam_max_curves, "the continuation in lambda reaches beyond every panel's damping"]]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
@@ -232,6 +259,9 @@ properties:
     required: [lam, A, y0_a, y0_b, periods, steps_per_period, samples_per_period, slow_samples_per_period]
     if: {not: {required: [parameter_set]}}
     then: {required: [eps, k, sigma, beta]}
+    x-compare:
+      - [samples_per_period, divides, steps_per_period, "every kept sample is an RK4 step, sloshrom.full.simulation"]
+      - [slow_samples_per_period, divides, samples_per_period, "the period means are taken over whole samples, sloshrom.figures.time_history"]
     properties:
       parameter_set: {$ref: "#/$defs/parameter_set"}
       eps: {$ref: "#/$defs/eps"}
@@ -258,11 +288,15 @@ properties:
     type: object
     additionalProperties: false
     required: [panels, lam_min, h_max, n_lam_smr, full_model, full_lam_min, full_ds_max, tol_digits]
+    x-compare:
+      - [lam_min, "<", "panels/*/lam_max", "the lambda range of each panel's continuation"]
+      - [full_lam_min, "<", "panels/*/lam_max", "the lambda range of each panel's full-model curves"]
     properties:
       panels:
         type: object
         minProperties: 1
         additionalProperties: false
+        propertyNames: {$ref: "#/$defs/name"}
         patternProperties:
           "^[a-z]$":
             type: object
@@ -281,6 +315,7 @@ properties:
               zoom:
                 description: "inset [lam_lo, lam_hi, A_lo, A_hi], or [] for none"
                 type: array
+                x-compare: [["0", "<", "1", "lam_lo < lam_hi"], ["2", "<", "3", "A_lo < A_hi"]]
                 items: {type: number, minimum: 0}
                 anyOf: [{maxItems: 0}, {minItems: 4, maxItems: 4}]
       lam_min: {$ref: "#/$defs/positive"}
@@ -297,6 +332,7 @@ properties:
     additionalProperties: false
     required: [steps_per_period, horizon, thresholds, initial_states, state_tol, tiles, boundaries_n_lam,
                full_model, maps, basins, averaged_vs_full, convergence]
+    x-compare: [[tiles, "<=", "maps/*/n_lam", "each tile of a map holds at least one lambda column"]]
     properties:
       steps_per_period: {type: integer, minimum: 16, description: "RK4 steps per forcing period"}
       horizon:
@@ -334,12 +370,14 @@ properties:
           box: {type: array, items: {type: number, minimum: 0}, minItems: 4, maxItems: 4}
           fixed_points: {type: boolean}
       state_tol: {$ref: "#/$defs/positive"}
+      attraction_balls: {type: boolean}
       tiles: {type: integer, minimum: 1}
       boundaries_n_lam: {$ref: "#/$defs/count"}
       full_model:
         type: object
         additionalProperties: false
         required: [ds_max, xtol, lam_min, lam_max]
+        x-compare: [[lam_min, "<", lam_max, "the lambda range of the full model's NS curve"]]
         properties:
           ds_max: {$ref: "#/$defs/positive"}
           xtol: {$ref: "#/$defs/positive"}
@@ -348,12 +386,16 @@ properties:
       maps:
         type: object
         minProperties: 1
+        propertyNames: {$ref: "#/$defs/name"}
         additionalProperties:
           type: object
           additionalProperties: false
           required: [lam_min, lam_max, n_lam, A_min, A_max, n_A]
           if: {not: {required: [parameter_set]}}
           then: {required: [eps, k, sigma, beta]}
+          x-compare:
+            - [lam_min, "<", lam_max, "the lambda axis of the map"]
+            - [A_min, "<", A_max, "the A axis of the map"]
           properties:
             parameter_set: {$ref: "#/$defs/parameter_set"}
             eps: {$ref: "#/$defs/eps"}
@@ -370,6 +412,9 @@ properties:
         type: object
         additionalProperties: false
         required: [axes, x_range, y_range, fixed, n, smr_coexistence]
+        x-compare:
+          - ["x_range/0", "<", "x_range/1", "the first axis of the plane of initial states"]
+          - ["y_range/0", "<", "y_range/1", "the second axis of the plane of initial states"]
         properties:
           axes:
             type: array
@@ -420,6 +465,7 @@ properties:
       parameter_sets:
         type: object
         additionalProperties: false
+        propertyNames: {$ref: "#/$defs/name"}
         required: [fig6_8, fig8c, fig13, sn_negative_base]
         patternProperties:
           "^[a-z][a-z0-9_]*$":
@@ -445,6 +491,10 @@ properties:
         additionalProperties: false
         required: [lam_min, lam_max, n_lam, N_max, n_N, sim_sets, smr_sets, A_min, A_max, n_A, sn_beta_bar,
                    sigma_min, sigma_max, n_sigma]
+        x-compare:
+          - [lam_min, "<", lam_max, "the lambda axis of panels a and d"]
+          - [A_min, "<", A_max, "the A axis of panel e"]
+          - [sigma_min, "<", sigma_max, "the sigma axis of panel f"]
         properties:
           lam_min: {$ref: "#/$defs/positive"}
           lam_max: {$ref: "#/$defs/positive"}
@@ -479,6 +529,7 @@ properties:
       parameter_sets:
         type: object
         minProperties: 1
+        propertyNames: {$ref: "#/$defs/name"}
         additionalProperties:
           type: object
           additionalProperties: false
@@ -494,6 +545,7 @@ properties:
         type: object
         additionalProperties: false
         required: [lams, A_max, codim2_lam_start, lam_min, lam_max]
+        x-compare: [[lam_min, "<", lam_max, "the lambda range of the codimension-two points compared"]]
         properties:
           lams: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
           A_max: {$ref: "#/$defs/positive"}

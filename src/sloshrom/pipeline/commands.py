@@ -2,22 +2,32 @@
 
 Which Python runs a command: under conda deployment (``snakemake --sdm conda``) the rule's environment
 is activated (its ``bin/`` leads PATH), so the command calls ``python`` from PATH, the environment's own;
-otherwise the absolute path of the Python that runs Snakemake (the project's venv, README quick start),
-so that no other ``python`` on PATH can stand in for it. Every command puts this checkout's ``src/`` first
-on PYTHONPATH: the rules declare this checkout's library files as inputs, so it is this library that
-must run, not whichever ``sloshrom`` is installed.
+otherwise the Python that runs Snakemake (the project's venv, README quick start), by its path, so that no
+other ``python`` on PATH can stand in for it. Every command puts this checkout's ``src/`` first on
+PYTHONPATH: the rules declare this checkout's library files as inputs, so it is this library that must
+run, not whichever ``sloshrom`` is installed.
+
+No command names the checkout's location. Snakemake reruns a job whose shell command text changed ("code
+has changed"), and deletes its outputs first; an absolute path in the text would make every job of a
+moved or copied checkout look changed. The rules run in the working directory, which is the checkout
+(its inputs are paths relative to it), so the library is ``"$PWD"/src``, expanded by the job's shell when
+it runs, and an interpreter inside the checkout (a ``.venv`` there) is named relative to ``"$PWD"`` too.
 
 The strings are Snakemake shell templates (``{input.notebook:q}`` ...), filled in by Snakemake.
 """
 
 from __future__ import annotations
 
+import os
 import shlex
 import sys
 from pathlib import Path
 
-__all__ = ["python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
+__all__ = ["LIBRARY", "python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
            "nbconvert_command", "module_command", "job_command"]
+
+#: this checkout's library as the job's shell finds it: the working directory's src/
+LIBRARY = '"$PWD"/src'
 
 
 def conda_deployment(workflow) -> bool:
@@ -26,29 +36,39 @@ def conda_deployment(workflow) -> bool:
     return any(getattr(m, "name", str(m)).lower() == "conda" for m in methods)
 
 
-def python_command(conda: bool, executable: str | None = None) -> str:
+def python_command(conda: bool, executable: str | None = None, workdir=None) -> str:
     """The interpreter of a command: ``python`` (the activated environment's) under conda deployment,
-    else the quoted absolute path of ``executable`` (default: the Python running this, i.e. Snakemake)."""
-    return "python" if conda else shlex.quote(executable or sys.executable)
+    else ``executable`` (default: the Python running this, i.e. Snakemake), quoted - as ``"$PWD"/<path>``
+    where it lies inside ``workdir``, the jobs' working directory (the checkout: a moved checkout's venv
+    moves with it), else absolute."""
+    if conda:
+        return "python"
+    executable = executable or sys.executable
+    if workdir is not None:
+        rel = os.path.relpath(os.path.abspath(executable), os.path.abspath(workdir))
+        if not rel.startswith(os.pardir) and not os.path.isabs(rel):
+            return f'"$PWD"/{shlex.quote(Path(rel).as_posix())}'
+    return shlex.quote(executable)
 
 
-def library_env(root) -> str:
-    """Environment assignments putting this checkout's library first: ``PYTHONPATH=<root>/src``."""
-    return f"PYTHONPATH={shlex.quote(str(Path(root) / 'src'))}"
+def library_env() -> str:
+    """Environment assignment putting this checkout's library first: ``PYTHONPATH="$PWD"/src``."""
+    return f"PYTHONPATH={LIBRARY}"
 
 
-def notebook_env(root) -> str:
+def notebook_env() -> str:
     """Environment of notebook executions: this checkout's library, the environment's kernelspec before a
     user-level one (JUPYTER_PREFER_ENV_PATH), a fixed hash seed (set/dict order cannot change a figure)."""
-    return f"{library_env(root)} JUPYTER_PREFER_ENV_PATH=1 PYTHONHASHSEED=0"
+    return f"{library_env()} JUPYTER_PREFER_ENV_PATH=1 PYTHONHASHSEED=0"
 
 
-def papermill_command(python: str, root) -> str:
-    """Execute ``{input.notebook}`` into ``{output.notebook}`` with papermill, parameters
-    ``{params.parameters}`` (one JSON = YAML document, -y), stderr and the cell outputs (--log-output) to
-    ``{log}``, where a PapermillExecutionError names the notebook and the failing cell."""
-    return (f"{notebook_env(root)} {python} -m papermill --no-progress-bar --log-output "
-            "-k python3 {input.notebook:q} {output.notebook:q} -y {params.parameters:q} > {log:q} 2>&1")
+def papermill_command(python: str) -> str:
+    """Execute ``{input.notebook}`` into ``{output.notebook}`` with papermill through
+    :mod:`sloshrom.pipeline.notebook` (which refuses a parameter the notebook does not take), parameters
+    ``{params.parameters}`` (one JSON object), stderr and the cell outputs to ``{log}``, where a failing
+    cell is named with the notebook."""
+    return (f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
+            "--parameters {params.parameters:q} --kernel python3 > {log:q} 2>&1")
 
 
 def nbconvert_command(python: str) -> str:
@@ -57,13 +77,13 @@ def nbconvert_command(python: str) -> str:
             "--output {params.name:q} {input:q} > {log:q} 2>&1")
 
 
-def module_command(python: str, root, module: str, args: str) -> str:
+def module_command(python: str, module: str, args: str) -> str:
     """Run ``python -m module args`` with the notebooks' environment, stdout and stderr to ``{log}``."""
-    return f"{notebook_env(root)} {python} -m {module} {args} > {{log:q}} 2>&1"
+    return f"{notebook_env()} {python} -m {module} {args} > {{log:q}} 2>&1"
 
 
-def job_command(python: str, root, job: str) -> str:
+def job_command(python: str, job: str) -> str:
     """Run job ``job`` of :data:`sloshrom.pipeline.jobs.JOBS`: parameters ``{params.parameters}``, inputs
     ``{input.data}``, outputs ``{output}``, ``{threads}`` numba threads, progress to ``{log}``."""
-    return (f"NUMBA_NUM_THREADS={{threads}} {library_env(root)} {python} -m sloshrom.pipeline.jobs {job} "
+    return (f"NUMBA_NUM_THREADS={{threads}} {library_env()} {python} -m sloshrom.pipeline.jobs {job} "
             "--params {params.parameters:q} --inputs {input.data:q} --outputs {output:q} 2> {log:q}")

@@ -12,18 +12,32 @@ exactly the flat mapping it takes, as if the section had been written out in ful
 complete once its set is filled in) and the resolution; every message names the key, its value and what
 is allowed. :func:`manifest_sections` names the config sections an output is made from, adding
 ``parameter_sets`` where one of them refers to a set, so that the manifest reports a changed set.
+
+Beyond JSON Schema: :func:`load_config_file` reads a config file strictly (a duplicate key, which YAML
+and Snakemake silently resolve to the last one, is an error naming the key and both lines);
+:func:`config_layers` and :func:`key_sources` record, as Snakemake merges ``--configfile`` overlays into
+config.yaml's values, which file set each key last, so that a message names the file a bad value came
+from. :func:`schema_errors` also refuses NaN and infinities anywhere (``.nan`` passes ``minimum``), takes
+``integer`` as an int only (JSON Schema accepts 300.0), and checks the schema's own keyword
+``x-compare`` (``[lhs, op, rhs, why]``, op ``<``, ``<=`` or ``divides``; paths relative to the mapping,
+``/``-separated, ``*`` for every key or item), which states the ranges (lam_min < lam_max) and
+divisibilities (samples_per_period divides steps_per_period) that one key alone cannot.
 """
 
 from __future__ import annotations
 
 import copy
+import difflib
 import json
+import math
+import os
 import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-__all__ = ["SETS", "REFERENCE", "ConfigError", "repo_root", "load_schema", "schema_errors", "section_keys",
-           "references", "resolve", "resolve_config", "manifest_sections", "read_config", "parameter_set",
+__all__ = ["SETS", "REFERENCE", "ConfigError", "repo_root", "load_schema", "load_config_file", "config_layers",
+           "key_sources", "source_of", "nonfinite_errors", "schema_errors", "section_keys", "references", "resolve",
+           "resolve_config", "manifest_sections", "wildcard_alternatives", "read_config", "parameter_set",
            "paper_params"]
 
 #: the top-level section holding the named parameter sets
@@ -52,21 +66,308 @@ def load_schema(path=None) -> dict:
     return yaml.safe_load(path.read_text())
 
 
-def schema_errors(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | None = None) -> list[str]:
-    """One line per schema violation of ``cfg``: key path, value, what is allowed, the schema's rule and
-    who reads the section (``readers``: section -> description; default "rule <section>")."""
+def _label(path) -> str:
+    """How a message names a config file: relative to the working directory where it lies inside it."""
+    rel = os.path.relpath(os.path.abspath(path))
+    return rel if not rel.startswith(os.pardir) else os.path.abspath(path)
+
+
+def _strict_loader():
+    """A yaml SafeLoader whose mappings refuse a key written twice (YAML and Snakemake keep the last)."""
+    import yaml
+
+    class StrictLoader(yaml.SafeLoader):
+        pass
+
+    def construct_mapping(loader, node):
+        seen = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = loader.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if key in seen:
+                raise ConfigError([f"{loader.name}, line {line}: duplicate key {key!r} (first written at line "
+                                   f"{seen[key]}); YAML would silently keep only the last one - write each key once"])
+            seen[key] = line
+        return loader.construct_mapping(node, deep=True)
+
+    StrictLoader.add_constructor("tag:yaml.org,2002:map", construct_mapping)
+    return StrictLoader
+
+
+def load_config_file(path) -> dict:
+    """The mapping of config file ``path`` (YAML or JSON), read strictly: a duplicate key at any level, a
+    YAML syntax error or a top level that is no mapping is a :class:`ConfigError` naming the file (and
+    line)."""
+    import yaml
+
+    label = _label(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError([f"config file {label} cannot be read: {exc.strerror or exc}"]) from None
+    loader = _strict_loader()(text)
+    loader.name = f"config file {label}"
+    try:
+        data = loader.get_single_data()
+    except yaml.YAMLError as exc:
+        raise ConfigError([f"config file {label} is not valid YAML: {exc}"]) from None
+    finally:
+        loader.dispose()
+    if data is None:
+        return {}
+    if not isinstance(data, Mapping):
+        raise ConfigError([f"config file {label} must hold a mapping of sections, not {type(data).__name__}"])
+    return dict(data)
+
+
+def config_layers(workflow) -> list[tuple[str, dict]]:
+    """The config as Snakemake merged it, layer by layer, each file read again strictly
+    (:func:`load_config_file`): (label, mapping) in merge order - the Snakefile's ``configfile:`` (unless
+    ``--replace-workflow-config``), then the ``--configfile`` overlays in order, then ``--config``.
+    Snakemake merges each layer into the previous ones (``snakemake.utils.update_config``), it does not
+    replace them."""
+    settings = workflow.config_settings
+    cli = [str(f) for f in settings.configfiles]
+    own = [str(f) for f in workflow.configfiles[len(cli):]]
+    files = ([] if getattr(settings, "replace_workflow_config", False) else own) + cli
+    layers, errors = [], []
+    for f in files:
+        try:
+            layers.append((_label(f), load_config_file(f)))
+        except ConfigError as exc:
+            errors.extend(exc.lines)
+    if errors:
+        raise ConfigError(errors)
+    if settings.config:
+        layers.append(("--config", copy.deepcopy(dict(settings.config))))
+    return layers
+
+
+def _canonical(obj) -> str:
+    return json.dumps(obj, sort_keys=True, default=str)
+
+
+def key_sources(layers: Iterable[tuple[str, Mapping]], expected: Mapping | None = None) -> dict[tuple, list[str]]:
+    """Which layer (:func:`config_layers`) set each key: key path -> labels of the layers that set it or a
+    key below it, in merge order; the last one set a value. A value replaces what an earlier layer had
+    there (and below), a mapping is merged key by key, as Snakemake does. Empty if the merge does not
+    give ``expected`` (the config Snakemake holds): then no message names a file rather than a wrong one."""
+    merged: dict = {}
+    sources: dict[tuple, list[str]] = {}
+
+    def drop(path):
+        for p in [p for p in sources if p[:len(path)] == path and len(p) > len(path)]:
+            del sources[p]
+
+    def touch(path, label):
+        labels = sources.setdefault(path, [])
+        if label in labels:
+            labels.remove(label)
+        labels.append(label)
+
+    def put(dst, src, path, label):
+        for key, value in src.items():
+            p = (*path, str(key))
+            if isinstance(value, Mapping):
+                if not isinstance(dst.get(key), Mapping):
+                    dst[key] = {}
+                    drop(p)
+                    sources.pop(p, None)
+                put(dst[key], value, p, label)
+                touch(p, label)
+            else:
+                dst[key] = copy.deepcopy(value)
+                drop(p)
+                sources[p] = [label]
+
+    for label, layer in layers:
+        put(merged, layer, (), label)
+    if expected is not None and _canonical(merged) != _canonical(expected):
+        return {}
+    return sources
+
+
+def source_of(sources: Mapping[tuple, list[str]], path: Iterable) -> list[str]:
+    """The layers a key's value came from: the one that set it, or, for a mapping or a key the layers do
+    not hold (e.g. a value filled in from a parameter set), those that set anything in its nearest
+    enclosing mapping."""
+    path = tuple(str(k) for k in path)
+    for n in range(len(path), 0, -1):
+        if path[:n] in sources:
+            labels = sources[path[:n]]
+            return labels[-1:] if n == len(path) and not _has_children(sources, path) else list(labels)
+    return []
+
+
+def _has_children(sources, path) -> bool:
+    return any(len(p) > len(path) and p[:len(path)] == path for p in sources)
+
+
+def _show(value) -> str:
+    """A config value in a message: JSON, except non-finite floats (nan, inf, -inf) and mappings."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return repr(value)
+    if isinstance(value, Mapping):
+        return "{...}"
+    try:
+        return json.dumps(value)
+    except (TypeError, ValueError):
+        return repr(value)
+
+
+def _walk(node, path=()):
+    yield path, node
+    if isinstance(node, Mapping):
+        for k, v in node.items():
+            yield from _walk(v, (*path, str(k)))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _walk(v, (*path, str(i)))
+
+
+def _nonfinite(value) -> bool:
+    return isinstance(value, float) and not math.isfinite(value)
+
+
+def _reader(readers: Mapping[str, str], section: str | None) -> str:
+    return readers.get(section, f"rule {section}") if section else "the workflow"
+
+
+def _suffix(schema_path: str, reader: str, files: list[str]) -> str:
+    where = f"; set in {', '.join(files)}" if files else ""
+    return f" (schema: {schema_path}; read by {reader}{where})"
+
+
+def nonfinite_errors(cfg: Mapping, readers: Mapping[str, str] | None = None,
+                     sources: Mapping[tuple, list[str]] | None = None) -> list[str]:
+    """One line per NaN or infinity anywhere in ``cfg`` (YAML ``.nan``, ``.inf``; they pass every
+    ``minimum`` and ``maximum`` of the schema, and no parameter of the model or of a grid may be one)."""
+    readers, sources = readers or {}, sources or {}
+    return [f"config key {'.'.join(path)} = {_show(value)} is invalid: not a finite number (NaN and "
+            f"infinities are refused: every value is a parameter of the model or a numerical setting)"
+            + _suffix("finite numbers only", _reader(readers, path[0] if path else None), source_of(sources, path))
+            for path, value in _walk(cfg) if _nonfinite(value)]
+
+
+_OPS = {"<": ("be less than", lambda a, b: a < b), "<=": ("be at most", lambda a, b: a <= b),
+        "divides": ("divide", lambda a, b: a != 0 and b % a == 0)}
+
+
+def _select(instance, path) -> Iterable[tuple[tuple[str, ...], object]]:
+    """(relative key path, value) of every value at ``path`` (``/``-separated, ``*``: every key or item)."""
+    found = [((), instance)]
+    for part in str(path).split("/"):
+        nxt = []
+        for p, node in found:
+            if isinstance(node, Mapping):
+                keys = list(node) if part == "*" else [part] if part in node else []
+                nxt += [((*p, str(k)), node[k]) for k in keys]
+            elif isinstance(node, list):
+                idx = range(len(node)) if part == "*" else [int(part)] if part.isdigit() and int(part) < len(node) else []
+                nxt += [((*p, str(i)), node[i]) for i in idx]
+        found = nxt
+    return found
+
+
+def _compare(validator, rules, instance, schema):
+    """Keyword ``x-compare``: each rule ``[lhs, op, rhs]`` or ``[lhs, op, rhs, why]`` holds for every pair
+    of values at the two paths (numbers only; a non-number is the type check's to report)."""
+    from jsonschema.exceptions import ValidationError
+
+    def number(v, op):
+        kinds = (int,) if op == "divides" else (int, float)
+        return isinstance(v, kinds) and not isinstance(v, bool) and math.isfinite(v)
+
+    for lhs, op, rhs, *why in rules:
+        text, holds = _OPS[op]
+        for lpath, a in _select(instance, lhs):
+            for rpath, b in _select(instance, rhs):
+                if number(a, op) and number(b, op) and not holds(a, b):
+                    reason = f" ({why[0]})" if why else ""
+                    err = ValidationError(f"{'.'.join(lpath)} = {_show(a)} must {text} "
+                                          f"{'.'.join(rpath)} = {_show(b)}{reason}")
+                    err.related = ((lpath, a), (rpath, b), f"must {text}", reason)
+                    yield err
+
+
+def _indexed(rel: tuple[str, ...], parent: str) -> str:
+    """A relative key path in a message, items as ``name[i]`` (``x_range[0]``, ``zoom[1]``)."""
+    out = parent if rel and rel[0].isdigit() else ""
+    for part in rel:
+        out += f"[{part}]" if part.isdigit() else (f".{part}" if out else part)
+    return out
+
+
+def _validator(schema: Mapping):
+    """The schema's validator class, with ``integer`` an int only (not 300.0) and keyword ``x-compare``."""
     import jsonschema
 
-    readers = readers or {}
-    validator = jsonschema.validators.validator_for(schema)(schema)
-    lines = []
-    for err in sorted(validator.iter_errors(cfg), key=lambda e: list(map(str, e.absolute_path))):
-        path = ".".join(str(k) for k in err.absolute_path) or "(top level)"
-        section = str(err.absolute_path[0]) if err.absolute_path else None
-        reader = readers.get(section, f"rule {section}") if section else "the workflow"
-        value = json.dumps(err.instance) if not isinstance(err.instance, dict) else "{...}"
-        lines.append(f"config key {path} = {value} is invalid: {err.message} "
-                     f"(schema: {'/'.join(map(str, err.absolute_schema_path))}; read by {reader})")
+    base = jsonschema.validators.validator_for(schema)
+    checker = base.TYPE_CHECKER.redefine(
+        "integer", lambda _checker, value: isinstance(value, int) and not isinstance(value, bool))
+    return jsonschema.validators.extend(base, validators={"x-compare": _compare}, type_checker=checker)(schema)
+
+
+def schema_errors(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | None = None,
+                  sources: Mapping[tuple, list[str]] | None = None) -> list[str]:
+    """One line per violation of ``cfg``: key path, value, what is allowed, the schema's rule, who reads the
+    section (``readers``: section -> description; default "rule <section>") and the file the value came
+    from (``sources``, :func:`key_sources`). NaN and infinities are refused first (:func:`nonfinite_errors`);
+    the schema's errors about them are not repeated."""
+    readers, sources = readers or {}, sources or {}
+    lines = nonfinite_errors(cfg, readers, sources)
+    errors = sorted(_validator(schema).iter_errors(cfg), key=lambda e: list(map(str, e.absolute_path)))
+    for err in errors:
+        if _nonfinite(err.instance):
+            continue
+        path = tuple(str(k) for k in err.absolute_path)
+        where = ".".join(path) or "(top level)"
+        schema_path = "/".join(map(str, err.absolute_schema_path))
+        section = path[0] if path else None
+        related = getattr(err, "related", None)
+        if related:
+            (lpath, a), (rpath, b), text, reason = related
+            keys = [".".join((*path, *lpath)), ".".join((*path, *rpath))]
+            own = [source_of(sources, (*path, *p)) for p in (lpath, rpath)]
+            files = own[0] if own[0] == own[1] else [
+                f"{k} in {', '.join(f) or '?'}" for k, f in zip(keys, own)]
+            short = [_indexed(p, path[-1] if path else "") for p in (lpath, rpath)]
+            head = (f"config keys {keys[0]} = {_show(a)} and {keys[1]} = {_show(b)} are invalid: "
+                    f"{short[0]} {text} {short[1]}{reason}")
+        elif err.validator == "required":
+            name = next((r for r in err.validator_value if r not in err.instance and repr(r) in err.message),
+                        err.message)
+            key = (*path, str(name))
+            section = key[0]
+            files = source_of(sources, path) if path else []
+            head = (f"config key {'.'.join(key)} is missing: {err.message}" if path else
+                    f"config section {name} is missing: {err.message} (every section of the schema is needed)")
+        elif "propertyNames" in err.absolute_schema_path:
+            name = err.instance
+            pattern = err.schema.get("pattern", "")
+            files = source_of(sources, (*path, str(name)))
+            head = (f"config key {where} holds the name {_show(name)}, which is not allowed: the names in "
+                    f"{where} become parts of output paths and of wildcards, so each must match {pattern} "
+                    f"(a letter, then letters, digits or _, at most {err.schema.get('maxLength', '-')} "
+                    f"characters): {err.message}")
+        elif err.validator == "additionalProperties" and isinstance(err.instance, Mapping):
+            allowed = list(err.schema.get("properties", {}))
+            unexpected = [k for k in err.instance if k not in allowed
+                          and not any(re.search(p, str(k)) for p in err.schema.get("patternProperties", {}))]
+            files = list(dict.fromkeys(f for k in unexpected for f in source_of(sources, (*path, str(k)))))
+            hints = [f"{k!r}: did you mean {m[0]!r}?" for k in unexpected
+                     if (m := difflib.get_close_matches(str(k), allowed, n=1))]
+            head = (f"config key {where} = {{...}} is invalid: {err.message}"
+                    + (f"; allowed here: {', '.join(allowed)}" if allowed else "")
+                    + (f" ({'; '.join(hints)})" if hints else ""))
+        else:
+            files = source_of(sources, path)
+            head = f"config key {where} = {_show(err.instance)} is invalid: {err.message}"
+            if err.validator == "type" and isinstance(err.instance, float) and "integer" in str(err.validator_value):
+                head += f" (an integer is written without a decimal point: {int(err.instance)}, not {err.instance})"
+        lines.append(head + _suffix(schema_path, _reader(readers, section), files))
     return lines
 
 
@@ -140,14 +441,16 @@ def resolve(cfg: Mapping, schema: Mapping | None = None) -> dict:
     return out
 
 
-def resolve_config(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | None = None) -> dict:
+def resolve_config(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | None = None,
+                   sources: Mapping[tuple, list[str]] | None = None) -> dict:
     """Validate ``cfg``, resolve its parameter sets and validate the result (each section complete);
-    :class:`ConfigError` with every problem found, else the resolved config."""
-    errors = schema_errors(cfg, schema, readers)
+    :class:`ConfigError` with every problem found, else the resolved config. ``sources``
+    (:func:`key_sources`) lets every message name the file its value came from."""
+    errors = schema_errors(cfg, schema, readers, sources)
     if errors:
         raise ConfigError(errors)
     resolved = resolve(cfg, schema)
-    errors = schema_errors(resolved, schema, readers)
+    errors = schema_errors(resolved, schema, readers, sources)
     if errors:
         raise ConfigError([f"{e} [after filling in the parameter sets]" for e in errors])
     return resolved
@@ -163,12 +466,20 @@ def manifest_sections(cfg: Mapping, sections: Iterable[str]) -> list[str]:
     return sections
 
 
-def read_config(path=None, schema=None) -> dict:
-    """config.yaml of this checkout (or ``path``), validated and resolved."""
-    import yaml
+def wildcard_alternatives(names: Iterable[str]) -> str:
+    """A regular expression matching exactly one of ``names`` (each escaped), for ``wildcard_constraints``:
+    a name is a literal, never a pattern."""
+    return "|".join(re.escape(str(n)) for n in names)
 
+
+def read_config(path=None, schema=None) -> dict:
+    """config.yaml of this checkout (or ``path``), read strictly (:func:`load_config_file`), validated and
+    resolved."""
     path = Path(path) if path is not None else repo_root() / "config.yaml"
-    return resolve_config(yaml.safe_load(path.read_text()), schema if schema is not None else load_schema())
+    cfg = load_config_file(path)
+    label = _label(path)
+    return resolve_config(cfg, schema if schema is not None else load_schema(),
+                          sources=key_sources([(label, cfg)]))
 
 
 def parameter_set(cfg: Mapping, name: str) -> dict:

@@ -1,0 +1,122 @@
+"""Execute a notebook with papermill, refusing a parameter the notebook does not take.
+
+    python -m sloshrom.pipeline.notebook INPUT.ipynb OUTPUT.ipynb --parameters JSON [--kernel python3]
+
+papermill itself only warns about a parameter the notebook's ``parameters`` cell does not define
+("Passed unknown parameter") and then injects it anyway, so a misspelt or stale config key would run
+silently with the notebook's default. Here, before any execution, the parameters the rule passes (one
+JSON object, as written by the rule: a value change reruns it) are compared with the notebook's
+parameters as papermill reads them (:func:`notebook_parameters`): an unknown one is an error naming it,
+and so is a line of the parameters cell that papermill cannot parse (e.g. a comment holding ``=``),
+because papermill would drop it from its list. A failing cell is reported with the notebook, the cell
+and the error; the traceback of the cell follows. Exit status: 0 done, 1 a cell failed, 2 refused.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import json
+import logging
+import sys
+
+__all__ = ["NotebookError", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
+           "main"]
+
+
+class NotebookError(ValueError):
+    """The notebook or its parameters cannot be executed as asked (nothing was executed)."""
+
+
+def _parameters_cell(nb) -> str:
+    cells = [c for c in nb.cells if c.cell_type == "code" and "parameters" in c.metadata.get("tags", [])]
+    if len(cells) != 1:
+        raise NotebookError(f"a notebook has exactly one code cell tagged `parameters`, not {len(cells)}")
+    return cells[0].source
+
+
+def cell_parameters(source: str) -> list[str]:
+    """The names the parameters cell ``source`` assigns (``name: type = value`` or ``name = value``), read
+    with Python's own parser."""
+    names = []
+    for node in ast.parse(source).body:
+        if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            names.append(node.target.id)
+        elif isinstance(node, ast.Assign):
+            names += [t.id for t in node.targets if isinstance(t, ast.Name)]
+    return names
+
+
+def notebook_parameters(path) -> list[str]:
+    """The parameters of notebook ``path`` as papermill reads them (``papermill.inspect_notebook``); a
+    :class:`NotebookError` if papermill cannot parse a line of the parameters cell that assigns one, since
+    it then reports no such parameter and injects a passed value after the default unnoticed."""
+    import nbformat
+    import papermill
+
+    nb = nbformat.read(str(path), as_version=4)
+    assigned = cell_parameters(_parameters_cell(nb))
+    inferred = list(papermill.inspect_notebook(str(path), parameters=None))
+    lost = [n for n in assigned if n not in inferred]
+    if lost:
+        raise NotebookError(f"{path}: papermill cannot parse the parameters cell's line(s) for {', '.join(lost)} "
+                            "(one `name: type = value  # comment` per line; a comment must not hold `=`)")
+    return inferred
+
+
+def check_parameters(path, parameters: dict) -> None:
+    """A :class:`NotebookError` naming every key of ``parameters`` that notebook ``path`` does not take."""
+    takes = notebook_parameters(path)
+    unknown = [k for k in parameters if k not in takes]
+    if unknown:
+        raise NotebookError(f"{path} takes no parameter {', '.join(map(repr, unknown))}: its parameters cell "
+                            f"defines {', '.join(takes)}; the rule passing it (or the config key it came from) "
+                            "is wrong, or the notebook lacks the parameter")
+
+
+def parse_parameters(text: str) -> dict:
+    """The rule's parameters: one JSON object (NaN and infinities refused, as the config refuses them)."""
+    def refuse(constant):
+        raise NotebookError(f"parameter value {constant} is not a finite number")
+
+    try:
+        value = json.loads(text, parse_constant=refuse)
+    except json.JSONDecodeError as exc:
+        raise NotebookError(f"the parameters are not one JSON object: {exc}") from None
+    if not isinstance(value, dict):
+        raise NotebookError(f"the parameters are not one JSON object but {type(value).__name__}")
+    return value
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m sloshrom.pipeline.notebook", description=__doc__.split("\n")[0])
+    parser.add_argument("input", help="the notebook (notebooks/<name>.ipynb)")
+    parser.add_argument("output", help="the executed copy (results/notebooks/<name>.ipynb)")
+    parser.add_argument("--parameters", required=True, help="the parameters: one JSON object")
+    parser.add_argument("--kernel", default="python3", help="the Jupyter kernel (default python3)")
+    args = parser.parse_args(argv)
+
+    try:
+        parameters = parse_parameters(args.parameters)
+        check_parameters(args.input, parameters)
+    except (NotebookError, OSError, SyntaxError) as exc:
+        print(f"error: {args.input} was not executed: {exc}", file=sys.stderr)
+        return 2
+
+    import papermill
+    from papermill.exceptions import PapermillExecutionError
+
+    # papermill's --log-output: the cells' outputs go to the log as they come
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    try:
+        papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
+                                   log_output=True, progress_bar=False)
+    except PapermillExecutionError as exc:
+        print(f"error: {args.input} failed in cell In [{exc.exec_count}] (counting papermill's injected cell): "
+              f"{exc.ename}: {exc.evalue}\n{exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
