@@ -22,7 +22,8 @@ PKG = ROOT / "src" / "sloshrom"
 #: rank of each subpackage; a module may import only ranks <= its own (the tools may import anything,
 #: nothing below them may import a tool)
 LAYERS = {"model": 0, "averaged": 1, "full": 2, "studies": 3, "figures": 4,
-          "derivation": 5, "provenance": 5, "pipeline": 5, "validation": 5}
+          "derivation": 5, "provenance": 5, "pipeline": 5, "validation": 5,
+          "cli": 6}  # the `sloshrom` command, on top of everything
 
 
 def _module_name(f: Path) -> str:
@@ -76,7 +77,7 @@ def _private_uses(tree, module=None, is_package=False):
 
 def test_layers_are_the_subpackages():
     assert {p.name for p in PKG.iterdir() if p.is_dir() and (p / "__init__.py").is_file()} == set(LAYERS)
-    assert sorted(f.name for f in PKG.glob("*.py")) == ["__init__.py", "_version.py"]
+    assert sorted(f.name for f in PKG.glob("*.py")) == ["__init__.py", "__main__.py", "_version.py"]
 
 
 @pytest.mark.parametrize("module", sorted(m for m in _library_modules() if _layer(m) is not None))

@@ -1,0 +1,8 @@
+"""``python -m sloshrom``: the ``sloshrom`` command (:mod:`sloshrom.cli`)."""
+
+import sys
+
+from .cli import main
+
+if __name__ == "__main__":
+    sys.exit(main())

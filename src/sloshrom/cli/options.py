@@ -1,0 +1,132 @@
+"""The options every subcommand of ``sloshrom`` takes the same way, and the errors it reports.
+
+A parameter set is given as ``--paper-set NAME`` (a set of config.yaml's ``parameter_sets``: the paper's
+sets ``fig6_8`` — the default —, ``fig13``, ``fig14d``, ``softening``) with ``--eps --sigma --beta --k --lam
+--A`` giving values the set lacks (the sets state ε, k, σ, β; λ and A belong to a figure) or replacing its
+own. The result is validated as :class:`~sloshrom.model.params.Params`, whose errors name the parameter,
+the allowed range and the equation of the paper that needs it. ``--config FILE`` merges a config file
+into config.yaml as ``snakemake --configfile`` does (validated like the workflow's).
+
+Outputs the command writes never go into the build's own folders (:data:`PROTECTED`): the canonical
+figures in paper_figures/, the workflow's results/, and the sources.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..model.params import PARAMETER_NAMES, Params
+from ..pipeline.config import parameter_set, repo_root
+from ..pipeline.thresholds import CONFIG_HELP, DEFAULT_SET, PARAMETER_HELP
+
+__all__ = ["CLIError", "PROTECTED", "add_parameter_options", "given_values", "load_config",
+           "ParameterChoice", "params_from_args", "check_output_dir", "fmt", "fmt_complex"]
+
+#: folders of the checkout no output of the command may be written into (the canonical figures, the
+#: workflow's outputs and logs, the published copy, the sources)
+PROTECTED = ("paper_figures", "results", "docs", "notebooks", "src", "workflow", "tests", ".git", ".snakemake")
+
+
+class CLIError(ValueError):
+    """A bad command line: the message says what was given and what is allowed."""
+
+
+def add_parameter_options(parser: argparse.ArgumentParser, names=PARAMETER_NAMES, paper_set_help: str | None = None):
+    """``--config``, ``--paper-set NAME`` and ``--<name> X`` for each of ``names`` (parameters of (6))."""
+    group = parser.add_argument_group("parameter set")
+    group.add_argument("--config", metavar="FILE", action="append", default=[], help=CONFIG_HELP)
+    group.add_argument("--paper-set", metavar="NAME",
+                       help=paper_set_help or f"a set of config.yaml's parameter_sets (default {DEFAULT_SET})")
+    for name in names:
+        group.add_argument(f"--{name}", type=float, metavar="X", help=PARAMETER_HELP[name])
+    return group
+
+
+def given_values(args: argparse.Namespace, names=PARAMETER_NAMES) -> dict[str, float]:
+    """The parameter values given on the command line (in the order of :data:`PARAMETER_NAMES`)."""
+    return {n: getattr(args, n) for n in names if getattr(args, n, None) is not None}
+
+
+def load_config(args: argparse.Namespace, raw: bool = False):
+    """The resolved config: config.yaml of this checkout with the ``--config`` files merged into it
+    (:func:`sloshrom.pipeline.thresholds.read_configs`); with ``raw``, (merged raw, resolved)."""
+    from ..pipeline.thresholds import read_configs
+
+    for f in args.config:
+        if not Path(f).is_file():
+            raise CLIError(f"--config {f}: no such file")
+    try:
+        both = read_configs(args.config)
+    except ImportError as exc:  # jsonschema: the workflow extra
+        raise CLIError(f"reading config.yaml needs {exc.name}: pip install -e '.[workflow]'") from None
+    return both if raw else both[1]
+
+
+@dataclass(frozen=True)
+class ParameterChoice:
+    """The parameters a subcommand runs at: ``params``, the set they come from, and which values were
+    given on the command line (``given``) or stand in for values the subcommand does not use
+    (``placeholders``: those are not printed)."""
+
+    params: Params
+    paper_set: str
+    given: tuple[str, ...]
+    placeholders: tuple[str, ...] = ()
+
+    def describe(self) -> str:
+        """``eps = 0.05, ..., A = 1.62 (parameter set fig6_8 with lam, A given)``, numbers printed plainly."""
+        shown = [n for n in PARAMETER_NAMES if n not in self.placeholders]
+        values = ", ".join(f"{n} = {fmt(getattr(self.params, n))}" for n in shown)
+        given = f" with {', '.join(self.given)} given" if self.given else ""
+        return f"{values} (parameter set {self.paper_set}{given})"
+
+
+def params_from_args(cfg: dict, args: argparse.Namespace, needed=PARAMETER_NAMES) -> ParameterChoice:
+    """The :class:`Params` of the set ``args.paper_set`` (default :data:`DEFAULT_SET`) with the values given.
+
+    ``needed`` are the parameters the subcommand uses; one the set lacks and the command line does not give
+    is a :class:`CLIError` saying which option to give. The others get the placeholder 0 where missing (a
+    value :class:`Params` accepts; the subcommand does not read it). Bad values raise
+    :class:`~sloshrom.model.params.ParameterError` naming the equation.
+    """
+    name = args.paper_set or DEFAULT_SET
+    values = parameter_set(cfg, name)
+    given = given_values(args)
+    merged = {**{n: values[n] for n in PARAMETER_NAMES if n in values}, **given}
+    missing = [n for n in needed if n not in merged]
+    if missing:
+        states = ", ".join(n for n in PARAMETER_NAMES if n in values)
+        raise CLIError(f"{' and '.join(missing)} not given: parameter set {name} states {states} only; give "
+                       + " ".join(f"--{n} X" for n in missing))
+    placeholders = tuple(n for n in PARAMETER_NAMES if n not in merged)
+    p = Params.from_mapping({**merged, **{n: 0.0 for n in placeholders}})
+    return ParameterChoice(p, name, tuple(given), placeholders)
+
+
+def check_output_dir(path: Path, what: str) -> Path:
+    """``path`` resolved, refused (:class:`CLIError`) if it is this checkout or lies in one of its
+    :data:`PROTECTED` folders: what the command writes never replaces a built or source file."""
+    path = Path(path).expanduser().resolve()
+    root = repo_root().resolve()
+    if path == root:
+        raise CLIError(f"{what} {path} is the checkout itself; choose a folder of your own, e.g. explore/")
+    for name in PROTECTED:
+        guarded = root / name
+        if path == guarded or guarded in path.parents:
+            raise CLIError(f"{what} {path} is inside {guarded}: the command never writes into "
+                           f"{', '.join(p + '/' for p in PROTECTED)} of the checkout; choose another folder, "
+                           "e.g. explore/")
+    return path
+
+
+def fmt(x, digits: int = 10) -> str:
+    """A real number printed plainly (``0.4``, ``1.333333333``, ``nan``), not as ``np.float64(0.4)``."""
+    return f"{float(x):.{digits}g}"
+
+
+def fmt_complex(z, digits: int = 6) -> str:
+    """A complex number printed plainly: ``-0.0525+0.193057j``."""
+    z = complex(z)
+    return f"{z.real:.{digits}g}{z.imag:+.{digits}g}j"
