@@ -168,9 +168,10 @@ def test_the_rules_take_what_the_pipeline_computes():
         nb = f"notebooks/{FIGURES[fig]}.ipynb"
         assert jobs[fig]["input"] == [nb, *notebook_sources(ROOT, nb)], fig
         expected = {**CONFIG[fig], "dpi": CONFIG["figure_output"]["dpi"], "output_stem": f"paper_figures/{fig}"}
-        assert json.loads(_arg(jobs[fig]["args"], "-y")) == expected, fig
-    assert json.loads(_arg(jobs["fig13"]["args"], "-y"))["beta"] == RAW_CONFIG["parameter_sets"]["fig13"]["beta"]
-    assert "sigma" not in json.loads(_arg(jobs["fig09"]["args"], "-y"))  # fig09 takes only k from its set
+        assert json.loads(_arg(jobs[fig]["args"], "--parameters")) == expected, fig
+    assert json.loads(_arg(jobs["fig13"]["args"], "--parameters"))["beta"] == \
+        RAW_CONFIG["parameter_sets"]["fig13"]["beta"]
+    assert "sigma" not in json.loads(_arg(jobs["fig09"]["args"], "--parameters"))  # fig09 takes only k from its set
     for job in ("regime_thresholds", "regime_figure_cases"):
         assert jobs[job]["input"] == job_sources(ROOT, job), job
         assert jobs[job]["args"][jobs[job]["args"].index("-m") + 1:][:2] == ["sloshrom.pipeline.jobs", job]
@@ -187,12 +188,12 @@ def test_every_notebook_rule_passes_only_parameters_its_notebook_takes():
     seen = 0
     for block in out.split("\nrule ")[1:]:
         cmd = re.search(r"Shell command: (.*)", block)
-        if not cmd or " -m papermill " not in cmd.group(1):
+        if not cmd or " -m sloshrom.pipeline.notebook " not in cmd.group(1):
             continue
         args = shlex.split(cmd.group(1))
-        notebook = args[args.index("python3", args.index("-k")) + 1]
+        notebook = _arg(args, "sloshrom.pipeline.notebook")
         takes = set(_parameters(json.loads((ROOT / notebook).read_text())))
-        given = set(json.loads(_arg(args, "-y")))
+        given = set(json.loads(_arg(args, "--parameters")))
         assert given <= takes, (notebook, sorted(given - takes))
         seen += 1
     # the paper's figures, the atlas, the errata figure, one per regime map, basins, averaged-vs-full
@@ -225,20 +226,22 @@ CONDA_TARGETS = ["fig02", "regime_thresholds", "errata", "results/notebooks/fig0
 
 
 def _interpreters(cmds):
-    """The interpreter of each command: the word before `-m`."""
-    return {name: args[args.index("-m") - 1] for name, args in cmds.items()}
+    """The interpreter of each command: the word before `-m` ($PWD, the job's working directory, is ROOT)."""
+    return {name: args[args.index("-m") - 1].replace("$PWD", str(ROOT)) for name, args in cmds.items()}
 
 
-def test_commands_run_the_absolute_interpreter_without_conda():
+def test_commands_run_the_interpreter_running_snakemake_without_conda():
     cmds = _commands(_run(["-n", "-p", "--nolock", "--forceall", *CONDA_TARGETS], ROOT).stdout)
-    assert set(cmds) == {"fig02", "regime_thresholds", "errata", "render_notebook"}
+    # (the HTML needs the notebook's verdict, hence the claims and their jobs too: all commands are checked)
+    assert {"fig02", "regime_thresholds", "errata", "render_notebook"} <= set(cmds)
     assert set(_interpreters(cmds).values()) == {sys.executable}
 
 
 def _assert_conda_commands(proc, calls=None):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     cmds = _commands(proc.stdout)
-    assert set(cmds) == {"fig02", "regime_thresholds", "errata", "render_notebook"}
+    # (the HTML needs the notebook's verdict, hence the claims and their jobs too: all commands are checked)
+    assert {"fig02", "regime_thresholds", "errata", "render_notebook"} <= set(cmds)
     assert set(_interpreters(cmds).values()) == {"python"}  # the activated environment's python
     assert "--conda-create-envs-only" not in proc.stdout
     if calls is not None:

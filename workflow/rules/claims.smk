@@ -9,7 +9,10 @@
 #                           codim-2 points, largest Hopf damping and supercritical non-saddle intervals of
 #                           the Hopf curve of (11) and the NS curve of (8) at the Fig. 6/8 and Fig. 13 sets;
 #                           l1 / d of the Hopf / NS points at the dampings of Figs. 6b, 8, 12
-#   claims                  CLAIMS.md from these and the results of the regimes stage
+#   claims                  CLAIMS.md from these and the results of the regimes stage, and from the same
+#                           evaluation the claim table results/claims.csv (one row per claim: its figures,
+#                           paper value, computed value, tolerance, verdict), which the notebooks' verdict
+#                           cells show (rule notebook_verdict, workflow/rules/notebooks.smk)
 #
 # Every job is a library function run by `python -m sloshrom.pipeline.jobs <job>` (job named after its
 # rule, registry sloshrom.pipeline.jobs.JOBS): the config values it reads as one JSON parameter, its
@@ -150,6 +153,7 @@ rule claims:
         figures=CLAIM_EVIDENCE_FIGURES,
     output:
         "CLAIMS.md",
+        "results/claims.csv",
     log:
         "results/logs/regimes/claims.log",
     conda:

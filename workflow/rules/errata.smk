@@ -64,7 +64,7 @@ rule errata_comparison:
         ),
         pdf="paper_figures/errata_comparison.pdf",
         csv="paper_figures/errata_comparison.csv",
-        notebook="results/notebooks/errata_comparison.ipynb",
+        notebook="results/notebooks/executed/errata_comparison.ipynb",
     log:
         "results/logs/errata_comparison.log",
     conda:

@@ -2,8 +2,11 @@
 #
 # For figure F (a key of FIGURES) the rule F executes notebooks/<notebook>.ipynb with the config
 # section F (plus figure_output) as papermill parameters, writes paper_figures/F.{png,pdf,csv}
-# and keeps the executed copy in results/notebooks/; rule render_notebook (common.smk) turns that
-# into HTML. A section naming a parameter set gets the set's values (CONFIG, common.smk).
+# and keeps the executed copy in results/notebooks/executed/; rule notebook_verdict (notebooks.smk)
+# adds the verdict (the claim table) as results/notebooks/<notebook>.ipynb, which rule
+# render_notebook (render.smk) turns into HTML. Target paper_figures needs no regime stage: it
+# takes the figures and the executed notebooks; the verdict notebooks and HTML are in `all`.
+# A section naming a parameter set gets the set's values (CONFIG, common.smk).
 # Rerun triggers: the section and its set (params), the notebook and the sloshrom files it imports
 # (input).
 
@@ -38,11 +41,11 @@ for _fig, _nb in FIGURES.items():
             png=report(
                 f"paper_figures/{_fig}.png",
                 caption=f"../report/{_fig}.rst",
-                category="Paper figures",
+                category="Paper figures" if _fig != "atlas" else "Beyond the paper",
             ),
             pdf=f"paper_figures/{_fig}.pdf",
             csv=f"paper_figures/{_fig}.csv",
-            notebook=f"results/notebooks/{_nb}.ipynb",
+            notebook=f"results/notebooks/executed/{_nb}.ipynb",
         log:
             f"results/logs/{_fig}.log",
         conda:
@@ -56,9 +59,11 @@ for _fig, _nb in FIGURES.items():
 _FIGURE_FILES = [
     f"paper_figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf", "csv")
 ]
-_FIGURE_FILES += [f"results/notebooks/{nb}.html" for nb in FIGURES.values()]
+_FIGURE_FILES += [f"results/notebooks/executed/{nb}.ipynb" for nb in FIGURES.values()]
 PAPER_FIGURE_TARGETS.extend(_FIGURE_FILES)
 ALL_TARGETS.extend(_FIGURE_FILES)
+# the notebooks with their verdict, as HTML (they need the claim table, hence the regime stage)
+ALL_TARGETS.extend(f"results/notebooks/{nb}.html" for nb in FIGURES.values())
 
 
 rule paper_figures:

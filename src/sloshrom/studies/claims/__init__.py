@@ -19,15 +19,20 @@ where its λ lies. Verdicts:
 Tolerances of the verdicts are the constants of :mod:`.tolerances`, stated in CLAIMS.md. Modules:
 :mod:`.thresholds` (T*), :mod:`.structure` (B*: the bifurcation structure behind the Hopf scenario, and
 the criticality the Hopf rows state), :mod:`.maps` (M*, S*, P*, F8*), :mod:`.cases` (F10–F15c, AV-*, H1),
-:mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`, :func:`render`, the job :func:`ledger`).
+:mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`, :func:`render`, the job :func:`ledger`, which
+also writes the claim table results/claims.csv), :mod:`.table` (the claim table and the verdict table that ends
+every notebook: :func:`verdict`), :mod:`.notebook` (the rule ``notebook_verdict``: a notebook's verdict cells
+executed against the claim table).
 """
 
 from .registry import CLAIMS, Claim, claim
 from .render import evaluate, ledger, render
 from .results import MissingResult, Results
+from .table import MissingClaimsTable, VerdictTable, claims_frame, read_claims, verdict, verdict_rows
 from .tolerances import (CONVERGENCE_DEPTH_ATOL, CONVERGENCE_LABELS, CONVERGENCE_STATS, MAP_AGREEMENT,
                          SENSITIVITY, THRESHOLD_DIGITS, VERDICTS)
 
 __all__ = ["Claim", "CLAIMS", "claim", "evaluate", "render", "ledger", "Results", "MissingResult", "VERDICTS",
            "MAP_AGREEMENT", "THRESHOLD_DIGITS", "SENSITIVITY", "CONVERGENCE_LABELS", "CONVERGENCE_STATS",
-           "CONVERGENCE_DEPTH_ATOL"]
+           "CONVERGENCE_DEPTH_ATOL", "verdict", "verdict_rows", "read_claims", "claims_frame", "VerdictTable",
+           "MissingClaimsTable"]

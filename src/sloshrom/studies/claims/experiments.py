@@ -8,7 +8,7 @@ from .tolerances import NOT_CHECKABLE
 _NO_DATA = "no data of the cited experiments or of h/l in the model"
 
 
-@claim("X1")
+@claim("X1", figures=("fig14d", "fig15c"))
 def agreement_with_experiments(R):
     """Section 5, Figs. 14a–c, 15a–b: the regimes agree qualitatively with experiments and CFD — the model
     holds no data of the cited experiments."""
@@ -16,7 +16,7 @@ def agreement_with_experiments(R):
                  "(Faltinsen, Hill, Frandsen, Zhang, Ikeda)", _NO_DATA, NOT_CHECKABLE, "—", "—")
 
 
-@claim("X2")
+@claim("X2", figures=("fig02",))
 def hardening_and_fill_depth(R):
     """Section 2.1: hardening (k > 0) corresponds to a fill depth h < h*, softening to h > h* — the model's k
     is a parameter, not computed from h/l."""

@@ -52,12 +52,14 @@ def periodic_solutions_are_fixed_points(R):
             f"{m.name} map: number of distinct periodic responses found (rest, random, fixed-point and orbit initial "
             "states) = number of stable fixed points of (11)",
             verdict(sh >= MAP_AGREEMENT), f"{k}/{n} points ({sh:.1%})", m.figure,
+            paper="as many periodic responses of (8) as stable fixed points of (11), at every point",
+            computed=f"{sh:.1%} of the points ({k}/{n})", tolerance=f"≥ {MAP_AGREEMENT:.0%} of the points",
             why="" if sh >= MAP_AGREEMENT else "see the Hopf-boundary rows: where (11) has no stable fixed point "
                 "the full model may still have a stable periodic response, and conversely"))
     return out
 
 
-@claim("M2")
+@claim("M2", figures=("fig04", "fig06"))
 def amplitude_jump_inside_the_sn_contour(R):
     """Section 3.1.1, Figs. 4, 6: inside the SN contour (16) (14) has three roots, two of them stable
     periodic solutions (the amplitude jump), outside one — on the Fig. 6/8 map, two periodic responses are
@@ -72,7 +74,10 @@ def amplitude_jump_inside_the_sn_contour(R):
         "(two stable: amplitude jump), outside one", f"{m.name} map: among points where (11) has two stable fixed "
         "points, share with two periodic responses found; and outside, share with two found",
         verdict(sh >= MAP_AGREEMENT and sh2 <= 1 - MAP_AGREEMENT),
-        f"inside: {k}/{n} ({sh:.1%}); outside: {k2}/{n2} ({sh2:.1%}) — full-model folds on the figure", m.figure)
+        f"inside: {k}/{n} ({sh:.1%}); outside: {k2}/{n2} ({sh2:.1%}) — full-model folds on the figure", m.figure,
+        paper="two periodic responses inside the SN contour (16), one outside",
+        computed=f"two found at {sh:.1%} of the points inside, {sh2:.1%} outside",
+        tolerance=f"≥ {MAP_AGREEMENT:.0%} inside, ≤ {1 - MAP_AGREEMENT:.0%} outside")
 
 
 @claim("M3", family=True)
@@ -106,12 +111,15 @@ def hopf_gives_quasi_periodic_response(R):
             f"{m.name} map: among points where (11) has an unstable focus or no stable fixed point, share where a "
             "modulated response (weak-qp, smr or irregular) is found", verdict(ok),
             f"{k}/{n} points ({sh:.1%}); weak-qp at {kq}; full-model orbits oscillatory-unstable at {kf}/{nf}"
-            + (f"; supercritical off the saddle branch: {crit}" if crit else ""), m.figure, why=why))
+            + (f"; supercritical off the saddle branch: {crit}" if crit else ""), m.figure, why=why,
+            paper="a modulated response wherever (11) has an unstable focus or no stable fixed point",
+            computed=f"{sh:.1%} of these points ({k}/{n})", tolerance=f"≥ {MAP_AGREEMENT:.0%} of the points",
+            figures=("fig06", "fig08") if m.has_set(R.prm["fig08"]) else ("fig13",) if m.has_set(R.prm["fig13"]) else ()))
     return out
 
 
 # ----------------------------------------------------------------------------- SMR conditions
-@claim("S1")
+@claim("S1", figures=("fig13", "fig15c"))
 def smr_needs_a_above_a_crit(R):
     """Section 3.2.2, eq. (45): SMR can be observed only for A > A_crit,SMR(λ, k) — on the SMR map, every
     point where SMR is found lies above the curve (45); the evidence also says how far from sufficient
@@ -128,10 +136,11 @@ def smr_needs_a_above_a_crit(R):
         verdict(k == n) if n > 0 else NOT_CHECKABLE,
         f"{k}/{n} SMR points above the curve; A > A_crit,SMR is not sufficient: SMR found at {ks}/{ns_} points above "
         f"it ({shs:.0%}); at λ = {col['lam'].iloc[0]:.3f} the smallest A with SMR is {fmt(a_first)} vs A_crit,SMR = "
-        f"{col['a_smr'].iloc[0]:.3f}", m.figure)
+        f"{col['a_smr'].iloc[0]:.3f}", m.figure, paper="SMR only where A > A_crit,SMR(λ, k) (45)",
+        computed=f"{k}/{n} SMR points above (45)", tolerance="all of them")
 
 
-@claim("S2")
+@claim("S2", figures=("fig09",))
 def smr_only_below_lambda_sim(R):
     """Section 3.2.2, eq. (32): the SIM (31) folds, hence relaxation (SMR), exist only for λ < 1/√3 — on the
     SMR map, no SMR at λ ≥ 1/√3."""
@@ -141,10 +150,11 @@ def smr_only_below_lambda_sim(R):
     return Claim(
         "S2", "section 3.2.2, eq. (32)", "the SIM folds (relaxation, SMR) exist only for λ < 1/√3",
         f"{m.name} map: SMR found at λ ≥ 1/√3?", (verdict(k == 0) if n else NOT_CHECKABLE),
-        f"SMR at {k}/{n} points with λ ≥ 1/√3", m.figure)
+        f"SMR at {k}/{n} points with λ ≥ 1/√3", m.figure, paper=f"no SMR at λ ≥ 1/√3 = {1 / math.sqrt(3):.4f}",
+        computed=f"SMR at {k}/{n} points with λ ≥ 1/√3", tolerance="none")
 
 
-@claim("S3")
+@claim("S3", figures=("fig09",))
 def smr_only_for_hardening(R):
     """Section 3.2.2 after (32): relaxation motion (SMR) exists only for a hardening nonlinearity k > 0 — on
     the map of the SMR set with k reversed, no SMR anywhere."""
@@ -156,7 +166,8 @@ def smr_only_for_hardening(R):
         f"{m.name} map (the SMR set with k = {number(m.spec['k'])}): any SMR found?", verdict(k == 0),
         f"SMR at {k}/{len(soft)} points; modulated responses of any kind at {int(soft['found'].str.contains('M').sum())}; "
         f"points where every trajectory escaped (unbounded: the softening potential has a barrier) "
-        f"{int((soft['found'] == 'E').sum())}, where some did {int((soft['n_escaped'] > 0).sum())}", m.figure)
+        f"{int((soft['found'] == 'E').sum())}, where some did {int((soft['n_escaped'] > 0).sum())}", m.figure,
+        paper=f"no SMR at k = {number(m.spec['k'])} < 0", computed=f"SMR at {k}/{len(soft)} points", tolerance="none")
 
 
 # ----------------------------------------------------------------------------- the marked points of Fig. 6b
@@ -200,7 +211,9 @@ def _fig6b_point(R, number_: int, A: float, text: str, want: frozenset, only: bo
         f"A = {row['A'].iloc[0]:.3f}, all λ", verdict(ok),
         f"attractors: {describe_basins(sh)}; map row: λ with {'+'.join(sorted(want))} found: "
         f"{lam_ok[:8] if lam_ok else 'none'}" + (f"; {criticality_text(R, point, lam)}" if modulated else ""),
-        "paper_figures/basins.png",
+        "paper_figures/basins.png", paper=" and ".join(sorted(want)) + (" only" if only else ""),
+        computed=f"attractors: {describe_basins(sh)}",
+        tolerance="each of these kinds is reached from the plane of initial states" + (", and no other" if only else ""),
         why="" if ok else (f"no modulated response reaches the plane of initial states at this point, and along the "
                            f"whole map row A = {row['A'].iloc[0]:.3f} {'none' if not lam_ok else 'only few'} of the "
                            "λ values shows the claimed combination; the zones of Fig. 6b are read from the SN/Hopf "
@@ -214,7 +227,7 @@ def _register_fig6b_point(n: int, A: float, text: str, want: frozenset, only: bo
 
     fig6b_point.__name__ = fig6b_point.__qualname__ = f"fig6b_point{n}"
     fig6b_point.__doc__ = f"Fig. 6b, point {n} (A = {A}): {text} (:func:`_fig6b_point`)."
-    claim(f"P{n}")(fig6b_point)
+    claim(f"P{n}", figures=("fig06",))(fig6b_point)
 
 
 for _point in FIG6B_POINTS:
@@ -241,12 +254,16 @@ def _fig8_panel(R, letter: str, lam: float, loci) -> Claim:
         n1 = int((col["found"] == "1P").sum())
         ok = not sn and not hopf and n1 == len(col)
         ev = f"(11): SN {sn or 'none'}, Hopf {hopf or 'none'}; map column λ = {lam_c:.3f}: '1P' at {n1}/{len(col)}"
+        got, tol = f"(11): SN {sn or 'none'}, Hopf {hopf or 'none'}; one periodic response at {n1}/{len(col)}", \
+            "no SN or Hopf point; one periodic response at every point of the column"
         why = "" if ok else f"the full model finds other than one periodic response at {len(col) - n1} points"
     elif lam > th["lambda_hopf"]["closed"]:
         stmt = f"λ_cr,H < λ = {lam} < λ_cr,SN: saddle-nodes, no Hopf point; two stable periodic solutions between them"
         ok = bool(sn) and not hopf and sh >= MAP_AGREEMENT
         ev = (f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; map column "
               f"λ = {lam_c:.3f}: found = predicted at {k}/{n} ({sh:.0%})")
+        got, tol = (f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; found = predicted at {sh:.0%}",
+                    f"SN points, no Hopf point; found = predicted at ≥ {MAP_AGREEMENT:.0%} of the column")
         why = "" if ok else "the bistable interval of the full model differs from the SN interval of (11)"
     else:
         stmt = f"λ = {lam} < λ_cr,H: Hopf points on the lower branch, which is unstable between them"
@@ -254,16 +271,18 @@ def _fig8_panel(R, letter: str, lam: float, loci) -> Claim:
         ok = bool(hopf) and shm >= MAP_AGREEMENT
         ev = (f"(11): Hopf at A = {hopf}; map column λ = {lam_c:.3f}: modulated response found "
               f"at {km}/{nm} points between them; {criticality_text(R, R.prm['fig08'], lam)}")
+        got, tol = (f"(11): Hopf at A = {hopf}; modulated response at {km}/{nm} points between them",
+                    f"Hopf points; a modulated response at ≥ {MAP_AGREEMENT:.0%} of the points between them")
         why = "" if ok else ("in the full model the lower branch loses stability later (its NS points differ from the "
                              "Hopf points of (11)) and no stable modulated response exists where it is unstable: "
                              f"trajectories leave for the upper periodic branch — {local_reason(R, R.prm['fig08'], lam)} "
                              "(rows M3, F12, B1)")
     return Claim(f"F8{letter}", f"Fig. 8{letter}", stmt, "SN/Hopf loci of (11) at that λ, the full model's "
                  "branch (continuation), and the full model on the nearest map column", verdict(ok),
-                 ev + "; " + full, m.figure, why=why)
+                 ev + "; " + full, m.figure, why=why, computed=got, tolerance=tol)
 
 
-@claim("F8", family=True)
+@claim("F8", family=True, figures=("fig08",))
 def fig8_panels(R):
     """Fig. 8a–c: the fixed-point branch of (11) at the three dampings of the figure (config fig08.lams, the
     panels in that order), each checked as :func:`_fig8_panel` says."""

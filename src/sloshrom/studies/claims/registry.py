@@ -23,7 +23,13 @@ __all__ = ["Claim", "ClaimFunction", "CLAIMS", "claim", "verdict", "share", "nea
 
 @dataclass
 class Claim:
-    """One row of the ledger: the paper's statement, how it is checked, the verdict and the evidence."""
+    """One row of the ledger: the paper's statement, how it is checked, the verdict and the evidence.
+
+    ``figure`` is the evidence figure CLAIMS.md cites; ``figures`` the keys of the other figures (notebooks)
+    whose claim this is (``fig08``: Fig. 8 quotes the number), set by :func:`claim`. ``paper``, ``computed`` and
+    ``tolerance`` are the row of a notebook's verdict table (:mod:`.table`): the paper's value, the computed one
+    and what decides between them, as text with the numbers formatted; empty: the statement, the evidence and
+    the check stand for them."""
 
     id: str
     where: str
@@ -33,6 +39,10 @@ class Claim:
     evidence: str
     figure: str
     why: str = ""
+    paper: str = ""
+    computed: str = ""
+    tolerance: str = ""
+    figures: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -43,6 +53,7 @@ class ClaimFunction:
     id: str
     func: Callable
     family: bool = False
+    figures: tuple = ()
 
     def __call__(self, results) -> list[Claim]:
         got = self.func(results)
@@ -50,6 +61,8 @@ class ClaimFunction:
         for c in got:
             if (c.id != self.id) if not self.family else not (c.id.startswith(self.id) and c.id != self.id):
                 raise ValueError(f"claim function {self.func.__name__} (id {self.id}) returned a claim with id {c.id}")
+            # the figures of the registration, after those the claim names itself (one figure per family member)
+            c.figures = tuple(dict.fromkeys((*c.figures, *self.figures)))
         return got
 
 
@@ -57,12 +70,14 @@ class ClaimFunction:
 CLAIMS: list[ClaimFunction] = []
 
 
-def claim(id: str, family: bool = False):
-    """Register the decorated ``f(results) -> Claim`` (``family``: ``-> list[Claim]``) as claim ``id``."""
+def claim(id: str, family: bool = False, figures: tuple = ()):
+    """Register the decorated ``f(results) -> Claim`` (``family``: ``-> list[Claim]``) as claim ``id``;
+    ``figures``: the keys of the figures (``fig08``, ``atlas``; names of the config sections and of the
+    paper_figures/ files) whose notebooks show the claim in their verdict table, besides its evidence figure."""
     def register(func):
         if any(c.id == id for c in CLAIMS):
             raise ValueError(f"claim id {id} is registered twice")
-        CLAIMS.append(ClaimFunction(id, func, family))
+        CLAIMS.append(ClaimFunction(id, func, family, tuple(figures)))
         return func
     return register
 

@@ -11,6 +11,7 @@ import pandas as pd
 from . import thresholds, structure, maps, cases, experiments  # noqa: F401
 from .registry import CLAIMS, Claim, fmt
 from .results import Results
+from .table import claims_frame
 from .tolerances import (CONVERGENCE_DEPTH_ATOL, CONVERGENCE_LABELS, CONVERGENCE_STATS, DEPENDS, MAP_AGREEMENT,
                          REFUTED, SENSITIVITY, THRESHOLD_DIGITS, VERDICTS)
 
@@ -87,11 +88,11 @@ def _curve_distance_section(R) -> list[str]:
     return lines + [""] + notes
 
 
-def render(files: dict, prm: dict) -> str:
+def render(files: dict, prm: dict, claims: list[Claim] | None = None) -> str:
     """CLAIMS.md: summary, the ledger table, the tolerances, the convergence check, and the claims that did not
-    hold and why."""
-    R = Results(files, prm)
-    cl = evaluate(R, prm)
+    hold and why; ``claims``: the claims already evaluated on these results (default: evaluated here)."""
+    R = files if isinstance(files, Results) else Results(files, prm)
+    cl = evaluate(R, prm) if claims is None else claims
     counts = {v: sum(c.verdict == v for c in cl) for v in VERDICTS}
     lines = [
         "# CLAIMS — the paper's claims tested on the full model",
@@ -125,9 +126,12 @@ def render(files: dict, prm: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def ledger(prm: dict, inputs: list[str]) -> str:
-    """Job ``claims``: CLAIMS.md from the result files ``inputs``, named in order by ``prm["input_names"]``."""
+def ledger(prm: dict, inputs: list[str]):
+    """Job ``claims``: CLAIMS.md and the claim table results/claims.csv (:func:`.table.claims_frame`) from the
+    result files ``inputs``, named in order by ``prm["input_names"]`` — both from one evaluation of the claims."""
     names = prm["input_names"]
     if len(names) != len(inputs):
         raise ValueError(f"{len(inputs)} input files for {len(names)} input names")
-    return render(dict(zip(names, inputs)), prm)
+    R = Results(dict(zip(names, inputs)), prm)
+    cl = evaluate(R, prm)
+    return render(R, prm, cl), claims_frame(cl)

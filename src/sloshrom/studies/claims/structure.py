@@ -21,7 +21,7 @@ import numpy as np
 from .registry import Claim, claim, fmt, number, verdict
 from .tolerances import BIFURCATION_LAMBDA_TOL
 
-__all__ = ["ATLAS", "set_label", "segments_text", "covered", "criticality_text", "stable_side_point",
+__all__ = ["ATLAS", "set_figures", "set_label", "segments_text", "covered", "criticality_text", "stable_side_point",
            "structure_text"]
 
 #: the evidence figure of the bifurcation structure (fold, Hopf and NS curves with their codim-2 points)
@@ -33,6 +33,16 @@ _MEANS = {"bautin": "changes its criticality (a Bautin point, l₁ = 0)",
 
 _KINDS = {"bautin": "Bautin", "fold-hopf": "fold–Hopf", "degenerate-ns": "degenerate NS (d = 0)",
           "fold-ns": "fold–NS", "end": "end of the box", "cusp": "cusp", "bogdanov-takens": "Bogdanov–Takens"}
+
+
+def set_figures(R, s: dict) -> tuple:
+    """The figures of the paper drawn at the set ``s`` whose notebooks show its rows: Figs. 6 and 8 at the set of
+    config ``fig08``, Fig. 13 at that of ``fig13`` (compared by value, as the maps are)."""
+    for section, figures in (("fig08", ("fig06", "fig08")), ("fig13", ("fig13",))):
+        if all(math.isclose(s[key], R.prm[section][key], rel_tol=1e-12, abs_tol=1e-12)
+               for key in ("eps", "sigma", "beta", "k")):
+            return figures
+    return ()
 
 
 def set_label(s: dict) -> str:
@@ -153,7 +163,11 @@ def _scenario_row(R, s: dict, cid: str, model: str) -> Claim:
     return Claim(cid, "section 3.2, 3.2.1", f"(at {s['name']}) {_SCENARIO}, at every damping with Hopf points",
                  f"{how}; the λ-intervals where it is supercritical and off the saddle branch (the only points "
                  "where a stable periodic response gives way to a small stable modulation) must cover its λ-range "
-                 f"(tolerance {BIFURCATION_LAMBDA_TOL:g})", verdict(ok), ev, ATLAS, why=why)
+                 f"(tolerance {BIFURCATION_LAMBDA_TOL:g})", verdict(ok), ev, ATLAS, why=why,
+                 paper=f"the scenario at every λ of the {curve}: λ ∈ [{lo:.4f}, {hi:.4f}]",
+                 computed=f"supercritical off the saddle branch: {segments_text(segs)}",
+                 tolerance=f"these intervals cover the λ-range within {BIFURCATION_LAMBDA_TOL:g}",
+                 figures=set_figures(R, s))
 
 
 @claim("B1", family=True)
@@ -194,6 +208,9 @@ def codim2_points_below_lambda_hopf(R):
             "codimension-two points of (11) on its continued fold and Hopf curves, each solved by Newton on its own "
             f"defining system, against λ_cr,H (25) = {lh:.4f}", verdict(ok),
             f"{set_label(s)}: {listed}{bt}", ATLAS,
+            paper=f"no Bautin or fold–Hopf point below λ_cr,H (25) = {lh:.4f}",
+            computed=("; ".join(f"{_KINDS[q['kind']]} at λ = {q['lam']:.4f}" for q in below) or "none below it"),
+            tolerance=f"λ < λ_cr,H − {BIFURCATION_LAMBDA_TOL:g}", figures=set_figures(R, s),
             why="" if ok else (f"below λ_cr,H the Hopf curve of (11) {does}, so the Hopf points below λ_cr,H are not "
                                "all alike: the supercritical part off the saddle branch is bounded by these points "
                                "(rows B1)")))
@@ -201,7 +218,7 @@ def codim2_points_below_lambda_hopf(R):
 
 
 # ----------------------------------------------------------------------------- B3: λ_cr,H, the largest Hopf λ
-@claim("B3", family=True)
+@claim("B3", family=True, figures=("fig07",))
 def lambda_hopf_is_the_largest_hopf_damping(R):
     """Eq. (25): "Critical damping value for existence of Hopf bifurcation λ_H,cr is obtained by equating both
     of them" — the turning point in λ of the continued Hopf curve of (11) must equal (25) within
@@ -223,5 +240,8 @@ def lambda_hopf_is_the_largest_hopf_damping(R):
             f"extended system with t_λ = 0), against (25); tolerance {BIFURCATION_LAMBDA_TOL:g}", verdict(ok),
             (f"{set_label(s)}: turning point λ = {lm:.10f} (A = {top['A']:.4f}), (25) {lh:.10f}, difference "
              f"{abs(lm - lh):.1e}" if top else f"{set_label(s)}: no turning point of a Hopf curve in the box") + fm,
-            ATLAS, why="" if ok else "the Hopf set of (11) reaches another damping than (25)"))
+            ATLAS, why="" if ok else "the Hopf set of (11) reaches another damping than (25)",
+            paper=f"λ_cr,H (25) = {lh:.10f}",
+            computed=(f"{lm:.10f} (turning point in λ of the Hopf curve of (11))" if top else "no turning point"),
+            tolerance=f"|difference| ≤ {BIFURCATION_LAMBDA_TOL:g}"))
     return out

@@ -18,10 +18,12 @@ def quoted_threshold(cid, where, name, quoted, closed, numerical, eq, figure) ->
     ok = round(closed, THRESHOLD_DIGITS) == quoted and round(numerical, THRESHOLD_DIGITS) == quoted
     return Claim(cid, where, f"{name} = {quoted}", f"closed form {eq} and an independent numerical route on the "
                  "averaged system (11) (sloshrom.studies.thresholds)", verdict(ok),
-                 f"closed form {closed:.6f}, numerical {numerical:.6f}", figure)
+                 f"closed form {closed:.6f}, numerical {numerical:.6f}", figure, paper=f"{quoted}",
+                 computed=f"{closed:.6f} (closed form {eq}); {numerical:.6f} (numerical, on (11))",
+                 tolerance=f"both round to {quoted} at {THRESHOLD_DIGITS} decimals")
 
 
-@claim("T1")
+@claim("T1", figures=("fig07", "fig08"))
 def lambda_hopf_quoted(R):
     """Figs. 7, 8 captions: λ_cr,H = 0.268 at k = 4/3, σ = 5, ε = 0.05, β = 5 — the damping above which (11)
     has no Hopf point, closed form (25) and the damping where the Hopf locus (24) of (11) empties."""
@@ -30,7 +32,7 @@ def lambda_hopf_quoted(R):
                             "(25)", R.fig8_map.figure)
 
 
-@claim("T2")
+@claim("T2", figures=("fig04", "fig08"))
 def lambda_sn_quoted(R):
     """Fig. 8 caption: λ_cr,SN = 0.577 — the damping above which (11) has no saddle-node, closed form (17)
     (the cusp of the SN contour (16)) and the damping where the SN locus of (11) empties."""
@@ -39,7 +41,7 @@ def lambda_sn_quoted(R):
                             "(17)", R.fig8_map.figure)
 
 
-@claim("T3")
+@claim("T3", figures=("fig13", "fig15c"))
 def a_smr_quoted(R):
     """Fig. 13 caption: A_cr,SMR = 0.176 at λ = 0.2, k = 4/3 — the least forcing for strongly modulated
     responses, closed form (45) and the least A at which (43) has folded singularities."""
@@ -68,19 +70,21 @@ def _full_model_threshold(R, cid, key, name, quoted, eq, kind) -> Claim:
         f"largest λ of the full model's {curve} curve of 2π-periodic orbits of (8), continued in (λ, A) on its "
         f"defining system (Floquet multipliers; no averaging) through its turning point in λ",
         verdict(ok), f"full model: {full:.4f} vs {quoted} (tolerance {tol}){also}", R.fig8_map.figure,
+        paper=f"{quoted} (last {kind} point, from (11))", computed=f"{full:.4f} (full model (8))"
+        + (f"; {second:.4f} (bisection)" if second is not None else ""), tolerance=f"|difference| ≤ {tol}",
         why=("" if ok else f"the full model still has {what} at λ = {full:.3f} > {quoted}: the averaged "
              f"system (11) misplaces the bifurcation set by O(εβ, εσ) = ({f8['eps'] * f8['beta']:.2f}, "
              f"{f8['eps'] * f8['sigma']:.2f}), which are not small at the Fig. 6/8 set"))
 
 
-@claim("T1f")
+@claim("T1f", figures=("fig08", "atlas"))
 def lambda_hopf_full_model(R):
     """Sections 3.1.1, 3.2.1: λ_cr,H = 0.268 (25) is where the Hopf bifurcations end — checked on the full
     model (8): its periodic branch must lose its last Neimark–Sacker point at that damping."""
     return _full_model_threshold(R, "T1f", "lambda_hopf", "λ_cr,H", 0.268, "(25)", "Hopf")
 
 
-@claim("T2f")
+@claim("T2f", figures=("fig04", "fig08", "atlas"))
 def lambda_sn_full_model(R):
     """Sections 3.1.1, 3.2.1: λ_cr,SN = 0.577 (17) is where the saddle-node bifurcations end — checked on the
     full model (8): its periodic branch must lose its last fold at that damping."""

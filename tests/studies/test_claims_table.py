@@ -1,0 +1,197 @@
+"""The claim table results/claims.csv and the notebooks' verdict tables (sloshrom.studies.claims.table), the verdict
+runner (sloshrom.studies.claims.notebook), and that a notebook's verdict rows are CLAIMS.md's rows."""
+import re
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from sloshrom.studies.claims import CLAIMS, Claim
+from sloshrom.studies.claims.registry import ClaimFunction
+from sloshrom.studies.claims.render import ledger
+from sloshrom.studies.claims.table import (COLUMNS, TABLE_COLUMNS, MissingClaimsTable, claims_frame, figure_key,
+                                           read_claims, verdict, verdict_rows)
+
+from test_claims import fake_data, write
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _claim(cid, figure, figures=(), **kw):
+    return Claim(cid, "Fig. 8", f"statement {cid}", "check", kw.pop("verdict", "confirmed"), f"evidence {cid}", figure,
+                 figures=figures, **kw)
+
+
+def _table(tmp_path, claims):
+    path = tmp_path / "claims.csv"
+    claims_frame(claims).to_csv(path, index=False)
+    return path
+
+
+def test_verdict_rows_are_the_claims_on_the_figure_in_ledger_order(tmp_path):
+    path = _table(tmp_path, [
+        _claim("T1", "paper_figures/regime_map_fig8_set.png", ("fig07", "fig08"), paper="0.268", computed="0.268055",
+               tolerance="3 decimals"),
+        _claim("F10", "paper_figures/fig10.png"),
+        _claim("X1", "—", ("fig14d",), verdict="not checkable"),
+        _claim("F8a", "paper_figures/regime_map_fig8_set.png", ("fig08",), verdict="refuted"),
+    ])
+    rows = verdict_rows("paper_figures/fig08", path)    # an output stem, as the notebooks pass it
+    assert list(rows.columns) == list(TABLE_COLUMNS)
+    assert list(rows["claim"]) == ["T1", "F8a"]
+    assert rows.iloc[0].tolist() == ["T1", "statement T1", "0.268", "0.268055", "3 decimals", "confirmed"]
+    # an empty paper value / computed value stands for the statement / the evidence, an empty tolerance for "—"
+    assert rows.iloc[1].tolist() == ["F8a", "statement F8a", "statement F8a", "evidence F8a", "—", "refuted"]
+    assert list(verdict_rows("regime_map_fig8_set", path)["claim"]) == ["T1", "F8a"]  # by the evidence figure
+    assert list(verdict_rows("paper_figures/fig10.png", path)["claim"]) == ["F10"]
+    assert list(verdict_rows("fig14d", path)["claim"]) == ["X1"]
+    assert verdict_rows("fig1", path).empty        # a key, not a prefix: fig1 is not fig10 nor fig14d
+    assert figure_key("paper_figures/fig15c.pdf") == figure_key("fig15c") == "fig15c"
+
+
+def test_registration_figures_follow_those_a_claim_names_itself():
+    entry = ClaimFunction("AV", lambda R: [_claim("AV-fig11a", "paper_figures/averaged_vs_full.png", ("fig11",))],
+                          family=True, figures=("fig06", "fig11"))
+    (c,) = entry(None)
+    assert c.figures == ("fig11", "fig06")
+    # every registered claim that the notebooks show: the figure keys exist as figures or stage notebooks
+    keys = {"fig02", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "fig13", "fig14d",
+            "fig15c", "atlas", "errata_comparison"}
+    assert {f for e in CLAIMS for f in e.figures} <= keys
+
+
+def test_a_missing_claim_table_is_an_error_naming_it(tmp_path):
+    missing = tmp_path / "results" / "claims.csv"
+    with pytest.raises(MissingClaimsTable, match=re.escape(str(missing)) + r".*rule `claims`"):
+        verdict_rows("fig08", missing)
+    with pytest.raises(FileNotFoundError, match="claims.csv"):
+        verdict("fig08", missing, required=True)
+    pending = verdict("paper_figures/fig08", missing)   # the figure rule's run: it says where the verdict comes from
+    assert pending.status == "pending" and str(missing) in str(pending) and "notebook_verdict" in str(pending)
+    data, meta = pending._repr_mimebundle_()
+    assert meta == {"sloshrom": {"verdict": "pending", "figure": "fig08"}}
+    # a table of another layout is refused, naming the missing columns
+    bad = tmp_path / "old.csv"
+    pd.DataFrame({"id": ["T1"], "verdict": ["confirmed"]}).to_csv(bad, index=False)
+    with pytest.raises(ValueError, match=r"lacks the columns \['figures'"):
+        read_claims(bad)
+
+
+def test_a_figure_without_rows_gets_a_statement(tmp_path):
+    path = _table(tmp_path, [_claim("F10", "paper_figures/fig10.png")])
+    v = verdict("paper_figures/fig05", path)
+    assert v.status == "none" and v.rows.empty
+    assert "CLAIMS.md has no row on `fig05`" in v.to_markdown() and "no row" in v.to_html()
+
+
+@pytest.fixture
+def ledger_files(tmp_path):
+    """CLAIMS.md and results/claims.csv as the job `claims` writes them, from the fake results of test_claims."""
+    data, prm = fake_data()
+    files = write(tmp_path, data)
+    text, frame = ledger({**prm, "input_names": list(files)}, list(files.values()))
+    (tmp_path / "CLAIMS.md").write_text(text)
+    frame.to_csv(tmp_path / "claims.csv", index=False, lineterminator="\n")
+    return tmp_path / "CLAIMS.md", tmp_path / "claims.csv"
+
+
+def _claims_md_rows(text: str) -> dict:
+    """id -> (statement, verdict, evidence, figure) of the ledger table of CLAIMS.md."""
+    rows = {}
+    for line in text.splitlines():
+        if not re.match(r"\| [A-Z][A-Za-z0-9_-]* \|", line):
+            continue
+        cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line)[1:-1]]
+        if len(cells) == 7:
+            rows[cells[0]] = (cells[2], cells[4].strip("*"), cells[5], cells[6].strip("`"))
+    return rows
+
+
+def _assert_same_rows(claims_md: Path, table: Path):
+    md = _claims_md_rows(claims_md.read_text())
+    csv = read_claims(table)
+    assert list(csv["id"]) == list(md)                              # the same claims, in the same order
+    for _, r in csv.iterrows():
+        assert (r["statement"], r["verdict"], r["evidence"], r["evidence_figure"]) == md[r["id"]], r["id"]
+    keys = {k for f in csv["figures"] for k in f.split()}
+    assert {"fig08", "fig10", "atlas", "basins", "averaged_vs_full"} <= keys
+    for key in keys:                                                # every notebook's rows, against CLAIMS.md
+        for _, row in verdict_rows(key, table).iterrows():
+            statement, v, _, _ = md[row["claim"]]
+            assert (row["the paper says"], row["verdict"]) == (statement, v), (key, row["claim"])
+
+
+def test_verdict_rows_are_the_rows_of_claims_md(ledger_files):
+    _assert_same_rows(*ledger_files)
+
+
+def test_every_cell_of_the_claim_table_is_plain_text(ledger_files):
+    _, table = ledger_files
+    df = read_claims(table)
+    assert list(df.columns) == list(COLUMNS) and len(df) > 30
+    text = table.read_text()
+    assert not re.search(r"np\.|float64|int64|nan\b", text), re.search(r".{40}(np\.|float64|int64|nan\b).{20}", text)
+    t1 = verdict_rows("fig08", table).set_index("claim").loc["T1"]
+    assert t1["paper value"] == "0.268"                              # the paper's number (Figs. 7, 8 captions)
+    assert t1["computed"].startswith("0.268055 (closed form (25))")  # fake thresholds.json: 0.268055
+    assert "3 decimals" in t1["tolerance"]
+    v = verdict("fig08", table)
+    for shown in (str(v), v.to_markdown(), v.to_html()):
+        assert "0.268055" in shown and "np.float64" not in shown
+
+
+@pytest.mark.skipif(not (ROOT / "results" / "claims.csv").is_file() or not (ROOT / "CLAIMS.md").is_file(),
+                    reason="no built CLAIMS.md and results/claims.csv in this checkout (snakemake -c2 results/claims.csv)")
+def test_the_built_claim_table_has_the_rows_of_the_built_claims_md():
+    _assert_same_rows(ROOT / "CLAIMS.md", ROOT / "results" / "claims.csv")
+
+
+# ----------------------------------------------------------------------------- the verdict runner
+def _kernel_or_skip():
+    from jupyter_client.kernelspec import KernelSpecManager
+
+    if "python3" not in KernelSpecManager().find_kernel_specs():
+        pytest.skip("no python3 Jupyter kernel (ipykernel) in this environment")
+
+
+def _notebook(path, verdict_source, tagged=True):
+    import nbformat
+
+    nb = nbformat.v4.new_notebook(metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                                           "language": "python"}})
+    params = nbformat.v4.new_code_cell('output_stem: str = "paper_figures/fig08"', metadata={"tags": ["parameters"]})
+    work = nbformat.v4.new_code_cell("x = 1 / 0  # a cell the runner must not execute again")
+    work.outputs = [nbformat.v4.new_output("stream", name="stdout", text="made by the figure rule\n")]
+    last = nbformat.v4.new_code_cell(verdict_source, metadata={"tags": ["verdict"] if tagged else []})
+    nb.cells = [nbformat.v4.new_markdown_cell("# test"), params, work, last]
+    nbformat.write(nb, path)
+    return path
+
+
+def test_add_verdict_executes_only_the_verdict_cell(tmp_path):
+    import nbformat
+
+    from sloshrom.studies.claims.notebook import VerdictError, add_verdict
+
+    _kernel_or_skip()
+    table = _table(tmp_path, [_claim("T1", "paper_figures/fig08.png", paper="0.268")])
+    src = _notebook(tmp_path / "in.ipynb", "from sloshrom.studies.claims.table import verdict\n\nverdict(output_stem)")
+    out = tmp_path / "out" / "final.ipynb"
+    add_verdict(src, table, out)
+    nb = nbformat.read(out, as_version=4)
+    assert nb.cells[2].outputs[0]["text"] == "made by the figure rule\n"        # kept, not executed again
+    (shown,) = [o for o in nb.cells[3].outputs if o["output_type"] in ("display_data", "execute_result")]
+    assert shown["metadata"]["sloshrom"] == {"verdict": "table", "figure": "fig08"}
+    assert "T1" in shown["data"]["text/html"] and "0.268" in shown["data"]["text/markdown"]
+
+    with pytest.raises(FileNotFoundError, match="nope.csv"):
+        add_verdict(src, tmp_path / "nope.csv", tmp_path / "x.ipynb")
+    with pytest.raises(VerdictError, match="no code cell tagged 'verdict'"):
+        add_verdict(_notebook(tmp_path / "untagged.ipynb", "1", tagged=False), table, tmp_path / "x.ipynb")
+    with pytest.raises(VerdictError, match="the verdict cell 3 failed: NameError"):
+        add_verdict(_notebook(tmp_path / "bad.ipynb", "verdict(output_stem)"), table, tmp_path / "x.ipynb")
+    with pytest.raises(VerdictError, match="shows no verdict table"):
+        add_verdict(_notebook(tmp_path / "silent.ipynb", "print('no table')"), table, tmp_path / "x.ipynb")
+    assert not (tmp_path / "x.ipynb").exists() and not list(tmp_path.glob(".x.ipynb.*"))
+    shutil.rmtree(tmp_path / "out")

@@ -1,0 +1,59 @@
+# Stage "notebooks": every executed notebook with its verdict (the claims of CLAIMS.md on its figure).
+#
+#   notebook_verdict   results/notebooks/executed/<notebook>.ipynb + results/claims.csv
+#                      -> results/notebooks/<notebook>.ipynb   (then render_notebook: .html)
+#
+# A figure rule (figures.smk, errata.smk, regimes.smk) executes its notebook into
+# results/notebooks/executed/ without the claim ledger, so that `snakemake -c2 paper_figures` needs
+# no regime stage. This rule executes again only the notebook's cells tagged `verdict` (with its
+# parameters cells) against the claim table, which rule `claims` writes with CLAIMS.md from the same
+# evaluation (sloshrom.studies.claims.notebook): the notebooks and CLAIMS.md cannot disagree. Every
+# other cell and output is the figure rule's, and no figure file is touched.
+# Included after every rule file that makes an executed notebook; uses FIGURES (figures.smk),
+# REG_MAPS (regimes_common.smk), module_shell (common.smk) and the rules' declared outputs.
+
+#: where the figure rules keep the executed notebooks before their verdict
+EXECUTED_NOTEBOOKS = "results/notebooks/executed"
+
+#: (rule, final notebook name, wildcards) of every rule that executes a notebook
+_NOTEBOOK_PRODUCERS = [
+    *((fig, nb, {}) for fig, nb in FIGURES.items()),
+    ("errata_comparison", "errata_comparison", {}),
+    *(("regime_map_figure", f"regime_map_{m}", {"map": m}) for m in REG_MAPS),
+    ("regime_basins_figure", "basins", {}),
+    ("regime_averaged_vs_full_figure", "averaged_vs_full", {}),
+]
+
+#: the notebooks that get their verdict: those whose rule writes the executed copy to
+#: EXECUTED_NOTEBOOKS (a rule still writing results/notebooks/<name>.ipynb itself keeps it as made)
+VERDICT_NOTEBOOKS = [
+    nb
+    for rule_name, nb, wc in _NOTEBOOK_PRODUCERS
+    if getattr(rules, rule_name).output.notebook.format(**wc)
+    == f"{EXECUTED_NOTEBOOKS}/{nb}.ipynb"
+]
+
+#: the library files the verdict runner imports (rule inputs: a change reruns the verdicts)
+NOTEBOOK_VERDICT_SOURCES = dependencies.module_sources(
+    ROOT, ["sloshrom.studies.claims.notebook", "sloshrom.studies.claims.table"]
+)
+
+
+rule notebook_verdict:
+    input:
+        notebook=f"{EXECUTED_NOTEBOOKS}/{{notebook}}.ipynb",
+        claims="results/claims.csv",
+        library=NOTEBOOK_VERDICT_SOURCES,
+    output:
+        "results/notebooks/{notebook}.ipynb",
+    log:
+        "results/logs/verdict_{notebook}.log",
+    wildcard_constraints:
+        notebook="|".join(VERDICT_NOTEBOOKS),
+    conda:
+        "../envs/sloshrom.yaml"
+    shell:
+        module_shell(
+            "sloshrom.studies.claims.notebook",
+            "--notebook {input.notebook:q} --claims {input.claims:q} --output {output:q}",
+        )
