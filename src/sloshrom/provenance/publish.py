@@ -1,0 +1,454 @@
+"""The published results (``docs/``): a committed, browsable copy of the canonical build, and its check.
+
+A reader should see the figures and verdicts without building anything, and a stale copy must not
+land. So ``docs/`` is a copy of build outputs only, made by one command and checked against a fresh
+build byte for byte:
+
+* the build (``snakemake -c2``, rule ``gallery`` of ``workflow/rules/publish.smk``) renders the
+  gallery page into ``results/publish/README.md`` and lists what ``docs/`` holds in
+  ``results/publish/index.json`` (:func:`write_gallery`);
+* ``snakemake -c2 publish`` (the only rule writing outside ``paper_figures/`` and ``results/``, not part
+  of the default target) copies those files into ``docs/`` and removes any other file there
+  (:func:`publish`);
+* ``python -m sloshrom.provenance.publish --check`` (:func:`check_published`) compares every file of
+  ``docs/`` with what the build in the checkout made, and reports each stale, missing or extra file.
+
+``docs/`` holds:
+
+===========================  ====================================  ==================================
+``docs/``                    made from (the build)                 compared by
+===========================  ====================================  ==================================
+``README.md``                ``results/publish/README.md``         sha256 of the bytes
+``figures/<figure>.png``     ``paper_figures/<figure>.png``        sha256 of the bytes
+``notebooks/<nb>.html``      ``results/notebooks/<nb>.html``       sha256 of the bytes
+``notebooks/<nb>.ipynb``     ``results/notebooks/<nb>.ipynb``      sha256 of :func:`normalize_notebook`
+``CLAIMS.md``, ``ERRATA.md`` ``CLAIMS.md``, ``ERRATA.md``          sha256 of the bytes
+``MANIFEST.json``            ``paper_figures/MANIFEST.json``       :func:`manifest_record` (all but the
+                                                                   build environment and git state)
+===========================  ====================================  ==================================
+
+What the check does not cover, by design: an executed notebook's timings and kernel version (papermill
+stamps them; :func:`normalize_notebook` removes them, and the HTML renderings carry none), and the
+manifest's record of the machine, packages and git commit that built it (``MANIFEST.json`` in ``docs/``
+is published as the publisher's build wrote it; it describes that build, whose commit is necessarily
+the one before the commit that holds ``docs/``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import re
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+__all__ = ["GALLERY", "INDEX", "DOCS", "render_caption",
+           "caption_title", "gallery_markdown", "published_index", "write_gallery", "normalize_notebook",
+           "manifest_record", "published_bytes", "publish", "check_published", "markdown_html", "main"]
+
+#: the gallery page the build renders (copied to docs/README.md)
+GALLERY = "results/publish/README.md"
+#: what docs/ holds, as the build lists it: docs path -> build path and how it is compared
+INDEX = "results/publish/index.json"
+#: the published copy, relative to the checkout
+DOCS = "docs"
+#: the config sources of a canonical build (MANIFEST.json `config_files`): config.yaml alone, no overlay
+CANONICAL_CONFIG_FILES = ["config.yaml"]
+#: MANIFEST.json keys that describe the build's machine and git state, not its outputs (not compared)
+MANIFEST_BUILD_KEYS = ("environment",)
+MANIFEST_SOFTWARE_BUILD_KEYS = ("commit", "dirty")
+#: papermill's and Jupyter's execution stamps of an executed notebook (not reproducible, not compared)
+NOTEBOOK_STAMPS = ("start_time", "end_time", "duration")
+
+REFRESH = "snakemake -c2 publish"
+
+
+# ------------------------------------------------------------------ the verdicts: the claim table
+
+def _md_cell(text) -> str:
+    """``text`` as one cell of a Markdown table: its unescaped ``|`` escaped (a caption's ``\\|`` stays)."""
+    return re.sub(r"(?<!\\)\|", r"\\|", str(text)).replace("\n", " ")
+
+
+def _verdict_counts(verdicts) -> str:
+    """``3 confirmed, 1 refuted``: how many of each verdict, in the ledger's order of verdicts."""
+    from ..studies.claims import VERDICTS
+
+    counts: dict[str, int] = {}
+    for v in verdicts:
+        counts[v] = counts.get(v, 0) + 1
+    order = [*VERDICTS, *sorted(set(counts) - set(VERDICTS))]
+    return ", ".join(f"{counts[v]} {v}" for v in order if v in counts)
+
+
+# ------------------------------------------------------------------ captions (the report's, workflow/report/*.rst)
+
+def render_caption(rst: str, config: dict, wildcards: dict | None = None) -> str:
+    """A report caption (``workflow/report/<figure>.rst``) with its Jinja fields filled in as
+    ``snakemake --report`` fills them (``snakemake.config``, ``snakemake.wildcards``); an unknown field
+    is an error, never an empty string. The captions use only the reStructuredText that reads as
+    Markdown (``**bold**``, ``*italic*``, ````code````), so the result serves the gallery as it is."""
+    import jinja2
+
+    env = jinja2.Environment(trim_blocks=True, lstrip_blocks=True, undefined=jinja2.StrictUndefined)
+    snakemake = SimpleNamespace(config=config, wildcards=SimpleNamespace(**(wildcards or {})))
+    return env.from_string(rst).render(snakemake=snakemake).strip()
+
+
+def caption_title(caption: str, default: str) -> str:
+    """The caption's opening bold phrase (``**Fig. 2 — modal masses ...**``) without its final stop, else
+    ``default``."""
+    m = re.match(r"\s*\*\*(.+?)\*\*", caption, re.S)
+    return " ".join(m.group(1).split()).rstrip(".") if m else default
+
+
+# ------------------------------------------------------------------ the gallery and the index of docs/
+
+def _docs_figure(f: dict) -> str:
+    return f"figures/{Path(f['png']).name}"
+
+
+def gallery_markdown(spec: dict, claims: "pandas.DataFrame", captions: dict[str, str]) -> str:
+    """The gallery page of docs/ (GitHub-flavoured Markdown): for each figure of ``spec["figures"]``
+    (dicts with ``name``, ``png``, ``notebook``, ``category``) its image, its caption (``captions[name]``,
+    from :func:`render_caption`), the rows of the claim table ``claims`` (results/claims.csv,
+    :func:`sloshrom.studies.claims.read_claims`) on it - the table its notebook's verdict cell shows,
+    from the evaluation that wrote CLAIMS.md - and links to its executed notebook and to CLAIMS.md.
+    Links are relative to docs/. A claim on a figure the gallery does not show is an error."""
+    from ..studies.claims.table import TABLE_COLUMNS
+
+    keys = claims["figures"].str.split()
+    names = [f["name"] for f in spec["figures"]]
+    unknown = sorted({k for ks in keys for k in ks} - set(names))
+    if unknown:
+        raise ValueError(f"the claim table names figure(s) {unknown} that the gallery does not show")
+    rows = {n: claims[keys.apply(lambda ks, n=n: n in ks)] for n in names}
+    titles = {n: caption_title(captions[n], n) for n in names}
+    total = _verdict_counts(claims["verdict"])
+
+    out = [
+        "# Published results",
+        "",
+        "The figures, verdicts and executed notebooks of this replication of M. Farid and O. V. Gendelman, "
+        "*Response Regimes in Equivalent Mechanical Model of Moderately Nonlinear Liquid Sloshing*, "
+        "as the canonical build (`snakemake -c2` with `config.yaml`) makes them. Generated by "
+        f"`{REFRESH}` (`sloshrom.provenance.publish`); do not edit: CI rebuilds from scratch and fails "
+        "when a file here differs from what the build makes (`python -m sloshrom.provenance.publish --check`).",
+        "",
+        f"* [`CLAIMS.md`](CLAIMS.md) — every claim of the paper tested on the full model ({len(claims)} claims: "
+        f"{total}), how it is checked, the evidence, and why the refuted ones fail;",
+        "* [`ERRATA.md`](ERRATA.md) — every printed equation against its derivation;",
+        "* [`MANIFEST.json`](MANIFEST.json) — the sha256, notebook and config sections of every output of "
+        "that build, and the software that made it;",
+        "* `notebooks/` — each figure's executed notebook, ending with its verdict table: `.ipynb` (GitHub "
+        "shows it with its outputs) and `.html` (open it in a browser).",
+        "",
+        "Each figure's plotted data is `paper_figures/<figure>.csv` of a build (not copied here).",
+        "",
+        "| figure | verdicts of the claims on it |",
+        "|---|---|",
+    ]
+    for n in names:
+        out.append(f"| [{_md_cell(titles[n])}](#{n}) | {_verdict_counts(rows[n]['verdict']) or '—'} |")
+    out.append("")
+    for cat in dict.fromkeys(f["category"] for f in spec["figures"]):
+        out += [f"## {cat}", ""]
+        for f in (f for f in spec["figures"] if f["category"] == cat):
+            n, nb, img = f["name"], f["notebook"], _docs_figure(f)
+            out += [f'<a id="{n}"></a>', "", f"### {titles[n]}", "", f"![{titles[n]}]({img})", "", captions[n], ""]
+            mine = rows[n]
+            if len(mine):
+                out += [f"**Verdicts** ({_verdict_counts(mine['verdict'])}): the claims of CLAIMS.md on this "
+                        "figure, as its notebook's verdict table shows them.", "",
+                        "| " + " | ".join(TABLE_COLUMNS) + " |", "|" + "---|" * len(TABLE_COLUMNS)]
+                for _, r in mine.iterrows():
+                    cells = [r["id"], r["statement"], r["paper"], r["computed"], r["tolerance"], f"**{r['verdict']}**"]
+                    out.append("| " + " | ".join(_md_cell(c) for c in cells) + " |")
+                out.append("")
+            else:
+                out += ["**Verdicts:** no claim of CLAIMS.md is on this figure.", ""]
+            out += [f"Notebook: [`{nb}.ipynb`](notebooks/{nb}.ipynb) ([HTML](notebooks/{nb}.html)) · "
+                    f"claims: [CLAIMS.md](CLAIMS.md) · figure: [`{Path(f['png']).name}`]({img})", ""]
+    return "\n".join(out).rstrip() + "\n"
+
+
+def published_index(spec: dict) -> list[dict]:
+    """What docs/ holds: ``{"docs": path in docs/, "build": path in the build, "compare": "bytes" |
+    "notebook" | "manifest"}`` for the gallery, every figure and its executed notebook (``.ipynb`` and
+    ``.html``), the two ledgers and the manifest, sorted by docs path."""
+    entries = [{"docs": "README.md", "build": GALLERY, "compare": "bytes"},
+               {"docs": "CLAIMS.md", "build": spec["claims"], "compare": "bytes"},
+               {"docs": "ERRATA.md", "build": spec["errata"], "compare": "bytes"},
+               {"docs": "MANIFEST.json", "build": spec["manifest"], "compare": "manifest"}]
+    for f in spec["figures"]:
+        entries.append({"docs": _docs_figure(f), "build": f["png"], "compare": "bytes"})
+        for ext, how in (("html", "bytes"), ("ipynb", "notebook")):
+            entries.append({"docs": f"notebooks/{f['notebook']}.{ext}",
+                            "build": f"results/notebooks/{f['notebook']}.{ext}", "compare": how})
+    seen: dict[str, str] = {}
+    unique = []
+    for e in entries:
+        if e["docs"] in seen:
+            if seen[e["docs"]] != e["build"]:
+                raise ValueError(f"docs/{e['docs']} would come from both {seen[e['docs']]} and {e['build']}")
+            continue
+        seen[e["docs"]] = e["build"]
+        unique.append(e)
+    return sorted(unique, key=lambda e: e["docs"])
+
+
+def write_gallery(spec: dict, root, gallery=GALLERY, index=INDEX) -> None:
+    """Render the gallery (:func:`gallery_markdown`, captions from ``spec["figures"][i]["caption"]`` with
+    ``spec["config"]``) into ``root/gallery`` and the index of docs/ (:func:`published_index`) into
+    ``root/index``, each through a temporary file (never half written)."""
+    import jinja2
+
+    root = Path(root)
+    captions = {}
+    for f in spec["figures"]:
+        try:
+            captions[f["name"]] = render_caption((root / f["caption"]).read_text(encoding="utf-8"), spec["config"],
+                                                 f.get("wildcards"))
+        except jinja2.TemplateError as exc:
+            raise ValueError(f"caption {f['caption']} of figure {f['name']} does not render: {exc}") from None
+    from ..studies.claims.table import read_claims
+
+    text = gallery_markdown(spec, read_claims(root / spec["claims_table"]), captions)
+    idx = json.dumps(published_index(spec), indent=1, sort_keys=True) + "\n"
+    for rel, content in ((gallery, text), (index, idx)):
+        path = root / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(content, encoding="utf-8")
+        tmp.replace(path)
+
+
+# ------------------------------------------------------------------ what a docs/ file must hold
+
+def normalize_notebook(data: bytes) -> bytes:
+    """An executed notebook without its execution stamps: papermill's start/end times and durations
+    (notebook and cells), Jupyter's per-cell ``execution`` timestamps and the kernel's Python version
+    (``language_info.version``). Cells, sources, outputs and parameters are kept; the JSON is
+    re-serialized with sorted keys, so equal content gives equal bytes."""
+    nb = json.loads(data)
+    md = nb.get("metadata", {})
+    for k in NOTEBOOK_STAMPS:
+        md.get("papermill", {}).pop(k, None)
+    md.get("language_info", {}).pop("version", None)
+    for cell in nb.get("cells", []):
+        cm = cell.get("metadata", {})
+        cm.pop("execution", None)
+        for k in NOTEBOOK_STAMPS:
+            cm.get("papermill", {}).pop(k, None)
+    return (json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n").encode("utf-8")
+
+
+def manifest_record(data: bytes) -> dict:
+    """What of MANIFEST.json the check compares: everything except the build's machine and packages
+    (``environment``) and its git ``commit`` / ``dirty`` flag — i.e. every output's sha256, size,
+    notebook and config-section hashes, the config files and the software's name and version."""
+    m = json.loads(data)
+    for k in MANIFEST_BUILD_KEYS:
+        m.pop(k, None)
+    for k in MANIFEST_SOFTWARE_BUILD_KEYS:
+        m.get("software", {}).pop(k, None)
+    return m
+
+
+def published_bytes(root, entry: dict) -> bytes:
+    """The bytes docs/``entry["docs"]`` must hold, made from the build's ``root/entry["build"]``."""
+    data = (Path(root) / entry["build"]).read_bytes()
+    return normalize_notebook(data) if entry["compare"] == "notebook" else data
+
+
+def _sha(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _load_index(root: Path) -> list[dict]:
+    path = root / INDEX
+    if not path.is_file():
+        raise FileNotFoundError(f"{INDEX} is not in {root}: build first (`snakemake -c2`; rule gallery writes it)")
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def _docs_files(docs: Path) -> set[str]:
+    return {p.relative_to(docs).as_posix() for p in docs.rglob("*") if p.is_file()} if docs.is_dir() else set()
+
+
+# ------------------------------------------------------------------ publish and check
+
+def _config_sources(config_files) -> list[str]:
+    """The config sources a manifest records (``config_files``: paths, or the records of
+    :func:`sloshrom.provenance.manifest.config_record`), as ``path`` for the Snakefile's configfile and
+    ``role path`` for the others (``--configfile x.yaml``, ``--config``; a replaced one is marked)."""
+    out = []
+    for e in config_files or []:
+        if isinstance(e, str):
+            out.append(e)
+        elif e.get("role") == "configfile" and not e.get("replaced"):
+            out.append(e.get("path"))
+        else:
+            out.append(" ".join(str(x) for x in (e.get("role"), e.get("path"), "(replaced)" if e.get("replaced")
+                                                 else None) if x is not None))
+    return out
+
+
+def publish(root, docs=None) -> list[str]:
+    """Copy the build of ``root`` into ``docs`` (default ``root/docs``) as its index lists it, and remove
+    every other file of ``docs``; returns the docs paths written. Refuses a build made with any config
+    files but ``config.yaml`` alone (MANIFEST.json ``config_files``): docs/ shows the canonical results,
+    never an exploration."""
+    root = Path(root)
+    docs = Path(docs) if docs is not None else root / DOCS
+    index = _load_index(root)
+    manifest = next(e for e in index if e["compare"] == "manifest")
+    sources = _config_sources(json.loads((root / manifest["build"]).read_text()).get("config_files"))
+    if sources != CANONICAL_CONFIG_FILES:
+        raise ValueError(f"the build in {root} was made from the config sources {sources}; {DOCS}/ publishes "
+                         f"the canonical build only ({CANONICAL_CONFIG_FILES}): rebuild with `snakemake -c2`")
+    missing = [e["build"] for e in index if not (root / e["build"]).is_file()]
+    if missing:
+        raise FileNotFoundError(f"the build lacks {missing}: run `snakemake -c2` first")
+    content = {e["docs"]: published_bytes(root, e) for e in index}  # everything read before docs/ changes
+    for rel in sorted(_docs_files(docs) - set(content)):
+        (docs / rel).unlink()
+    for rel, data in content.items():
+        path = docs / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.is_file() or path.read_bytes() != data:
+            tmp = path.with_name(path.name + ".tmp")
+            tmp.write_bytes(data)
+            tmp.replace(path)
+    for d in sorted((p for p in docs.rglob("*") if p.is_dir()), reverse=True):
+        if not any(d.iterdir()):
+            d.rmdir()
+    return sorted(content)
+
+
+def _manifest_difference(published: dict, built: dict) -> str:
+    """Which records of two manifest_record()s differ, named (files first)."""
+    parts = []
+    pf, bf = published.get("files", {}), built.get("files", {})
+    for path in sorted(set(pf) | set(bf)):
+        if path not in pf:
+            parts.append(f"{path}: not recorded in docs/")
+        elif path not in bf:
+            parts.append(f"{path}: not made by the build")
+        elif pf[path] != bf[path]:
+            keys = sorted(k for k in set(pf[path]) | set(bf[path]) if pf[path].get(k) != bf[path].get(k))
+            parts.append(f"{path}: {', '.join(keys)}")
+    for key in sorted((set(published) | set(built)) - {"files"}):
+        if published.get(key) != built.get(key):
+            parts.append(f"{key}: {published.get(key)!r} vs the build's {built.get(key)!r}")
+    return "; ".join(parts)
+
+
+def check_published(root, docs=None) -> list[str]:
+    """Every way ``docs`` (default ``root/docs``) differs from what the build in ``root`` publishes, one
+    line each (empty: up to date): a *stale* file (its sha256, as :data:`published_index` compares it,
+    differs from the build's; MANIFEST.json names the records that differ), a *missing* one, an *extra*
+    one (in docs/ but not published by the build), or a build output the index lists but the build
+    lacks. Each line says how to refresh."""
+    root = Path(root)
+    docs = Path(docs) if docs is not None else root / DOCS
+    try:
+        index = _load_index(root)
+    except FileNotFoundError as exc:
+        return [str(exc)]
+    problems = []
+    for e in index:
+        src, dst = root / e["build"], docs / e["docs"]
+        if not src.is_file():
+            problems.append(f"build incomplete: {e['build']} (published as docs/{e['docs']}) is not in {root}; "
+                            "run `snakemake -c2`")
+            continue
+        if not dst.is_file():
+            problems.append(f"missing docs/{e['docs']}: the build makes it from {e['build']}; refresh: `{REFRESH}`")
+            continue
+        want, have = published_bytes(root, e), dst.read_bytes()
+        if e["compare"] == "manifest":
+            try:
+                diff = _manifest_difference(manifest_record(have), manifest_record(want))
+            except json.JSONDecodeError as exc:
+                diff = f"docs/{e['docs']} is not JSON ({exc})"
+            if diff:
+                problems.append(f"stale docs/{e['docs']}: differs from {e['build']} in {diff}; refresh: `{REFRESH}`")
+        elif want != have:
+            how = " after removing execution stamps" if e["compare"] == "notebook" else ""
+            problems.append(f"stale docs/{e['docs']}: sha256 {_sha(have)[:12]}… but {e['build']}{how} is "
+                            f"{_sha(want)[:12]}… ({len(have)} vs {len(want)} bytes); refresh: `{REFRESH}`")
+    for rel in sorted(_docs_files(docs) - {e["docs"] for e in index}):
+        problems.append(f"extra docs/{rel}: the build publishes no such file; refresh (`{REFRESH}`) removes it")
+    return problems
+
+
+# ------------------------------------------------------------------ the report's readable ledgers
+
+def markdown_html(markdown: str, title: str) -> str:
+    """A Markdown ledger (CLAIMS.md, ERRATA.md) as a standalone HTML page (tables included), for
+    ``snakemake --report``, which shows HTML but not Markdown."""
+    import mistune
+
+    body = mistune.create_markdown(plugins=["table"], escape=False)(markdown)
+    css = ("body{font-family:sans-serif;max-width:80em;margin:1em auto;line-height:1.4}"
+           "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #bbb;padding:2px 5px;"
+           "vertical-align:top}code{background:#f3f3f3}")
+    return (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>{title}</title>'
+            f"<style>{css}</style></head><body>\n{body}</body></html>\n")
+
+
+# ------------------------------------------------------------------ command line
+
+def main(argv=None) -> int:
+    """``python -m sloshrom.provenance.publish [--check] [--root DIR] [--docs DIR]``: publish the build of
+    the checkout into docs/ (what rule ``publish`` runs), or with ``--check`` report how docs/ differs
+    from it (exit 1 if it does). The rules also call ``--gallery SPEC`` (write the gallery and index) and
+    ``--html IN OUT`` (a ledger as HTML)."""
+    ap = argparse.ArgumentParser(prog="python -m sloshrom.provenance.publish",
+                                 description="Publish the canonical build into docs/, or check that docs/ is "
+                                             "what the build makes.",
+                                 epilog=f"refresh: `{REFRESH}`; check: `python -m sloshrom.provenance.publish --check`")
+    ap.add_argument("--root", default=".", help="the checkout holding the build (default: .)")
+    ap.add_argument("--docs", default=None, help=f"the published copy (default: ROOT/{DOCS})")
+    mode = ap.add_mutually_exclusive_group()
+    mode.add_argument("--check", action="store_true", help="compare docs/ with the build; exit 1 if it differs")
+    mode.add_argument("--gallery", metavar="SPEC", help="JSON spec from workflow/rules/publish.smk: write "
+                                                        f"{GALLERY} and {INDEX}")
+    mode.add_argument("--html", nargs=2, action="append", metavar=("IN", "OUT"),
+                      help="write Markdown file IN as HTML page OUT (repeatable)")
+    args = ap.parse_args(argv)
+    root = Path(args.root)
+    if args.gallery:
+        write_gallery(json.loads(args.gallery), root)
+        print(f"wrote {GALLERY} and {INDEX}")
+        return 0
+    if args.html:
+        for src, dst in args.html:
+            Path(dst).parent.mkdir(parents=True, exist_ok=True)
+            Path(dst).write_text(markdown_html(Path(src).read_text(encoding="utf-8"), Path(src).name),
+                                 encoding="utf-8")
+        return 0
+    if args.check:
+        problems = check_published(root, args.docs)
+        for p in problems:
+            print(p)
+        docs = Path(args.docs) if args.docs else root / DOCS
+        print(f"{docs}: {len(problems)} problem(s)" if problems else f"{docs}: up to date with the build")
+        return 1 if problems else 0
+    try:
+        written = publish(root, args.docs)
+    except (FileNotFoundError, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    docs = Path(args.docs) if args.docs else root / DOCS
+    size = sum((docs / rel).stat().st_size for rel in written)
+    print(f"published {len(written)} files into {docs} ({size / 1e6:.1f} MB); check: "
+          "python -m sloshrom.provenance.publish --check")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
