@@ -52,3 +52,45 @@ def test_git_state_of_this_checkout():
     s = git_state(Path(__file__).parents[2])
     if s["commit"] is not None:
         assert len(s["commit"]) == 40 and isinstance(s["dirty"], bool)
+
+
+def test_config_record_follows_snakemakes_merge_order(tmp_path):
+    """config.yaml (the Snakefile's configfile) first, then each --configfile in order, then --config:
+    an overlay adds to config.yaml, it does not replace it."""
+    from sloshrom.provenance.manifest import config_record
+
+    (tmp_path / "config.yaml").write_text("a: {x: 1}\nb: {y: 2}\n")
+    (tmp_path / "tests").mkdir()
+    (tmp_path / "tests" / "quick.yaml").write_text("b: {y: 3}\n")
+    outside = tmp_path.parent / f"{tmp_path.name}-explore.yaml"
+    outside.write_text("c: {z: 4}\n")
+    try:
+        rec = config_record(["config.yaml"], [str(tmp_path / "tests" / "quick.yaml"), str(outside)],
+                            {"d": 5}, False, tmp_path)
+    finally:
+        outside.unlink()
+    assert [(r["path"], r["role"], r["sections"]) for r in rec] == [
+        ("config.yaml", "configfile", ["a", "b"]),
+        ("tests/quick.yaml", "--configfile", ["b"]),  # inside the checkout: relative, so it moves with it
+        (str(outside), "--configfile", ["c"]),  # outside: absolute
+        (None, "--config", ["d"])]
+    assert rec[0]["sha256"] == sha256_file(tmp_path / "config.yaml") and "content" not in rec[0]
+    assert rec[1]["content"] == "b: {y: 3}\n" and rec[2]["content"] == "c: {z: 4}\n"
+    assert rec[3]["content"] == "d: 5\n"
+    assert not any(r["replaced"] for r in rec)
+    replaced = config_record(["config.yaml"], [str(tmp_path / "tests" / "quick.yaml")], {}, True, tmp_path)
+    assert [r["replaced"] for r in replaced] == [True, False]
+
+
+def test_old_or_broken_manifest_is_refused_with_the_remedy(tmp_path):
+    from sloshrom.provenance.manifest import ManifestError
+
+    f = tmp_path / "M.json"
+    f.write_text('{"format": 1, "files": {}}')
+    with pytest.raises(ManifestError, match=r"format = 1 .* need 2; rebuild it: snakemake"):
+        load_manifest(f)
+    f.write_text('{"format": 2, "fi')
+    with pytest.raises(ManifestError, match="not a readable manifest"):
+        load_manifest(f)
+    with pytest.raises(ManifestError, match="no manifest at"):
+        load_manifest(tmp_path / "none.json")

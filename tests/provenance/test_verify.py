@@ -1,13 +1,20 @@
-"""The verify command on a miniature workflow: identical, numerically equal, differs, config changes."""
+"""The verify command on a miniature workflow: identical, numerically equal, differs, config changes,
+missing and stray outputs, overlay configs, a streamed rebuild, interruption; never a traceback, never a
+temporary directory left behind."""
 import io
+import os
+import shutil
+import signal
 import subprocess
 import sys
+import tempfile
 import textwrap
+import time
 
 import pytest
 
-from sloshrom.provenance.manifest import build_manifest, write_manifest
-from sloshrom.provenance.verify import compare_csv, config_changes, verify
+from sloshrom.provenance.manifest import build_manifest, config_record, write_manifest
+from sloshrom.provenance.verify import compare_csv, config_changes, main, verify
 
 SNAKEFILE = textwrap.dedent('''
     configfile: "config.yaml"
@@ -41,7 +48,7 @@ def built(tmp_path):
     config = {"secA": {"v": 1.5}, "secB": {"w": 2.0}}
     m = build_manifest([{"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
                         {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]}], config, repo)
-    m["config_files"] = ["config.yaml"]
+    m["config_files"] = config_record(["config.yaml"], [], {}, False, repo)
     write_manifest(m, repo / "out" / "MANIFEST.json")
     # verify rebuilds "out/MANIFEST.json"; in the miniature workflow give it a rule that copies the original
     with open(repo / "Snakefile", "a") as f:
@@ -59,10 +66,27 @@ def built(tmp_path):
     return repo, m
 
 
+@pytest.fixture(autouse=True)
+def own_tmpdir(tmp_path, monkeypatch):
+    """verify's temporary directories go to a folder of this test, checked empty after it."""
+    d = tmp_path / "tmpdir"
+    d.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(d))
+    yield d
+    assert list(d.iterdir()) == [], "verify left its temporary directory behind"
+
+
 def run(repo, **kw):
     buf = io.StringIO()
     rc = verify(repo, "out/MANIFEST.json", out=buf, cores=1, **kw)
     return rc, buf.getvalue()
+
+
+def reference(repo, tmp_path):
+    """An exact copy of the build, standing for a rebuild (``--rebuilt``)."""
+    copy = tmp_path / "rebuilt"
+    shutil.copytree(repo, copy, symlinks=True)
+    return copy
 
 
 @pytest.mark.slow
@@ -95,7 +119,7 @@ def test_config_change_reports_exactly_the_figures_it_touches(built):
     assert config_changes(m, {"secA": {"v": 1.5}, "secB": {"w": 3.0}}) == {"secB": ["out/b.csv"]}
     rc, text = run(repo)
     assert rc == 1
-    assert "config section 'secB' changed since the build; it touches: out/b.csv" in text
+    assert "config section 'secB' changed since the build (set in config.yaml); it touches: out/b.csv" in text
     assert "config section 'secA'" not in text
     assert "identical          out/a.csv" in text and "differs            out/b.csv" in text
 
@@ -147,3 +171,162 @@ def test_exported_tree_without_git_copies_sources_but_not_outputs(tmp_path):
     copy_sources(repo, dest, exclude=["paper_figures/f.csv", "ERRATA.md"])
     assert (dest / "Snakefile").exists() and (dest / "paper_figures" / "README.md").exists()
     assert not (dest / "paper_figures" / "f.csv").exists() and not (dest / "ERRATA.md").exists()
+
+
+def slow_rule_b(repo, seconds):
+    """Rule b prints a marker, then works ``seconds`` more before writing its output."""
+    snakefile = repo / "Snakefile"
+    text = snakefile.read_text()
+    assert text.count('f.write("name,z') == 1
+    snakefile.write_text(text.replace('f.write("name,z', 'print("marker: rule b is running", flush=True); '
+                                      f'__import__("time").sleep({seconds}); f.write("name,z'))
+
+
+@pytest.mark.slow
+def test_changed_config_alone_fails_verification(built, tmp_path):
+    """Outputs identical to the rebuild, but config.yaml changed since the build: not verified."""
+    repo, _ = built
+    rebuilt = reference(repo, tmp_path)
+    (repo / "config.yaml").write_text("secA:\n  v: 1.5\nsecB:\n  w: 3.0\n")
+    rc, text = run(repo, rebuilt=rebuilt)
+    assert rc == 1, text
+    assert "config section 'secB' changed since the build (set in config.yaml); it touches: out/b.csv" in text
+    assert "config source config.yaml (configfile; sets secA, secB) (changed since the build)" in text
+    assert text.splitlines()[-1] == "verify: FAILED (config section(s) secB changed since the build)"
+
+
+@pytest.mark.slow
+def test_missing_output_is_reported_without_a_traceback(built):
+    repo, _ = built
+    (repo / "out" / "a.csv").unlink()  # what an interrupted rerun leaves
+    rc, text = run(repo)
+    assert rc == 1, text
+    assert "missing on disk      out/a.csv\n" in text
+    assert "missing            out/a.csv  (not on disk; the rebuild made it)" in text
+    assert "identical          out/b.csv" in text
+    assert "verify: FAILED (1 missing on disk" in text
+    assert "to do: missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run was killed), " \
+        "then snakemake -c2 --rerun-incomplete\n" in text
+
+
+@pytest.mark.slow
+def test_stray_output_is_reported(built, tmp_path):
+    repo, _ = built
+    (repo / "out" / "old.csv").write_text("x\n1\n")  # e.g. the output of a renamed rule
+    rc, text = run(repo, rebuilt=reference(repo, tmp_path))
+    assert rc == 1, text
+    strays = [line for line in text.splitlines() if line.startswith("stray ")]
+    assert strays == ["stray                out/old.csv  (not in the manifest, not tracked, made by no rule "
+                      "of the workflow)"]
+    assert text.splitlines()[-2:] == [
+        "to do: stray files: remove them (no rule of the workflow makes them, so nothing rebuilds them)",
+        "verify: FAILED (1 stray file(s) under out/, paper_figures/, results/)"]
+
+
+@pytest.mark.slow
+def test_clean_verification_reports_no_strays_and_ok(built, tmp_path):
+    repo, _ = built
+    rc, text = run(repo, rebuilt=reference(repo, tmp_path))
+    assert rc == 0, text
+    assert "stray files: none" in text and text.splitlines()[-1].startswith("verify: OK (all 2 outputs")
+
+
+@pytest.mark.slow
+def test_overlay_outside_the_checkout_is_merged_as_snakemake_merges_it(built, tmp_path):
+    """A build with --configfile OVERLAY (untracked, then deleted): the manifest records the merge
+    config.yaml <- overlay, and verify repeats it from the recorded content; a tampered output is found."""
+    repo, _ = built
+    overlay = tmp_path / "explore.yaml"
+    overlay.write_text("secB:\n  w: 7.0\n")
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-c1", "--forcerun", "b", "--configfile", str(overlay),
+                           "--", "out/a.csv", "out/b.csv"], cwd=repo, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    records = config_record(["config.yaml"], [str(overlay)], {}, False, repo)
+    assert [(r["path"], r["role"], r["sections"]) for r in records] == [
+        ("config.yaml", "configfile", ["secA", "secB"]), (str(overlay), "--configfile", ["secB"])]
+    m = build_manifest([{"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
+                        {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]}],
+                       {"secA": {"v": 1.5}, "secB": {"w": 7.0}}, repo)
+    m["config_files"] = records
+    write_manifest(m, repo / "out" / "MANIFEST.json")
+    overlay.unlink()
+    rc, text = run(repo)
+    assert rc == 0, text
+    assert "config: unchanged since the build" in text
+    assert f"config source {overlay} (--configfile; sets secB) (not on disk: its content recorded" in text
+    assert "identical          out/b.csv" in text
+    f = repo / "out" / "b.csv"
+    f.write_text(f.read_text().replace("7.0", "7.5"))
+    rc, text = run(repo)
+    assert rc == 1
+    assert "changed since build  out/b.csv" in text and "differs            out/b.csv" in text
+    assert "config: unchanged since the build" in text
+
+
+class Timed(io.StringIO):
+    """An output stream that records when each piece of text arrived."""
+
+    def __init__(self):
+        super().__init__()
+        self.times = []
+
+    def write(self, s):
+        self.times.append((time.monotonic(), s))
+        return super().write(s)
+
+
+@pytest.mark.slow
+def test_rebuild_is_streamed_while_it_runs(built):
+    """Snakemake's output reaches the console during the rebuild, not after it."""
+    repo, _ = built
+    slow_rule_b(repo, 2)
+    out = Timed()
+    rc = verify(repo, "out/MANIFEST.json", out=out, cores=1)
+    end = time.monotonic()
+    assert rc == 0, out.getvalue()
+    marker = [t for t, s in out.times if "marker: rule b is running" in s]
+    assert marker and end - marker[0] > 1.5, out.getvalue()
+    assert any(s.startswith("  | ") and "Finished" in s for _, s in out.times)
+
+
+@pytest.mark.slow
+def test_interrupted_verify_removes_its_temporary_directory(built, tmp_path):
+    """Ctrl-C during the rebuild: exit status 130, a one-line message, no traceback, nothing left."""
+    repo, _ = built
+    slow_rule_b(repo, 8)
+    tmpdir = tmp_path / "cli-tmp"
+    tmpdir.mkdir()
+    proc = subprocess.Popen([sys.executable, "-u", "-m", "sloshrom.provenance.verify", "--repo", str(repo),
+                             "--manifest", "out/MANIFEST.json", "--cores", "1"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env={**os.environ, "TMPDIR": str(tmpdir)},
+                            start_new_session=True)
+    try:
+        for line in proc.stdout:
+            if "marker: rule b is running" in line:
+                break
+        assert list(tmpdir.iterdir()), "the rebuild runs in a temporary directory"
+        os.killpg(proc.pid, signal.SIGINT)  # as Ctrl-C: the whole foreground group
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and "verify: interrupted" in err
+    assert list(tmpdir.glob("sloshrom-verify-*")) == []  # (an interrupted Snakemake may leave its own)
+
+
+def test_missing_or_unreadable_manifest_is_a_clear_error(tmp_path, capsys):
+    assert main(["--repo", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "verify: cannot verify: no manifest at" in err and "snakemake -c2 paper_figures/MANIFEST.json" in err
+    (tmp_path / "paper_figures").mkdir()
+    (tmp_path / "paper_figures" / "MANIFEST.json").write_text('{"format": 2, "fil')  # a write cut short
+    assert main(["--repo", str(tmp_path)]) == 2
+    assert "is not a readable manifest" in capsys.readouterr().err
+
+
+def test_nan_in_a_changed_config_counts_as_changed():
+    m = {"files": {"f.csv": {"config_sections": {"s": "0" * 64}}}}
+    assert config_changes(m, {"s": {"x": float("nan")}}) == {"s": ["f.csv"]}
+    assert config_changes(m, {}) == {"s": ["f.csv"]}

@@ -56,7 +56,9 @@ def test_manifest_covers_every_output_with_its_sections(built):
         "fig08": section_hash(cfg["fig08"]), "figure_output": section_hash(cfg["figure_output"]),
         "parameter_sets": section_hash(cfg["parameter_sets"])}
     assert m["software"]["commit"] and m["software"]["dirty"] is False
-    assert m["config_files"] == CONFIGS
+    # Snakemake's merge: the Snakefile's config.yaml, then each --configfile in order
+    assert [(r["path"], r["role"]) for r in m["config_files"]] == [
+        ("config.yaml", "configfile"), *((f, "--configfile") for f in CONFIGS)]
     assert m["environment"]["packages"]["numpy"]
 
 

@@ -2,9 +2,25 @@
 #
 # For every figure file (FIGURES of figures.smk) and every file another stage lists in
 # MANIFEST_ENTRIES (defined in common.smk), the manifest records its sha256, the notebook and the
-# config section(s) that made it with a hash of their values, the sloshrom version and git commit
-# (dirty flag), Python, packages and platform (sloshrom.provenance.manifest). `python -m sloshrom.provenance.verify`
-# rebuilds into a temporary directory and compares with it.
+# config section(s) that made it with a hash of their (merged) values, the sloshrom version and git
+# commit (dirty flag), Python, packages and platform, and the config as Snakemake merged it: the
+# Snakefile's config.yaml, then every --configfile overlay in order (with its content), then
+# --config values (sloshrom.provenance.manifest.config_record). `python -m sloshrom.provenance.verify`
+# repeats that merge, rebuilds into a temporary directory and compares.
+from sloshrom.provenance.manifest import config_record
+
+#: the config sources of this run in Snakemake's merge order (manifest.config_record), paths relative
+#: to the working directory (the checkout) as Snakemake reads them; workflow.configfiles holds the
+#: --configfile files first, then the Snakefile's configfile
+MANIFEST_CONFIG_FILES = config_record(
+    directive_files=[
+        str(f) for f in workflow.configfiles[len(workflow.overwrite_configfiles) :]
+    ],
+    cli_files=[str(f) for f in workflow.overwrite_configfiles],
+    overrides=dict(workflow.config_settings.config),
+    replace=getattr(workflow.config_settings, "replace_workflow_config", False),
+    root=os.getcwd(),
+)
 
 
 rule manifest:
@@ -18,14 +34,7 @@ rule manifest:
         "../envs/sloshrom.yaml"
     params:
         entries=lambda wc: manifest_entries(),
-        # the files the config came from: those given on the command line (which replace the
-        # Snakefile's `configfile:`), else the Snakefile's
-        config_files=list(
-            dict.fromkeys(
-                os.path.relpath(f)
-                for f in (workflow.overwrite_configfiles or workflow.configfiles)
-            )
-        ),
+        config_files=MANIFEST_CONFIG_FILES,
     script:
         "../scripts/manifest.py"
 

@@ -4,8 +4,11 @@ The manifest (``paper_figures/MANIFEST.json``, written by the last rule of the
 workflow) records for every output its sha256, the notebook and the config
 section(s) that made it, a hash of those sections' values, the ``sloshrom``
 version and git commit (marked dirty where the working tree differs from it),
-the Python and package versions and the platform. The figures themselves carry
-no stamp (they stay byte-identical on rebuild); the stamp lives here only.
+the Python and package versions and the platform, and the config as Snakemake
+merged it (:func:`config_record`: every config file in merge order, with its hash,
+the sections it sets, and the content of those given on the command line). The
+figures themselves carry no stamp (they stay byte-identical on rebuild); the stamp
+lives here only.
 
 :mod:`sloshrom.provenance.verify` rebuilds and compares against it.
 """
@@ -14,19 +17,26 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import platform
 import subprocess
 import sys
 from importlib import metadata
 from pathlib import Path
 
+import yaml
+
 from .._version import __version__
 
 __all__ = ["sha256_file", "section_hash", "git_state", "environment", "build_manifest", "write_manifest",
-           "load_manifest", "MANIFEST_FORMAT"]
+           "load_manifest", "config_record", "MANIFEST_FORMAT", "ManifestError"]
 
-#: bumped when the manifest's layout changes
-MANIFEST_FORMAT = 1
+#: bumped when the manifest's layout changes (2: ``config_files`` records the merge, see config_record)
+MANIFEST_FORMAT = 2
+
+
+class ManifestError(ValueError):
+    """A manifest that cannot be read: missing, not JSON, or of another format (the message says which)."""
 
 
 def sha256_file(path) -> str:
@@ -106,13 +116,62 @@ def build_manifest(entries, config: dict, repo) -> dict:
     }
 
 
+def _record_path(path, root) -> str:
+    """``path`` relative to the checkout ``root`` when it lies inside it, else absolute (an overlay elsewhere)."""
+    full = os.path.abspath(os.path.join(root, path))
+    rel = os.path.relpath(full, os.path.abspath(root))
+    return full if rel == os.pardir or rel.startswith(os.pardir + os.sep) else rel
+
+
+def config_record(directive_files, cli_files, overrides, replace: bool, root) -> list[dict]:
+    """The config of a build as Snakemake merged it: one entry per source, in merge order.
+
+    Snakemake loads the Snakefile's ``configfile:`` (``directive_files``), then merges into it,
+    recursively, each ``--configfile`` (``cli_files``) in order and last the ``--config`` values
+    (``overrides``); ``--replace-workflow-config`` (``replace``) discards the Snakefile's first.
+    An overlay therefore *adds* to ``config.yaml``, it does not replace it.
+
+    Each entry: ``path`` (relative to ``root`` when inside the checkout, else absolute; ``None`` for
+    ``--config``), ``role`` (``"configfile"``, ``"--configfile"`` or ``"--config"``), ``sha256`` of its
+    bytes, ``sections`` (the top-level sections it sets) and ``replaced`` (a discarded ``configfile``).
+    Command-line sources also record their ``content`` (text), so that
+    :mod:`sloshrom.provenance.verify` can repeat the same merge where the file is gone or untracked.
+    """
+    record = []
+
+    def entry(path, role, data: bytes, **extra):
+        values = yaml.safe_load(data) or {}
+        return {"path": path, "role": role, "sha256": hashlib.sha256(data).hexdigest(),
+                "sections": sorted(values) if isinstance(values, dict) else [], **extra}
+
+    for f in directive_files:
+        data = Path(root, f).read_bytes()
+        record.append(entry(_record_path(f, root), "configfile", data, replaced=bool(replace)))
+    for f in cli_files:
+        data = Path(root, f).read_bytes()
+        record.append(entry(_record_path(f, root), "--configfile", data, replaced=False, content=data.decode()))
+    if overrides:
+        data = yaml.safe_dump(dict(overrides), sort_keys=True).encode()
+        record.append(entry(None, "--config", data, replaced=False, content=data.decode()))
+    return record
+
+
 def write_manifest(manifest: dict, path) -> None:
     """Write the manifest as sorted, indented JSON."""
     Path(path).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
 
 
 def load_manifest(path) -> dict:
-    m = json.loads(Path(path).read_text())
-    if m.get("format") != MANIFEST_FORMAT:
-        raise ValueError(f"manifest format = {m.get('format')!r} is not supported: need {MANIFEST_FORMAT} ({path})")
+    """Read a manifest; :class:`ManifestError` naming the file and the remedy if it is missing, not
+    JSON (a write cut short) or of another format."""
+    remedy = "rebuild it: snakemake -c2 paper_figures/MANIFEST.json (add the --configfile overlays of the build)"
+    try:
+        m = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise ManifestError(f"no manifest at {path}: {remedy}") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ManifestError(f"{path} is not a readable manifest ({exc}): {remedy}") from None
+    if not isinstance(m, dict) or m.get("format") != MANIFEST_FORMAT:
+        fmt = m.get("format") if isinstance(m, dict) else None
+        raise ManifestError(f"manifest format = {fmt!r} of {path} is not supported: need {MANIFEST_FORMAT}; {remedy}")
     return m

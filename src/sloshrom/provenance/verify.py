@@ -1,25 +1,38 @@
 """Verify built outputs against their provenance manifest by rebuilding them.
 
-``python -m sloshrom.provenance.verify`` (from the repository root):
+``python -m sloshrom.provenance.verify`` (from the repository root; ``sloshrom verify`` does the same):
 
 1. checks that each file listed in ``paper_figures/MANIFEST.json`` is on disk with
-   the recorded sha256 (a file edited after the build is reported);
-2. reports which config sections changed since the build, and the outputs they
-   touch (and no others);
-3. copies the repository's tracked files into a temporary directory and runs the
-   workflow there (``snakemake -c N <manifest>`` with the config files the
-   manifest records);
+   the recorded sha256 (a file edited after the build, or one an interrupted build
+   deleted, is reported);
+2. repeats the build's config merge (``config.yaml``, then each ``--configfile``
+   overlay, then ``--config`` values, as the manifest records them,
+   :func:`sloshrom.provenance.manifest.config_record`) from the files on disk, or from
+   the recorded content where an overlay is no longer on disk, and reports which
+   config sections changed since the build and the outputs they touch;
+3. copies the repository's tracked files into a temporary directory, writes there the
+   overlays it does not track, and runs the workflow there (``snakemake -c N`` with the
+   same overlays), streaming Snakemake's progress to the console;
 4. compares each rebuilt output with the one on disk: *identical* (same bytes);
    *numerically equal* (CSV files whose numbers agree within ``--rtol``, for
-   platforms whose floating point differs); or *differs*, naming the file, and
-   for CSV files the column, row and largest deviation.
+   platforms whose floating point differs); *differs*, naming the file, and for CSV
+   files the column, row and largest deviation; or *missing*;
+5. reports *stray* files: files under ``paper_figures/`` or ``results/`` that the
+   manifest does not list, git does not track, and no rule of the workflow makes
+   (``snakemake --list-untracked`` in the temporary copy), e.g. an output of a renamed
+   figure or of an old config.
 
-The exit status is 1 if anything *differs* (or is missing), else 0.
+Exit status: 0 when every output is verified (identical or numerically equal) and nothing
+above is reported; 1 when anything differs, is missing, changed or stray, or the rebuild
+fails; 2 when verification cannot start (no readable manifest, a config file gone);
+130 when interrupted. The temporary directory is removed in every case (unless ``--keep``),
+and the checkout itself is never written to.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import shutil
 import subprocess
 import sys
@@ -31,15 +44,25 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from .manifest import load_manifest, section_hash, sha256_file
+from .manifest import ManifestError, load_manifest, section_hash, sha256_file
 
-__all__ = ["Verdict", "compare_files", "compare_csv", "config_changes", "copy_sources", "load_config", "merge_config", "verify", "main",
-           "DEFAULT_RTOL"]
+__all__ = ["Verdict", "VerifyError", "compare_files", "compare_csv", "config_changes", "copy_sources",
+           "current_config", "load_config", "merge_config", "stray_files", "rebuild_config_args",
+           "run_streaming", "output_dirs", "verify", "main", "DEFAULT_RTOL", "OUTPUT_DIRS"]
 
 #: Relative tolerance for "numerically equal" CSV values: a few hundred ulps of
 #: double precision, enough for a different libm/BLAS on smooth quantities;
 #: long chaotic time histories may legitimately exceed it on another platform.
 DEFAULT_RTOL = 1e-10
+
+#: the folders the workflow writes its outputs to (with the top folder of every file the manifest lists);
+#: a file there that nothing makes is stray
+OUTPUT_DIRS = ("paper_figures", "results")
+
+
+
+class VerifyError(Exception):
+    """Verification cannot start or continue; the message says why and what to do (exit status 2)."""
 
 
 @dataclass(frozen=True)
@@ -63,7 +86,10 @@ def compare_csv(a, b, rtol: float = DEFAULT_RTOL) -> tuple[bool, str]:
     if ha != hb:
         i = next((i for i, (x, y) in enumerate(zip(ha, hb)) if x != y), min(len(ha), len(hb)))
         return False, f"header line {i + 1} differs: {ha[i] if i < len(ha) else None!r} vs {hb[i] if i < len(hb) else None!r}"
-    da, db = pd.read_csv(a, comment="#"), pd.read_csv(b, comment="#")
+    try:
+        da, db = pd.read_csv(a, comment="#"), pd.read_csv(b, comment="#")
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        return False, f"not readable as CSV: {exc}".splitlines()[0]
     if list(da.columns) != list(db.columns):
         return False, f"columns differ: {list(da.columns)} vs {list(db.columns)}"
     if da.shape != db.shape:
@@ -95,8 +121,12 @@ def compare_csv(a, b, rtol: float = DEFAULT_RTOL) -> tuple[bool, str]:
 
 
 def compare_files(path: str, original: Path, rebuilt: Path, rtol: float = DEFAULT_RTOL) -> Verdict:
-    """Verdict for one output: identical bytes, numerically equal CSV, differs, or missing."""
-    if not rebuilt.exists():
+    """Verdict for one output: identical bytes, numerically equal CSV, differs, or missing (on disk or
+    in the rebuild)."""
+    if not original.is_file():
+        return Verdict(path, "missing", "not on disk; the rebuild made it" if rebuilt.is_file()
+                       else "neither on disk nor made by the rebuild")
+    if not rebuilt.is_file():
         return Verdict(path, "missing", "not produced by the rebuild")
     if sha256_file(original) == sha256_file(rebuilt):
         return Verdict(path, "identical")
@@ -107,11 +137,18 @@ def compare_files(path: str, original: Path, rebuilt: Path, rtol: float = DEFAUL
 
 
 def config_changes(manifest: dict, config: dict) -> dict[str, list[str]]:
-    """Config sections whose values changed since the build → the outputs they touch."""
+    """Config sections whose values changed since the build → the outputs they touch.
+
+    A section that is gone, or whose values cannot be hashed (NaN, inf), counts as changed.
+    """
     touched: dict[str, list[str]] = {}
     for path, rec in manifest["files"].items():
         for sec, h in rec["config_sections"].items():
-            if sec not in config or section_hash(config[sec]) != h:
+            try:
+                same = sec in config and section_hash(config[sec]) == h
+            except (TypeError, ValueError):  # NaN/inf or a value JSON cannot hold: not the built value
+                same = False
+            if not same:
                 touched.setdefault(sec, []).append(path)
     return touched
 
@@ -133,6 +170,51 @@ def load_config(repo, config_files) -> dict:
     return config
 
 
+def _source_text(repo: Path, rec: dict) -> tuple[str | None, str]:
+    """Text of one recorded config source as it is now, and a note on where it came from.
+
+    On disk if the file is there; else the content the manifest recorded (overlays given on the
+    command line); else :class:`VerifyError`.
+    """
+    if rec["path"] is None:  # --config values
+        return rec["content"], ""
+    f = repo / rec["path"]
+    if f.is_file():
+        data = f.read_bytes()
+        changed = hashlib.sha256(data).hexdigest() != rec["sha256"]
+        return data.decode(), " (changed since the build)" if changed else ""
+    if "content" in rec:
+        return rec["content"], " (not on disk: its content recorded in the manifest is used)"
+    raise VerifyError(f"config file {rec['path']} of the build is not on disk and the manifest does not hold "
+                      f"its content; restore it (git restore {rec['path']}) and rerun verify")
+
+
+def current_config(repo, records) -> tuple[dict, list[str], list[str | None]]:
+    """Repeat the build's merge (the manifest's ``config_files``, in order) with today's files: the merged
+    config, one line per source (role, path, sections set, whether it changed), and each source's text
+    (None for a discarded one)."""
+    repo = Path(repo)
+    config: dict = {}
+    lines, texts = [], []
+    for rec in records:
+        if rec.get("replaced"):
+            lines.append(f"config source {rec['path']} ({rec['role']}): discarded (--replace-workflow-config)")
+            texts.append(None)
+            continue
+        text, note = _source_text(repo, rec)
+        texts.append(text)
+        try:
+            values = yaml.safe_load(text) or {}
+        except yaml.YAMLError as exc:
+            raise VerifyError(f"config file {rec['path']} is not valid YAML: {exc}") from None
+        if not isinstance(values, dict):
+            raise VerifyError(f"config file {rec['path']} holds {type(values).__name__}, not a mapping of sections")
+        config = merge_config(config, values)
+        name = rec["path"] if rec["path"] is not None else "--config values"
+        lines.append(f"config source {name} ({rec['role']}; sets {', '.join(rec['sections']) or 'nothing'}){note}")
+    return config, lines, texts
+
+
 def copy_sources(repo: Path, dest: Path, exclude=()) -> None:
     """Copy the sources of ``repo`` into ``dest``: the files git tracks (working-tree content).
 
@@ -141,76 +223,241 @@ def copy_sources(repo: Path, dest: Path, exclude=()) -> None:
     cannot take a stale output for up to date.
     """
     exclude = {str(Path(e)) for e in exclude}
-    try:
-        files = subprocess.run(["git", "-C", str(repo), "ls-files", "-z"], capture_output=True, check=True
-                               ).stdout.decode().split("\0")
-    except (OSError, subprocess.CalledProcessError):
+    files = _tracked(repo)
+    if files is None:
         skip = {".git", ".venv", "venv", ".snakemake", "results", "__pycache__"}
         files = [str(p.relative_to(repo)) for p in repo.rglob("*")
                  if p.is_file() and not (set(p.relative_to(repo).parts) & skip)]
-    for f in filter(None, files):
+    for f in files:
         src = repo / f
         if src.is_file() and f not in exclude:
             (dest / f).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / f)
 
 
+def _tracked(repo: Path) -> list[str] | None:
+    """The files git tracks in ``repo`` (relative paths), or None outside a git checkout."""
+    try:
+        out = subprocess.run(["git", "-C", str(repo), "ls-files", "-z"], capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return [f for f in out.decode().split("\0") if f]
+
+
+def rebuild_config_args(records, texts, dest: Path) -> list[str]:
+    """Snakemake arguments repeating the build's merge in the copy ``dest``: ``--configfile`` with every
+    command-line overlay in order (one ``dest`` lacks, being untracked or outside the checkout, is written
+    into ``dest/.sloshrom-verify/`` with its ``texts`` entry, from the disk or the manifest), the
+    ``--config`` values as a last overlay, and ``--replace-workflow-config`` if the build discarded
+    config.yaml."""
+    args, files = [], []
+    own = dest / ".sloshrom-verify"
+    for i, (rec, text) in enumerate(zip(records, texts)):
+        if rec["role"] == "configfile":
+            if rec.get("replaced"):
+                args.append("--replace-workflow-config")
+            continue
+        target = dest / rec["path"] if rec["path"] is not None and not Path(rec["path"]).is_absolute() else None
+        if target is None or not target.is_file():
+            own.mkdir(exist_ok=True)
+            name = Path(rec["path"]).name if rec["path"] is not None else "config-values.yaml"
+            target = own / f"{i:02d}-{name}"
+            target.write_text(text)
+        files.append(str(target.relative_to(dest)))
+    return args + (["--configfile", *files] if files else [])
+
+
+def run_streaming(cmd, cwd, out, prefix: str = "  | ") -> int:
+    """Run ``cmd`` in ``cwd``, copying its output (stdout and stderr) line by line to ``out`` as it comes,
+    each line after ``prefix``; its exit status. Interrupted (Ctrl-C), the child is stopped before this
+    returns, so that the caller can remove its directory."""
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            errors="replace", bufsize=1)
+    try:
+        for line in proc.stdout:
+            print(prefix + line.rstrip("\n"), file=out, flush=True)
+        return proc.wait()
+    finally:
+        if proc.poll() is None:  # interrupted: stop snakemake (it cancels its jobs) before the caller cleans up
+            proc.terminate()
+            try:
+                proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        proc.stdout.close()
+
+
+def output_dirs(listed) -> list[str]:
+    """The folders searched for stray files: OUTPUT_DIRS and the top folder of each file in ``listed``."""
+    tops = {Path(p).parts[0] for p in listed if len(Path(p).parts) > 1}
+    return sorted(set(OUTPUT_DIRS) | tops)
+
+
+def _candidates(repo: Path, listed) -> list[str]:
+    """Files under :func:`output_dirs` of ``repo`` that the manifest does not list and git does not track
+    (hidden files and folders, caches, are skipped as Snakemake's --list-untracked skips them)."""
+    tracked = set(_tracked(repo) or ())
+    found = []
+    for d in output_dirs(listed):
+        for p in sorted((repo / d).rglob("*")) if (repo / d).is_dir() else ():
+            rel = p.relative_to(repo)
+            if p.is_file() and not any(part.startswith(".") for part in rel.parts) \
+                    and str(rel) not in listed and str(rel) not in tracked:
+                found.append(str(rel))
+    return found
+
+
+def stray_files(repo, listed, workdir, config_args) -> list[str]:
+    """Stray files of ``repo``: under OUTPUT_DIRS, not in ``listed`` (the manifest), not tracked, and made
+    by no rule of the workflow. Judged by ``snakemake --list-untracked`` in ``workdir``, a copy of the
+    sources (an empty stand-in is created there for each candidate and removed after), so that nothing
+    runs in the checkout itself."""
+    repo, workdir = Path(repo), Path(workdir)
+    candidates = _candidates(repo, set(listed))
+    if not candidates:
+        return []
+    made = []
+    try:
+        for c in candidates:
+            if not (workdir / c).exists():
+                (workdir / c).parent.mkdir(parents=True, exist_ok=True)
+                (workdir / c).touch()
+                made.append(workdir / c)
+        r = subprocess.run([sys.executable, "-m", "snakemake", "--list-untracked", *config_args],
+                           cwd=workdir, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise VerifyError("cannot look for stray outputs: snakemake --list-untracked failed:\n"
+                              + "\n".join(r.stderr.strip().splitlines()[-15:]))
+        untracked = set(r.stdout.split("\n"))
+    finally:
+        for f in made:
+            f.unlink(missing_ok=True)
+    return [c for c in candidates if c in untracked]
+
+
 def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores: int = 2,
            rtol: float = DEFAULT_RTOL, keep: bool = False, out=sys.stdout) -> int:
-    """Run the verification; print one line per output; return the exit status (0 = all verified)."""
+    """Run the verification; print one line per finding and a last verdict line; return the exit status
+    (0 = all verified, 1 = something reported, 2 = cannot verify; see the module docstring)."""
     repo = Path(repo).resolve()
-    mpath = repo / manifest
-    m = load_manifest(mpath)
-    config_files = m.get("config_files", ["config.yaml"])
-    status = 0
+    try:
+        m = load_manifest(repo / manifest)
+    except ManifestError as exc:
+        raise VerifyError(str(exc)) from None
+    records = m.get("config_files") or []
+    problems: list[str] = []  # the findings, for the last line
+    todo: list[str] = []  # what to do about them
+    overlays = [r["path"] for r in records if r["role"] == "--configfile"]
+    build = "snakemake -c2" + (f" --configfile {' '.join(overlays)}" if overlays else "")
 
-    print(f"manifest: {manifest} (sloshrom {m['software']['version']}, commit {m['software']['commit']}"
-          f"{' dirty' if m['software']['dirty'] else ''})", file=out)
+    sw = m["software"]
+    print(f"manifest: {manifest} (sloshrom {sw['version']}, commit {sw['commit']}"
+          f"{' dirty' if sw['dirty'] else ''}; {len(m['files'])} outputs)", file=out)
+
+    # 1. the outputs on disk against their recorded hashes
+    gone = changed = 0
     for path, rec in m["files"].items():
         f = repo / path
-        if not f.exists():
+        if not f.is_file():
             print(f"missing on disk      {path}", file=out)
-            status = 1
+            gone += 1
         elif sha256_file(f) != rec["sha256"]:
             print(f"changed since build  {path}  (sha256 differs from the manifest)", file=out)
-            status = 1
+            changed += 1
+    if gone:
+        problems.append(f"{gone} missing on disk")
+        todo.append(f"missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run "
+                    f"was killed), then {build} --rerun-incomplete")
+    if changed:
+        problems.append(f"{changed} changed since the build")
+        todo.append(f"outputs edited after the build: restore them, or rebuild them with {build} --forcerun "
+                    "<their rule>")
 
-    touched = config_changes(m, load_config(repo, config_files))
+    # 2. the config: the build's merge repeated with today's files
+    config, lines, texts = current_config(repo, records)
+    for line in lines:
+        print(line, file=out)
+    touched = config_changes(m, config)
     if touched:
+        sources = {sec: [r["path"] or "--config" for r in records if sec in r["sections"] and not r.get("replaced")]
+                   for sec in touched}
         for sec, paths in sorted(touched.items()):
-            print(f"config section {sec!r} changed since the build; it touches: {', '.join(sorted(paths))}", file=out)
+            where = f" (set in {', '.join(sources[sec])})" if sources[sec] else " (in no config file now)"
+            print(f"config section {sec!r} changed since the build{where}; it touches: {', '.join(sorted(paths))}",
+                  file=out)
+        problems.append(f"config section(s) {', '.join(sorted(touched))} changed since the build")
+        todo.append(f"changed config: {build} rebuilds what the changed sections touch; or restore the config")
     else:
         print("config: unchanged since the build", file=out)
 
-    tmp = None
-    if rebuilt is None:
-        tmp = Path(tempfile.mkdtemp(prefix="sloshrom-verify-"))
-        copy_sources(repo, tmp, exclude=[*m["files"], manifest])
-        cmd = [sys.executable, "-m", "snakemake", "-c", str(cores), "--configfile", *config_files, "--", manifest]
-        print(f"rebuilding in {tmp}: {' '.join(cmd[2:])}", file=out, flush=True)
-        r = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
-        if r.returncode != 0:
-            print(r.stderr[-4000:], file=out)
-            print("rebuild failed", file=out)
-            return 1
-        rebuilt = tmp
-    rebuilt = Path(rebuilt)
+    # 3.-5. rebuild, compare, strays; the temporary directory goes in every case
+    tmp = Path(tempfile.mkdtemp(prefix="sloshrom-verify-"))
+    try:
+        src = tmp / "checkout"
+        src.mkdir()
+        copy_sources(repo, src, exclude=[*m["files"], manifest])
+        config_args = rebuild_config_args(records, texts, src)
+        if rebuilt is None:
+            cmd = [sys.executable, "-m", "snakemake", "-c", str(cores), *config_args, "--", manifest]
+            print(f"rebuilding in {src}: snakemake {' '.join(cmd[3:])}", file=out, flush=True)
+            rc = run_streaming(cmd, src, out)
+            if rc != 0:
+                print(f"rebuild failed: snakemake exit status {rc} (its output above; "
+                      "--keep keeps the temporary checkout)", file=out)
+                for line in todo:
+                    print(f"to do: {line}", file=out)
+                print(f"verify: FAILED ({'; '.join([*problems, 'the rebuild failed'])})", file=out)
+                return 1
+            rebuilt_dir = src
+        else:
+            rebuilt_dir = Path(rebuilt).resolve()
 
-    counts: dict[str, int] = {}
-    for path in m["files"]:
-        v = compare_files(path, repo / path, rebuilt / path, rtol)
-        counts[v.status] = counts.get(v.status, 0) + 1
-        print(str(v), file=out)
-        if v.status in ("differs", "missing"):
-            status = 1
-    print("summary: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())), file=out)
-    if tmp is not None and not keep:
-        shutil.rmtree(tmp, ignore_errors=True)
-    return status
+        counts: dict[str, int] = {}
+        unmade = 0
+        for path in m["files"]:
+            v = compare_files(path, repo / path, rebuilt_dir / path, rtol)
+            counts[v.status] = counts.get(v.status, 0) + 1
+            unmade += v.status == "missing" and not (rebuilt_dir / path).is_file()
+            print(str(v), file=out)
+        if counts.get("differs"):
+            problems.append(f"{counts['differs']} differ from the rebuild")
+        if unmade:
+            problems.append(f"{unmade} not produced by the rebuild")
+        print("summary: " + ", ".join(f"{n} {s}" for s, n in sorted(counts.items())), file=out)
+
+        strays = stray_files(repo, [*m["files"], manifest], src, config_args)
+        for s in strays:
+            print(f"stray                {s}  (not in the manifest, not tracked, made by no rule of the workflow)",
+                  file=out)
+        dirs = "/, ".join(output_dirs([*m["files"], manifest])) + "/"
+        if strays:
+            problems.append(f"{len(strays)} stray file(s) under {dirs}")
+            todo.append("stray files: remove them (no rule of the workflow makes them, so nothing rebuilds them)")
+        else:
+            print(f"stray files: none under {dirs}", file=out)
+    finally:
+        if keep:
+            print(f"kept the temporary checkout: {tmp}", file=out)
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+    if problems:
+        for line in todo:
+            print(f"to do: {line}", file=out)
+        print(f"verify: FAILED ({'; '.join(problems)})", file=out)
+        return 1
+    print(f"verify: OK (all {len(m['files'])} outputs verified against the rebuild; config unchanged; "
+          "no stray files)", file=out)
+    return 0
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m sloshrom.provenance.verify", description=__doc__.split("\n\n")[0])
+    """``python -m sloshrom.provenance.verify [options]``: :func:`verify`, its exit status; a reason and
+    status 2 instead of a traceback when it cannot verify, 130 when interrupted."""
+    ap = argparse.ArgumentParser(prog="python -m sloshrom.provenance.verify", description=__doc__.split("\n\n")[0],
+                                 epilog="exit status: 0 verified, 1 something reported, 2 cannot verify, "
+                                        "130 interrupted")
     ap.add_argument("--repo", default=".", help="repository root (default: .)")
     ap.add_argument("--manifest", default="paper_figures/MANIFEST.json", help="manifest path relative to --repo")
     ap.add_argument("--rebuilt", default=None, help="compare with an existing rebuild in this directory instead")
@@ -218,7 +465,14 @@ def main(argv=None) -> int:
     ap.add_argument("--rtol", type=float, default=DEFAULT_RTOL, help=f"CSV relative tolerance (default {DEFAULT_RTOL})")
     ap.add_argument("--keep", action="store_true", help="keep the temporary rebuild directory")
     a = ap.parse_args(argv)
-    return verify(a.repo, a.manifest, a.rebuilt, a.cores, a.rtol, a.keep)
+    try:
+        return verify(a.repo, a.manifest, a.rebuilt, a.cores, a.rtol, a.keep)
+    except VerifyError as exc:
+        print(f"verify: cannot verify: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("verify: interrupted; the temporary checkout was removed, the checkout is untouched", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover
