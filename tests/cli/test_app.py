@@ -86,7 +86,7 @@ def test_verify_passes_its_arguments_on(capsys, monkeypatch):
     from sloshrom.provenance import verify
 
     seen = []
-    monkeypatch.setattr(verify, "main", lambda argv=None: seen.append(argv) or 3)
+    monkeypatch.setattr(verify, "main", lambda argv=None, prog=None: seen.append(argv) or 3)
     assert main(["verify", "--keep", "--cores", "1"]) == 3
     assert seen == [["--keep", "--cores", "1"]]
 

@@ -295,3 +295,19 @@ def test_publish_is_not_part_of_the_default_target():
     default = jobs()
     assert {"gallery", "report_ledgers"} <= default and "publish" not in default
     assert "publish" in jobs("publish")
+
+
+def test_sloshrom_verify_published_checks_docs_against_the_build(build, capsys):
+    # the CI's check of the published copy goes through `sloshrom verify --published`: no rebuild, the
+    # same report as publish --check, exit 1 when docs/ is stale, 0 once refreshed
+    from sloshrom.cli import main as sloshrom_main
+
+    assert sloshrom_main(["verify", "--repo", str(build), "--published"]) == 1
+    out = capsys.readouterr().out
+    assert out.count("missing docs/") == 10 and "verify: FAILED (published copy" in out
+    pub.publish(build)
+    assert sloshrom_main(["verify", "--repo", str(build), "--published"]) == 0
+    assert "verify: OK (published copy" in capsys.readouterr().out
+    (build / "paper_figures" / "alpha.png").write_bytes(b"PNG-alpha, rebuilt differently")
+    assert sloshrom_main(["verify", "--repo", str(build), "--published", str(build / "docs")]) == 1
+    assert "stale docs/figures/alpha.png" in capsys.readouterr().out

@@ -106,7 +106,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     _sub(sub, "verify", "check the built results by rebuilding them",
          "Check the built results against paper_figures/MANIFEST.json by rebuilding them: sloshrom.provenance.verify\n"
-         "(its options: sloshrom verify --help).", "sloshrom verify --cores 2", add_help=False)
+         "(its options: sloshrom verify --help); --published: docs/ against the build, no rebuild.",
+         "sloshrom verify --cores 2", add_help=False)
     width = max(map(len, _SUMMARIES))
     parser.epilog = ("commands:\n" + "\n".join(f"  {n:<{width}}  {s}" for n, s in _SUMMARIES.items())
                      + "\n\n" + EPILOG)
@@ -167,7 +168,7 @@ def main(argv=None) -> int:
         from ..provenance import verify
 
         try:
-            return int(verify.main(argv[1:]) or 0)
+            return int(verify.main(argv[1:], prog="sloshrom verify") or 0)
         except SystemExit as exc:  # its --help, or its argparse's usage error (already printed)
             return int(exc.code or 0) if not isinstance(exc.code, str) else 2
     parser = build_parser()

@@ -452,10 +452,26 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
     return 0
 
 
-def main(argv=None) -> int:
+def published(repo, docs=None) -> int:
+    """``--published``: the published copy ``docs`` (default ``repo/docs``) against the build in ``repo``
+    (:func:`sloshrom.provenance.publish.check_published`), with no rebuild: 0 if docs/ is exactly what the
+    build publishes, 1 naming each stale, missing or extra file."""
+    from .publish import check_published
+
+    problems = check_published(repo, docs)
+    for line in problems:
+        print(f"  {line}")
+    where = docs or f"{repo}/docs"
+    print(f"verify: {'FAILED' if problems else 'OK'} (published copy {where}: "
+          f"{len(problems) or 'no'} difference{'s' if len(problems) != 1 else ''} from the build)")
+    return 1 if problems else 0
+
+
+def main(argv=None, prog: str = "python -m sloshrom.provenance.verify") -> int:
     """``python -m sloshrom.provenance.verify [options]``: :func:`verify`, its exit status; a reason and
-    status 2 instead of a traceback when it cannot verify, 130 when interrupted."""
-    ap = argparse.ArgumentParser(prog="python -m sloshrom.provenance.verify", description=__doc__.split("\n\n")[0],
+    status 2 instead of a traceback when it cannot verify, 130 when interrupted. ``--published [DIR]``:
+    :func:`published` instead (the published copy against this checkout's build)."""
+    ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0],
                                  epilog="exit status: 0 verified, 1 something reported, 2 cannot verify, "
                                         "130 interrupted")
     ap.add_argument("--repo", default=".", help="repository root (default: .)")
@@ -464,7 +480,12 @@ def main(argv=None) -> int:
     ap.add_argument("--cores", type=int, default=2, help="cores for the rebuild (default: 2)")
     ap.add_argument("--rtol", type=float, default=DEFAULT_RTOL, help=f"CSV relative tolerance (default {DEFAULT_RTOL})")
     ap.add_argument("--keep", action="store_true", help="keep the temporary rebuild directory")
+    ap.add_argument("--published", nargs="?", const="", default=None, metavar="DIR",
+                    help="instead: check the published copy DIR (default: REPO/docs) against the build in "
+                         "--repo, without rebuilding (CI runs it after a build from scratch)")
     a = ap.parse_args(argv)
+    if a.published is not None:
+        return published(a.repo, a.published or None)
     try:
         return verify(a.repo, a.manifest, a.rebuilt, a.cores, a.rtol, a.keep)
     except VerifyError as exc:
