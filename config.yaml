@@ -4,7 +4,9 @@
 # silent and the value is a documented choice, repeated in the figure's caption (workflow/report/)
 # and in paper_figures/README.md. Numerical settings (grids, numbers of periods, ...) are marked NUM.
 # The file is validated at load against workflow/schemas/config.schema.yaml; a bad value stops the
-# run before any job. Changing one figure's section reruns only that figure.
+# run before any job (also NaN or .inf, 300.0 where an integer is due, a key written twice, a range
+# with min >= max; the message names the key and the file it came from, this one or an overlay).
+# Changing one figure's section reruns only that figure.
 # k = 4/3 is written as 1.3333333333333333 (YAML has no fractions).
 # The paper's parameter sets (eps, k, sigma, beta) are written once, in `parameter_sets`; a section
 # states `parameter_set: <name>` and its own values (lam, A, grids, ...). A section takes from the set
@@ -241,6 +243,10 @@ regimes:
     box: [1.0, 1.0, 1.0, 1.0]   # CHOICE: uniform in |u0|,|v0|,|du0|,|dv0| <= box (the paper's states are <= 0.9)
     fixed_points: true
   state_tol: 0.05           # NUM: terminal phi_2 closer than this = the same periodic response
+  attraction_balls: true    # NUM: a run stops as converged once it enters the attraction ball of a Floquet-stable
+                            # orbit of its point (sloshrom.full.periodic_orbits.attraction_ball): every map and
+                            # basin label as without (benchmarks/compare_labels.py); false: every run goes on to
+                            # tol or the horizon's end
   tiles: 8                  # NUM: Snakemake jobs per map (lambda columns i = tile mod tiles)
   boundaries_n_lam: 200     # NUM: lambda samples of the analytic SN/Hopf/A_SMR curves drawn over the maps
   full_model:               # the full model's fold and Neimark-Sacker curves (sloshrom.full.bifurcation_curves)
@@ -248,7 +254,7 @@ regimes:
     xtol: 1.0e-4            # NUM: bisection tolerance of the second route to the full-model critical dampings
     lam_min: 0.05           # NUM: smallest lambda of the full model's NS curve in the thresholds and the ledger
     lam_max: 0.7            # NUM: largest lambda of the full model's NS curve in the ledger (beyond its turn)
-  maps:
+  maps:                     # name -> map; a name (a letter, then letters, digits or _) is part of output paths
     fig8_set:               # Figs. 6/8: k = 4/3, sigma = 5, eps = 0.05, beta = 5
       parameter_set: fig6_8
       lam_min: 0.05

@@ -1,6 +1,8 @@
 """Wall time of the figure workflow: clean build, no-op rebuild, and where the time goes.
 
     python benchmarks/build.py [--target paper_figures] [--cores 2] [--repeat 3]
+    python benchmarks/build.py --target all --baseline-log /tmp/baseline/.snakemake/log/<clean build>.snakemake.log
+    python benchmarks/build.py --stages-only LOG [--baseline-log LOG]    # the stage table of a finished build
 
 In a temporary copy of the repository (no outputs, no caches: what a fresh clone sees):
 
@@ -13,11 +15,21 @@ In a temporary copy of the repository (no outputs, no caches: what a fresh clone
 Prints wall times and ratios against the baseline. A notebook job costs about baseline + imports +
 work; the kernel start-up share is (number of notebooks × baseline) / Σ(baseline + imports + work). Targets
 on 2 cores: clean build <= 60 s, no-op <= 3 s.
+
+4. stage times of the clean build: every job's wall time (start to finish, from the Snakemake log, 1 s
+   resolution) summed per stage (:data:`STAGES`: the regime map tiles, basins, convergence, merges, ...),
+   the build's total, and beside them the same table of a baseline build's log (``--baseline-log``, e.g. a
+   build of git HEAD on the same machine) and the numbers of issue 12 (:data:`ISSUE12`, a clean
+   ``snakemake -c2`` on a quiet 2-core machine). Job times are wall times: on a loaded machine compare the
+   ratios of two builds run side by side, not the seconds.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import re
+from collections import defaultdict
+from datetime import datetime
 import shutil
 import statistics
 import subprocess
@@ -32,6 +44,98 @@ ROOT = Path(__file__).resolve().parents[1]
 IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "__pycache__", "*.egg-info",
                                 ".pytest_cache", ".hypothesis", "*.png", "*.pdf", "*.csv", "report.html",
                                 "MANIFEST.json")
+
+
+#: stage of a job, by rule name (a name ending in * matches as a prefix; the rest is "other")
+STAGES = (
+    ("map tiles", ("regime_map_tile",)),
+    ("basins", ("regime_basins",)),
+    ("convergence", ("regime_convergence",)),
+    ("merges", ("regime_map_merge",)),
+    ("boundaries", ("regime_map_boundaries",)),
+    ("full model", ("regime_map_full_model",)),
+    ("regime figures", ("regime_map_figure", "regime_basins_figure", "regime_averaged_vs_full_figure")),
+    ("paper figures", ("fig*", "atlas", "errata_comparison")),
+    ("notebook HTML", ("render_notebook",)),
+)
+
+
+def _stage(rule: str) -> str:
+    for name, rules in STAGES:
+        if any(rule == r or (r.endswith("*") and rule.startswith(r[:-1])) for r in rules):
+            return name
+    return "other"
+
+#: issue 12's measurement of the build at 9457d06 (s; a clean `snakemake -c2` of everything, quiet 2 cores)
+ISSUE12 = {"map tiles": 435, "basins": 200, "convergence": 83, "merges": 59, "boundaries": 25, "full model": 23,
+           "regime figures": 21, "total (wall)": 695}
+
+_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
+_START = re.compile(r"^(?:local)?rule (\w+):$")
+_JOBID = re.compile(r"^\s+jobid: (\d+)$")
+_FINISH = re.compile(r"^Finished jobid: (\d+) \(Rule: (\w+)\)$")
+
+
+def job_times(log_text: str) -> tuple[dict[int, tuple[str, float]], float]:
+    """({jobid: (rule, wall seconds)}, build wall seconds) from a Snakemake log: a job runs from the time
+    stamp before its ``rule X:`` block to the one before its ``Finished jobid: N`` line."""
+    stamp = None
+    first = last = None
+    starts, out, pending = {}, {}, None
+    for line in log_text.splitlines():
+        m = _STAMP.match(line)
+        if m:
+            stamp = datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y")
+            first = first or stamp
+            last = stamp
+            continue
+        m = _START.match(line)
+        if m and stamp is not None:
+            pending = (m.group(1), stamp)
+            continue
+        m = _JOBID.match(line)
+        if m and pending is not None:
+            starts[int(m.group(1))] = pending
+            pending = None
+            continue
+        m = _FINISH.match(line)
+        if m and int(m.group(1)) in starts:
+            rule, t0 = starts[int(m.group(1))]
+            out[int(m.group(1))] = (rule, (stamp - t0).total_seconds())
+    return out, ((last - first).total_seconds() if first else float("nan"))
+
+
+def stage_times(log_text: str) -> dict[str, tuple[int, float]]:
+    """{stage: (jobs, summed job wall seconds)} of a Snakemake log (:data:`STAGES`), with "total (wall)"."""
+    jobs, wall = job_times(log_text)
+    out = defaultdict(lambda: [0, 0.0])
+    for rule, dt in jobs.values():
+        stage = _stage(rule)
+        out[stage][0] += 1
+        out[stage][1] += dt
+    res = {name: tuple(out[name]) for name, _ in STAGES if name in out}
+    if "other" in out:
+        res["other"] = tuple(out["other"])
+    res["total (wall)"] = (len(jobs), wall)
+    return res
+
+
+def print_stages(log_text: str, baseline_text: str | None = None) -> None:
+    """The stage table of a build, beside a baseline build's and issue 12's numbers."""
+    new = stage_times(log_text)
+    base = stage_times(baseline_text) if baseline_text else {}
+    print(f"{'stage':16s} {'jobs':>5s} {'this build s':>13s} {'baseline s':>11s} {'ratio':>6s} {'issue 12 s':>11s}")
+    for name in list(new) + [n for n in base if n not in new]:
+        n, t = new.get(name, (0, 0.0))
+        bn, bt = base.get(name, (0, float("nan")))
+        ratio = bt / t if t else float("nan")
+        print(f"{name:16s} {n:5d} {t:13.0f} {bt:11.0f} {ratio:6.2f} {ISSUE12.get(name, float('nan')):11.0f}")
+    print("(job times: wall time of each job summed per stage; jobs run 2 at a time on -c2; ratio = baseline / this)")
+
+
+def _latest_log(repo: Path) -> str:
+    logs = sorted((repo / ".snakemake" / "log").glob("*.snakemake.log"))
+    return logs[0].read_text() if logs else ""
 
 
 def timed(cmd, cwd, env=None) -> tuple[float, subprocess.CompletedProcess]:
@@ -56,7 +160,13 @@ def main() -> None:
     ap.add_argument("--target", default="paper_figures", help="Snakemake target (default: paper_figures)")
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--repeat", type=int, default=3, help="repetitions of the empty-notebook baseline")
+    ap.add_argument("--baseline-log", type=Path, help="Snakemake log of a baseline build, for the stage table")
+    ap.add_argument("--stages-only", type=Path, metavar="LOG", help="only print the stage table of this log")
     args = ap.parse_args()
+    base_text = args.baseline_log.read_text() if args.baseline_log else None
+    if args.stages_only:
+        print_stages(args.stages_only.read_text(), base_text)
+        return
 
     with tempfile.TemporaryDirectory(prefix="sloshrom-bench-") as tmp:
         repo = Path(tmp) / "sloshrom"
@@ -65,6 +175,7 @@ def main() -> None:
         smk = [sys.executable, "-m", "snakemake", f"-c{args.cores}", args.target]
 
         clean, _ = timed(smk, repo, env)
+        build_log = _latest_log(repo)  # the clean build's (the no-op run writes a second, later log)
         noop, proc = timed(smk, repo, env)
         assert "Nothing to be done" in proc.stdout + proc.stderr, "the second run was not a no-op"
 
@@ -103,6 +214,8 @@ def main() -> None:
     print(f"  imports in the notebooks  {imports:6.1f} s = {imports / cost:5.1%}")
     print(f"  computation + plot + save {work:6.1f} s = {work / cost:5.1%}")
     print(f"(the rest of the clean build: HTML rendering and Snakemake itself; {args.cores} jobs in parallel)")
+    print()
+    print_stages(build_log, base_text)
 
 
 if __name__ == "__main__":

@@ -23,16 +23,56 @@ Each concept has its own module: :mod:`~sloshrom.model.equations_of_motion` (5)â
 :mod:`~sloshrom.full.simulation`.
 """
 
+from importlib import import_module
+
 from ._version import __version__
-from .averaged.continuation import bifurcation_curves, codim2_points, hopf_lambda_max
-from .averaged.criticality import hopf_criticality
-from .averaged.hopf import hopf_locus, lambda_hopf_critical
-from .model.params import Params, ParameterError
-from .averaged.fixed_points import FixedPoint, fixed_points
-from .full.regimes import classify_regime
-from .averaged.saddle_node import a_sn_critical, lambda_sn_critical, sn_locus
-from .full.simulation import SimulationResult, SolverOptions, simulate
-from .averaged.slow_invariant_manifold import a_smr_critical
+
+#: public name -> the module that defines it. The package imports nothing else at ``import sloshrom``: each
+#: name is imported on first use (PEP 562 module ``__getattr__``), so a notebook that needs only
+#: :class:`Params` and the closed forms does not pay for numba's and scipy's import (~0.6 s, about 29 % of
+#: a figure notebook's run).
+_LAZY = {
+    "Params": "sloshrom.model.params",
+    "ParameterError": "sloshrom.model.params",
+    "FixedPoint": "sloshrom.averaged.fixed_points",
+    "fixed_points": "sloshrom.averaged.fixed_points",
+    "lambda_sn_critical": "sloshrom.averaged.saddle_node",
+    "a_sn_critical": "sloshrom.averaged.saddle_node",
+    "sn_locus": "sloshrom.averaged.saddle_node",
+    "lambda_hopf_critical": "sloshrom.averaged.hopf",
+    "hopf_locus": "sloshrom.averaged.hopf",
+    "a_smr_critical": "sloshrom.averaged.slow_invariant_manifold",
+    "bifurcation_curves": "sloshrom.averaged.continuation",
+    "codim2_points": "sloshrom.averaged.continuation",
+    "hopf_lambda_max": "sloshrom.averaged.continuation",
+    "hopf_criticality": "sloshrom.averaged.criticality",
+    "simulate": "sloshrom.full.simulation",
+    "SimulationResult": "sloshrom.full.simulation",
+    "SolverOptions": "sloshrom.full.simulation",
+    "classify_regime": "sloshrom.full.regimes",
+}
+
+#: the layers (subpackages), imported on first attribute access too
+_SUBPACKAGES = ("model", "averaged", "full", "studies", "figures", "provenance", "derivation", "pipeline",
+                "validation")
+
+
+def __getattr__(name: str):
+    """``sloshrom.X`` for a public name X: imported from its module on first use, then cached here."""
+    module = _LAZY.get(name)
+    if module is None:
+        if name in _SUBPACKAGES:
+            # ``sloshrom.full.simulation`` etc. after a bare ``import sloshrom``, as when this file imported them
+            return import_module(f"{__name__}.{name}")
+        raise AttributeError(f"module 'sloshrom' has no attribute {name!r}")
+    value = getattr(import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "__version__",

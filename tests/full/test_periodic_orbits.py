@@ -108,3 +108,34 @@ def test_full_model_critical_damping_brackets_and_is_near_eq25():
     assert abs(lam - lambda_hopf_critical(FIG13)) < 0.05  # O(eps) apart
     with pytest.raises(Exception, match="bracket"):
         full_model_critical_damping(FIG13, "ns", 1.0, 0.58, 0.6)
+
+
+def test_attraction_ball_is_inside_the_basin_and_contracts():
+    """States on the boundary of the ball (random directions, |W^-1 x| = radius) converge to the orbit under
+    the period map, and their distance |W^-1 (y - y*)| never grows (the contraction the radius is built
+    on); and the radius obeys the depth cap |W| radius <= periodic_depth N* / (2 sqrt 2), so inside the ball
+    |phi_2 - phi_2*| stays below periodic_depth N* / 2 (a window there reads periodic)."""
+    from sloshrom import SolverOptions
+    from sloshrom.full.periodic_orbits import BALL_SAFETY, attraction_ball
+
+    p = FIG8.replace(lam=0.4, A=1.62)
+    o = SolverOptions(128, 1)
+    for n, orb in orbits_from_averaged(p, o):
+        if orb is None or not orb.stable:
+            assert attraction_ball(p, orb, o) is None
+            continue
+        b = attraction_ball(p, orb, o)
+        assert 0 < b.radius and b.rho == pytest.approx(np.max(np.abs(orb.multipliers)))
+        assert b.radius * np.linalg.norm(np.linalg.inv(b.winv), 2) <= 1e-3 * abs(orb.phi2) / (2 * np.sqrt(2)) + 1e-15
+        assert 0 < BALL_SAFETY < 1
+        rng = np.random.default_rng(n)
+        for _ in range(6):
+            x = rng.standard_normal(4)
+            x *= b.radius / np.linalg.norm(b.winv @ x)
+            y = orb.y + x
+            d = [np.linalg.norm(b.winv @ x)]
+            for _ in range(60):
+                y = period_map(p, y, o)[0]
+                d.append(np.linalg.norm(b.winv @ (y - orb.y)))
+            assert all(d1 <= d0 * (1 + 1e-9) for d0, d1 in zip(d, d[1:]))
+            assert d[-1] < d[0] * ((1 + b.rho) / 2) ** 30

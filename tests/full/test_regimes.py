@@ -159,7 +159,7 @@ def test_classify_regime_periods_argument():
     assert classify_regime(p, y0, periods=400) == "periodic"
     with pytest.raises(ParameterError, match="periods"):
         classify_regime(p, y0, periods=3)
-    assert set(REGIMES) == {"periodic", "weak-qp", "smr", "irregular"}
+    assert set(REGIMES) == {"periodic", "weak-qp", "smr", "irregular", "escape"}
 
 
 def test_many_equals_single():
@@ -197,6 +197,69 @@ def test_escape_over_a_softening_barrier_is_flagged():
     barrier = np.sqrt(p.eps * p.eta / (abs(p.k) * (1 + p.eps)))
     assert 0.2 < barrier < 0.3
     d, _ = regime_statistics(p, (3.0, 0.0, 0.0, 0.0), RegimeHorizon(50, 50, 1e-9, 0))
-    assert d["escaped"] and d["regime"] == "irregular" and d["periods_total"] < 100
+    assert d["escaped"] and d["regime"] == "escape" and d["periods_total"] < 100
+    # its own label, not "irregular" (issue 13): the single and the ensemble routes agree
+    assert classify_regime(p, (3.0, 0.0, 0.0, 0.0), periods=100) == "escape"
+    df = regime_statistics_many([[p.eps, p.sigma, p.beta, p.k, p.lam, p.A]] * 2, [(3.0, 0, 0, 0), (0, 0, 0, 0)],
+                                RegimeHorizon(200, 200, 1e-9, 0))
+    assert list(df["regime"]) == ["escape", "periodic"] and list(df["escaped"]) == [True, False]
     d, _ = regime_statistics(p, (0.0, 0.0, 0.0, 0.0), RegimeHorizon(200, 200, 1e-9, 0))
     assert not d["escaped"] and d["regime"] == "periodic" and d["mean"] < barrier
+
+
+def test_ensemble_kernel_is_the_single_trajectory_kernel_bit_for_bit():
+    """More trajectories than LANES, of mixed parameters (periodic, modulated, escaping, extended): every
+    field of the ensemble table equals the single-trajectory route exactly (same arithmetic per lane; the
+    lanes refill and compact, which must not mix their states)."""
+    from sloshrom import Params
+    from sloshrom.full.regimes import LANES
+
+    rng = np.random.default_rng(7)
+    cases = []
+    for n in range(LANES + 9):
+        base = FIG13 if n % 3 else FIG8
+        p = base.replace(lam=float(rng.uniform(0.05, 0.6)), A=float(rng.uniform(0.05, 1.5)))
+        cases.append((p, rng.uniform(-1, 1, 4)))
+    soft = Params(eps=0.05, sigma=0.0, beta=1.0, k=-4 / 3, lam=0.1, A=0.01)
+    cases += [(soft, np.array([3.0, 0, 0, 0])), (FIG13, np.array([0.29, -0.5, 0.9, -0.15]))]
+    P = np.array([[q.eps, q.sigma, q.beta, q.k, q.lam, q.A] for q, _ in cases])
+    Y0 = np.array([y for _, y in cases])
+    h = RegimeHorizon(60, 40, 1e-9, 2)
+    df = regime_statistics_many(P, Y0, h, SolverOptions(64, 1))
+    assert set(df["regime"]) >= {"periodic", "escape"} and df["passes"].max() > 1 and df["converged"].any()
+    for row, (q, y) in zip(df.to_dict("records"), cases):
+        d, _ = regime_statistics(q, y, h, SolverOptions(64, 1))
+        for key, value in d.items():
+            assert value == row[key] or (np.isnan(value) and np.isnan(row[key])), (key, value, row[key])
+
+
+def test_a_run_stops_in_the_attraction_ball_of_a_stable_orbit_with_the_same_label():
+    """Fig. 11 (two stable orbits): runs from states near each orbit, tested against both balls, stop inside
+    the ball of the orbit they approach (on_orbit = the fixed point it came from), earlier than the run to
+    tol, as periodic, ending within state_tol of the same response; mode 2 records the same entries and
+    runs on to the usual end."""
+    from sloshrom.full.periodic_orbits import attraction_ball, orbits_from_averaged
+    from sloshrom.full.regimes import KnownOrbits
+
+    p, _ = FIG_CASES["fig11a"]
+    o = SolverOptions(128, 1)
+    orbits = [(n, orb) for n, orb in orbits_from_averaged(p, o) if orb is not None and orb.stable]
+    balls = [(n, attraction_ball(p, orb, o)) for n, orb in orbits]
+    assert len(balls) == 2 and all(b is not None for _, b in balls)
+    rng = np.random.default_rng(1)
+    Y0 = np.array([orb.y + 0.02 * rng.standard_normal(4) for _, orb in orbits for _ in range(3)])
+    P = np.tile([p.eps, p.sigma, p.beta, p.k, p.lam, p.A], (len(Y0), 1))
+    h = RegimeHorizon(300, 300, 1e-9, 0)
+    plain = regime_statistics_many(P, Y0, h, o)
+    stop = regime_statistics_many(P, Y0, h, o, known=KnownOrbits.build([balls] * len(Y0)))
+    mark = regime_statistics_many(P, Y0, h, o, known=KnownOrbits.build([balls] * len(Y0)), mode=2)
+    expect = np.repeat([n for n, _ in orbits], 3)
+    assert list(stop["on_orbit"]) == list(expect) == list(mark["on_orbit"])
+    assert list(plain["on_orbit"]) == [-1] * len(Y0)
+    assert (stop["periods_total"] < plain["periods_total"]).all() and (stop["periods_total"] == mark["on_orbit_period"]).all()
+    assert (stop["regime"] == "periodic").all() and (plain["regime"] == "periodic").all() and stop["converged"].all()
+    zs = (stop["du"] - stop["dv"]) + 1j * (stop["u"] - stop["v"])
+    zp = (plain["du"] - plain["dv"]) + 1j * (plain["u"] - plain["v"])
+    assert np.max(np.abs(zs - zp)) < 1e-3
+    for col in ("periods_total", "regime", "u", "lle"):  # mode 2 runs on exactly as without balls
+        assert plain[col].equals(mark[col])

@@ -46,3 +46,23 @@ def test_basin_cases_are_named_once_and_read_from_the_config():
                                      "lam": f6["lam_points"], "A": f6["A_points"][1]}
     assert cases["smr_coexistence"] == CONFIG["regimes"]["basins"]["smr_coexistence"]
     assert cases["fig11"] == {k: CONFIG["fig11"][k] for k in ("eps", "k", "sigma", "beta", "lam", "A")}
+
+
+def test_attraction_balls_change_no_attractor_and_shorten_the_runs(caplog):
+    """Fig. 11 on a 4 x 4 plane: stopping in the attraction balls of the stable orbits gives the same
+    attractor for every initial state as running to tol or the horizon's end, in fewer periods; progress
+    lines name the states done of the total."""
+    import logging
+
+    from sloshrom.studies.basins import CHUNK
+
+    kw = dict(horizon=RegimeHorizon(300, 300, 1e-9, 1))
+    s = BasinSpec("fig11", FIG8.replace(lam=0.4, A=1.62), ("u0", "du0"), (-1.0, 1.0), (-1.0, 1.0), 4, **kw)
+    off = BasinSpec("fig11", s.params, s.axes, s.x_range, s.y_range, 4, attraction_balls=False, **kw)
+    with caplog.at_level(logging.INFO, logger="sloshrom.studies.regime_maps"):
+        a = compute_basins(s)
+    b = compute_basins(off)
+    assert list(a["attractor"]) == list(b["attractor"]) and a["attractor"].nunique() == 2
+    assert (a["on_orbit"] >= 0).all() and (b["on_orbit"] == -1).all()
+    assert a["periods_total"].sum() < 0.8 * b["periods_total"].sum()
+    assert "basins fig11: 16/16 points (100 %)" in caplog.text and "ETA" in caplog.text and CHUNK >= 16

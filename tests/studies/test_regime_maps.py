@@ -153,3 +153,20 @@ def test_full_model_job_writes_the_continued_curves_inside_the_map(tmp_path):
         near = d[(d["lam"] - 0.1).abs() < 0.03]
         for q in pts:
             assert (near["A"] - q.A).abs().min() < 0.05, (curve, q.A)
+
+
+def test_progress_lines_give_points_done_of_total_and_an_eta(caplog, monkeypatch):
+    import logging
+
+    from sloshrom.studies import regime_maps
+
+    clock = iter([0.0, 5.0, 20.0, 30.0])
+    monkeypatch.setattr(regime_maps.time, "perf_counter", lambda: next(clock))
+    with caplog.at_level(logging.INFO, logger="sloshrom.studies.regime_maps"):
+        pr = regime_maps.Progress("map x tile 1/2", 40, every=10.0)
+        pr.advance(10)   # t = 5: too soon for a line
+        pr.advance(10)   # t = 20: 20 of 40 in 20 s -> ETA 20 s
+        pr.advance(20)   # t = 30: done
+    lines = [r.getMessage() for r in caplog.records]
+    assert lines == ["map x tile 1/2: 20/40 points (50 %), 20 s elapsed, ETA 20 s",
+                     "map x tile 1/2: 40/40 points (100 %), 30 s elapsed, ETA 0 s"]

@@ -15,9 +15,9 @@
 
 
 wildcard_constraints:
-    map="|".join(REG_MAPS),
+    map=name_alternatives(REG_MAPS),
     tile=r"\d+",
-    case="|".join(REG_BASIN_CASES),
+    case=name_alternatives(REG_BASIN_CASES),
 
 
 rule regime_map_tile:
@@ -38,7 +38,7 @@ rule regime_map_tile:
             wc, tile=int(wc.tile), n_tiles=REG["tiles"]
         ),
     shell:
-        job_shell("regime_map_tile")
+        reg_console_shell("regime_map_tile")
 
 
 rule regime_map_merge:
@@ -102,10 +102,14 @@ rule regime_map_figure:
         boundaries="results/regimes/maps/{map}/boundaries.csv",
         full_model="results/regimes/maps/{map}/full_model.csv",
     output:
-        png="paper_figures/regime_map_{map}.png",
+        png=report(
+            "paper_figures/regime_map_{map}.png",
+            caption="../report/regime_map.rst",
+            category="Beyond the paper",
+        ),
         pdf="paper_figures/regime_map_{map}.pdf",
         csv="paper_figures/regime_map_{map}.csv",
-        notebook="results/notebooks/regime_map_{map}.ipynb",
+        notebook="results/notebooks/executed/regime_map_{map}.ipynb",
     log:
         "results/logs/regime_map_{map}.log",
     conda:
@@ -167,7 +171,7 @@ rule regime_basins:
     params:
         parameters=lambda wc: reg_params(["basins"], REG_BASIN_SECTIONS, case=wc.case),
     shell:
-        job_shell("regime_basins")
+        reg_console_shell("regime_basins")
 
 
 rule regime_basins_figure:
@@ -177,10 +181,14 @@ rule regime_basins_figure:
         basins=expand("results/regimes/basins/{case}.csv", case=REG_BASIN_CASES),
         shares=expand("results/regimes/basins/{case}_shares.csv", case=REG_BASIN_CASES),
     output:
-        png="paper_figures/basins.png",
+        png=report(
+            "paper_figures/basins.png",
+            caption="../report/basins.rst",
+            category="Beyond the paper",
+        ),
         pdf="paper_figures/basins.pdf",
         csv="paper_figures/basins.csv",
-        notebook="results/notebooks/basins.ipynb",
+        notebook="results/notebooks/executed/basins.ipynb",
     log:
         "results/logs/basins_figure.log",
     conda:
@@ -226,10 +234,14 @@ rule regime_averaged_vs_full_figure:
         series="results/regimes/averaged_vs_full.csv",
         summary="results/regimes/averaged_vs_full_summary.csv",
     output:
-        png="paper_figures/averaged_vs_full.png",
+        png=report(
+            "paper_figures/averaged_vs_full.png",
+            caption="../report/averaged_vs_full.rst",
+            category="Beyond the paper",
+        ),
         pdf="paper_figures/averaged_vs_full.pdf",
         csv="paper_figures/averaged_vs_full.csv",
-        notebook="results/notebooks/averaged_vs_full.ipynb",
+        notebook="results/notebooks/executed/averaged_vs_full.ipynb",
     log:
         "results/logs/averaged_vs_full_figure.log",
     conda:
@@ -262,7 +274,7 @@ rule regime_convergence:
     params:
         parameters=reg_params(["maps"], n=REG["convergence"]["n"]),
     shell:
-        job_shell("regime_convergence")
+        reg_console_shell("regime_convergence")
 
 
 rule regimes:

@@ -16,7 +16,21 @@ REG_COMMON_KEYS = [
     "thresholds",
     "initial_states",
     "state_tol",
+    "attraction_balls",
 ]
+
+
+def reg_console_shell(job):
+    """job_shell(job) with the job's stderr - the progress lines of the long regime jobs (points done of
+    total, ETA: sloshrom.studies.regime_maps.Progress) - shown on the console as well as written to its log
+    (tee; Snakemake's bash runs with pipefail, so the job's exit status is kept)."""
+    cmd = job_shell(job)
+    suffix = " 2> {log:q}"
+    if not cmd.endswith(suffix):
+        raise WorkflowError(
+            f"job_shell({job!r}) no longer ends with {suffix!r}: update reg_console_shell"
+        )
+    return cmd[: -len(suffix)] + " 2>&1 | tee {log:q} >&2"
 
 
 def reg_params(keys=(), sections=(), **extra):

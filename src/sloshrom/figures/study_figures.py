@@ -65,7 +65,7 @@ def basin_series(df: pd.DataFrame, panel: str, axes: tuple, marker_size: float =
     out = []
     for n, (a, sh) in enumerate(zip(shares["attractor"], shares["share"])):
         d = df[df["attractor"] == a]
-        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a"}.get(a, palette[n % len(palette)])
+        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a", "escape": "#969696"}.get(a, palette[n % len(palette)])
         out.append(pl.Series(panel, a, d[axes[0]], d[axes[1]],
                              dict(ls="none", marker="s", ms=marker_size, mew=0, color=color,
                                   label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}")))

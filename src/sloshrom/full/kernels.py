@@ -3,7 +3,8 @@ equation, and one classical Runge–Kutta (RK4) step of each.
 
 Every integrator of :mod:`sloshrom.full` (:func:`~sloshrom.full.simulation.simulate`,
 :func:`~sloshrom.full.simulation.simulate_many`, the early-stopping
-:func:`~sloshrom.full.simulation.envelope_run` with its Lyapunov tangent vector, and
+:func:`~sloshrom.full.simulation.envelope_run` with its Lyapunov tangent vector, its ensemble form
+``sloshrom.full.regimes._ensemble`` (many trajectories in SIMD lanes, the same arithmetic per lane), and
 :func:`~sloshrom.full.periodic_orbits.period_map` with its monodromy matrix) advances (5) with
 :func:`rk4_step` and the variational equation with :func:`rk4_tangent_step`, in the manner of
 scipy's ``_ivp/rk.py`` ``rk_step`` serving all its Runge–Kutta methods. Each caller keeps its own
@@ -56,6 +57,26 @@ def sources_key(paths) -> str:
 
 #: the hash of :func:`kernel_sources` at import: the name of this version's kernel cache folder
 KERNEL_SOURCES_KEY = sources_key(kernel_sources())
+
+
+def _prefer_512_bit_vectors() -> None:
+    """Let LLVM vectorize with 512-bit registers where the CPU has AVX-512: its default tuning for these CPUs
+    ("prefer-256-bit") halves the lanes per instruction of the ensemble kernel (``regimes._ensemble``); 512
+    measured 1.3x faster (benchmarks/regimes.py). The same IEEE operations in the same order (no FMA
+    contraction): the results are the same bits. Only when neither the user (``NUMBA_CPU_FEATURES``) nor
+    numba's own start-up has fixed the features: numba reads them when it first compiles or loads a kernel,
+    so a process that used numba before importing this module keeps its setting (and is just as correct)."""
+    if numba.config.CPU_FEATURES is not None or os.environ.get("NUMBA_CPU_FEATURES"):
+        return
+    import llvmlite.binding as ll
+
+    ll.initialize_native_target()
+    features = ll.get_host_cpu_features()
+    if features.get("avx512f"):
+        numba.config.CPU_FEATURES = features.flatten() + ",-prefer-256-bit"
+
+
+_prefer_512_bit_vectors()
 
 
 def _cache_root() -> Path:

@@ -31,6 +31,7 @@ from .kernels import jit, rk4_step, rk4_tangent_step
 from .simulation import SolverOptions, state_from_amplitudes
 
 __all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
+           "AttractionBall", "attraction_ball", "BALL_SAFETY",
            "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping",
            "complex_abs_max"]
 
@@ -58,6 +59,28 @@ def _period_map(y0, spp, eps, sigma, beta, k, lam, A, y, M):
     y[0], y[1], y[2], y[3] = u, v, du, dv
 
 
+@jit()
+def _period_states(Y0, spp, eps, sigma, beta, k, lam, A, out):
+    # the period map (state only, the same steps as _period_map's state) of every row of Y0; the rows are the
+    # inner loop, which LLVM vectorizes (the probes of attraction_ball)
+    h = 2.0 * np.pi / spp
+    m = Y0.shape[0]
+    U = Y0[:, 0].copy()
+    V = Y0[:, 1].copy()
+    DU = Y0[:, 2].copy()
+    DV = Y0[:, 3].copy()
+    for s in range(spp):
+        t = s * h
+        f0 = eps * A * np.cos(t)
+        fh = eps * A * np.cos(t + 0.5 * h)
+        f1 = eps * A * np.cos(t + h)
+        for j in range(m):
+            U[j], V[j], DU[j], DV[j], _r1, _r2, _r3, _r4 = rk4_step(f0, fh, f1, h, U[j], V[j], DU[j], DV[j], eps,
+                                                                    sigma, beta, k, lam)
+    for j in range(m):
+        out[j, 0], out[j, 1], out[j, 2], out[j, 3] = U[j], V[j], DU[j], DV[j]
+
+
 def period_map(p: Params, y0, options: SolverOptions | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(Φ(y0), M): the state of (5) one forcing period after ``y0`` (τ: 0 → 2π) and the monodromy
     matrix ∂Φ/∂y0 (variational equation of (5)), with the RK4 steps of ``options``."""
@@ -80,11 +103,14 @@ class PeriodicOrbit:
         Eigenvalues μ of the monodromy matrix, sorted by descending modulus.
     converged : bool
         Newton reached ‖Φ(y) − y‖∞ < tol.
+    monodromy : numpy.ndarray or None
+        M = ∂Φ/∂y at ``y`` (the matrix whose eigenvalues are ``multipliers``).
     """
 
     y: np.ndarray
     multipliers: np.ndarray
     converged: bool
+    monodromy: np.ndarray | None = None
 
     @property
     def exponents(self) -> np.ndarray:
@@ -111,6 +137,8 @@ class PeriodicOrbit:
 def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol: float = 1e-11,
                    max_iter: int = 30) -> PeriodicOrbit:
     """Newton's method on Φ(y) − y = 0 from ``y_guess`` (a damped step when the residual grows)."""
+    # (a compiled version of this loop was 4x faster per call but cost 7 s of numba compilation for
+    # np.linalg.solve in every fresh checkout, more than it saves on a whole build)
     y = np.asarray(y_guess, dtype=float).copy()
     Phi, M = period_map(p, y, options)
     r = Phi - y
@@ -140,7 +168,7 @@ def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol
         # Newton ran away (e.g. past the barrier of a softening potential): no orbit here
         return PeriodicOrbit(y=y, multipliers=np.full(4, np.nan + 0j), converged=False)
     mu = np.linalg.eigvals(M)
-    return PeriodicOrbit(y=y, multipliers=mu[np.argsort(-np.abs(mu), kind="stable")], converged=ok)
+    return PeriodicOrbit(y=y, multipliers=mu[np.argsort(-np.abs(mu), kind="stable")], converged=ok, monodromy=M)
 
 
 def orbits_from_averaged(p: Params, options: SolverOptions | None = None, fps=None,
@@ -157,6 +185,90 @@ def orbits_from_averaged(p: Params, options: SolverOptions | None = None, fps=No
         seen.append(orb.y)
         out.append((n, orb))
     return out
+
+
+#: The attraction ball's radius is this fraction of the contraction bound (1 − ρ)/C (:func:`attraction_ball`).
+BALL_SAFETY = 0.25
+
+#: |z|₂ of the probes that measure the second derivative C of the period map (:func:`attraction_ball`)
+BALL_PROBES = (1e-4, 1e-3)
+
+
+@dataclass(frozen=True)
+class AttractionBall:
+    """A neighbourhood of a Floquet-stable 2π-periodic orbit y* of (5) from which every stroboscopic
+    sequence converges to y*: the states y with |W⁻¹(y − y*)|₂ < ``radius`` (W: eigenvectors of the monodromy
+    matrix M, unit columns), see :func:`attraction_ball`.
+
+    Attributes
+    ----------
+    y : numpy.ndarray
+        y* = (u, v, u̇, v̇) at τ = 2πn.
+    winv : numpy.ndarray, complex (4, 4)
+        W⁻¹.
+    radius : float
+        Radius in the norm |W⁻¹ x|₂.
+    prefilter : float
+        |W|₂·radius: a state with |y − y*|∞ ≥ prefilter is outside the ball (|x|∞ ≤ |x|₂ ≤ |W|₂ |W⁻¹x|₂).
+    rho : float
+        Spectral radius of M (largest |μ|).
+    """
+
+    y: np.ndarray
+    winv: np.ndarray
+    radius: float
+    prefilter: float
+    rho: float
+
+
+def attraction_ball(p: Params, orbit: PeriodicOrbit, options: SolverOptions | None = None,
+                    periodic_depth: float = 1e-3) -> AttractionBall | None:
+    """A ball around the Floquet-stable orbit ``orbit`` of (5) inside its basin of attraction (None if the orbit
+    is not stable or M is not diagonalizable).
+
+    In the coordinates z = W⁻¹(y − y*) of the eigenvectors of the monodromy matrix M the period map Φ of (5)
+    is z ↦ Λz + q(z) with |Λz|₂ ≤ ρ|z|₂ (ρ = max|μ| < 1) and |q(z)|₂ ≤ (C/2)|z|₂², so for |z|₂ < (1 − ρ)/C
+    it contracts, |Φ(z)|₂ < ((1 + ρ)/2)|z|₂, and every stroboscopic sequence that enters the ball converges to
+    y*. C is measured by second differences 2|W⁻¹(Φ(y* + x) − y* − Mx)|₂/|z|₂² along ± the real and imaginary
+    parts of every eigenvector at |z|₂ = :data:`BALL_PROBES` (one compiled call); the radius is :data:`BALL_SAFETY` times the bound
+    (1 − ρ)/C, to cover directions not sampled.
+
+    The radius is also kept below periodic_depth·N*/(2√2 |W|₂), N* = |φ₂*| (9): inside it |φ₂ − φ₂*| stays
+    below half the periodic depth of :class:`~sloshrom.full.regimes.RegimeThresholds` times N* for every
+    later strobe time, so a window of the classifier taken later would also read the response as periodic —
+    stopping there does not change a label.
+    """
+    if orbit is None or not orbit.converged or not orbit.stable:
+        return None
+    y = np.asarray(orbit.y, dtype=float)
+    if orbit.monodromy is not None:
+        # Newton's last period map: Φ(y*) = y* to its tolerance (1e-11), M at y*
+        Phi, M = y, orbit.monodromy
+    else:
+        Phi, M = period_map(p, y, options)
+    mu, W = np.linalg.eig(M)
+    sv = np.linalg.svd(W, compute_uv=False) if np.all(np.isfinite(W)) else np.array([np.inf, 0.0])
+    if not sv[-1] > 1e-8 * sv[0]:
+        return None  # M (nearly) defective: no eigenvector basis
+    winv = np.linalg.inv(W)
+    rho = float(np.max(np.abs(mu)))
+    # probe directions: ± the real and imaginary parts of the eigenvectors, scaled to |W^-1 x|_2 = d
+    parts = np.concatenate([W.real.T, W.imag.T])
+    nz = np.linalg.norm(parts @ winv.T, axis=1)
+    dirs = parts[nz > 1e-12] / nz[nz > 1e-12, None]
+    D = np.repeat(np.asarray(BALL_PROBES, dtype=float), 2 * len(dirs))
+    X = np.concatenate([s * d * dirs for d in BALL_PROBES for s in (1.0, -1.0)])
+    out = np.empty_like(X)
+    options = options or SolverOptions()
+    _period_states(y + X, options.steps_per_period, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, out)
+    q = (out - Phi - X @ M.T) @ winv.T
+    C = float(np.max(2.0 * np.linalg.norm(q, axis=1) / D ** 2))
+    w2 = float(sv[0])
+    radius = BALL_SAFETY * (1.0 - rho) / C if C > 0.0 else np.inf
+    radius = min(radius, periodic_depth * abs(orbit.phi2) / (2.0 * np.sqrt(2.0) * w2))
+    if not (np.isfinite(radius) and radius > 0.0):
+        return None
+    return AttractionBall(y=y, winv=winv, radius=float(radius), prefilter=w2 * float(radius), rho=rho)
 
 
 def floquet_prediction(p: Params, options: SolverOptions | None = None, fps=None, orbits=None) -> dict:

@@ -30,8 +30,19 @@ Decision rule (thresholds in :class:`RegimeThresholds`, stated in config.yaml):
 4. *weak-qp* otherwise (a sustained, regular modulation that is not deep or has no jumps).
 
 A run whose state leaves every bounded region (``escaped``: |y|∞ > ESCAPE of
-:mod:`sloshrom.full.simulation`, possible only for softening k < 0) has no envelope statistics; it is
-labelled *irregular* and flagged ``escaped`` in the tables.
+:mod:`sloshrom.full.simulation`, or not finite; possible only for softening k < 0, past the barrier of the
+coupling potential) is no response regime at all and has no meaningful envelope statistics: it is labelled
+*escape* (before the rule above is applied) and flagged ``escaped`` in the tables.
+
+How the trajectories are integrated (:func:`regime_statistics_many`): LANES trajectories at a time in one
+compiled loop whose lane loops LLVM vectorizes (AVX-512 on the reference machine), each lane doing exactly
+the operations of the scalar :func:`~sloshrom.full.simulation.envelope_run`, so the table is the same bit for
+bit as one run per trajectory (tests/full/test_regimes.py); the transient is run without the tangent
+vector, the window with it. Given :class:`KnownOrbits`, a run also stops — as converged, rule 1 — once its
+stroboscopic state enters the attraction ball of a Floquet-stable orbit
+(:func:`~sloshrom.full.periodic_orbits.attraction_ball`): from there it provably converges to that orbit,
+and the ball is small enough that a later window would read periodic as well, so no label changes
+(measured on every map and basin: benchmarks/compare_labels.py).
 """
 
 from __future__ import annotations
@@ -42,11 +53,12 @@ import numba
 import numpy as np
 
 from ..model.params import Params, require
-from .kernels import jit
+from .kernels import jit, rk4_step, rk4_tangent_step
 from .simulation import ESCAPE, INFO_FIELDS, SolverOptions, envelope_run
 
 __all__ = [
     "REGIMES",
+    "ESCAPE_LABEL",
     "STAT_FIELDS",
     "RegimeThresholds",
     "RegimeHorizon",
@@ -59,8 +71,12 @@ __all__ = [
     "classify_regime",
 ]
 
-#: The four regime labels, in the order of the codes used in tables (0, 1, 2, 3).
-REGIMES = ("periodic", "weak-qp", "smr", "irregular")
+#: The regime labels, in the order of the codes used in tables (0 ... 4): the four responses of the decision
+#: rule, then ``"escape"`` for an unbounded trajectory (module docstring).
+REGIMES = ("periodic", "weak-qp", "smr", "irregular", "escape")
+
+#: The label of a trajectory that escaped to infinity (|y|∞ > ESCAPE).
+ESCAPE_LABEL = "escape"
 
 #: Envelope statistics returned by :func:`envelope_statistics` (see module docstring).
 STAT_FIELDS = ("mean", "min", "max", "depth", "depth_first", "depth_second", "cycles", "period",
@@ -270,17 +286,290 @@ def _window_stats(rec, n, n_transient, out):
         out[:] = np.nan
 
 
-@jit(parallel=True)
-def _statistics_many(Y0, P, spp, n_periods, n_transient, tol, info, stats):
-    for j in numba.prange(Y0.shape[0]):
-        rec = np.empty(2 * n_periods)
-        envelope_run(Y0[j], spp, n_periods, n_transient, P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4], P[j, 5],
-                     tol, rec, info[j])
-        _window_stats(rec, int(info[j, 0]), n_transient, stats[j])
+#: Trajectories integrated together by :func:`_ensemble`, one SIMD lane each (an AVX-512 register holds 8
+#: doubles; of 8, 16, 32 and 64 lanes, 32 measured fastest: 4-5x the scalar kernel's trajectories per second).
+LANES = 32
+
+#: rec values (two per period) kept from before a segment's first period: the stats of a run that
+#: converges within 4 periods of a segment's start are taken over its last 20 periods (_window_stats)
+TAIL = 40
+
+
+@jit(inline="always")
+def _lane_load(l, j, Y0, P, ctab, U, V, DU, DV, E, S, B, K, LM, F, R, TAILS, traj, nn, logsum, n_start):
+    # put trajectory j into lane l: its state, parameters, forcing table eps*A*cos (the same products as
+    # envelope_run's ftab, so the same bits) and the rec values of the periods before n_start
+    U[l], V[l], DU[l], DV[l] = Y0[j, 0], Y0[j, 1], Y0[j, 2], Y0[j, 3]
+    E[l], S[l], B[l], K[l], LM[l] = P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4]
+    for i in range(ctab.size):
+        F[i, l] = P[j, 0] * P[j, 5] * ctab[i]
+    lo = max(0, 2 * n_start - TAIL)
+    for i in range(lo, 2 * n_start):
+        R[l, i] = TAILS[j, i - (2 * n_start - TAIL)]
+    traj[l] = j
+    nn[l] = n_start
+    logsum[l] = 0.0
+
+
+@jit(inline="always")
+def _lane_move(l, k, U, V, DU, DV, E, S, B, K, LM, F, R, TA, TB, TDA, TDB, traj, nn, logsum, n_hi):
+    # lane k -> lane l (compaction: the active lanes stay 0 .. na-1, so the SIMD loops run over them only)
+    U[l], V[l], DU[l], DV[l] = U[k], V[k], DU[k], DV[k]
+    TA[l], TB[l], TDA[l], TDB[l] = TA[k], TB[k], TDA[k], TDB[k]
+    E[l], S[l], B[l], K[l], LM[l] = E[k], S[k], B[k], K[k], LM[k]
+    for i in range(F.shape[0]):
+        F[i, l] = F[i, k]
+    for i in range(n_hi):
+        R[l, i] = R[k, i]
+    traj[l] = traj[k]
+    nn[l] = nn[k]
+    logsum[l] = logsum[k]
+
+
+@jit(nogil=True)
+def _ensemble(J, Y0, P, spp, n_start, n_stop, n_transient, tol, tangent, TAILS, info, stats, going,
+              TGT, TY, TWr, TWi, TRAD, TPRE, TTAG, mode, HIT):
+    """Periods n_start .. n_stop - 1 of the trajectories J (rows of Y0, P; Y0 is the state at period
+    n_start), LANES at a time: exactly :func:`~sloshrom.full.simulation.envelope_run`'s arithmetic per
+    trajectory (same RK4 steps, forcing products, rec means, stopping tests, tangent renormalization), so
+    the same bits, with the lane loops vectorized by LLVM (no reduction across lanes, no reordering).
+    ``tangent``: carry the Lyapunov tangent vector (the segment after the transient; it starts at
+    (1, 0, 0, 0) at n_start = n_transient). A trajectory that stops (converged, escaped) or reaches
+    n_stop gets info (INFO_FIELDS) and, if it stopped or n_stop is the horizon's end, its window
+    statistics; ``going[j]`` = 1 if it reached n_stop without stopping, and then TAILS[j] holds its
+    last TAIL rec values (for the next segment).
+
+    Known orbits (:class:`KnownOrbits`): trajectory j may be tested against the attraction balls of the
+    orbits TGT[j] (-1: none) at each period end, in the norm |W⁻¹(y − y*)|₂ (W = TWr + i TWi, checked only
+    where the cheaper |y − y*|∞ < TPRE); inside one, HIT[j] = (its tag TTAG, the period) and, for mode 1,
+    the run stops as converged (mode 2: only recorded, the run goes on; mode 0: no test)."""
+    m = J.size
+    L = LANES
+    h = 2.0 * np.pi / spp
+    half = spp // 2
+    ctab = np.empty(2 * spp + 1)
+    for i in range(2 * spp + 1):
+        ctab[i] = np.cos(0.5 * h * i)
+    U = np.empty(L)
+    V = np.empty(L)
+    DU = np.empty(L)
+    DV = np.empty(L)
+    TA = np.empty(L)
+    TB = np.empty(L)
+    TDA = np.empty(L)
+    TDB = np.empty(L)
+    E = np.empty(L)
+    S = np.empty(L)
+    B = np.empty(L)
+    K = np.empty(L)
+    LM = np.empty(L)
+    S1 = np.empty(L)
+    S2 = np.empty(L)
+    U0 = np.empty(L)
+    V0 = np.empty(L)
+    DU0 = np.empty(L)
+    DV0 = np.empty(L)
+    F = np.empty((2 * spp + 1, L))
+    R = np.empty((L, 2 * n_stop))
+    traj = np.empty(L, np.int64)
+    nn = np.empty(L, np.int64)
+    logsum = np.empty(L)
+    nxt = 0
+    na = 0
+    while na < L and nxt < m:
+        _lane_load(na, J[nxt], Y0, P, ctab, U, V, DU, DV, E, S, B, K, LM, F, R, TAILS, traj, nn, logsum, n_start)
+        TA[na], TB[na], TDA[na], TDB[na] = 1.0, 0.0, 0.0, 0.0
+        nxt += 1
+        na += 1
+    while na > 0:
+        for l in range(na):
+            U0[l], V0[l], DU0[l], DV0[l] = U[l], V[l], DU[l], DV[l]
+            S1[l] = 0.0
+            S2[l] = 0.0
+        for s in range(spp):
+            f0r = F[2 * s]
+            fhr = F[2 * s + 1]
+            f1r = F[2 * s + 2]
+            # the envelope sum of the step's half period (the same additions as envelope_run's s1, s2)
+            acc = S1 if s < half else S2
+            # two copies of one loop body (with and without the tangent vector), so that no branch is left
+            # inside the vectorized lane loops
+            if tangent:
+                for l in range(na):
+                    u, v, du, dv = U[l], V[l], DU[l], DV[l]
+                    acc[l] += np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
+                    U[l], V[l], DU[l], DV[l], r1, r2, r3, r4 = rk4_step(
+                        f0r[l], fhr[l], f1r[l], h, u, v, du, dv, E[l], S[l], B[l], K[l], LM[l])
+                    TA[l], TB[l], TDA[l], TDB[l] = rk4_tangent_step(
+                        r1, r2, r3, r4, h, TA[l], TB[l], TDA[l], TDB[l], E[l], S[l], B[l], K[l], LM[l])
+            else:
+                for l in range(na):
+                    u, v, du, dv = U[l], V[l], DU[l], DV[l]
+                    acc[l] += np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
+                    U[l], V[l], DU[l], DV[l], r1, r2, r3, r4 = rk4_step(
+                        f0r[l], fhr[l], f1r[l], h, u, v, du, dv, E[l], S[l], B[l], K[l], LM[l])
+        # period end, lane by lane (scalar): record, Lyapunov sum, stopping tests, refill or compact
+        l = 0
+        while l < na:
+            n = nn[l]
+            R[l, 2 * n] = S1[l] / half
+            R[l, 2 * n + 1] = S2[l] / (spp - half)
+            nn[l] = n + 1
+            if tangent:
+                nrm = np.sqrt(TA[l] * TA[l] + TB[l] * TB[l] + TDA[l] * TDA[l] + TDB[l] * TDB[l])
+                logsum[l] += np.log(nrm)
+                TA[l] /= nrm
+                TB[l] /= nrm
+                TDA[l] /= nrm
+                TDB[l] /= nrm
+            u, v, du, dv = U[l], V[l], DU[l], DV[l]
+            scale = 1.0 + max(abs(u), abs(v), abs(du), abs(dv))
+            move = max(abs(u - U0[l]), abs(v - V0[l]), abs(du - DU0[l]), abs(dv - DV0[l]))
+            stop = False
+            converged = 0.0
+            j = traj[l]
+            nd = nn[l]
+            if not np.isfinite(move) or scale > ESCAPE:
+                stop = True
+            elif move < tol * scale:
+                stop = True
+                converged = 1.0
+            elif mode > 0 and HIT[j, 0] < 0:
+                for t in range(TGT.shape[1]):
+                    g = TGT[j, t]
+                    if g < 0:
+                        break
+                    x0, x1, x2, x3 = u - TY[g, 0], v - TY[g, 1], du - TY[g, 2], dv - TY[g, 3]
+                    if max(abs(x0), abs(x1), abs(x2), abs(x3)) >= TPRE[g]:
+                        continue
+                    nz2 = 0.0
+                    for r in range(4):
+                        zr = TWr[g, r, 0] * x0 + TWr[g, r, 1] * x1 + TWr[g, r, 2] * x2 + TWr[g, r, 3] * x3
+                        zi = TWi[g, r, 0] * x0 + TWi[g, r, 1] * x1 + TWi[g, r, 2] * x2 + TWi[g, r, 3] * x3
+                        nz2 += zr * zr + zi * zi
+                    if nz2 < TRAD[g] * TRAD[g]:
+                        HIT[j, 0] = TTAG[g]
+                        HIT[j, 1] = nd
+                        if mode == 1:
+                            stop = True
+                            converged = 1.0
+                        break
+            if not stop and nd < n_stop:
+                l += 1
+                continue
+            info[j, 0] = nd
+            info[j, 1] = converged
+            n_tan = nd - n_transient
+            info[j, 2] = logsum[l] / (n_tan * 2.0 * np.pi) if (tangent and n_tan > 0) else np.nan
+            info[j, 3], info[j, 4], info[j, 5], info[j, 6] = u, v, du, dv
+            if stop or tangent:
+                going[j] = 0
+                _window_stats(R[l], nd, n_transient, stats[j])
+            else:
+                going[j] = 1
+                for i in range(TAIL):
+                    q = 2 * nd - TAIL + i
+                    TAILS[j, i] = R[l, q] if q >= 0 else np.nan
+            if nxt < m:
+                _lane_load(l, J[nxt], Y0, P, ctab, U, V, DU, DV, E, S, B, K, LM, F, R, TAILS, traj, nn, logsum,
+                           n_start)
+                TA[l], TB[l], TDA[l], TDB[l] = 1.0, 0.0, 0.0, 0.0
+                nxt += 1
+                l += 1
+            else:
+                na -= 1
+                if l < na:
+                    _lane_move(l, na, U, V, DU, DV, E, S, B, K, LM, F, R, TA, TB, TDA, TDB, traj, nn, logsum,
+                               2 * nn[na])
+                    # lane na has not had its period end yet: it is handled next, as lane l
+                    U0[l], V0[l], DU0[l], DV0[l] = U0[na], V0[na], DU0[na], DV0[na]
+                    S1[l], S2[l] = S1[na], S2[na]
+
+
+def _ensemble_threads(J, *args) -> None:
+    """:func:`_ensemble` on the trajectories J split in interleaved chunks, one per numba thread
+    (``NUMBA_NUM_THREADS``), run in Python threads: the kernel releases the GIL (nogil), so no parallel
+    (parfor) version has to be compiled. A trajectory's result does not depend on its chunk."""
+    chunks = max(1, min(numba.get_num_threads(), -(-J.size // LANES)))
+    if chunks == 1:
+        _ensemble(J, *args)
+        return
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(chunks) as pool:
+        for f in [pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), *args) for c in range(chunks)]:
+            f.result()
+
+
+def _run_ensemble(Y0, P, spp, n_periods, n_transient, tol, info, stats, known=None, mode=0, hit=None):
+    """Every trajectory (rows of Y0, P) over one pass of n_periods (:func:`_ensemble`): the transient without
+    the tangent vector, then the survivors over the window with it. Fills info, stats and ``hit`` (m, 2)."""
+    m = Y0.shape[0]
+    known = known if known is not None else KnownOrbits.none(m)
+    hit = np.full((m, 2), -1, dtype=np.int64) if hit is None else hit
+    arrays = (known.ids, known.y, known.winv.real.copy(), known.winv.imag.copy(), known.radius, known.prefilter,
+              known.tags, mode if known.y.shape[0] else 0, hit)
+    tails = np.full((m, TAIL), np.nan)
+    going = np.zeros(m, dtype=np.int64)
+    J = np.arange(m, dtype=np.int64)
+    if n_transient > 0:
+        _ensemble_threads(J, Y0, P, spp, 0, n_transient, n_transient, tol, False, tails, info, stats, going, *arrays)
+        J = np.nonzero(going)[0].astype(np.int64)
+        Y0 = np.ascontiguousarray(info[:, 3:7]).copy()
+    if J.size:
+        _ensemble_threads(J, Y0, P, spp, n_transient, n_periods, n_transient, tol, True, tails, info, stats, going,
+                          *arrays)
+    return hit
+
+
+@dataclass(frozen=True)
+class KnownOrbits:
+    """Attraction balls of Floquet-stable orbits (:class:`~sloshrom.full.periodic_orbits.AttractionBall`) that
+    the trajectories of :func:`regime_statistics_many` are tested against: a trajectory whose stroboscopic
+    state enters one of its balls is on that orbit (it converges to it), so its run stops there as converged
+    (``on_orbit`` = the ball's tag in the table).
+
+    ``ids`` (m, K): for each trajectory the rows of the ball arrays it is tested against (-1: none);
+    ``y`` (n, 4), ``winv`` (n, 4, 4) complex, ``radius``, ``prefilter`` (n,), ``tags`` (n,) int.
+    """
+
+    ids: np.ndarray
+    y: np.ndarray
+    winv: np.ndarray
+    radius: np.ndarray
+    prefilter: np.ndarray
+    tags: np.ndarray
+
+    @classmethod
+    def none(cls, m: int) -> "KnownOrbits":
+        return cls(np.full((m, 1), -1, dtype=np.int64), np.zeros((0, 4)), np.zeros((0, 4, 4), complex), np.zeros(0),
+                   np.zeros(0), np.zeros(0, dtype=np.int64))
+
+    @classmethod
+    def build(cls, balls_per_trajectory) -> "KnownOrbits":
+        """From one list of (tag, ball) pairs per trajectory (the same list object may be shared by the
+        trajectories of one parameter point; each distinct list is stored once)."""
+        rows, index, ids = [], {}, []
+        for lst in balls_per_trajectory:
+            key = id(lst)
+            if key not in index:
+                index[key] = list(range(len(rows), len(rows) + len(lst)))
+                rows.extend(lst)
+            ids.append(index[key])
+        K = max([1] + [len(i) for i in ids])
+        out = np.full((len(ids), K), -1, dtype=np.int64)
+        for r, i in enumerate(ids):
+            out[r, :len(i)] = i
+        if not rows:
+            return cls(out, np.zeros((0, 4)), np.zeros((0, 4, 4), complex), np.zeros(0), np.zeros(0),
+                       np.zeros(0, dtype=np.int64))
+        return cls(out, np.array([b.y for _, b in rows], dtype=float), np.array([b.winv for _, b in rows]),
+                   np.array([b.radius for _, b in rows]), np.array([b.prefilter for _, b in rows]),
+                   np.array([t for t, _ in rows], dtype=np.int64))
 
 
 #: Columns of the table returned by :func:`regime_statistics_many`.
-TABLE_FIELDS = INFO_FIELDS + STAT_FIELDS + ("periods_total", "passes", "settled", "escaped", "regime")
+TABLE_FIELDS = INFO_FIELDS + STAT_FIELDS + ("periods_total", "passes", "settled", "escaped", "on_orbit", "regime")
 
 
 def _escaped(state) -> bool:
@@ -293,7 +582,8 @@ def _rows_to_dicts(info, stats):
 
 
 def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options: SolverOptions | None = None,
-                           thresholds: RegimeThresholds | None = None):
+                           thresholds: RegimeThresholds | None = None, known: KnownOrbits | None = None,
+                           mode: int = 1):
     """Statistics and regime of many trajectories of (5), in parallel on all numba threads.
 
     Parameters
@@ -303,11 +593,21 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
         distinct row is validated as a :class:`Params`.
     Y0 : array (m, 4)
         Initial states (u0, v0, du0, dv0) of (5) at τ = 0.
+    known : KnownOrbits, optional
+        Attraction balls of stable orbits to test each trajectory against: a run that enters one stops
+        there, converged (``mode`` = 1), or only records it and goes on (``mode`` = 2: the check that the
+        stop changes no label, benchmarks/regimes.py).
 
     Returns
     -------
     pandas.DataFrame with :data:`TABLE_FIELDS`: the final state, ``periods_run`` of the last
-    pass, ``periods_total`` over all passes, ``lle`` and the statistics of the last window.
+    pass, ``periods_total`` over all passes, ``lle`` and the statistics of the last window,
+    ``on_orbit`` (tag of the ball entered, -1 if none; with ``mode`` = 2 also ``on_orbit_period``, the
+    period of the pass at which it entered).
+
+    The trajectories are integrated LANES at a time in one compiled loop (:func:`_ensemble`), each with
+    exactly the arithmetic of :func:`~sloshrom.full.simulation.envelope_run`: without ``known`` the table is
+    the same, bit for bit, as one :func:`regime_statistics` call per trajectory.
     """
     import pandas as pd
 
@@ -323,6 +623,10 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     for q in {tuple(r) for r in P.tolist()}:
         Params(*q)
     m = Y0.shape[0]
+    require(mode in (1, 2), "mode", mode, "1 (stop in a ball) or 2 (record only)", "regime_statistics_many")
+    known = known if known is not None else KnownOrbits.none(m)
+    require(known.ids.shape[0] == m, "known", known.ids.shape, f"ids for {m} trajectories", "regime_statistics_many")
+    hit = np.full((m, 2), -1, dtype=np.int64)
     info = np.empty((m, len(INFO_FIELDS)))
     stats = np.empty((m, len(STAT_FIELDS)))
     total = np.zeros(m)
@@ -333,9 +637,12 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
         inf = np.empty((todo.size, len(INFO_FIELDS)))
         st = np.empty((todo.size, len(STAT_FIELDS)))
         # each pass starts at a period end, where the forcing phase is again 0: restarting at tau = 0 is exact
-        _statistics_many(np.ascontiguousarray(start), np.ascontiguousarray(P[todo]), options.steps_per_period,
-                         horizon.periods, horizon.transient, horizon.tol, inf, st)
-        info[todo], stats[todo] = inf, st
+        sub = KnownOrbits(np.ascontiguousarray(known.ids[todo]), known.y, known.winv, known.radius, known.prefilter,
+                          known.tags)
+        h = np.ascontiguousarray(hit[todo])
+        _run_ensemble(np.ascontiguousarray(start), np.ascontiguousarray(P[todo]), options.steps_per_period,
+                      horizon.periods, horizon.transient, horizon.tol, inf, st, sub, mode, h)
+        info[todo], stats[todo], hit[todo] = inf, st, h
         total[todo] += inf[:, 0]
         passes[todo] += 1
         rows = _rows_to_dicts(inf, st)
@@ -353,7 +660,10 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     esc = [_escaped(i[3:7]) for i in info]
     df["settled"] = [e or is_settled(r, bool(r["converged"]), t) for r, e in zip(rows, esc)]
     df["escaped"] = esc
-    df["regime"] = ["irregular" if e else classify_statistics(r, bool(r["converged"]), r["lle"], t)
+    df["on_orbit"] = hit[:, 0]
+    if mode == 2:
+        df["on_orbit_period"] = hit[:, 1]
+    df["regime"] = [ESCAPE_LABEL if e else classify_statistics(r, bool(r["converged"]), r["lle"], t)
                     for r, e in zip(rows, esc)]
     return df
 
@@ -388,7 +698,7 @@ def regime_statistics(p: Params, y0, horizon: RegimeHorizon | None = None, optio
     d["converged"] = bool(d["converged"])
     esc = _escaped(info[3:7])
     d.update(periods_total=total, passes=k + 1, settled=esc or is_settled(d, d["converged"], t), escaped=esc,
-             regime="irregular" if esc else classify_statistics(d, d["converged"], d["lle"], t))
+             regime=ESCAPE_LABEL if esc else classify_statistics(d, d["converged"], d["lle"], t))
     return d, np.concatenate(records)
 
 

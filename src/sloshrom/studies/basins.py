@@ -23,8 +23,9 @@ import numpy as np
 import pandas as pd
 
 from ..model.params import Params, require
-from ..full.regimes import RegimeHorizon, RegimeThresholds, regime_statistics_many
+from ..full.regimes import KnownOrbits, RegimeHorizon, RegimeThresholds, regime_statistics_many
 from ..full.simulation import SolverOptions
+from .regime_maps import Progress
 
 __all__ = ["BasinSpec", "basin_spec_from_config", "initial_state_plane", "compute_basins", "basin_shares", "basins_job"]
 
@@ -47,6 +48,7 @@ class BasinSpec:
     n: int
     fixed: tuple = (0.0, 0.0, 0.0, 0.0)
     state_tol: float = 0.05
+    attraction_balls: bool = True
     horizon: RegimeHorizon = field(default_factory=RegimeHorizon)
     options: SolverOptions = field(default_factory=SolverOptions)
     thresholds: RegimeThresholds = field(default_factory=RegimeThresholds)
@@ -64,6 +66,7 @@ def basin_spec_from_config(name: str, case: dict, common: dict) -> BasinSpec:
     b = common["basins"]
     return BasinSpec(name=name, params=p, axes=tuple(b["axes"]), x_range=tuple(b["x_range"]),
                      y_range=tuple(b["y_range"]), n=b["n"], fixed=tuple(b["fixed"]), state_tol=common["state_tol"],
+                     attraction_balls=common.get("attraction_balls", True),
                      horizon=RegimeHorizon.from_mapping(common["horizon"]),
                      options=SolverOptions(steps_per_period=common["steps_per_period"], samples_per_period=1),
                      thresholds=RegimeThresholds.from_mapping(common["thresholds"]))
@@ -80,20 +83,43 @@ def initial_state_plane(spec: BasinSpec) -> tuple[np.ndarray, np.ndarray, np.nda
     return X.ravel(), Y.ravel(), Y0
 
 
-def compute_basins(spec: BasinSpec) -> pd.DataFrame:
+#: initial states per call of the ensemble integrator: a progress line after each (the results do not depend on it)
+CHUNK = 1000
+
+
+def compute_basins(spec: BasinSpec, mode: int = 1, progress: Progress | None = None) -> pd.DataFrame:
     """One row per initial state: x, y (the plane), the regime table of
-    :func:`~sloshrom.full.regimes.regime_statistics_many`, phi2_re/phi2_im (terminal φ₂), attractor."""
-    from ..full.periodic_orbits import orbits_from_averaged
+    :func:`~sloshrom.full.regimes.regime_statistics_many`, phi2_re/phi2_im (terminal φ₂), attractor.
+
+    With ``spec.attraction_balls``, a trajectory stops as soon as its stroboscopic state enters the attraction
+    ball (:func:`~sloshrom.full.periodic_orbits.attraction_ball`) of one of the Floquet-stable orbits found
+    from the fixed points of (11): it is provably on that orbit (``on_orbit``: the index of the fixed point
+    it was found from). ``mode`` = 2 only records the entry and runs on (the check of benchmarks/regimes.py).
+    Progress (initial states done) goes to ``progress`` (a :class:`~sloshrom.studies.regime_maps.Progress`).
+    """
+    from ..full.periodic_orbits import attraction_ball, orbits_from_averaged
 
     x, y, Y0 = initial_state_plane(spec)
     p = spec.params
     P = np.tile([p.eps, p.sigma, p.beta, p.k, p.lam, p.A], (len(Y0), 1))
-    df = regime_statistics_many(P, Y0, spec.horizon, spec.options, spec.thresholds)
+    found = orbits_from_averaged(p, spec.options)
+    if spec.attraction_balls:
+        balls = [(n, attraction_ball(p, o, spec.options, spec.thresholds.periodic_depth)) for n, o in found]
+        balls = [(n, b) for n, b in balls if b is not None]
+    progress = progress or Progress(f"basins {spec.name}", len(Y0))
+    parts = []
+    for a in range(0, len(Y0), CHUNK):
+        b = min(a + CHUNK, len(Y0))
+        known = KnownOrbits.build([balls] * (b - a)) if spec.attraction_balls else None
+        parts.append(regime_statistics_many(P[a:b], Y0[a:b], spec.horizon, spec.options, spec.thresholds, known,
+                                            mode))
+        progress.advance(b - a)
+    df = pd.concat(parts, ignore_index=True)
     df.insert(0, spec.axes[1], y)
     df.insert(0, spec.axes[0], x)
     z = (df["du"] - df["dv"]).to_numpy() + 1j * (df["u"] - df["v"]).to_numpy()
     df["phi2_re"], df["phi2_im"] = z.real, z.imag
-    orbits = [o for _, o in orbits_from_averaged(p, spec.options) if o is not None and o.stable]
+    orbits = [o for _, o in found if o is not None and o.stable]
     labels = np.array(df["regime"], dtype=object)
     per = np.nonzero(labels == "periodic")[0]
     reps: list[tuple[complex, str]] = []

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from .claims.tolerances import CONVERGENCE_DEPTH_ATOL, CONVERGENCE_STATS
-from .regime_maps import compute_tile, map_spec_from_config, summarize_points
+from .regime_maps import Progress, compute_tile, map_spec_from_config, summarize_points
 
 __all__ = ["CONVERGENCE_MAPS", "variants", "compare_tables", "convergence_job"]
 
@@ -72,9 +72,11 @@ def convergence_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
     variant."""
     reg = prm["regimes"]
     rows = []
+    vs = variants(reg)
+    progress = Progress("convergence", len(CONVERGENCE_MAPS) * len(vs) * prm["n"] ** 2)
     for name in CONVERGENCE_MAPS:
         m = dict(reg["maps"][name], n_lam=prm["n"], n_A=prm["n"])
-        tables = {v: compute_tile(map_spec_from_config(name, m, r), 0, 1) for v, r in variants(reg).items()}
+        tables = {v: compute_tile(map_spec_from_config(name, m, r), 0, 1, progress) for v, r in vs.items()}
         for v in ("step_halved", "horizon_doubled"):
             rows.append({"map": name, "variant": v,
                          **compare_tables(tables["nominal"], tables[v], reg["thresholds"]["chaos_lle"], reg["state_tol"])})

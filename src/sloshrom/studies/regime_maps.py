@@ -43,7 +43,10 @@ Agreement scores (:func:`agreement_scores`):
 * ``smr_found_where_possible``: among points with A > A_crit,SMR, share where SMR was found.
 
 Grid points are split into tiles of λ columns (column i belongs to tile i mod n_tiles) so that a
-workflow can compute the tiles as independent jobs (:func:`compute_tile`) and merge them.
+workflow can compute the tiles as independent jobs (:func:`compute_tile`) and merge them. Each λ column is
+one call of the ensemble integrator (:func:`~sloshrom.full.regimes.regime_statistics_many`), with the
+attraction balls of the stable orbits of each point (a run that enters one is on that orbit and stops), and
+a progress line (:class:`Progress`) follows every column.
 """
 
 from __future__ import annotations
@@ -59,8 +62,8 @@ import pandas as pd
 from ..averaged.hopf import hopf_locus
 from ..model.params import Params, require
 from ..averaged.fixed_points import fixed_points
-from ..full.periodic_orbits import floquet_prediction, orbits_from_averaged
-from ..full.regimes import RegimeHorizon, RegimeThresholds, regime_statistics_many
+from ..full.periodic_orbits import attraction_ball, floquet_prediction, orbits_from_averaged
+from ..full.regimes import KnownOrbits, RegimeHorizon, RegimeThresholds, regime_statistics_many
 from ..averaged.saddle_node import sn_locus
 from ..full.simulation import SolverOptions, state_from_amplitudes
 from ..averaged.slow_invariant_manifold import a_smr_critical
@@ -72,6 +75,7 @@ __all__ = [
     "tile_columns",
     "initial_conditions",
     "analytic_prediction",
+    "Progress",
     "compute_tile",
     "summarize_points",
     "agreement_scores",
@@ -117,6 +121,7 @@ class MapSpec:
     seed: int = 0
     ic_box: tuple = (1.0, 1.0, 1.0, 1.0)
     fixed_point_ics: bool = True
+    attraction_balls: bool = True
     state_tol: float = 0.05
     horizon: RegimeHorizon = field(default_factory=RegimeHorizon)
     options: SolverOptions = field(default_factory=SolverOptions)
@@ -145,6 +150,7 @@ def map_spec_from_config(name: str, section: dict, common: dict) -> MapSpec:
         n_random=common["initial_states"]["n_random"], seed=common["initial_states"]["seed"],
         ic_box=tuple(common["initial_states"]["box"]),
         fixed_point_ics=common["initial_states"]["fixed_points"],
+        attraction_balls=common.get("attraction_balls", True),
         state_tol=common["state_tol"],
         horizon=RegimeHorizon.from_mapping(common["horizon"]),
         options=SolverOptions(steps_per_period=common["steps_per_period"], samples_per_period=1),
@@ -214,34 +220,68 @@ def analytic_prediction(p: Params, fps=None) -> dict:
     }
 
 
-def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress_every: float = 30.0) -> pd.DataFrame:
+class Progress:
+    """Progress of a long regime job, as lines ``<label>: <done>/<total> points (p %), <t> s elapsed, ETA <s> s``
+    on this module's logger (in a workflow job: stderr, which the regime rules show on the console and write
+    to the log), at most every ``every`` seconds and at the end."""
+
+    def __init__(self, label: str, total: int, every: float = 5.0):
+        self.label, self.total, self.every = label, int(total), float(every)
+        self.done = 0
+        self.t0 = self.last = time.perf_counter()
+
+    def advance(self, n: int) -> None:
+        self.done += int(n)
+        now = time.perf_counter()
+        if now - self.last >= self.every or self.done >= self.total:
+            elapsed = now - self.t0
+            eta = elapsed * (self.total - self.done) / self.done if self.done else math.nan
+            log.info("%s: %d/%d points (%.0f %%), %.0f s elapsed, ETA %.0f s", self.label, self.done, self.total,
+                     100.0 * self.done / max(self.total, 1), elapsed, eta)
+            self.last = now
+
+
+def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress: Progress | None = None,
+                 ball_mode: int = 1) -> pd.DataFrame:
     """Every trajectory of the λ columns of ``tile``: one row per (grid point, initial state).
 
     Columns: i, j, lam, A, ic (index at the point), kind, u0, v0, du0, dv0, the prediction of
     :func:`analytic_prediction`, the table of :func:`~sloshrom.full.regimes.regime_statistics_many`,
     and the terminal stroboscopic amplitude φ₂ = ẇ + iw (τ = 2πn, eq. 9) as phi2_re, phi2_im with
     the index (fp_match) and distance (fp_dist) of the nearest fixed point of (11).
-    Progress is logged (module logger) every ``progress_every`` seconds.
+
+    With ``spec.attraction_balls`` a trajectory stops once it enters the attraction ball
+    (:func:`~sloshrom.full.periodic_orbits.attraction_ball`) of a Floquet-stable orbit of its point
+    (``on_orbit``: the index of the fixed point of (11) the orbit was found from); ``ball_mode`` = 2 only
+    records the entry (:func:`~sloshrom.full.regimes.regime_statistics_many`). Progress (points done of
+    the tile's) goes to ``progress`` (default: a :class:`Progress` labelled with the map and tile).
     """
     lams, As = grid(spec)
     cols = tile_columns(spec, tile, n_tiles)
+    progress = progress or Progress(f"map {spec.name} tile {tile + 1}/{n_tiles}", len(cols) * len(As))
     parts = []
-    t0 = last = time.perf_counter()
     for c, i in enumerate(cols):
-        rows, P, Y0, fp_phi = [], [], [], []
+        rows, P, Y0, fp_phi, balls = [], [], [], [], []
         for j, A in enumerate(As):
             p = spec.base.replace(lam=float(lams[i]), A=float(A))
             fps = fixed_points(p)
             orbits = orbits_from_averaged(p, spec.options, fps) if spec.fixed_point_ics else []
             pred = analytic_prediction(p, fps)
             pred.update(floquet_prediction(p, orbits=[o for _, o in orbits if o is not None]))
+            # the attraction balls of the point's stable orbits, tagged with the fixed point each came from
+            here = [(n, b) for n, b in ((n, attraction_ball(p, o, spec.options, spec.thresholds.periodic_depth))
+                                        for n, o in orbits if o is not None and o.stable) if b is not None] \
+                if spec.attraction_balls else []
+            phi = np.array([f.phi2 for f in fps])
             for ic, (kind, y0) in enumerate(initial_conditions(spec, p, i, j, fps, orbits)):
                 rows.append({"i": i, "j": j, "lam": p.lam, "A": p.A, "ic": ic, "kind": kind,
                              "u0": y0[0], "v0": y0[1], "du0": y0[2], "dv0": y0[3], **pred})
                 P.append((p.eps, p.sigma, p.beta, p.k, p.lam, p.A))
                 Y0.append(y0)
-                fp_phi.append(np.array([f.phi2 for f in fps]))
-        res = regime_statistics_many(np.array(P), np.array(Y0), spec.horizon, spec.options, spec.thresholds)
+                fp_phi.append(phi)
+                balls.append(here)
+        res = regime_statistics_many(np.array(P), np.array(Y0), spec.horizon, spec.options, spec.thresholds,
+                                     KnownOrbits.build(balls), ball_mode)
         df = pd.concat([pd.DataFrame(rows), res], axis=1)
         phi2 = (df["du"] - df["dv"]).to_numpy() + 1j * (df["u"] - df["v"]).to_numpy()
         match = np.array([int(np.argmin(np.abs(f - z))) for f, z in zip(fp_phi, phi2)])
@@ -249,12 +289,7 @@ def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress_every:
         df["fp_match"] = match
         df["fp_dist"] = [float(np.abs(f[m] - z)) for f, m, z in zip(fp_phi, match, phi2)]
         parts.append(df)
-        now = time.perf_counter()
-        if now - last >= progress_every or c == len(cols) - 1:
-            done = (c + 1) / len(cols)
-            log.info("map %s tile %d/%d: %d/%d lambda columns, %.0f s elapsed, ~%.0f s left",
-                     spec.name, tile + 1, n_tiles, c + 1, len(cols), now - t0, (now - t0) * (1 - done) / done)
-            last = now
+        progress.advance(len(As))
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
 
 
@@ -269,30 +304,43 @@ def _distinct(points: np.ndarray, tol: float) -> int:
 
 def summarize_points(traj: pd.DataFrame, state_tol: float) -> pd.DataFrame:
     """One row per grid point: prediction, what was found, and whether they agree (module docstring)."""
+    # one pass over numpy columns: the rows of each point in table order, as groupby(["i", "j"]) gives them
+    # (a Python loop over pandas groups took ~2 ms a point, most of a merge job's time)
+    t = traj.sort_values(["i", "j"], kind="stable")
+    ij = t[["i", "j"]].to_numpy()
+    starts = np.flatnonzero(np.r_[True, np.any(ij[1:] != ij[:-1], axis=1)])
+    ends = np.r_[starts[1:], len(t)]
+    escaped_all = (t["escaped"].astype(bool) if "escaped" in t else pd.Series(False, index=t.index)).to_numpy()
+    regime = t["regime"].to_numpy()
+    phi2 = (t["phi2_re"] + 1j * t["phi2_im"]).to_numpy()
+    settled = t["settled"].astype(bool).to_numpy()
+    periods = t["periods_total"].to_numpy()
+    first_cols = ["lam", "A", "n_fixed", "n_stable", "n_oscillatory_unstable", "predicted", "n_orbits",
+                  "n_stable_orbits", "floquet_predicted", "max_multiplier", "a_smr", "smr_possible"]
+    firsts = t[first_cols].iloc[starts].to_dict("records")
     out = []
-    for (i, j), g in traj.groupby(["i", "j"], sort=True):
-        escaped = g["escaped"].astype(bool) if "escaped" in g else pd.Series(False, index=g.index)
-        per = g[(g["regime"] == "periodic") & ~escaped]
-        n_per = _distinct((per["phi2_re"] + 1j * per["phi2_im"]).to_numpy(), state_tol)
-        modulated = sorted(set(g[~escaped]["regime"]) & set(MODULATED))
+    for a, b, first in zip(starts, ends, firsts):
+        escaped = escaped_all[a:b]
+        reg = regime[a:b]
+        n_per = _distinct(phi2[a:b][(reg == "periodic") & ~escaped], state_tol)
+        modulated = sorted(set(reg[~escaped]) & set(MODULATED))
         found = "M" if n_per == 0 else f"{n_per}P" + ("+M" if modulated else "")
         if n_per == 0 and not modulated:
             found = "E"  # every trajectory escaped (unbounded response, softening k < 0)
-        first = g.iloc[0]
         out.append({
-            "i": i, "j": j, "lam": first["lam"], "A": first["A"],
+            "i": ij[a, 0], "j": ij[a, 1], "lam": first["lam"], "A": first["A"],
             "n_fixed": first["n_fixed"], "n_stable": first["n_stable"],
             "n_oscillatory_unstable": first["n_oscillatory_unstable"], "predicted": first["predicted"],
             "n_orbits": first["n_orbits"], "n_stable_orbits": first["n_stable_orbits"],
             "floquet_predicted": first["floquet_predicted"], "max_multiplier": first["max_multiplier"],
             "a_smr": first["a_smr"], "smr_possible": first["smr_possible"],
-            "n_trajectories": len(g), "n_periodic_found": n_per,
+            "n_trajectories": int(b - a), "n_periodic_found": n_per,
             "modulated_found": "+".join(modulated) if modulated else "none",
             "smr_found": "smr" in modulated, "found": found, "agree": found == first["predicted"],
             "agree_floquet": found == first["floquet_predicted"],
-            "n_unsettled": int((~g["settled"].astype(bool)).sum()),
+            "n_unsettled": int((~settled[a:b]).sum()),
             "n_escaped": int(escaped.sum()),
-            "max_periods": int(g["periods_total"].max()),
+            "max_periods": int(periods[a:b].max()),
         })
     return pd.DataFrame(out)
 

@@ -6,7 +6,11 @@
 #   snakemake --profile workflow/profiles/slurm --default-resources slurm_account=ACC slurm_partition=PART
 #
 # The regime maps are split into `regimes: tiles` jobs per map (config.yaml); on a cluster raise
-# `tiles` (e.g. 50) to spread a map over many nodes: each tile is an independent job of one core.
+# `tiles` (e.g. 50) to spread a map over many nodes: each tile is an independent job of one core, and
+# column i of a map belongs to tile i mod tiles, so any tiling gives the same map. A finer map is a config
+# change too: `n_lam: 400` and `n_A: 400` under `regimes: maps: <map>` (16 times the points; with
+# `tiles: 50` a tile holds 8 columns of 400 points, about as much work as a tile of today's 100 x 100 map
+# with 8 tiles: well inside the runtime below; benchmarks/regimes.py estimates the time of a map).
 # Account and partition are cluster-specific: pass them as above or add them under
 # default-resources here (slurm_account, slurm_partition). Runtimes are minutes.
 executor: slurm

@@ -1,0 +1,38 @@
+"""``import sloshrom`` is lazy (PEP 562): the public names resolve on first use, and a user of the parameter
+object alone does not import numba or scipy (issue 12: their import was ~29 % of a figure notebook's time)."""
+import subprocess
+import sys
+
+import sloshrom
+
+HEAVY = ("numba", "scipy")
+
+
+def _modules_after(code: str) -> set[str]:
+    out = subprocess.run([sys.executable, "-c", code + "\nimport sys\nprint(' '.join(sorted(sys.modules)))"],
+                         capture_output=True, text=True, check=True).stdout.split()
+    return set(out)
+
+
+def test_params_alone_does_not_import_numba_or_scipy():
+    mods = _modules_after("import sloshrom\np = sloshrom.Params(eps=0.05, sigma=5.0, beta=5.0, k=1.0, lam=0.1, A=1.0)")
+    assert not any(m.split(".")[0] in HEAVY for m in mods), sorted(m for m in mods if m.split(".")[0] in HEAVY)
+
+
+def test_a_simulation_name_imports_numba_on_first_use():
+    assert "numba" in _modules_after("import sloshrom\nsloshrom.simulate")
+
+
+def test_every_public_name_resolves():
+    for name in sloshrom.__all__:
+        assert getattr(sloshrom, name) is not None, name
+    assert set(sloshrom.__all__) <= set(dir(sloshrom))
+    from sloshrom import Params, classify_regime, simulate  # noqa: F401  (from-imports go through __getattr__)
+    assert sloshrom.full.simulation.simulate is simulate  # a layer is reachable as an attribute
+
+
+def test_unknown_name_is_an_attribute_error():
+    import pytest
+
+    with pytest.raises(AttributeError, match="no_such_name"):
+        sloshrom.no_such_name
