@@ -195,3 +195,34 @@ def test_add_verdict_executes_only_the_verdict_cell(tmp_path):
         add_verdict(_notebook(tmp_path / "silent.ipynb", "print('no table')"), table, tmp_path / "x.ipynb")
     assert not (tmp_path / "x.ipynb").exists() and not list(tmp_path.glob(".x.ipynb.*"))
     shutil.rmtree(tmp_path / "out")
+
+
+def test_a_kernel_that_died_while_starting_is_started_again():
+    # two kernels started together can bind the same port ("ZMQError: Address already in use"): nbclient
+    # then raises "Kernel died before replying to kernel_info" before any cell ran; the run starts again
+    import io
+
+    from sloshrom.studies.claims.notebook import with_kernel_retry
+
+    calls, log = [], io.StringIO()
+
+    def flaky():
+        calls.append(1)
+        if len(calls) < 3:
+            raise RuntimeError("Kernel died before replying to kernel_info")
+        return "ran"
+
+    assert with_kernel_retry(flaky, attempts=3, log=log) == "ran" and len(calls) == 3
+    assert log.getvalue().count("starting it again") == 2
+    calls.clear()
+    with pytest.raises(RuntimeError, match="kernel_info"):      # the last attempt's error is raised
+        with_kernel_retry(flaky, attempts=2)
+    calls.clear()
+
+    def broken():
+        calls.append(1)
+        raise RuntimeError("a cell failed")
+
+    with pytest.raises(RuntimeError, match="a cell failed"):    # any other error: no second start
+        with_kernel_retry(broken, attempts=3)
+    assert len(calls) == 1

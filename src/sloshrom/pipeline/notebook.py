@@ -106,11 +106,15 @@ def main(argv=None) -> int:
     import papermill
     from papermill.exceptions import PapermillExecutionError
 
+    from ..studies.claims.notebook import with_kernel_retry
+
     # papermill's --log-output: the cells' outputs go to the log as they come
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     try:
-        papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
-                                   log_output=True, progress_bar=False)
+        # a kernel that died while starting (two jobs' kernels on one port) is started again
+        with_kernel_retry(lambda: papermill.execute_notebook(args.input, args.output, parameters=parameters,
+                                                             kernel_name=args.kernel, log_output=True,
+                                                             progress_bar=False), log=sys.stderr)
     except PapermillExecutionError as exc:
         print(f"error: {args.input} failed in cell In [{exc.exec_count}] (counting papermill's injected cell): "
               f"{exc.ename}: {exc.evalue}\n{exc}", file=sys.stderr)

@@ -17,12 +17,13 @@ from __future__ import annotations
 import argparse
 import copy
 import os
+import sys
 import tempfile
 from pathlib import Path
 
 from .table import TABLE_ENV
 
-__all__ = ["VerdictError", "VERDICT_TAG", "verdict_cells", "add_verdict", "main"]
+__all__ = ["VerdictError", "VERDICT_TAG", "verdict_cells", "add_verdict", "main", "kernel_died_starting", "with_kernel_retry", "KERNEL_START_ATTEMPTS"]
 
 #: the tag of a notebook's verdict cell(s)
 VERDICT_TAG = "verdict"
@@ -45,6 +46,32 @@ def verdict_cells(nb) -> list[int]:
 def _status(outputs) -> list[str]:
     return [o.get("metadata", {}).get("sloshrom", {}).get("verdict") for o in outputs
             if o.get("output_type") in ("display_data", "execute_result")]
+
+
+#: how often a kernel that died while starting is started again (see :func:`with_kernel_retry`)
+KERNEL_START_ATTEMPTS = 3
+
+
+def kernel_died_starting(exc: BaseException) -> bool:
+    """Whether ``exc`` is nbclient's report of a kernel that died before it answered ``kernel_info``: before
+    any cell ran. Two kernels started at the same moment can pick the same free TCP port (jupyter_client
+    chooses ports, then the kernel binds them; "zmq.error.ZMQError: Address already in use"), so with
+    ``snakemake -c2`` one of two notebook jobs can lose that race."""
+    return isinstance(exc, RuntimeError) and "Kernel died before replying to kernel_info" in str(exc)
+
+
+def with_kernel_retry(run, attempts: int = KERNEL_START_ATTEMPTS, log=None):
+    """``run()``, started again (up to ``attempts`` times in all) when its kernel died while starting
+    (:func:`kernel_died_starting`): no cell has run then, so a new start gives the same notebook. Any other
+    error, or the last attempt's, is raised."""
+    for attempt in range(1, attempts + 1):
+        try:
+            return run()
+        except RuntimeError as exc:
+            if not kernel_died_starting(exc) or attempt == attempts:
+                raise
+            if log is not None:
+                print(f"the kernel died while starting ({exc}); starting it again ({attempt + 1}/{attempts})", file=log)
 
 
 def add_verdict(notebook, claims, output, timeout: int = 600) -> None:
@@ -72,8 +99,13 @@ def add_verdict(notebook, claims, output, timeout: int = 600) -> None:
     old = os.environ.get(TABLE_ENV)
     os.environ[TABLE_ENV] = str(claims.resolve())  # the kernel inherits the environment
     try:
-        NotebookClient(run, timeout=timeout, kernel_name=kernel, allow_errors=True,
-                       resources={"metadata": {"path": os.getcwd()}}).execute()
+        def execute():
+            for c in run.cells:
+                c.outputs, c.execution_count = [], None
+            NotebookClient(run, timeout=timeout, kernel_name=kernel, allow_errors=True,
+                           resources={"metadata": {"path": os.getcwd()}}).execute()
+
+        with_kernel_retry(execute, log=sys.stderr)
     finally:
         if old is None:
             os.environ.pop(TABLE_ENV, None)
