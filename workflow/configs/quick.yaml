@@ -5,6 +5,7 @@
 # outputs go where the canonical ones go; `snakemake -c2` without this overlay rebuilds exactly the
 # outputs it changed. `snakemake -c2 publish` refuses a build made with it.
 regimes:
+  tiles: 2                  # NUM: 2 jobs per map (config.yaml 8): fewer process start-ups
   maps:
     fig8_set:
       n_lam: 16             # NUM: config.yaml 100
@@ -22,3 +23,5 @@ regimes:
   boundaries_n_lam: 40      # NUM: config.yaml 200
 fig15c:
   periods: 400              # NUM: config.yaml 2000
+atlas:
+  full_model: false         # the atlas without the full model's continued curves (config.yaml true)
