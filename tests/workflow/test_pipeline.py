@@ -324,7 +324,7 @@ def _csv(repo, fig):
 
 
 @pytest.mark.slow
-def test_every_figure_exists_with_png_pdf_csv_and_html(built):
+def test_every_figure_exists_with_png_pdf_csv_and_executed_notebook(built):
     from PIL import Image
 
     repo, *_ = built
@@ -333,8 +333,10 @@ def test_every_figure_exists_with_png_pdf_csv_and_html(built):
             assert (repo / "paper_figures" / f"{fig}.{ext}").stat().st_size > 0
         with Image.open(repo / "paper_figures" / f"{fig}.png") as im:
             assert min(im.info["dpi"]) >= 199.99
-        assert (repo / "results" / "notebooks" / f"{nb}.html").exists()
-        assert (repo / "results" / "notebooks" / f"{nb}.ipynb").exists()
+        # paper_figures executes each notebook (results/notebooks/executed/); its verdict (rule notebook_verdict,
+        # after the ledger) and HTML copy come with `all`, so that this target needs no regime stage
+        assert (repo / "results" / "notebooks" / "executed" / f"{nb}.ipynb").exists()
+        assert not (repo / "results" / "notebooks" / f"{nb}.html").exists()
 
 
 @pytest.mark.slow
@@ -470,7 +472,7 @@ def test_rebuild_behaviour(built, tmp_path):
     proc = _run(args + [str(overlay)], repo, env, check=False)
     assert proc.returncode != 0
     assert not list((repo / "paper_figures").glob("fig09.*"))
-    assert not (repo / "results" / "notebooks" / "fig09_sim.ipynb").exists()
+    assert not (repo / "results" / "notebooks" / "executed" / "fig09_sim.ipynb").exists()
     log = (repo / "results" / "logs" / "fig09.log").read_text()
     assert "fig09_sim.ipynb" in log and re.search(r'Exception encountered at "In \[\d+\]"', log)
     assert "ParameterError" in log and "lam = 0.7 is not allowed" in log
