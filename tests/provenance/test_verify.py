@@ -299,7 +299,11 @@ def test_interrupted_verify_removes_its_temporary_directory(built, tmp_path):
     proc = subprocess.Popen([sys.executable, "-u", "-m", "sloshrom.provenance.verify", "--repo", str(repo),
                              "--manifest", "out/MANIFEST.json", "--cores", "1"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, env={**os.environ, "TMPDIR": str(tmpdir)},
-                            start_new_session=True)
+                            start_new_session=True,
+                            # as in a terminal: a test run started in the background (`cmd &` of a
+                            # non-interactive shell, as CI may be) inherits SIGINT ignored, and Python
+                            # then keeps it ignored, so Ctrl-C would never reach verify
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         for line in proc.stdout:
             if "marker: rule b is running" in line:
