@@ -102,3 +102,24 @@ def test_the_rule_command_executes_and_names_a_failing_cell(tmp_path):
     assert f"error: {bad} failed in cell In [3] (counting papermill's injected cell): ValueError: x = 3 is not " \
            "allowed" in log
     assert 'Exception encountered at "In [3]"' in log
+
+
+def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
+    # papermill's injected cell gets a random id from nbformat: two runs would write different notebooks and
+    # HTML, and the published copy docs/ could never equal a fresh build
+    import nbformat
+
+    from sloshrom.pipeline.notebook import fixed_cell_ids
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("x = 1", metadata={"tags": ["parameters"]}),
+                nbformat.v4.new_code_cell("x = 2", metadata={"tags": ["injected-parameters"]}),
+                nbformat.v4.new_code_cell("print(x)")]
+    keep = nb.cells[2]["id"]
+    path = tmp_path / "out.ipynb"
+    nbformat.write(nb, path)
+    fixed_cell_ids(path)
+    again = nbformat.read(path, as_version=4)
+    assert again.cells[1]["id"] == "injected-parameters"
+    assert again.cells[2]["id"] == keep and again.cells[0]["id"] == nb.cells[0]["id"]
+    nbformat.validate(again)

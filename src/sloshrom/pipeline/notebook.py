@@ -20,7 +20,7 @@ import json
 import logging
 import sys
 
-__all__ = ["NotebookError", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
+__all__ = ["NotebookError", "fixed_cell_ids", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
            "main"]
 
 
@@ -119,7 +119,32 @@ def main(argv=None) -> int:
         print(f"error: {args.input} failed in cell In [{exc.exec_count}] (counting papermill's injected cell): "
               f"{exc.ename}: {exc.evalue}\n{exc}", file=sys.stderr)
         return 1
+    fixed_cell_ids(args.output)
     return 0
+
+
+def fixed_cell_ids(path) -> None:
+    """Give the cells of the executed notebook ``path`` that the source lacked (papermill's injected parameters
+    cell) a fixed id instead of nbformat's random one, so that two runs write the same notebook and the same
+    HTML (a random id would change the published copy's bytes on every build)."""
+    import nbformat
+
+    nb = nbformat.read(path, as_version=4)
+    seen, changed = set(), False
+    for i, cell in enumerate(nb.cells):
+        if "id" not in cell:
+            continue
+        if "injected-parameters" in cell.get("metadata", {}).get("tags", []):
+            new = "injected-parameters"
+        else:
+            new = cell["id"]
+        if new in seen:
+            new = f"cell-{i}"
+        if new != cell["id"]:
+            cell["id"], changed = new, True
+        seen.add(new)
+    if changed:
+        nbformat.write(nb, path)
 
 
 if __name__ == "__main__":
