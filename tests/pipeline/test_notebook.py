@@ -123,3 +123,21 @@ def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
     assert again.cells[1]["id"] == "injected-parameters"
     assert again.cells[2]["id"] == keep and again.cells[0]["id"] == nb.cells[0]["id"]
     nbformat.validate(again)
+
+
+def test_printed_text_split_by_timing_is_joined():
+    from sloshrom.pipeline.notebook import merged_streams
+
+    a = [{"output_type": "stream", "name": "stdout", "text": "x = 1\n"},
+         {"output_type": "stream", "name": "stdout", "text": ["y = 2\n", "z = 3\n"]},
+         {"output_type": "stream", "name": "stderr", "text": "warn\n"},
+         {"output_type": "display_data", "data": {}, "metadata": {}},
+         {"output_type": "stream", "name": "stdout", "text": "w\n"}]
+    b = [{"output_type": "stream", "name": "stdout", "text": "x = 1\ny = 2\n"},
+         {"output_type": "stream", "name": "stdout", "text": "z = 3\n"},
+         {"output_type": "stream", "name": "stderr", "text": "warn\n"},
+         {"output_type": "display_data", "data": {}, "metadata": {}},
+         {"output_type": "stream", "name": "stdout", "text": "w\n"}]
+    assert merged_streams(a) == merged_streams(b)
+    assert [o.get("name") for o in merged_streams(a)] == ["stdout", "stderr", None, "stdout"]
+    assert merged_streams(a)[0]["text"] == "x = 1\ny = 2\nz = 3\n"

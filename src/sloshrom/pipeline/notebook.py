@@ -123,14 +123,38 @@ def main(argv=None) -> int:
     return 0
 
 
+def merged_streams(outputs) -> list:
+    """``outputs`` of a cell with consecutive stream outputs of the same stream (stdout, stderr) joined into one:
+    how the kernel splits printed text into messages depends on timing, the text does not."""
+    merged = []
+    for o in outputs:
+        if (o.get("output_type") == "stream" and merged and merged[-1].get("output_type") == "stream"
+                and merged[-1].get("name") == o.get("name")):
+            text = merged[-1]["text"]
+            merged[-1]["text"] = ("".join(text) if isinstance(text, list) else text) + (
+                "".join(o["text"]) if isinstance(o["text"], list) else o["text"])
+        else:
+            o = o.copy()
+            if o.get("output_type") == "stream" and isinstance(o.get("text"), list):
+                o["text"] = "".join(o["text"])
+            merged.append(o)
+    return merged
+
+
 def fixed_cell_ids(path) -> None:
-    """Give the cells of the executed notebook ``path`` that the source lacked (papermill's injected parameters
-    cell) a fixed id instead of nbformat's random one, so that two runs write the same notebook and the same
-    HTML (a random id would change the published copy's bytes on every build)."""
+    """Make the executed notebook ``path`` the same on every run: the cells the source lacked (papermill's
+    injected parameters cell) get a fixed id instead of nbformat's random one, and printed text split into
+    several stream messages by timing is joined (:func:`merged_streams`), so that two runs write the same
+    notebook and the same HTML (else the published copy's bytes would change on every build)."""
     import nbformat
 
     nb = nbformat.read(path, as_version=4)
     seen, changed = set(), False
+    for cell in nb.cells:
+        if cell.get("cell_type") == "code" and cell.get("outputs"):
+            before = len(cell["outputs"])
+            cell["outputs"] = merged_streams(cell["outputs"])
+            changed = changed or len(cell["outputs"]) != before
     for i, cell in enumerate(nb.cells):
         if "id" not in cell:
             continue
