@@ -109,7 +109,7 @@ def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
     # HTML, and the published copy docs/ could never equal a fresh build
     import nbformat
 
-    from sloshrom.pipeline.notebook import fixed_cell_ids
+    from sloshrom.pipeline.notebook import reproducible_notebook
 
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell("x = 1", metadata={"tags": ["parameters"]}),
@@ -118,7 +118,7 @@ def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
     keep = nb.cells[2]["id"]
     path = tmp_path / "out.ipynb"
     nbformat.write(nb, path)
-    fixed_cell_ids(path)
+    reproducible_notebook(path)
     again = nbformat.read(path, as_version=4)
     assert again.cells[1]["id"] == "injected-parameters"
     assert again.cells[2]["id"] == keep and again.cells[0]["id"] == nb.cells[0]["id"]

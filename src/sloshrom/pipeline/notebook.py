@@ -20,7 +20,7 @@ import json
 import logging
 import sys
 
-__all__ = ["NotebookError", "fixed_cell_ids", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
+__all__ = ["NotebookError", "reproducible_notebook", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
            "main"]
 
 
@@ -119,7 +119,7 @@ def main(argv=None) -> int:
         print(f"error: {args.input} failed in cell In [{exc.exec_count}] (counting papermill's injected cell): "
               f"{exc.ename}: {exc.evalue}\n{exc}", file=sys.stderr)
         return 1
-    fixed_cell_ids(args.output)
+    reproducible_notebook(args.output)
     return 0
 
 
@@ -141,7 +141,7 @@ def merged_streams(outputs) -> list:
     return merged
 
 
-def fixed_cell_ids(path) -> None:
+def reproducible_notebook(path) -> None:
     """Make the executed notebook ``path`` the same on every run: the cells the source lacked (papermill's
     injected parameters cell) get a fixed id instead of nbformat's random one, and printed text split into
     several stream messages by timing is joined (:func:`merged_streams`), so that two runs write the same
