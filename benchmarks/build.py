@@ -56,7 +56,8 @@ STAGES = (
     ("full model", ("regime_map_full_model",)),
     ("regime figures", ("regime_map_figure", "regime_basins_figure", "regime_averaged_vs_full_figure")),
     ("paper figures", ("fig*", "atlas", "errata_comparison")),
-    ("notebook HTML", ("render_notebook",)),
+    # (one job since the verdicts share a kernel; a job per notebook each, and for the HTML, before)
+    ("notebook verdicts and HTML", ("notebook_verdicts", "notebook_verdict", "render_notebook")),
 )
 
 
@@ -185,7 +186,8 @@ def main() -> None:
         base = statistics.median(timed(pm, tmp)[0] for _ in range(args.repeat))
 
         rows = []
-        for f in sorted((repo / "results" / "notebooks").glob("fig*.ipynb")):
+        # the figure rules' executed notebooks (the paper's figures and the atlas)
+        for f in sorted((repo / "results" / "notebooks" / "executed").glob("*.ipynb")):
             meta = json.loads(f.read_text())
             durations = [c["metadata"].get("papermill", {}).get("duration") or 0.0
                          for c in meta["cells"] if c["cell_type"] == "code"]

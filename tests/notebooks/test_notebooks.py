@@ -143,7 +143,7 @@ def test_paper_figures_needs_no_regime_stage_or_ledger():
 
 
 def test_every_executed_notebook_gets_its_verdict():
-    """Each notebook of results/notebooks/ is made by notebook_verdict from the figure rule's executed copy and the
+    """Each notebook of results/notebooks/ is made by notebook_verdicts from the figure rule's executed copy and the
     claim table (the regime-stage notebooks once workflow/rules/regimes.smk writes them to results/notebooks/executed/)."""
     maps = re.findall(r"^    (\w+):\s+#", (ROOT / "config.yaml").read_text().split("\n  maps:", 1)[1].split("\n  basins:")[0],
                       re.M)
@@ -151,8 +151,8 @@ def test_every_executed_notebook_gets_its_verdict():
     jobs, out = _dry_run(*(f"results/notebooks/{n}.ipynb" for n in names))
     without = [n for n in names if f"results/notebooks/executed/{n}.ipynb" not in out]
     assert not without, (f"no verdict for {without}: their rule must write the executed notebook to "
-                         "results/notebooks/executed/<name>.ipynb (rule notebook_verdict, workflow/rules/notebooks.smk)")
-    assert jobs.count("notebook_verdict") == len(names) and "claims" in jobs
+                         "results/notebooks/executed/<name>.ipynb (rule notebook_verdicts, workflow/rules/notebooks.smk)")
+    assert jobs.count("notebook_verdicts") == 1 and "claims" in jobs   # one job, one kernel for all
 
 
 @pytest.mark.parametrize("name", [*FIGURES.values(), "errata_comparison", "basins", "averaged_vs_full"])

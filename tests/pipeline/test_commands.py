@@ -41,7 +41,6 @@ def test_every_command_runs_the_chosen_python_on_this_checkouts_library():
                 commands.module_command(py, "sloshrom.derivation.errata", "--output {output:q}")]
         for c in cmds:
             assert f" {py} -m " in c and 'PYTHONPATH="$PWD"/src ' in c, c
-        assert commands.nbconvert_command(py).startswith(f"{py} -m nbconvert ")
     assert "-m sloshrom.pipeline.jobs regime_map_tile --params {params.parameters:q}" in commands.job_command(
         "python", "regime_map_tile")
     assert "-m sloshrom.pipeline.notebook {input.notebook:q} {output.notebook:q} --parameters " \
@@ -55,7 +54,7 @@ def test_no_command_names_the_checkouts_location(tmp_path):
     for root in (tmp_path / "a", tmp_path / "b" / "moved"):
         py = commands.python_command(False, str(root / ".venv" / "bin" / "python"), root)
         texts[root] = [commands.papermill_command(py), commands.job_command(py, "claims"),
-                       commands.module_command(py, "m", "x"), commands.nbconvert_command(py)]
+                       commands.module_command(py, "m", "x")]
         assert not any(str(tmp_path) in t for t in texts[root])
     assert len({tuple(t) for t in texts.values()}) == 1
     # the expansion at run time: PYTHONPATH is the working directory's src/

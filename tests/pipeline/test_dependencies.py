@@ -99,3 +99,19 @@ def test_the_real_library():
     fig08 = notebook_sources(root, "notebooks/fig08_bifurcation_diagrams.ipynb")
     assert {"src/sloshrom/averaged/bifurcation_diagram.py", "src/sloshrom/figures/plotting.py"} <= set(fig08)
     assert "src/sloshrom/full/simulation.py" not in fig08
+
+
+def test_each_module_is_parsed_once_and_again_when_it_changes(root, monkeypatch):
+    """The Snakefile asks for the closure of every notebook and job: a module is parsed once per process (the
+    cache), but a module edited since (other size or mtime) is parsed again, so the inputs follow the edit."""
+    from sloshrom.pipeline import dependencies
+
+    parsed = []
+    real = dependencies.imported_modules
+    monkeypatch.setattr(dependencies, "imported_modules", lambda r, tree, module=None: parsed.append(module)
+                        or real(r, tree, module=module))
+    assert module_closure(root, {"sloshrom.a.x"}) == module_closure(root, {"sloshrom.a.x"})
+    assert sorted(parsed) == sorted(set(parsed)) and "sloshrom.a.x" in parsed   # the second call parsed nothing
+    (root / lib("a", "x.py")).write_text("from ..unused import m  # now another import\n")
+    assert module_closure(root, {"sloshrom.a.x"}) == {"sloshrom.a.x", "sloshrom.unused", "sloshrom.model"}
+    assert parsed.count("sloshrom.a.x") == 2

@@ -141,3 +141,32 @@ def test_printed_text_split_by_timing_is_joined():
     assert merged_streams(a) == merged_streams(b)
     assert [o.get("name") for o in merged_streams(a)] == ["stdout", "stderr", None, "stdout"]
     assert merged_streams(a)[0]["text"] == "x = 1\ny = 2\nz = 3\n"
+
+
+def test_a_kernel_that_died_while_starting_is_started_again():
+    # two kernels started together can bind the same port ("ZMQError: Address already in use"): nbclient
+    # then raises "Kernel died before replying to kernel_info" before any cell ran; the run starts again
+    import io
+
+    calls, log = [], io.StringIO()
+
+    def flaky():
+        calls.append(1)
+        if len(calls) < 3:
+            raise RuntimeError("Kernel died before replying to kernel_info")
+        return "ran"
+
+    assert pn.with_kernel_retry(flaky, attempts=3, log=log) == "ran" and len(calls) == 3
+    assert log.getvalue().count("starting it again") == 2
+    calls.clear()
+    with pytest.raises(RuntimeError, match="kernel_info"):      # the last attempt's error is raised
+        pn.with_kernel_retry(flaky, attempts=2)
+    calls.clear()
+
+    def broken():
+        calls.append(1)
+        raise RuntimeError("a cell failed")
+
+    with pytest.raises(RuntimeError, match="a cell failed"):    # any other error: no second start
+        pn.with_kernel_retry(broken, attempts=3)
+    assert len(calls) == 1

@@ -1,7 +1,6 @@
-"""The claim table results/claims.csv and the notebooks' verdict tables (sloshrom.studies.claims.table), the verdict
-runner (sloshrom.studies.claims.notebook), and that a notebook's verdict rows are CLAIMS.md's rows."""
+"""The claim table results/claims.csv and the notebooks' verdict tables (sloshrom.studies.claims.table), and that a
+notebook's verdict rows are CLAIMS.md's rows (the verdict runner: tests/pipeline/test_verdicts.py)."""
 import re
-import shutil
 from pathlib import Path
 
 import pandas as pd
@@ -68,7 +67,7 @@ def test_a_missing_claim_table_is_an_error_naming_it(tmp_path):
     with pytest.raises(FileNotFoundError, match="claims.csv"):
         verdict("fig08", missing, required=True)
     pending = verdict("paper_figures/fig08", missing)   # the figure rule's run: it says where the verdict comes from
-    assert pending.status == "pending" and str(missing) in str(pending) and "notebook_verdict" in str(pending)
+    assert pending.status == "pending" and str(missing) in str(pending) and "notebook_verdicts" in str(pending)
     data, meta = pending._repr_mimebundle_()
     assert meta == {"sloshrom": {"verdict": "pending", "figure": "fig08"}}
     # a table of another layout is refused, naming the missing columns
@@ -145,84 +144,3 @@ def test_every_cell_of_the_claim_table_is_plain_text(ledger_files):
                     reason="no built CLAIMS.md and results/claims.csv in this checkout (snakemake -c2 results/claims.csv)")
 def test_the_built_claim_table_has_the_rows_of_the_built_claims_md():
     _assert_same_rows(ROOT / "CLAIMS.md", ROOT / "results" / "claims.csv")
-
-
-# ----------------------------------------------------------------------------- the verdict runner
-def _kernel_or_skip():
-    from jupyter_client.kernelspec import KernelSpecManager
-
-    if "python3" not in KernelSpecManager().find_kernel_specs():
-        pytest.skip("no python3 Jupyter kernel (ipykernel) in this environment")
-
-
-def _notebook(path, verdict_source, tagged=True):
-    import nbformat
-
-    nb = nbformat.v4.new_notebook(metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
-                                                           "language": "python"}})
-    params = nbformat.v4.new_code_cell('output_stem: str = "paper_figures/fig08"', metadata={"tags": ["parameters"]})
-    work = nbformat.v4.new_code_cell("x = 1 / 0  # a cell the runner must not execute again")
-    work.outputs = [nbformat.v4.new_output("stream", name="stdout", text="made by the figure rule\n")]
-    last = nbformat.v4.new_code_cell(verdict_source, metadata={"tags": ["verdict"] if tagged else []})
-    nb.cells = [nbformat.v4.new_markdown_cell("# test"), params, work, last]
-    nbformat.write(nb, path)
-    return path
-
-
-def test_add_verdict_executes_only_the_verdict_cell(tmp_path):
-    import nbformat
-
-    from sloshrom.studies.claims.notebook import VerdictError, add_verdict
-
-    _kernel_or_skip()
-    table = _table(tmp_path, [_claim("T1", "paper_figures/fig08.png", paper="0.268")])
-    src = _notebook(tmp_path / "in.ipynb", "from sloshrom.studies.claims.table import verdict\n\nverdict(output_stem)")
-    out = tmp_path / "out" / "final.ipynb"
-    add_verdict(src, table, out)
-    nb = nbformat.read(out, as_version=4)
-    assert nb.cells[2].outputs[0]["text"] == "made by the figure rule\n"        # kept, not executed again
-    (shown,) = [o for o in nb.cells[3].outputs if o["output_type"] in ("display_data", "execute_result")]
-    assert shown["metadata"]["sloshrom"] == {"verdict": "table", "figure": "fig08"}
-    assert "T1" in shown["data"]["text/html"] and "0.268" in shown["data"]["text/markdown"]
-
-    with pytest.raises(FileNotFoundError, match="nope.csv"):
-        add_verdict(src, tmp_path / "nope.csv", tmp_path / "x.ipynb")
-    with pytest.raises(VerdictError, match="no code cell tagged 'verdict'"):
-        add_verdict(_notebook(tmp_path / "untagged.ipynb", "1", tagged=False), table, tmp_path / "x.ipynb")
-    with pytest.raises(VerdictError, match="the verdict cell 3 failed: NameError"):
-        add_verdict(_notebook(tmp_path / "bad.ipynb", "verdict(output_stem)"), table, tmp_path / "x.ipynb")
-    with pytest.raises(VerdictError, match="shows no verdict table"):
-        add_verdict(_notebook(tmp_path / "silent.ipynb", "print('no table')"), table, tmp_path / "x.ipynb")
-    assert not (tmp_path / "x.ipynb").exists() and not list(tmp_path.glob(".x.ipynb.*"))
-    shutil.rmtree(tmp_path / "out")
-
-
-def test_a_kernel_that_died_while_starting_is_started_again():
-    # two kernels started together can bind the same port ("ZMQError: Address already in use"): nbclient
-    # then raises "Kernel died before replying to kernel_info" before any cell ran; the run starts again
-    import io
-
-    from sloshrom.studies.claims.notebook import with_kernel_retry
-
-    calls, log = [], io.StringIO()
-
-    def flaky():
-        calls.append(1)
-        if len(calls) < 3:
-            raise RuntimeError("Kernel died before replying to kernel_info")
-        return "ran"
-
-    assert with_kernel_retry(flaky, attempts=3, log=log) == "ran" and len(calls) == 3
-    assert log.getvalue().count("starting it again") == 2
-    calls.clear()
-    with pytest.raises(RuntimeError, match="kernel_info"):      # the last attempt's error is raised
-        with_kernel_retry(flaky, attempts=2)
-    calls.clear()
-
-    def broken():
-        calls.append(1)
-        raise RuntimeError("a cell failed")
-
-    with pytest.raises(RuntimeError, match="a cell failed"):    # any other error: no second start
-        with_kernel_retry(broken, attempts=3)
-    assert len(calls) == 1

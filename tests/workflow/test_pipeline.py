@@ -233,7 +233,7 @@ def _interpreters(cmds):
 def test_commands_run_the_interpreter_running_snakemake_without_conda():
     cmds = _commands(_run(["-n", "-p", "--nolock", "--forceall", *CONDA_TARGETS], ROOT).stdout)
     # (the HTML needs the notebook's verdict, hence the claims and their jobs too: all commands are checked)
-    assert {"fig02", "regime_thresholds", "errata", "render_notebook"} <= set(cmds)
+    assert {"fig02", "regime_thresholds", "errata", "notebook_verdicts"} <= set(cmds)
     assert set(_interpreters(cmds).values()) == {sys.executable}
 
 
@@ -241,7 +241,7 @@ def _assert_conda_commands(proc, calls=None):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     cmds = _commands(proc.stdout)
     # (the HTML needs the notebook's verdict, hence the claims and their jobs too: all commands are checked)
-    assert {"fig02", "regime_thresholds", "errata", "render_notebook"} <= set(cmds)
+    assert {"fig02", "regime_thresholds", "errata", "notebook_verdicts"} <= set(cmds)
     assert set(_interpreters(cmds).values()) == {"python"}  # the activated environment's python
     assert "--conda-create-envs-only" not in proc.stdout
     if calls is not None:
@@ -333,7 +333,7 @@ def test_every_figure_exists_with_png_pdf_csv_and_executed_notebook(built):
             assert (repo / "paper_figures" / f"{fig}.{ext}").stat().st_size > 0
         with Image.open(repo / "paper_figures" / f"{fig}.png") as im:
             assert min(im.info["dpi"]) >= 199.99
-        # paper_figures executes each notebook (results/notebooks/executed/); its verdict (rule notebook_verdict,
+        # paper_figures executes each notebook (results/notebooks/executed/); its verdict (rule notebook_verdicts,
         # after the ledger) and HTML copy come with `all`, so that this target needs no regime stage
         assert (repo / "results" / "notebooks" / "executed" / f"{nb}.ipynb").exists()
         assert not (repo / "results" / "notebooks" / f"{nb}.html").exists()

@@ -12,7 +12,7 @@
 #   claims                  CLAIMS.md from these and the results of the regimes stage, and from the same
 #                           evaluation the claim table results/claims.csv (one row per claim: its figures,
 #                           paper value, computed value, tolerance, verdict), which the notebooks' verdict
-#                           cells show (rule notebook_verdict, workflow/rules/notebooks.smk)
+#                           cells show (rule notebook_verdicts, workflow/rules/notebooks.smk)
 #
 # Every job is a library function run by `python -m sloshrom.pipeline.jobs <job>` (job named after its
 # rule, registry sloshrom.pipeline.jobs.JOBS): the config values it reads as one JSON parameter, its

@@ -11,11 +11,11 @@
 # - PAPER_FIGURE_TARGETS: the paper's figures only (rule `paper_figures`);
 # - MANIFEST_ENTRIES: outputs other than the paper's figures that paper_figures/MANIFEST.json
 #   records, as dicts {"path", "notebook", "sections"} (provenance.smk adds the figures itself);
-# - PYTHON, PAPERMILL, NBCONVERT, job_shell(), module_shell(): the rules' commands
+# - PYTHON, PAPERMILL, job_shell(), module_shell(): the rules' commands
 #   (sloshrom.pipeline.commands); under --sdm conda they call the rule environment's python;
 # - notebook_sources(), job_sources(): the library files a notebook or job uses (rule inputs, so
 #   that a library change reruns exactly the outputs that use it; sloshrom.pipeline.dependencies).
-# The rule render_notebook (render.smk) turns every executed notebook into HTML.
+# The rule notebook_verdicts (notebooks.smk) adds the verdicts and turns every notebook into HTML.
 import json
 import os
 
@@ -71,9 +71,6 @@ PYTHON = commands.python_command(
 #: shell command of a notebook rule (input.notebook, output.notebook, params.parameters, log); an
 #: unknown parameter fails the job (sloshrom.pipeline.notebook)
 PAPERMILL = commands.papermill_command(PYTHON)
-
-#: shell command rendering an executed notebook {input} to {output} (HTML) for reading
-NBCONVERT = commands.nbconvert_command(PYTHON)
 
 
 def job_shell(job):

@@ -2,10 +2,10 @@
 #
 # For figure F (a key of FIGURES) the rule F executes notebooks/<notebook>.ipynb with the config
 # section F (plus figure_output) as papermill parameters, writes paper_figures/F.{png,pdf,csv}
-# and keeps the executed copy in results/notebooks/executed/; rule notebook_verdict (notebooks.smk)
-# adds the verdict (the claim table) as results/notebooks/<notebook>.ipynb, which rule
-# render_notebook (render.smk) turns into HTML. Target paper_figures needs no regime stage: it
-# takes the figures and the executed notebooks; the verdict notebooks and HTML are in `all`.
+# and keeps the executed copy in results/notebooks/executed/; rule notebook_verdicts (notebooks.smk)
+# adds the verdict (the claim table) as results/notebooks/<notebook>.ipynb and its HTML page.
+# Target paper_figures needs no regime stage: it takes the figures and the executed notebooks; the
+# verdict notebooks and HTML are in `all`.
 # A section naming a parameter set gets the set's values (CONFIG, common.smk).
 # Rerun triggers: the section and its set (params), the notebook and the sloshrom files it imports
 # (input).

@@ -1,14 +1,18 @@
-# Stage "notebooks": every executed notebook with its verdict (the claims of CLAIMS.md on its figure).
+# Stage "notebooks": every executed notebook with its verdict (the claims of CLAIMS.md on its figure),
+# and its HTML page.
 #
-#   notebook_verdict   results/notebooks/executed/<notebook>.ipynb + results/claims.csv
-#                      -> results/notebooks/<notebook>.ipynb   (then render_notebook: .html)
+#   notebook_verdicts  results/notebooks/executed/<notebook>.ipynb (every one) + results/claims.csv
+#                      -> results/notebooks/<notebook>.ipynb and .html
 #
 # A figure rule (figures.smk, errata.smk, regimes.smk) executes its notebook into
 # results/notebooks/executed/ without the claim ledger, so that `snakemake -c2 paper_figures` needs
-# no regime stage. This rule executes again only the notebook's cells tagged `verdict` (with its
+# no regime stage. This rule executes again only the notebooks' cells tagged `verdict` (with their
 # parameters cells) against the claim table, which rule `claims` writes with CLAIMS.md from the same
-# evaluation (sloshrom.studies.claims.notebook): the notebooks and CLAIMS.md cannot disagree. Every
-# other cell and output is the figure rule's, and no figure file is touched.
+# evaluation (sloshrom.pipeline.verdicts): the notebooks and CLAIMS.md cannot disagree. Every other
+# cell and output is the figure rule's, and no figure file is touched. One job for all notebooks:
+# the claim table is an input of every verdict, so all of them run again whenever it changes, and
+# one kernel and one HTML exporter serve them all (a job per notebook cost a Python start, a kernel
+# start and nbconvert's imports twice per notebook).
 # Included after every rule file that makes an executed notebook; uses FIGURES (figures.smk),
 # REG_MAPS (regimes_common.smk), module_shell (common.smk) and the rules' declared outputs.
 
@@ -35,25 +39,27 @@ VERDICT_NOTEBOOKS = [
 
 #: the library files the verdict runner imports (rule inputs: a change reruns the verdicts)
 NOTEBOOK_VERDICT_SOURCES = dependencies.module_sources(
-    ROOT, ["sloshrom.studies.claims.notebook", "sloshrom.studies.claims.table"]
+    ROOT, ["sloshrom.pipeline.verdicts", "sloshrom.studies.claims.table"]
 )
 
 
-rule notebook_verdict:
+rule notebook_verdicts:
     input:
-        notebook=f"{EXECUTED_NOTEBOOKS}/{{notebook}}.ipynb",
+        notebooks=expand(f"{EXECUTED_NOTEBOOKS}/{{nb}}.ipynb", nb=VERDICT_NOTEBOOKS),
         claims="results/claims.csv",
         library=NOTEBOOK_VERDICT_SOURCES,
     output:
-        "results/notebooks/{notebook}.ipynb",
+        notebooks=expand("results/notebooks/{nb}.ipynb", nb=VERDICT_NOTEBOOKS),
+        html=expand("results/notebooks/{nb}.html", nb=VERDICT_NOTEBOOKS),
     log:
-        "results/logs/verdict_{notebook}.log",
-    wildcard_constraints:
-        notebook="|".join(VERDICT_NOTEBOOKS),
+        "results/logs/notebook_verdicts.log",
     conda:
         "../envs/sloshrom.yaml"
+    params:
+        names=VERDICT_NOTEBOOKS,
     shell:
         module_shell(
-            "sloshrom.studies.claims.notebook",
-            "--notebook {input.notebook:q} --claims {input.claims:q} --output {output:q}",
+            "sloshrom.pipeline.verdicts",
+            f"--claims {{input.claims:q}} --executed {EXECUTED_NOTEBOOKS} "
+            "--output-dir results/notebooks {params.names:q}",
         )

@@ -24,7 +24,7 @@ import sys
 from pathlib import Path
 
 __all__ = ["LIBRARY", "python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
-           "nbconvert_command", "module_command", "job_command"]
+           "module_command", "job_command"]
 
 #: this checkout's library as the job's shell finds it: the working directory's src/
 LIBRARY = '"$PWD"/src'
@@ -69,12 +69,6 @@ def papermill_command(python: str) -> str:
     cell is named with the notebook."""
     return (f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
             "--parameters {params.parameters:q} --kernel python3 > {log:q} 2>&1")
-
-
-def nbconvert_command(python: str) -> str:
-    """Render the executed notebook ``{input}`` to ``{output}`` (HTML; ``{params.outdir}``, ``{params.name}``)."""
-    return (f"{python} -m nbconvert --to html --log-level WARN --output-dir {{params.outdir:q}} "
-            "--output {params.name:q} {input:q} > {log:q} 2>&1")
 
 
 def module_command(python: str, module: str, args: str) -> str:

@@ -23,6 +23,11 @@ __all__ = ["module_file", "imported_modules", "package_exports", "notebook_code"
 
 PACKAGE = "sloshrom"
 
+#: (file, mtime, size) -> the ``sloshrom`` modules the file imports (:func:`module_closure` parses each
+#: module once per process: the Snakefile asks for the closure of some 35 notebooks and jobs, which share
+#: most modules, and parsing them again for each cost ~3 s of every Snakemake start)
+_IMPORTS: dict = {}
+
 
 class DependencyError(LookupError):
     """A notebook or module imports a ``sloshrom`` module that does not exist."""
@@ -121,8 +126,17 @@ def module_closure(root, modules) -> set[str]:
         if f is None:
             raise DependencyError(f"{mod} is imported but is not a module of src/{PACKAGE} in {root}")
         seen.add(mod)
-        todo |= imported_modules(root, ast.parse(f.read_text()), module=mod) - seen
+        todo |= _module_imports(root, f, mod) - seen
     return seen
+
+
+def _module_imports(root, f: Path, mod: str) -> set[str]:
+    """:func:`imported_modules` of module ``mod`` (source file ``f``), parsed once while ``f`` is unchanged."""
+    st = f.stat()
+    key = (str(Path(root).resolve()), str(f), mod, st.st_mtime_ns, st.st_size)
+    if key not in _IMPORTS:
+        _IMPORTS[key] = frozenset(imported_modules(root, ast.parse(f.read_text()), module=mod))
+    return set(_IMPORTS[key])
 
 
 def _paths(root, modules) -> list[str]:

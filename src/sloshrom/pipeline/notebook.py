@@ -21,7 +21,10 @@ import logging
 import sys
 
 __all__ = ["NotebookError", "reproducible_notebook", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
-           "main"]
+           "kernel_died_starting", "with_kernel_retry", "KERNEL_START_ATTEMPTS", "main"]
+
+#: how often a kernel that died while starting is started again (see :func:`with_kernel_retry`)
+KERNEL_START_ATTEMPTS = 3
 
 
 class NotebookError(ValueError):
@@ -74,6 +77,28 @@ def check_parameters(path, parameters: dict) -> None:
                             "is wrong, or the notebook lacks the parameter")
 
 
+def kernel_died_starting(exc: BaseException) -> bool:
+    """Whether ``exc`` is nbclient's or jupyter_client's report of a kernel that died before it answered
+    ``kernel_info``: before any cell ran. Two kernels started at the same moment can pick the same free TCP
+    port (jupyter_client chooses ports, then the kernel binds them; "zmq.error.ZMQError: Address already in
+    use"), so with ``snakemake -c2`` one of two notebook jobs can lose that race."""
+    return isinstance(exc, RuntimeError) and "Kernel died before replying to kernel_info" in str(exc)
+
+
+def with_kernel_retry(run, attempts: int = KERNEL_START_ATTEMPTS, log=None):
+    """``run()``, started again (up to ``attempts`` times in all) when its kernel died while starting
+    (:func:`kernel_died_starting`): no cell has run then, so a new start gives the same notebook. Any other
+    error, or the last attempt's, is raised."""
+    for attempt in range(1, attempts + 1):
+        try:
+            return run()
+        except RuntimeError as exc:
+            if not kernel_died_starting(exc) or attempt == attempts:
+                raise
+            if log is not None:
+                print(f"the kernel died while starting ({exc}); starting it again ({attempt + 1}/{attempts})", file=log)
+
+
 def parse_parameters(text: str) -> dict:
     """The rule's parameters: one JSON object (NaN and infinities refused, as the config refuses them)."""
     def refuse(constant):
@@ -105,8 +130,6 @@ def main(argv=None) -> int:
 
     import papermill
     from papermill.exceptions import PapermillExecutionError
-
-    from ..studies.claims.notebook import with_kernel_retry
 
     # papermill's --log-output: the cells' outputs go to the log as they come
     logging.basicConfig(level=logging.INFO, format="%(message)s")
