@@ -139,10 +139,20 @@ def test_paper_order_thresholds_are_the_library_ones(D):
 
 
 def test_cache_key_depends_on_the_derivation_and_is_stable(monkeypatch):
+    from sloshrom.derivation import cache
+
     k1 = cache_key()
     assert k1 == cache_key() and len(k1) == 20
-    monkeypatch.setattr(sp, "__version__", sp.__version__ + "-other")
-    assert cache_key() != k1
+    assert cache.sympy_version() == sp.__version__      # read from the metadata, without importing sympy
+    monkeypatch.setattr(cache, "sympy_version", lambda: sp.__version__ + "-other")
+    assert cache_key() != k1 and cache.cache_path().name == f"derivation-{cache_key()}.pickle"
+
+
+def test_the_command_refuses_a_path_that_is_not_the_cache(tmp_path, capsys):
+    from sloshrom.derivation import cache
+
+    assert cache.main(["--output", str(tmp_path / "elsewhere.pickle")]) == 2
+    assert "not at" in capsys.readouterr().err and not (tmp_path / "elsewhere.pickle").exists()
 
 
 @pytest.mark.slow

@@ -21,6 +21,7 @@ import os
 
 from snakemake.exceptions import WorkflowError
 
+from sloshrom.derivation import cache as derivation_cache
 from sloshrom.pipeline import checkout, commands, dependencies, jobs
 from sloshrom.pipeline import config as pipeline_config
 

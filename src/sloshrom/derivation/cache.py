@@ -6,11 +6,18 @@ the source of every derivation module, the sympy version and the Python
 version, so that any change of the algebra invalidates it. The cache lives in
 ``$SLOSHROM_DERIVATION_CACHE`` if set, else ``results/.derivation_cache`` in a
 source checkout (never committed), else the system temporary directory.
+
+The workflow computes it in one job (rule ``derivation``, ``python -m sloshrom.derivation
+--output PATH``: :func:`main`), before the two jobs that read it (ERRATA.md and the errata comparison figure), which
+would otherwise both compute it at once in a fresh checkout. The key is computed without importing
+sympy, so that the Snakefile can name the file.
 """
 
 from __future__ import annotations
 
+import argparse
 import hashlib
+import importlib.metadata
 import os
 import pickle
 import sys
@@ -18,9 +25,8 @@ import tempfile
 import time
 from pathlib import Path
 
-import sympy as sp
-
-__all__ = ["derive_all", "cached_derivation", "cache_dir", "cache_key", "DERIVATION_MODULES"]
+__all__ = ["derive_all", "cached_derivation", "cache_dir", "cache_key", "cache_path", "sympy_version",
+           "DERIVATION_MODULES", "main"]
 
 #: the modules whose code makes the derivation, in the order they run
 DERIVATION_MODULES = ("symbols", "algebra", "equations", "averaging", "periodic", "stability", "hopf",
@@ -46,12 +52,17 @@ def derive_all() -> dict:
     return D
 
 
+def sympy_version() -> str:
+    """The installed sympy's version (from its package metadata: sympy is not imported)."""
+    return importlib.metadata.version("sympy")
+
+
 def cache_key() -> str:
     """Hash of the derivation sources, sympy and Python versions."""
     h = hashlib.sha256()
     for name in DERIVATION_MODULES:
         h.update((_HERE / f"{name}.py").read_bytes())
-    h.update(sp.__version__.encode())
+    h.update(sympy_version().encode())
     h.update(sys.version.split()[0].encode())
     return h.hexdigest()[:20]
 
@@ -67,12 +78,17 @@ def cache_dir() -> Path:
     return Path(tempfile.gettempdir()) / "sloshrom-derivation-cache"
 
 
+def cache_path() -> Path:
+    """The file of the pickled derivation of these sources: ``<cache_dir()>/derivation-<cache_key()>.pickle``."""
+    return cache_dir() / f"derivation-{cache_key()}.pickle"
+
+
 def cached_derivation(use_cache: bool = True, verbose: bool = False) -> dict:
     """The derivation dict, from memory, from the on-disk cache, or computed (and then stored)."""
     key = cache_key()
     if use_cache and key in _MEMO:
         return _MEMO[key]
-    path = cache_dir() / f"derivation-{key}.pickle"
+    path = cache_path()
     if use_cache and path.exists():
         try:
             with path.open("rb") as fh:
@@ -93,3 +109,20 @@ def cached_derivation(use_cache: bool = True, verbose: bool = False) -> dict:
         os.replace(tmp, path)
     _MEMO[key] = D
     return D
+
+
+def main(argv=None) -> int:
+    """``python -m sloshrom.derivation --output PATH``: compute the derivation (or find it cached) and check
+    that it is stored at PATH, the file the workflow's rule ``derivation`` promises (:func:`cache_path`)."""
+    ap = argparse.ArgumentParser(prog="python -m sloshrom.derivation",
+                                 description="Compute the sympy derivation (or find it cached) at the path the workflow expects.")
+    ap.add_argument("--output", required=True, help="where the rule expects the pickled derivation")
+    a = ap.parse_args(argv)
+    want = cache_path()
+    if Path(a.output).resolve() != want.resolve():
+        print(f"error: the derivation of these sources is cached at {want}, not at {a.output} (is "
+              "$SLOSHROM_DERIVATION_CACHE set? the workflow keeps it in results/.derivation_cache)", file=sys.stderr)
+        return 2
+    cached_derivation(verbose=True)
+    print(want)
+    return 0
