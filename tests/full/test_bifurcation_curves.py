@@ -4,9 +4,11 @@ import pytest
 from scipy.linalg import expm
 
 from sloshrom import Params
-from sloshrom.full.bifurcation_curves import (bialternate, fold_points, fold_system, full_bifurcation_curves,
-                                              lyapunov_from_jacobian, neimark_sacker_points,
-                                              ns_criticality_by_simulation, ns_system, strong_resonances)
+from sloshrom.full.bifurcation_curves import (BifurcationPoint, bialternate, continue_curve, fold_points,
+                                              fold_system, full_bifurcation_curves, lyapunov_from_jacobian,
+                                              neimark_sacker_points, ns_criticality_by_simulation, ns_system,
+                                              refine_point, strong_resonances)
+from sloshrom.model.params import ParameterError
 from sloshrom.full.periodic_orbits import full_branch, period_map
 from sloshrom.full.simulation import SolverOptions
 
@@ -143,3 +145,134 @@ def test_continuation_turning_points_do_not_depend_on_the_step():
     a = full_bifurcation_curves(P01, (0.05, 0.7), 2.5, lam_start=0.1)
     b = full_bifurcation_curves(P01, (0.05, 0.7), 2.5, lam_start=0.1, ds_max=0.005)
     assert abs(a.lam_max_ns - b.lam_max_ns) < 1e-8 and abs(a.lam_max_fold - b.lam_max_fold) < 1e-8
+
+
+# ------------------------------------------------------------------------------------------------
+# the batched evaluation of the defining systems gives the numbers of the one-point-at-a-time route
+# ------------------------------------------------------------------------------------------------
+
+def minors(M):
+    """Reference ∧²M: each entry M_ik M_jl − M_il M_jk by a loop over the pairs i < j, k < l."""
+    pairs = [(i, j) for i in range(4) for j in range(i + 1, 4)]
+    return np.array([[M[i, k] * M[j, l] - M[i, l] * M[j, k] for (k, l) in pairs] for (i, j) in pairs])
+
+
+def reference_system(p, kind, x, borders, lam=None):
+    """(Φ − y, g) at one point x = (y, A[, λ]): a Params, a period map and a bordered solve for it alone."""
+    lam = x[5] if lam is None else lam
+    Phi, M = period_map(p.replace(A=abs(float(x[4])), lam=float(lam)), x[:4])
+    K = M - np.eye(4) if kind == "fold" else minors(M) - np.eye(6)
+    n = K.shape[0]
+    J = np.zeros((n + 1, n + 1))
+    J[:n, :n], J[:n, n], J[n, :n] = K, borders[0], borders[1]
+    rhs = np.zeros(n + 1)
+    rhs[n] = 1.0
+    return np.concatenate([Phi - x[:4], [float(np.linalg.solve(J, rhs)[n])]]), M
+
+
+def reference_jacobian(f, x):
+    """Central differences column by column, h_j = 1e-6 (1 + |x_j|) (module docstring of bifurcation_curves)."""
+    J = np.empty((5, len(x)))
+    for j in range(len(x)):
+        e = np.zeros(len(x))
+        e[j] = 1e-6 * (1.0 + abs(x[j]))
+        J[:, j] = (f(x + e) - f(x - e)) / (2 * e[j])
+    return J
+
+
+def reference_borders(kind, M):
+    U, _, Vt = np.linalg.svd(M - np.eye(4) if kind == "fold" else minors(M) - np.eye(6))
+    return U[:, -1], Vt[-1]
+
+
+def null_vector(J, ref):
+    t = np.linalg.svd(J)[2][-1]
+    return t if t @ ref >= 0 else -t
+
+
+def reference_continuation(p, kind, start, steps, ds=0.01, ds_max=0.03):
+    """The pseudo-arclength path of continue_curve (predictor, corrector, step control; no turning-point
+    secant, which does not move the path), every point evaluated alone: the points (y, A, λ) it accepts."""
+    x = np.r_[start.y, start.A, start.lam]
+    bd = reference_borders(kind, period_map(p.replace(A=abs(x[4]), lam=x[5]), x[:4])[1])
+    f = lambda z, b: reference_system(p, kind, z, b)[0]  # noqa: E731
+    t = null_vector(reference_jacobian(lambda w: f(w, bd), x), np.r_[np.zeros(5), 1.0])
+    out, h = [x], ds
+    for _ in range(steps):
+        xp = x + h * t
+        z, it, done = xp.copy(), 0, False
+        for it in range(10):
+            r = np.r_[f(z, bd), t @ (z - xp)]
+            if np.max(np.abs(r)) < 1e-11:
+                done = True
+                break
+            z = z - np.linalg.solve(np.vstack([reference_jacobian(lambda w: f(w, bd), z), t]), r)
+        if not done or np.linalg.norm(z - x) > 3 * h:
+            h *= 0.5
+            continue
+        bd = reference_borders(kind, period_map(p.replace(A=abs(z[4]), lam=z[5]), z[:4])[1])
+        t = null_vector(reference_jacobian(lambda w: f(w, bd), z), t)
+        x = z
+        out.append(x)
+        h = min(ds_max, h * 1.3) if it <= 3 else h
+    return np.array(out)
+
+
+def test_bialternate_of_a_stack_is_the_minors_of_each_matrix():
+    """Entry ((i, j), (k, l)) of ∧²M is the minor M_ik M_jl − M_il M_jk, for one matrix and for each matrix of
+    a stack, bit for bit (the same two products and one difference per entry)."""
+    M = np.random.default_rng(3).normal(size=(5, 4, 4))
+    S = bialternate(M)
+    assert S.shape == (5, 6, 6)
+    for i in range(5):
+        assert np.array_equal(S[i], minors(M[i]))
+        assert np.array_equal(bialternate(M[i]), minors(M[i]))
+
+
+def test_defining_systems_are_those_of_one_point_alone(folds01, ns01):
+    """fold_system and ns_system at the refined points (and 1e-3 off them, A < 0 mirrored): the same bits as
+    the defining system built for that point alone (one Params, one period map, one bordered solve)."""
+    for q, system in ((folds01[0], fold_system), (ns01[0], ns_system)):
+        M = period_map(P01.replace(A=q.A), q.y)[1]
+        borders = reference_borders(q.kind, M)
+        for y, A in ((q.y, q.A), (q.y + 1e-3, -(q.A + 1e-3))):
+            ref = reference_system(P01, q.kind, np.r_[y, A], borders, lam=P01.lam)[0]
+            assert np.array_equal(system(P01, y, A, borders=borders), ref)
+
+
+def test_refine_point_is_newton_on_the_one_point_system(folds01, ns01):
+    """refine_point (batched Jacobian, kept period maps) takes the Newton steps of the defining system
+    evaluated one point at a time, column by column: the same iterates, so the same point, bit for bit."""
+    for q in (folds01[0], ns01[0]):
+        y0, A0 = q.y + 1e-4, q.A + 1e-3
+        x = np.r_[y0, A0]
+        bd = reference_borders(q.kind, period_map(P01.replace(A=A0), y0)[1])
+        f = lambda z: reference_system(P01, q.kind, z, bd, lam=P01.lam)[0]  # noqa: E731
+        for _ in range(25):
+            dx = np.linalg.solve(reference_jacobian(f, x), -f(x))
+            x = x + dx
+            if np.max(np.abs(dx)) < 1e-10 * (1 + np.max(np.abs(x))) and np.max(np.abs(f(x))) < 1e-11:
+                break
+        r = refine_point(P01, q.kind, y0, A0)
+        assert r.converged
+        assert np.array_equal(r.y, x[:4]) and r.A == abs(x[4])
+
+
+@pytest.mark.parametrize("kind", ["fold", "ns"])
+def test_continuation_path_is_that_of_the_one_point_system(kind, folds01, ns01):
+    """continue_curve's first accepted points (λ free: the 6-unknown Jacobian, its A and λ columns) equal those
+    of the same continuation with every point of the defining system evaluated alone, bit for bit."""
+    start = (folds01 if kind == "fold" else ns01)[0]
+    rows, _, _ = continue_curve(P01, kind, start, (0.05, 0.7), 2.5, max_steps=6, ds_max=0.005)
+    got = np.array([[r["u"], r["v"], r["du"], r["dv"], r["A"], r["lam"]] for r in rows])
+    ref = reference_continuation(P01, kind, start, 6, ds_max=0.005)
+    assert len(got) == len(ref) > 3
+    assert np.array_equal(got, ref)
+
+
+def test_a_difference_step_to_negative_lambda_is_the_parameter_error_of_eq_6(folds01):
+    """Continued from λ = 1e-7, the tangent's central difference in λ needs λ − h < 0: the ParameterError of
+    Params (eq. 6) naming lam, as when every point made its own Params."""
+    start = BifurcationPoint(**{**folds01[0].__dict__, "lam": 1e-7})
+    with pytest.raises(ParameterError, match=r"lam = -.* need lam >= 0 \(eq. \(6\)"):
+        continue_curve(P01, "fold", start, (1e-8, 0.7), 2.5, max_steps=1)

@@ -28,6 +28,12 @@ that size changes only Newton's convergence rate (still ~1e-10 contraction per s
 solution, which is fixed by the exactly evaluated residual; the continuation tangent inherits a
 ~1e-10 error, immaterial for a predictor.
 
+Cost. A continuation step needs ~14 period maps per Newton iteration (the point and the 2·6 points of
+the central differences); the period maps are the work, and everything around them (the parameter
+checks of (6), the bordered solves for g, the bialternate products) is done for all points of a
+Jacobian at once (``_DefiningSystem``), in the same floating-point operations as one point at a time:
+the curves are the same bits (benchmarks/full_curves.py compares both timings and the results).
+
 Criticality of NS points: the first Lyapunov coefficient of the NS bifurcation of the map Φ,
 Kuznetsov, *Elements of Applied Bifurcation Theory* (3rd ed.): the planar coefficient of §4.7 in the
 n-dimensional, coordinate-free form of §5.4 (equation numbers not checked against the book here; the
@@ -60,16 +66,17 @@ __all__ = ["bialternate", "fold_system", "ns_system", "BifurcationPoint", "refin
            "strong_resonances", "distance_to_averaged"]
 
 _PAIRS = list(combinations(range(4), 2))
+# the pairs (i, j), i < j, as two columns of indices: _PI[a], _PJ[a] are the i and j of pair a
+_PI, _PJ = (np.array(c)[:, None] for c in zip(*_PAIRS))
 
 
 def bialternate(M: np.ndarray) -> np.ndarray:
     """∧²M (= M ⊙ M): the 6×6 matrix of the 2×2 minors of M, rows/columns indexed by pairs i < j;
-    its eigenvalues are μᵢμⱼ (i < j) for the eigenvalues μ of M."""
-    B = np.empty((6, 6))
-    for a, (i, j) in enumerate(_PAIRS):
-        for b, (k, l) in enumerate(_PAIRS):
-            B[a, b] = M[i, k] * M[j, l] - M[i, l] * M[j, k]
-    return B
+    its eigenvalues are μᵢμⱼ (i < j) for the eigenvalues μ of M. Entry ((i, j), (k, l)) is
+    M_ik M_jl − M_il M_jk; a stack of matrices (..., 4, 4) gives the stack (..., 6, 6)."""
+    M = np.asarray(M, dtype=float)
+    I, J = _PI, _PJ  # rows: pair (i, j); the transposes index the column pair (k, l)
+    return M[..., I, I.T] * M[..., J, J.T] - M[..., I, J.T] * M[..., J, I.T]
 
 
 def _borders(K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -77,52 +84,91 @@ def _borders(K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return U[:, -1].copy(), Vt[-1].copy()
 
 
-def _augmented(K: np.ndarray, b: np.ndarray, c: np.ndarray) -> float:
-    n = K.shape[0]
-    J = np.zeros((n + 1, n + 1))
-    J[:n, :n], J[:n, n], J[n, :n] = K, b, c
-    rhs = np.zeros(n + 1)
-    rhs[n] = 1.0
-    return float(np.linalg.solve(J, rhs)[n])
+def _augmented(K: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """g for each matrix of the stack K (m, n, n): the last component s of the solution of
+    [[K, b], [cᵀ, 0]] (v, s) = (0, 1) (module docstring), all m bordered systems in one stacked solve
+    (LAPACK's gesv on each, as one at a time: the same numbers)."""
+    m, n = K.shape[0], K.shape[1]
+    J = np.zeros((m, n + 1, n + 1))
+    J[:, :n, :n], J[:, :n, n], J[:, n, :n] = K, b, c
+    rhs = np.zeros((m, n + 1, 1))
+    rhs[:, n, 0] = 1.0
+    return np.linalg.solve(J, rhs)[:, n, 0]
 
 
 def _test_matrix(kind: str, M: np.ndarray) -> np.ndarray:
+    """M − I (fold) or ∧²M − I (NS) of a monodromy matrix M or of a stack of them."""
     return M - np.eye(4) if kind == "fold" else bialternate(M) - np.eye(6)
 
 
-def _map(p: Params, y, A: float, lam: float, options):
-    return period_map(p.replace(A=abs(float(A)), lam=float(lam)), y, options)
+class _DefiningSystem:
+    """The fold or NS defining system of (5) (module docstring), G(x) = (Φ(y; A, λ) − y, g), at points
+    x = (y, A, λ) ∈ R⁶, or x = (y, A) ∈ R⁵ at the fixed damping ``lam``; A < 0 is mirrored (A ≥ 0, eq. 6).
 
+    The period maps Φ, M (:func:`~sloshrom.full.periodic_orbits.period_map`) are the cost; this class saves
+    the bookkeeping around them, not arithmetic: every number is the result of the same floating-point
+    operations as when the points are evaluated one at a time, so the continuation's answers are the same
+    bits. It evaluates the 2·len(x) points of a central-difference Jacobian together and solves their
+    bordered systems for g in one stacked call; and it keeps the period map of the last single point, which Newton's method evaluates again (refine_point) and the
+    continuation needs for the point it accepted."""
 
-def _G(p, kind, x, borders, options, lam=None):
-    """The defining system at x = (y, A[, λ]): (Φ(y; A, λ) − y, g)."""
-    lam = x[5] if lam is None else lam
-    Phi, M = _map(p, x[:4], x[4], lam, options)
-    return np.concatenate([Phi - x[:4], [_augmented(_test_matrix(kind, M), *borders)]]), M
+    def __init__(self, p: Params, kind: str, options: SolverOptions | None, lam: float | None = None):
+        self.p, self.kind, self.lam = p, kind, lam
+        self.options = options or SolverOptions()
+        self._last: tuple | None = None
 
+    def _at(self, A, lam) -> Params:
+        # p at (A, λ), A mirrored (A >= 0, eq. 6); Params checks the values (λ < 0 is its ParameterError)
+        return self.p.replace(A=abs(float(A)), lam=float(lam))
 
-def _jac(f, x, f0=None):
-    J = np.empty((5, len(x)))
-    for j in range(len(x)):
-        h = 1e-6 * (1.0 + abs(x[j]))
-        e = np.zeros(len(x))
-        e[j] = h
-        J[:, j] = (f(x + e) - f(x - e)) / (2 * h)
-    return J
+    def _maps(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # (Φ, M) at each row of X, in row order (a ParameterError names the first invalid row, as before)
+        Phi, M = np.empty((len(X), 4)), np.empty((len(X), 4, 4))
+        for i, x in enumerate(X):
+            Phi[i], M[i] = period_map(self._at(x[4], x[5] if len(x) == 6 else self.lam), x[:4], self.options)
+        return Phi, M
+
+    def _system(self, X, Phi, M, borders) -> np.ndarray:
+        return np.column_stack([Phi - X[:, :4], _augmented(_test_matrix(self.kind, M), *borders)])
+
+    def maps(self, x) -> tuple[np.ndarray, np.ndarray]:
+        """(Φ(y), M(y)) at the point x (the last point's are kept)."""
+        x = np.asarray(x)
+        key = (x.tobytes(), x.dtype.str, len(x))
+        if self._last is None or self._last[0] != key:
+            Phi, M = self._maps(x[None, :])
+            self._last = (key, Phi[0], M[0])
+        return self._last[1], self._last[2]
+
+    def residual(self, x, borders) -> tuple[np.ndarray, np.ndarray]:
+        """(G(x), M) at the point x, g bordered by ``borders`` = (b, c)."""
+        x = np.asarray(x)
+        Phi, M = self.maps(x)
+        return self._system(x[None, :], Phi[None], M[None], borders)[0], M
+
+    def jacobian(self, x, borders) -> np.ndarray:
+        """∂G/∂x (5 × len(x)) by central differences with the step h_j = 1e-6 (1 + |x_j|) in each unknown
+        (module docstring), its 2·len(x) points x ± h_j e_j evaluated together."""
+        n = len(x)
+        h = 1e-6 * (1.0 + np.abs(x))
+        E = np.diag(h)
+        X = np.stack([x + E, x - E], axis=1).reshape(2 * n, n)  # x + h_j e_j, x - h_j e_j, j = 0, 1, ...
+        F = self._system(X, *self._maps(X), borders)
+        return np.ascontiguousarray(((F[0::2] - F[1::2]) / (2 * h)[:, None]).T)
 
 
 def fold_system(p: Params, y, A: float, options=None, borders=None) -> np.ndarray:
     """(Φ(y; A) − y, g_fold) at damping p.lam (borders from M − I at (y, A) unless given)."""
-    M = _map(p, y, A, p.lam, options)[1]
-    borders = borders or _borders(_test_matrix("fold", M))
-    return _G(p, "fold", np.r_[y, A], borders, options, lam=p.lam)[0]
+    system, x = _DefiningSystem(p, "fold", options, lam=p.lam), np.r_[y, A]
+    borders = borders or _borders(_test_matrix("fold", system.maps(x)[1]))
+    return system.residual(x, borders)[0]
 
 
 def ns_system(p: Params, y, A: float, options=None, borders=None) -> np.ndarray:
     """(Φ(y; A) − y, g_NS) at damping p.lam (g_NS of ∧²M − I; borders at (y, A) unless given)."""
-    M = _map(p, y, A, p.lam, options)[1]
-    borders = borders or _borders(_test_matrix("ns", M))
-    return _G(p, "ns", np.r_[y, A], borders, options, lam=p.lam)[0]
+    system, x = _DefiningSystem(p, "ns", options, lam=p.lam), np.r_[y, A]
+    borders = borders or _borders(_test_matrix("ns", system.maps(x)[1]))
+    return system.residual(x, borders)[0]
 
 
 def _critical_pair(M: np.ndarray) -> tuple[complex, float]:
@@ -172,8 +218,9 @@ class BifurcationPoint:
         return self.theta / (2 * np.pi)
 
 
-def _point(kind, p, x, lam, borders, options, ok, A_guess=np.nan):
-    G, M = _G(p, kind, x, borders, options, lam=lam)
+def _point(system: _DefiningSystem, x, borders, ok, A_guess=np.nan):
+    kind, lam = system.kind, system.lam
+    G, M = system.residual(x, borders)
     mu = np.linalg.eigvals(M)
     mu = mu[np.argsort(-np.abs(mu), kind="stable")]
     m, _ = _critical_pair(M) if kind == "ns" else (1.0 + 0j, 0.0)
@@ -190,24 +237,23 @@ def refine_point(p: Params, kind: str, y_guess, A_guess: float, options=None, to
     """Newton's method on the fold or NS defining system at damping p.lam, from (y_guess, A_guess)."""
     require(kind in ("fold", "ns"), "kind", kind, '"fold" or "ns"', "defining system of a bifurcation of (5)")
     x = np.r_[np.asarray(y_guess, float), float(A_guess)]
-    M = _map(p, x[:4], x[4], p.lam, options)[1]
-    borders = _borders(_test_matrix(kind, M))
-    f = lambda z: _G(p, kind, z, borders, options, lam=p.lam)[0]  # noqa: E731
+    system = _DefiningSystem(p, kind, options, lam=p.lam)
+    borders = _borders(_test_matrix(kind, system.maps(x)[1]))
     ok = False
     for _ in range(max_iter):
-        G = f(x)
+        G = system.residual(x, borders)[0]  # at the iterate of the test below: its kept period map
         if not np.all(np.isfinite(G)):
             break
-        dx = np.linalg.solve(_jac(f, x), -G)
+        dx = np.linalg.solve(system.jacobian(x, borders), -G)
         x = x + dx
-        if np.max(np.abs(dx)) < 1e-10 * (1 + np.max(np.abs(x))) and np.max(np.abs(f(x))) < tol:
+        small = np.max(np.abs(dx)) < 1e-10 * (1 + np.max(np.abs(x)))
+        if small and np.max(np.abs(system.residual(x, borders)[0])) < tol:
             ok = True
             break
-    return _point(kind, p, x, p.lam, borders, options, ok, A_guess)
+    return _point(system, x, borders, ok, A_guess)
 
 
-def _guesses(p, kind, A_max, options):
-    b = full_branch(p, A_max, options)
+def _guesses(b, kind, A_max):
     A_int = b.folds() if kind == "fold" else b.neimark_sacker()
     out = []
     for a in A_int:
@@ -224,19 +270,28 @@ def _guesses(p, kind, A_max, options):
             j = min(cross, key=lambda t: abs(b.A[t] - a))
             i = j if abs(c[j]) < abs(c[j + 1]) else j + 1
         out.append((b.y[i], float(b.A[i]), float(a)))
-    return out, b
+    return out
+
+
+def _points(p, kind, A_max, options, branch, criticality=False):
+    # the fold / NS points of fold_points / neimark_sacker_points from the branch full_branch(p, A_max, options),
+    # which the caller may share between the two kinds
+    pts = []
+    for y, A, a_int in _guesses(branch, kind, A_max):
+        q = refine_point(p, kind, y, A, options)
+        extra = {"A_guess": a_int}
+        if kind == "ns" and criticality and q.converged and q.complex_pair:
+            d, _ = ns_lyapunov_coefficient(p.replace(A=q.A), q.y, options)
+            extra.update(lyapunov=d, criticality="supercritical" if d < 0 else "subcritical")
+        pts.append(BifurcationPoint(**{**q.__dict__, **extra}))
+    return sorted(pts, key=lambda q: q.A)
 
 
 def fold_points(p: Params, A_max: float, options: SolverOptions | None = None) -> list[BifurcationPoint]:
     """The folds of the branch of 2π-periodic orbits of (5) at damping p.lam, 0 < A ≤ A_max, each solved
     from the fold defining system (Φ(y; A) − y = 0, M − I singular) by Newton from the interpolated
     fold of :func:`~sloshrom.full.periodic_orbits.full_branch`; sorted by A."""
-    gs, _ = _guesses(p, "fold", A_max, options)
-    pts = []
-    for y, A, a_int in gs:
-        q = refine_point(p, "fold", y, A, options)
-        pts.append(BifurcationPoint(**{**q.__dict__, "A_guess": a_int}))
-    return sorted(pts, key=lambda q: q.A)
+    return _points(p, "fold", A_max, options, full_branch(p, A_max, options))
 
 
 def lyapunov_from_jacobian(Mf, y, h: float = 1e-4) -> tuple[float, complex]:
@@ -288,16 +343,7 @@ def neimark_sacker_points(p: Params, A_max: float, options: SolverOptions | None
     solved from the NS defining system (Φ(y; A) − y = 0, ∧²M − I singular with a complex critical pair)
     by Newton from the interpolated crossing of :func:`~sloshrom.full.periodic_orbits.full_branch`;
     with θ and (``criticality``) the coefficient d of :func:`ns_lyapunov_coefficient`; sorted by A."""
-    gs, _ = _guesses(p, "ns", A_max, options)
-    pts = []
-    for y, A, a_int in gs:
-        q = refine_point(p, "ns", y, A, options)
-        extra = {"A_guess": a_int}
-        if criticality and q.converged and q.complex_pair:
-            d, _ = ns_lyapunov_coefficient(p.replace(A=q.A), q.y, options)
-            extra.update(lyapunov=d, criticality="supercritical" if d < 0 else "subcritical")
-        pts.append(BifurcationPoint(**{**q.__dict__, **extra}))
-    return sorted(pts, key=lambda q: q.A)
+    return _points(p, "ns", A_max, options, full_branch(p, A_max, options), criticality)
 
 
 def ns_criticality_by_simulation(p: Params, point: BifurcationPoint, dA: float, periods: int = 3000,
@@ -355,11 +401,9 @@ def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_m
     require(lam_range[0] > 0, "lam_range", tuple(lam_range), "lam_range[0] > 0",
             "continuation of a bifurcation of (5) in lambda (central differences in lambda need lambda > 0)")
     x = np.r_[start.y, start.A, start.lam]
-    M = _map(p, x[:4], x[4], x[5], options)[1]
+    system = _DefiningSystem(p, kind, options)
+    M = system.maps(x)[1]
     borders = _borders(_test_matrix(kind, M))
-
-    def G(z, bd):
-        return _G(p, kind, z, bd, options)[0]
 
     def correct(xp, t, bd):
         try:
@@ -372,20 +416,19 @@ def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_m
         if z[5] <= 0:
             return None, 0
         for it in range(10):
-            f = lambda w: G(w, bd)  # noqa: E731
-            r = np.r_[f(z), t @ (z - xp)]
+            r = np.r_[system.residual(z, bd)[0], t @ (z - xp)]
             if not np.all(np.isfinite(r)):
                 return None, it
             if np.max(np.abs(r)) < 1e-11:
                 return z, it
-            J = np.vstack([_jac(f, z), t])
+            J = np.vstack([system.jacobian(z, bd), t])
             z = z - np.linalg.solve(J, r)
             if z[5] < 0:
                 return None, it
         return None, 10
 
     def tangent(z, bd, ref):
-        return _null(_jac(lambda w: G(w, bd), z), ref)
+        return _null(system.jacobian(z, bd), ref)
 
     t = tangent(x, borders, np.r_[np.zeros(5), direction])
     rows, turns, end = [], [], "max_steps"
@@ -407,7 +450,7 @@ def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_m
                 end = "step_too_small"
                 break
             continue
-        Mn = _map(p, xn[:4], xn[4], xn[5], options)[1]
+        Mn = system.maps(xn)[1]  # kept from the corrector's last residual at xn
         if kind == "ns":
             m, _ = _critical_pair(Mn)
             if abs(m.imag) < 1e-8:
@@ -495,9 +538,9 @@ def full_bifurcation_curves(p: Params, lam_range=(0.05, 0.7), A_max: float = 2.5
     lam0 = lam_range[0] + 0.05 if lam_start is None else lam_start
     q = p.replace(lam=float(lam0))
     out, lam_max, ends, starts = {}, {}, {}, {}
-    for kind, finder in (("fold", fold_points), ("ns", neimark_sacker_points)):
-        pts = finder(q, A_max, options) if kind == "fold" else finder(q, A_max, options, criticality=False)
-        pts = [s for s in pts if s.converged]
+    branch = full_branch(q, A_max, options)  # the branch at lam_start, for both kinds of point
+    for kind in ("fold", "ns"):
+        pts = [s for s in _points(q, kind, A_max, options, branch) if s.converged]
         if not pts:
             out[kind], lam_max[kind], ends[kind] = pd.DataFrame(), np.nan, ("no_point_at_lam_start",)
             continue
@@ -549,8 +592,9 @@ def distance_to_averaged(p: Params, lams, A_max: float = 2.5, options: SolverOpt
     rows = []
     for lam in lams:
         q = p.replace(lam=float(lam))
-        for kind, full, avg in (("fold", fold_points(q, A_max, options), sn_points(q)[0]),
-                                ("ns", neimark_sacker_points(q, A_max, options, criticality=False), hopf_points(q)[0])):
+        branch = full_branch(q, A_max, options)  # shared by fold_points and neimark_sacker_points
+        for kind, full, avg in (("fold", _points(q, "fold", A_max, options, branch), sn_points(q)[0]),
+                                ("ns", _points(q, "ns", A_max, options, branch), hopf_points(q)[0])):
             fa = [s.A for s in full if s.converged and (kind == "fold" or s.complex_pair)]
             avg = [a for a in avg if a <= A_max]
             for i in range(max(len(fa), len(avg))):

@@ -96,6 +96,12 @@ class Params:
     A: float
 
     def __post_init__(self) -> None:
+        # Made ~10^4 times in a continuation of the full model: the common case (six finite floats in range)
+        # is tested first, and the checks that name a value (with their messages) run only when it fails.
+        values = (self.eps, self.sigma, self.beta, self.k, self.lam, self.A)
+        if (all(type(v) is float and math.isfinite(v) for v in values) and 0.0 < self.eps < 1.0
+                and 1.0 + self.eps * self.sigma > 0.0 and self.beta >= 0.0 and self.lam >= 0.0 and self.A >= 0.0):
+            return
         for f in dataclasses.fields(self):
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, Real):
