@@ -31,6 +31,7 @@ from sloshrom.averaged.hopf import hopf_points_closed
 from sloshrom.averaged.fixed_points import branch_forcing
 from sloshrom.figures.plotting import read_figure_csv
 from sloshrom.averaged.saddle_node import sn_forcing_closed
+from sloshrom.derivation.cache import cache_key
 from sloshrom.pipeline import config as pipeline_config
 from sloshrom.pipeline.dependencies import module_sources, notebook_sources
 from sloshrom.pipeline.jobs import job_sources
@@ -178,7 +179,10 @@ def test_the_rules_take_what_the_pipeline_computes():
     prm = json.loads(_arg(jobs["regime_thresholds"]["args"], "--params"))
     assert prm["fig08"] == CONFIG["fig08"] and prm["fig13"] == CONFIG["fig13"]
     assert prm["regimes"]["maps"] == CONFIG["regimes"]["maps"]
-    assert jobs["errata"]["input"] == module_sources(ROOT, ["sloshrom.derivation.errata"])
+    # ERRATA.md: the generator's files and the derivation, computed once by rule derivation
+    derivation = f"results/.derivation_cache/derivation-{cache_key()}.pickle"
+    assert jobs["errata"]["input"] == [*module_sources(ROOT, ["sloshrom.derivation.errata"]), derivation]
+    assert _arg(jobs["derivation"]["args"], "--output") == derivation
 
 
 def test_every_notebook_rule_passes_only_parameters_its_notebook_takes():
