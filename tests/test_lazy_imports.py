@@ -36,3 +36,19 @@ def test_unknown_name_is_an_attribute_error():
 
     with pytest.raises(AttributeError, match="no_such_name"):
         sloshrom.no_such_name
+
+
+def test_averaged_modules_import_scipy_optimize_only_when_a_root_is_searched():
+    """The closed forms and the plotting layer do not pay for scipy.optimize (~0.4 s, issue 12): Figs. 5, 7 and 9
+    use only closed forms. Finding the fixed points of (11) (Brent's method) imports it, on first use."""
+    mods = _modules_after("import sloshrom.averaged.fixed_points, sloshrom.averaged.saddle_node, "
+                          "sloshrom.averaged.hopf, sloshrom.averaged.slow_invariant_manifold, "
+                          "sloshrom.averaged.branch_scan, sloshrom.studies.parameter_maps, sloshrom.figures.plotting")
+    assert "scipy.optimize" not in mods
+    assert "scipy.optimize" in _modules_after(
+        "import sloshrom\nsloshrom.fixed_points(sloshrom.Params(eps=0.05, sigma=5.0, beta=5.0, k=1.0, lam=0.1, A=1.0))")
+
+
+def test_plotting_does_not_import_pyplot():
+    """A figure of sloshrom.figures.plotting is not a pyplot figure (the inline backend would draw it twice)."""
+    assert "matplotlib.pyplot" not in _modules_after("import sloshrom.figures.plotting, sloshrom.figures.time_history")

@@ -1,7 +1,6 @@
 """Shared figure style and deterministic save: the CSV is the plotted data; rebuilds are byte-identical."""
 import hashlib
 
-import matplotlib
 import numpy as np
 import pytest
 from PIL import Image
@@ -32,7 +31,6 @@ def _build(stem, dpi=200):
         ax.set_xlabel(pl.LABELS["A"])
     paths = pl.save_figure(fig, frame, stem, dpi, title="test figure",
                            axes_meaning={"a": ("x", "y"), "b": ("x", "y")}, notes=["a note"])
-    matplotlib.pyplot.close(fig)
     return frame, paths
 
 
@@ -62,7 +60,6 @@ def test_draw_plots_exactly_the_table(tmp_path):
     assert len(lines) == 3  # one line, the broken one in two segments
     drawn = np.concatenate([ln.get_ydata() for ln in lines])
     assert np.array_equal(np.sort(drawn), np.sort(frame[frame["panel"] == "a"]["y"].to_numpy()))
-    matplotlib.pyplot.close(fig)
 
 
 def test_rebuild_is_byte_identical_and_png_has_the_requested_dpi(tmp_path):
@@ -91,4 +88,43 @@ def test_bad_inputs(tmp_path):
     fig, _ = pl.figure()
     with pytest.raises(ParameterError, match="every panel"):
         pl.save_figure(fig, frame, tmp_path / "y", 200, "t", axes_meaning={"a": ("x", "y")})
-    matplotlib.pyplot.close(fig)
+
+
+def test_figure_is_not_managed_by_pyplot():
+    """Issue 12: a pyplot figure is drawn twice more by a notebook's inline backend at the end of the cell
+    (pyplot's redraw and the tight-bbox display); the figures of pl.figure are drawn only when saved."""
+    import matplotlib.pyplot as plt
+
+    before = plt.get_fignums()
+    fig, axes = pl.figure(1, 2, sharey=True)
+    assert plt.get_fignums() == before and len(axes) == 2
+    assert axes[0].get_shared_y_axes().joined(axes[0], axes[1])  # pyplot.subplots' keywords reach the axes
+    assert fig.get_layout_engine() is not None and fig.dpi == pl.STYLE["figure.dpi"]
+
+
+def test_saved_figure_is_the_paths_and_displays_as_the_png_at_screen_resolution(tmp_path):
+    _, paths = _build(tmp_path / "fig", dpi=300)
+    assert paths == [tmp_path / "fig.png", tmp_path / "fig.pdf", tmp_path / "fig.csv"]
+    assert paths.preview == pl.Preview(tmp_path / "fig.png", 300) and "shown at 100 dpi" in repr(paths.preview)
+    import io
+
+    shown = paths._repr_png_()
+    with Image.open(io.BytesIO(shown)) as im, Image.open(paths[0]) as saved:
+        scale = pl.STYLE["figure.dpi"] / 300
+        assert im.size == (round(saved.width * scale), round(saved.height * scale))
+        assert im.mode == "RGB"  # opaque figure: no alpha channel in the notebook
+    assert len(shown) < paths[0].stat().st_size  # the 300-dpi file itself is not what a notebook embeds
+
+
+def test_preview_pixel_is_the_mean_of_the_saved_pixels_it_covers(tmp_path):
+    """The notebook shows the saved image itself, box-averaged to 100 dpi, not another drawing."""
+    import io
+
+    rng = np.random.default_rng(0)
+    saved = rng.integers(0, 256, size=(6, 9, 3), dtype=np.uint8)  # 2 x 3 blocks of 3 x 3 pixels "at 300 dpi"
+    Image.fromarray(saved, "RGB").convert("RGBA").save(tmp_path / "f.png")
+    with Image.open(io.BytesIO(pl.Preview(tmp_path / "f.png", 300)._repr_png_())) as im:
+        shown = np.asarray(im, dtype=float)
+    assert shown.shape == (2, 3, 3)
+    mean = saved.astype(float).reshape(2, 3, 3, 3, 3).mean(axis=(1, 3))
+    assert np.abs(shown - mean).max() <= 1.0  # PIL rounds in fixed point

@@ -112,6 +112,15 @@ def test_csv_holds_exactly_the_plotted_series(two_runs):
     assert [ax.get_title(loc="left") for ax in res.figure.axes[:2]] == ["(a) first", "(b) second"]
 
 
+def test_preview_is_the_saved_png(two_runs):
+    import matplotlib.pyplot as plt
+
+    _, res = two_runs
+    assert res.preview == res.paths.preview and res.preview.png == res.paths[0] and res.preview.dpi == 200
+    assert res.preview._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert res.figure not in map(plt.figure, plt.get_fignums())  # not left open in pyplot
+
+
 def test_summary_names_every_run_and_its_steady_states(two_runs):
     _, res = two_runs
     text = res.summary

@@ -5,7 +5,7 @@
 # outputs go where the canonical ones go; `snakemake -c2` without this overlay rebuilds exactly the
 # outputs it changed. `snakemake -c2 publish` refuses a build made with it.
 regimes:
-  tiles: 2                  # NUM: 2 jobs per map (config.yaml 8): fewer process start-ups
+  tiles: 1                  # NUM: one job per map (config.yaml 8): fewer process start-ups
   maps:
     fig8_set:
       n_lam: 16             # NUM: config.yaml 100

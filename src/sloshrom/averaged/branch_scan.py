@@ -11,7 +11,6 @@ than the grid spacing (near a cusp) are not lost.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
 from ..model.params import Params
 from .slow_flow import coefficients
@@ -35,6 +34,8 @@ def n_max(p: Params) -> float:
 
 def branch_roots(f, lo: float, hi: float, n: int = GRID_POINTS) -> list[float]:
     """All roots of the scalar function ``f`` (vectorized over N) on [lo, hi]."""
+    from scipy.optimize import brentq, minimize_scalar  # here: scipy.optimize's import is ~0.4 s (issue 12)
+
     N = np.linspace(lo, hi, n)
     y = f(N)
     roots = []

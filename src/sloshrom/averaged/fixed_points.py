@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..model.params import Params, require
 from .slow_flow import averaged_rhs_complex, coefficients, to_complex, to_real
@@ -170,6 +169,8 @@ def _roots_of_F(p: Params) -> list[float]:
         if disc > 0.0:
             r = np.sqrt(disc)
             crit = sorted(z for z in ((-4 * a * S - r) / (6 * a * a), (-4 * a * S + r) / (6 * a * a)) if z > 0.0)
+    from scipy.optimize import brentq  # here, not at module level: scipy.optimize's import is ~0.4 s (issue 12)
+
     F = lambda z: branch_F(p, z) - target  # noqa: E731
     hi = max([1.0] + [2.0 * c for c in crit])
     while F(hi) <= 0.0:

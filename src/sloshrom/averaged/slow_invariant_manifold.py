@@ -29,7 +29,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
 from ..model.params import Params, require
 
@@ -132,6 +131,7 @@ def regular_fixed_points(p: Params, n_grid: int = 4000) -> np.ndarray:
     −A²g̃(N) ≠ 0 is required; the folds are excluded), independently of (39).
     """
     require(p.A > 0.0, "A", p.A, "A > 0", "eq. (38): det(xi) = -A^2 g(N)/2 vanishes at A = 0")
+    from scipy.optimize import brentq  # here, not at module level: scipy.optimize's import is ~0.4 s (issue 12)
 
     def h(N):
         cs = np.linalg.solve(xi_matrix(N, p), rho(N, p))
@@ -202,6 +202,8 @@ def a_smr_critical_numeric(p: Params) -> float:
     taken by bounded scalar minimization over θ. The smaller of the two is returned.
     """
     _check_folds(p.lam, p.k)
+    from scipy.optimize import brentq, minimize_scalar  # here: scipy.optimize's import is ~0.4 s (issue 12)
+
     gt = lambda N: float(slow_flow_denominator(N, p))  # noqa: E731
     Nmin = minimize_scalar(gt, bounds=(0.0, 4.0 / math.sqrt(p.k)), method="bounded", options={"xatol": 1e-13}).x
     folds = [brentq(gt, 0.0, Nmin, xtol=1e-15), brentq(gt, Nmin, 4.0 / math.sqrt(p.k), xtol=1e-15)]

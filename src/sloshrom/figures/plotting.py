@@ -17,6 +17,12 @@ comment lines at the top of the file (read with ``pandas.read_csv(path, comment=
 Reproducibility: the same inputs give byte-identical files — PNG without the ``Software`` tag,
 PDF without ``CreationDate``, SVG with a fixed hash salt, floats written with Python's shortest
 round-trip repr, ``\\n`` line ends.
+
+Notebooks: :func:`figure` makes a figure that pyplot does not manage, so nothing draws or shows it behind
+the notebook's back (the inline backend would render it twice at the end of the cell: once for pyplot's
+redraw, once with a tight bounding box for the display, ~0.3-0.8 s a figure). A notebook shows the
+figure by displaying what :func:`save_figure` returns (:class:`SavedFigure`): the saved PNG itself,
+scaled to screen resolution (:class:`Preview`).
 """
 
 from __future__ import annotations
@@ -26,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import matplotlib
-import matplotlib.pyplot as plt  # the backend is matplotlib's choice: inline in a notebook, Agg headless
+from matplotlib.figure import Figure
 import numpy as np
 import pandas as pd
 
@@ -43,6 +49,9 @@ __all__ = [
     "use_style",
     "figure",
     "save_figure",
+    "LAYOUT_PASSES",
+    "Preview",
+    "SavedFigure",
     "read_figure_csv",
 ]
 
@@ -166,9 +175,26 @@ def use_style() -> None:
 
 
 def figure(nrows: int = 1, ncols: int = 1, width: float = 6.4, height: float = 3.6, **kw):
-    """A new figure in the shared style: ``(fig, axes)`` like :func:`matplotlib.pyplot.subplots`."""
+    """A new figure in the shared style: ``(fig, axes)`` like :func:`matplotlib.pyplot.subplots` (``kw``:
+    its ``sharex``, ``sharey``, ``squeeze``, ``width_ratios``, ``height_ratios``, ``subplot_kw``,
+    ``gridspec_kw``), constrained layout.
+
+    The figure is not registered with pyplot (module docstring): no backend draws or displays it
+    implicitly, and it needs no ``pyplot.close``. A notebook shows it by displaying the result of
+    :func:`save_figure`.
+    """
     use_style()
-    return plt.subplots(nrows, ncols, figsize=(width, height), layout="constrained", **kw)
+    fig = Figure(figsize=(width, height), layout="constrained")
+    return fig, fig.subplots(nrows, ncols, **kw)
+
+
+#: Constrained-layout passes at the figure's own dpi (``figure.dpi`` of :data:`STYLE`) that
+#: :func:`save_figure` runs before writing. A pass starts from the positions the previous one left (e.g. a
+#: legend placed relative to its axes) and uses that render's text metrics, so the saved layout depends, in
+#: the last digits, on the passes before it. Two passes are what a notebook's inline backend ran on a
+#: pyplot figure before the cell that saved it (pyplot's redraw, then the tight-bbox display): with them
+#: the files stay byte-identical to those builds, and do not depend on whether a figure was shown.
+LAYOUT_PASSES = 2
 
 
 def _header(title: str, axes_meaning: dict[str, tuple[str, str]], notes: list[str]) -> str:
@@ -180,12 +206,13 @@ def _header(title: str, axes_meaning: dict[str, tuple[str, str]], notes: list[st
 
 
 def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
-                axes_meaning: dict[str, tuple[str, str]], notes: list[str] | None = None) -> list[Path]:
+                axes_meaning: dict[str, tuple[str, str]], notes: list[str] | None = None) -> SavedFigure:
     """Write ``stem``.png (``dpi``), ``stem``.pdf and ``stem``.csv, byte-reproducibly.
 
     ``axes_meaning`` maps each panel of ``frame`` to the meaning of its (x, y) (symbol and
     equation), written as the CSV header together with ``title`` and ``notes``.
-    Returns the three paths.
+    Returns the three paths (a :class:`SavedFigure`: a list that a notebook displays as the saved PNG).
+    Before writing, :data:`LAYOUT_PASSES` layout passes at the figure's dpi.
     """
     require(isinstance(dpi, (int, np.integer)) and dpi >= 200, "dpi", dpi, "an integer >= 200",
             "figure output: PNG at >= 200 dpi")
@@ -196,13 +223,61 @@ def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
     stem.parent.mkdir(parents=True, exist_ok=True)
     png, pdf, csv = (stem.with_suffix(s) for s in (".png", ".pdf", ".csv"))
     use_style()
+    for _ in range(LAYOUT_PASSES):
+        fig.draw_without_rendering()
     fig.savefig(png, dpi=dpi, metadata={"Software": None})
     fig.savefig(pdf, metadata={"CreationDate": None})
     buf = io.StringIO()
     buf.write(_header(title, axes_meaning, notes or []))
     frame.to_csv(buf, index=False, lineterminator="\n")
     csv.write_text(buf.getvalue(), encoding="utf-8", newline="")
-    return [png, pdf, csv]
+    return SavedFigure([png, pdf, csv], dpi)
+
+
+@dataclass(frozen=True)
+class Preview:
+    """A saved PNG as a notebook shows it: the file ``png`` (written at ``dpi``) scaled to the screen
+    resolution ``figure.dpi`` of :data:`STYLE`, the size the inline backend showed a figure at. IPython
+    displays it through :meth:`_repr_png_`; no figure is drawn again, and the 300-dpi file itself is not
+    embedded (the executed notebooks are published)."""
+
+    png: Path
+    dpi: int
+
+    def _repr_png_(self) -> bytes:
+        from PIL import Image  # matplotlib's own dependency (its PNG writer)
+
+        with Image.open(self.png) as im:
+            scale = STYLE["figure.dpi"] / self.dpi
+            # each pixel the mean of the saved pixels it covers (3 x 3 at 300 dpi); as small as the inline
+            # backend's own image, where a sharper filter's ringing made it ~1.5 times larger
+            small = im.resize((max(1, round(im.width * scale)), max(1, round(im.height * scale))),
+                              Image.Resampling.BOX)
+        if small.mode == "RGBA" and small.getchannel("A").getextrema()[0] == 255:
+            small = small.convert("RGB")  # opaque: the alpha channel carries nothing
+        buf = io.BytesIO()
+        small.save(buf, format="png")
+        return buf.getvalue()
+
+    def __repr__(self) -> str:
+        return f"{self.png.as_posix()} ({self.dpi} dpi), shown at {STYLE['figure.dpi']} dpi"
+
+
+class SavedFigure(list):
+    """The paths ``[png, pdf, csv]`` written by :func:`save_figure` (a list), displayed by IPython as the
+    saved PNG (:class:`Preview`): a notebook cell ending in ``pl.save_figure(...)`` shows the figure."""
+
+    def __init__(self, paths, dpi: int):
+        super().__init__(paths)
+        self.dpi = int(dpi)
+
+    @property
+    def preview(self) -> Preview:
+        """The PNG (first path) at screen resolution."""
+        return Preview(self[0], self.dpi)
+
+    def _repr_png_(self) -> bytes:
+        return self.preview._repr_png_()
 
 
 def read_figure_csv(path) -> pd.DataFrame:

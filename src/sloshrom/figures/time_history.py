@@ -19,16 +19,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
-import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 import numpy as np
 import pandas as pd
 
 from ..model.params import Params, require
 from ..averaged.fixed_points import FixedPoint, fixed_points
-from .plotting import COLORS, LABELS, Series, draw, figure, save_figure, series_frame
+from .plotting import COLORS, LABELS, Preview, SavedFigure, Series, draw, figure, save_figure, series_frame
 from ..full.simulation import SolverOptions, simulate
 from ..averaged.slow_invariant_manifold import sim_curve, sim_curve_averaged, sim_plane, trajectory_on_sim
 
@@ -152,7 +150,13 @@ class TimeHistoryFigure:
     series: list[Series]
     frame: pd.DataFrame
     figure: Figure
-    paths: list[Path]
+    paths: SavedFigure
+
+    @property
+    def preview(self) -> Preview:
+        """The saved PNG as a notebook shows it (:class:`~sloshrom.figures.plotting.Preview`): display
+        ``result.preview`` rather than ``result.figure``, which would draw the figure once more."""
+        return self.paths.preview
 
     @property
     def summary(self) -> str:
@@ -207,8 +211,9 @@ def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, perio
     Returns
     -------
     TimeHistoryFigure
-        The runs, series, table, figure and paths. The figure is closed in pyplot once saved, so a
-        notebook shows it where it displays ``.figure``.
+        The runs, series, table, figure and paths. The figure is not managed by pyplot
+        (:func:`~sloshrom.figures.plotting.figure`): a notebook shows the saved PNG by displaying
+        ``.preview``.
 
     Raises
     ------
@@ -239,14 +244,8 @@ def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, perio
     for j, pre in enumerate(done):
         draw_time_history(axes[0, j], axes[1, j], frame, series, pre, labels.get(pre, ""))
     meaning = {pre + panel: m for pre in done for panel, m in AXES_MEANING.items()}
-    # Two constrained-layout passes at the figure's own dpi before saving, as in a notebook that showed
-    # the figure before saving it (pyplot's redraw after the cell and the inline display: one pass each).
-    # A pass starts from the positions the previous one left (the legend above each time panel is placed
-    # relative to its axes) and uses that render's text metrics, so the saved layout depends, in the last
-    # digits, on the passes before it. These two keep the files byte-identical to such builds, and make
-    # them independent of whether and when a notebook shows the figure.
-    for _ in range(2):
-        fig.draw_without_rendering()
+    # save_figure runs the two layout passes of a figure shown before it was saved (plotting.LAYOUT_PASSES;
+    # the legend above each time panel is placed relative to its axes, so they matter in the last digits)
     paths = save_figure(
         fig, frame, output_stem, dpi,
         title=f"{title}; eps = {p.eps}, k = {p.k}, sigma = {p.sigma}, beta = {p.beta}, lambda = {p.lam}, A = {p.A}",
@@ -255,5 +254,4 @@ def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, perio
                f"w kept at {samples_per_period} samples per period",
                f"envelope and SIM-plane points: moving means of phi_1, phi_2 (9) over one forcing period, "
                f"{slow_samples_per_period} per period"])
-    plt.close(fig)  # saved; a notebook shows it by displaying ``.figure``, once, where it asks
     return TimeHistoryFigure(runs=done, series=series, frame=frame, figure=fig, paths=paths)
