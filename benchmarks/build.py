@@ -56,8 +56,8 @@ STAGES = (
     ("full model", ("regime_map_full_model",)),
     ("regime figures", ("regime_map_figure", "regime_basins_figure", "regime_averaged_vs_full_figure")),
     ("paper figures", ("fig*", "atlas", "errata_comparison")),
-    # (one job since the verdicts share a kernel; a job per notebook each, and for the HTML, before)
-    ("notebook verdicts and HTML", ("notebook_verdicts", "notebook_verdict", "render_notebook")),
+    # (two jobs since each shares a kernel among its notebooks; a job per notebook each, and for the HTML, before)
+    ("notebook verdicts and HTML", ("notebook_verdicts*", "notebook_verdict", "render_notebook")),
 )
 
 

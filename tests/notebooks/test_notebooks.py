@@ -152,7 +152,8 @@ def test_every_executed_notebook_gets_its_verdict():
     without = [n for n in names if f"results/notebooks/executed/{n}.ipynb" not in out]
     assert not without, (f"no verdict for {without}: their rule must write the executed notebook to "
                          "results/notebooks/executed/<name>.ipynb (rule notebook_verdicts, workflow/rules/notebooks.smk)")
-    assert jobs.count("notebook_verdicts") == 1 and "claims" in jobs   # one job, one kernel for all
+    assert sorted(j for j in jobs if j.startswith("notebook_verdicts")) == ["notebook_verdicts_1", "notebook_verdicts_2"]
+    assert "claims" in jobs   # two jobs, each one kernel for its half
 
 
 @pytest.mark.parametrize("name", [*FIGURES.values(), "errata_comparison", "basins", "averaged_vs_full"])

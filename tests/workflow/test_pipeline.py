@@ -237,7 +237,7 @@ def _interpreters(cmds):
 def test_commands_run_the_interpreter_running_snakemake_without_conda():
     cmds = _commands(_run(["-n", "-p", "--nolock", "--forceall", *CONDA_TARGETS], ROOT).stdout)
     # (the HTML needs the notebook's verdict, hence the claims and their jobs too: all commands are checked)
-    assert {"fig02", "regime_thresholds", "errata", "notebook_verdicts"} <= set(cmds)
+    assert {"fig02", "regime_thresholds", "errata", "notebook_verdicts_1"} <= set(cmds)
     assert set(_interpreters(cmds).values()) == {sys.executable}
 
 
@@ -245,7 +245,7 @@ def _assert_conda_commands(proc, calls=None):
     assert proc.returncode == 0, proc.stdout + proc.stderr
     cmds = _commands(proc.stdout)
     # (the HTML needs the notebook's verdict, hence the claims and their jobs too: all commands are checked)
-    assert {"fig02", "regime_thresholds", "errata", "notebook_verdicts"} <= set(cmds)
+    assert {"fig02", "regime_thresholds", "errata", "notebook_verdicts_1"} <= set(cmds)
     assert set(_interpreters(cmds).values()) == {"python"}  # the activated environment's python
     assert "--conda-create-envs-only" not in proc.stdout
     if calls is not None:

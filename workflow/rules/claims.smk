@@ -12,7 +12,8 @@
 #   claims                  CLAIMS.md from these and the results of the regimes stage, and from the same
 #                           evaluation the claim table results/claims.csv (one row per claim: its figures,
 #                           paper value, computed value, tolerance, verdict), which the notebooks' verdict
-#                           cells show (rule notebook_verdicts, workflow/rules/notebooks.smk)
+#                           cells show (rules notebook_verdicts_*, workflow/rules/notebooks.smk)
+# The three claim_* jobs have priority 1, as the regime stage (regimes.smk): on the chain to CLAIMS.md.
 #
 # Every job is a library function run by `python -m sloshrom.pipeline.jobs <job>` (job named after its
 # rule, registry sloshrom.pipeline.jobs.JOBS): the config values it reads as one JSON parameter, its
@@ -64,6 +65,7 @@ rule claim_fig8_branches:
         "results/regimes/claims/fig8_branches.csv",
     log:
         "results/logs/claims/fig8_branches.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -89,6 +91,7 @@ rule claim_case_sensitivity:
         "results/regimes/claims/case_sensitivity.csv",
     log:
         "results/logs/claims/case_sensitivity.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -118,6 +121,7 @@ rule claim_bifurcation_structure:
         "results/regimes/claims/hopf_criticality.csv",
     log:
         "results/logs/claims/bifurcation_structure.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1

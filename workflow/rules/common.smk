@@ -15,7 +15,7 @@
 #   (sloshrom.pipeline.commands); under --sdm conda they call the rule environment's python;
 # - notebook_sources(), job_sources(): the library files a notebook or job uses (rule inputs, so
 #   that a library change reruns exactly the outputs that use it; sloshrom.pipeline.dependencies).
-# The rule notebook_verdicts (notebooks.smk) adds the verdicts and turns every notebook into HTML.
+# The rules notebook_verdicts_* (notebooks.smk) add the verdicts and turn every notebook into HTML.
 import json
 import os
 

@@ -11,7 +11,8 @@
 # they import as inputs, so that a change of the derivation, the comparison or the library
 # rebuilds them. The sympy derivation (~15 s) is made by rule derivation, before both of them
 # (else both would derive it at once in a fresh checkout), and kept in results/.derivation_cache
-# under a key hashing its sources, sympy's version and Python's (sloshrom.derivation.cache).
+# under a key hashing its sources, sympy's version and Python's (sloshrom.derivation.cache); it has
+# priority 1 (as the regime stage), so that it starts at once.
 
 #: the generator's inputs: the sloshrom files it imports, transitively
 ERRATA_SOURCES = dependencies.module_sources(ROOT, ["sloshrom.derivation.errata"])
@@ -49,6 +50,7 @@ rule derivation:
         DERIVATION,
     log:
         "results/logs/derivation.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     shell:

@@ -2,7 +2,7 @@
 #
 # For figure F (a key of FIGURES) the rule F executes notebooks/<notebook>.ipynb with the config
 # section F (plus figure_output) as papermill parameters, writes paper_figures/F.{png,pdf,csv}
-# and keeps the executed copy in results/notebooks/executed/; rule notebook_verdicts (notebooks.smk)
+# and keeps the executed copy in results/notebooks/executed/; rules notebook_verdicts_* (notebooks.smk)
 # adds the verdict (the claim table) as results/notebooks/<notebook>.ipynb and its HTML page.
 # Target paper_figures needs no regime stage: it takes the figures and the executed notebooks; the
 # verdict notebooks and HTML are in `all`.

@@ -65,7 +65,7 @@ rule gallery:
         library=PUBLISH_SOURCES,
         captions=sorted({f["caption"] for f in PUBLISHED_FIGURES}),
         figures=[f["png"] for f in PUBLISHED_FIGURES],
-        # flagged here for the report (rule notebook_verdicts, notebooks.smk, makes them)
+        # flagged here for the report (rules notebook_verdicts_*, notebooks.smk, make them)
         html=[
             report(
                 f"results/notebooks/{nb}.html",

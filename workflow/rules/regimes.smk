@@ -12,6 +12,10 @@
 # (registry sloshrom.pipeline.jobs.JOBS; the job is named after its rule). It gets the config
 # sections it reads as one JSON parameter (a change reruns exactly those jobs), its data files as
 # input.data and the library files its module imports as input.library (a library change reruns it).
+# Every rule of this stage has priority 1 (the figure notebooks 0): the stage is the long chain to the
+# claim ledger, and the notebook verdicts after it (basins on 2 threads -> basins figure -> claims ->
+# verdicts), so Snakemake starts it first and fills the free core with figure notebooks, which nothing
+# else waits for; run last, the chain left one core idle for its whole length.
 
 
 wildcard_constraints:
@@ -28,6 +32,7 @@ rule regime_map_tile:
         "results/regimes/maps/{map}/tile_{tile}.csv",
     log:
         "results/logs/regimes/{map}_tile_{tile}.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -50,6 +55,7 @@ rule regime_map_merge:
         "results/regimes/maps/{map}/scores.json",
     log:
         "results/logs/regimes/{map}_merge.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -67,6 +73,7 @@ rule regime_map_boundaries:
         "results/regimes/maps/{map}/boundaries.csv",
     log:
         "results/logs/regimes/{map}_boundaries.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -84,6 +91,7 @@ rule regime_map_full_model:
         "results/regimes/maps/{map}/full_model.csv",
     log:
         "results/logs/regimes/{map}_full_model.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -112,6 +120,7 @@ rule regime_map_figure:
         notebook="results/notebooks/executed/regime_map_{map}.ipynb",
     log:
         "results/logs/regime_map_{map}.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     params:
@@ -128,6 +137,7 @@ rule regime_thresholds:
         "results/regimes/thresholds.json",
     log:
         "results/logs/regimes/thresholds.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -145,6 +155,7 @@ rule regime_figure_cases:
         "results/regimes/figure_cases.csv",
     log:
         "results/logs/regimes/figure_cases.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -163,6 +174,7 @@ rule regime_basins:
         "results/regimes/basins/{case}_shares.csv",
     log:
         "results/logs/regimes/basins_{case}.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 2
@@ -191,6 +203,7 @@ rule regime_basins_figure:
         notebook="results/notebooks/executed/basins.ipynb",
     log:
         "results/logs/basins_figure.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     params:
@@ -218,6 +231,7 @@ rule regime_averaged_vs_full:
         "results/regimes/averaged_vs_full_summary.csv",
     log:
         "results/logs/regimes/averaged_vs_full.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 1
@@ -244,6 +258,7 @@ rule regime_averaged_vs_full_figure:
         notebook="results/notebooks/executed/averaged_vs_full.ipynb",
     log:
         "results/logs/averaged_vs_full_figure.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     params:
@@ -268,6 +283,7 @@ rule regime_convergence:
         "results/regimes/convergence.csv",
     log:
         "results/logs/regimes/convergence.log",
+    priority: 1
     conda:
         "../envs/sloshrom.yaml"
     threads: 2

@@ -5,17 +5,18 @@ table, in one kernel for all notebooks, and each result rendered to HTML.
         --output-dir results/notebooks NAME [NAME ...]
 
 The figure rules execute a notebook before the claim ledger exists (``snakemake -c2 paper_figures`` needs no
-regime stage), so its verdict cell can only say where the verdict will come from. The rule ``notebook_verdicts``
-(workflow/rules/notebooks.smk) then runs :func:`add_verdicts`: for each notebook ``NAME`` of ``--executed``, the
+regime stage), so its verdict cell can only say where the verdict will come from. The rules ``notebook_verdicts_*``
+(workflow/rules/notebooks.smk, half of the notebooks each) then run :func:`add_verdicts`: for each notebook ``NAME`` of ``--executed``, the
 parameters cells (papermill's ``parameters`` and ``injected-parameters``: assignments only) and the ``verdict``
 cells are executed, with $SLOSHROM_CLAIMS_TABLE naming the claim table, and their outputs replace those of the
 verdict cells; every other cell and output is kept as the figure rule made it. The notebook with its verdict is
 written to ``--output-dir``/NAME.ipynb and rendered to NAME.html (nbconvert's HTML exporter, as
 ``jupyter nbconvert --to html`` renders it).
 
-Why one job and one kernel: the claim table is an input of every verdict, so every verdict is executed again
-whenever it changes; a job and a kernel per notebook (some twenty of each, and as many HTML renderings, each a
-Python start with nbconvert's imports) cost more than all the verdict cells themselves. Between notebooks the
+Why one kernel for many notebooks: the claim table is an input of every verdict, so every verdict is executed
+again whenever it changes; a job and a kernel per notebook (some twenty of each, and as many HTML renderings,
+each a Python start with nbconvert's imports) cost more than all the verdict cells themselves. (The workflow
+runs two such jobs, one per core of ``snakemake -c2``: this is the last stage, nothing else runs beside it.) Between notebooks the
 kernel's namespace is reset (``%reset -f``), so that no notebook's verdict can see another's parameters.
 
 Nothing is written unless every notebook succeeds: each verdict cell must show a table or the statement that

@@ -21,7 +21,7 @@ Tolerances of the verdicts are the constants of :mod:`.tolerances`, stated in CL
 the criticality the Hopf rows state), :mod:`.maps` (M*, S*, P*, F8*), :mod:`.cases` (F10–F15c, AV-*, H1),
 :mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`, :func:`render`, the job :func:`ledger`, which
 also writes the claim table results/claims.csv), :mod:`.table` (the claim table and the verdict table that ends
-every notebook: :func:`verdict`). The rule ``notebook_verdicts`` executes every notebook's verdict cells
+every notebook: :func:`verdict`). The rules ``notebook_verdicts_*`` execute every notebook's verdict cells
 against the claim table (:mod:`sloshrom.pipeline.verdicts`).
 """
 

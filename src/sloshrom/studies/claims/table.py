@@ -10,7 +10,7 @@ formatted by the claim functions.
 
 A notebook's last cell calls :func:`verdict` with its output stem (``paper_figures/fig08`` → key ``fig08``):
 the rows of its figure as a table (:func:`verdict_rows`), or a clear statement when CLAIMS.md has no row on
-it. The rule ``notebook_verdicts`` (workflow/rules/notebooks.smk, :mod:`sloshrom.pipeline.verdicts`) executes that cell once
+it. The rules ``notebook_verdicts_*`` (workflow/rules/notebooks.smk, :mod:`sloshrom.pipeline.verdicts`) execute that cell once
 the claim table exists; before that (when the figure rule runs the notebook) the cell says where the
 verdict will come from. This module reads the CSV only: it imports nothing of the ledger, so that a change
 of a claim does not rerun the figures whose notebooks import it.
@@ -34,7 +34,7 @@ COLUMNS = ("id", "figures", "where", "statement", "paper", "computed", "toleranc
 TABLE_COLUMNS = ("claim", "the paper says", "paper value", "computed", "tolerance", "verdict")
 #: where the rule ``claims`` writes the table, relative to the checkout
 DEFAULT_TABLE = "results/claims.csv"
-#: environment variable naming the table (set by the rule ``notebook_verdicts`` for the cell it executes)
+#: environment variable naming the table (set by the rules ``notebook_verdicts_*`` for the cell it executes)
 TABLE_ENV = "SLOSHROM_CLAIMS_TABLE"
 
 
@@ -119,7 +119,7 @@ class VerdictTable:
     """What a notebook's verdict cell shows: the rows of its figure (``status`` "table"), the statement that
     CLAIMS.md has none (``"none"``), or where the verdict will come from (``"pending"``: no claim table yet).
     Displayed as HTML, Markdown and plain text; the display metadata ``sloshrom.verdict`` carries the status
-    (the rule ``notebook_verdicts`` refuses a pending one)."""
+    (the rules ``notebook_verdicts_*`` refuse a pending one)."""
 
     def __init__(self, figure, rows: pd.DataFrame | None, path: Path, status: str):
         self.figure, self.rows, self.path, self.status = figure_key(figure), rows, Path(path), status
@@ -127,7 +127,7 @@ class VerdictTable:
     def summary(self) -> str:
         if self.status == "pending":
             return (f"Verdict pending: the claim table {self.path} does not exist yet. It is written with CLAIMS.md "
-                    f"by the rule `claims`; the rule `notebook_verdicts` then executes this cell again "
+                    f"by the rule `claims`; the rules `notebook_verdicts_*` then execute this cell again "
                     f"(`snakemake -c2 results/notebooks/<notebook>.ipynb`).")
         if self.status == "none":
             return (f"CLAIMS.md has no row on `{self.figure}`: the paper states no number or regime for this figure "
