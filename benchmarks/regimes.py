@@ -61,10 +61,10 @@ def job_call(cfg: dict, spec: str) -> tuple[str, dict, int, int]:
     if kind == "basins":
         prm = {"regimes": {**common, "basins": reg["basins"]},
                **{s: cfg[s] for s in regime_cases.BASIN_SECTIONS}, "case": rest[0]}
-        return "regime_basins", prm, 2, reg["basins"]["n"] ** 2
+        return "regime_basins", prm, 1, reg["basins"]["n"] ** 2
     if kind == "convergence":
         prm = {"regimes": {**common, "maps": reg["maps"]}, "n": reg["convergence"]["n"]}
-        return "regime_convergence", prm, 2, 6 * reg["convergence"]["n"] ** 2
+        return "regime_convergence", prm, 1, 6 * reg["convergence"]["n"] ** 2
     raise SystemExit(f"unknown job spec {spec!r}: tile:<map>:<t>, basins:<case> or convergence")
 
 

@@ -177,7 +177,9 @@ rule regime_basins:
     priority: 1
     conda:
         "../envs/sloshrom.yaml"
-    threads: 2
+    # one thread: a 2-thread job waits for both cores while 1-thread jobs keep taking the one that frees,
+    # so it ran last and alone; 6 basin jobs 2 at a time use both cores as well (the slurm profile sets 2)
+    threads: 1
     resources:
         runtime=30,
     params:
@@ -286,7 +288,9 @@ rule regime_convergence:
     priority: 1
     conda:
         "../envs/sloshrom.yaml"
-    threads: 2
+    # one thread: a 2-thread job waits for both cores while 1-thread jobs keep taking the one that frees,
+    # so it ran last and alone; 6 basin jobs 2 at a time use both cores as well (the slurm profile sets 2)
+    threads: 1
     params:
         parameters=reg_params(["maps"], n=REG["convergence"]["n"]),
     shell:
