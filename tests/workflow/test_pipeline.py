@@ -484,3 +484,21 @@ def test_rebuild_behaviour(built, tmp_path):
     # rebuilding everything from scratch gives byte-identical PNG, PDF and CSV
     _run(args + ["--forceall"], repo, env)
     assert _hashes(repo) == first
+
+
+def test_the_chain_to_the_ledger_starts_first_and_no_job_waits_for_both_cores():
+    """The schedule of `snakemake -c2` (measured on the quick build, README "Where the time goes"): the regime
+    stage, the claim jobs and the sympy derivation have priority 1 and the figure notebooks 0, so that the long
+    chain to CLAIMS.md and the verdicts starts first; and no job asks for 2 threads, since such a job waits for
+    both cores to be free while 1-thread jobs keep taking the core that frees, and so ran last and alone."""
+    out = _run(["-n", "-c2", "--nolock", "--forceall"], ROOT).stdout   # (threads are capped at the cores)
+    seen = {}
+    for block in out.split("\nrule ")[1:]:
+        name = block.split(":")[0].strip()
+        prio, threads = re.search(r"\n    priority: (\d+)", block), re.search(r"\n    threads: (\d+)", block)
+        seen.setdefault(name, set()).add((int(prio.group(1)) if prio else 0, int(threads.group(1)) if threads else 1))
+    assert {t for jobs in seen.values() for _, t in jobs} == {1}, {n: j for n, j in seen.items() if any(t > 1 for _, t in j)}
+    first = {n for n in seen if n.startswith(("regime_", "claim_")) or n == "derivation"}
+    assert {"regime_map_tile", "regime_basins", "regime_convergence", "claim_fig8_branches", "derivation"} <= first
+    assert all(seen[n] and all(p == 1 for p, _ in seen[n]) for n in first), {n: seen[n] for n in first}
+    assert all(p == 0 for fig in FIGURES for p, _ in seen[fig])
