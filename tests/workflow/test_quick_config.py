@@ -52,7 +52,8 @@ def test_snakemake_plans_the_whole_workflow_with_it():
                            str(QUICK.relative_to(ROOT))], cwd=ROOT, capture_output=True, text=True)
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-3000:]
-    # two tiles per map (config.yaml: 8), as the overlay says
+    # the overlay's tiles per map (config.yaml: 8), one job each
     assert "regime_map_tile" in out
     line = next(l for l in out.splitlines() if l.startswith("regime_map_tile"))
-    assert int(line.split()[-1]) == 2 * len(BASE["regimes"]["maps"]), line
+    tiles = yaml.safe_load(QUICK.read_text())["regimes"]["tiles"]
+    assert tiles < BASE["regimes"]["tiles"] and int(line.split()[-1]) == tiles * len(BASE["regimes"]["maps"]), line
