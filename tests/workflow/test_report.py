@@ -18,11 +18,14 @@ import asyncio
 import base64
 import io
 import json
+import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import urllib.request
 from pathlib import Path
 
@@ -108,16 +111,34 @@ _SHOW = r"""(async () => {
 })()"""
 
 
+def _stop_group(proc) -> None:
+    """Stop process ``proc`` and every process of its session (SIGTERM, then SIGKILL to what is left)."""
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            break
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            continue
+        time.sleep(0.5)   # the helpers leave after the browser; what is left of the group gets SIGKILL
+
+
 async def _devtools(report: Path, screenshot: Path, shown: str) -> dict:
     """Open ``report`` in headless Chromium; the report's results as Chromium decodes them (_INSPECT), the
     figure ``shown`` as the report's viewer displays it, and a screenshot of that view."""
     from tornado.websocket import websocket_connect
 
-    with tempfile.TemporaryDirectory() as profile:
+    # Chromium's helper processes (renderer, zygote, crash handler) can outlive the browser and still write
+    # into the profile while it is removed ("Directory not empty: 'Default'"): the browser gets a session of its
+    # own and the whole group is stopped before the profile goes
+    with tempfile.TemporaryDirectory(ignore_cleanup_errors=True) as profile:
         proc = subprocess.Popen([_chromium(), "--headless=new", "--no-sandbox", "--disable-gpu",
                                  "--disable-dev-shm-usage", "--no-first-run", f"--user-data-dir={profile}",
                                  "--remote-debugging-port=0", f"--window-size={WINDOW[0]},{WINDOW[1]}",
-                                 "about:blank"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                                 "about:blank"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                                start_new_session=True)
         try:
             for line in proc.stderr:
                 m = re.search(r"DevTools listening on ws://[^:]+:(\d+)/", line)
@@ -156,8 +177,7 @@ async def _devtools(report: Path, screenshot: Path, shown: str) -> dict:
             ws.close()
             return found
         finally:
-            proc.terminate()
-            proc.wait(timeout=30)
+            _stop_group(proc)
 
 
 def _open_in_chromium(report: Path, screenshot: Path, shown: str) -> dict:
