@@ -148,11 +148,17 @@ def test_cache_key_depends_on_the_derivation_and_is_stable(monkeypatch):
     assert cache_key() != k1 and cache.cache_path().name == f"derivation-{cache_key()}.pickle"
 
 
-def test_the_command_refuses_a_path_that_is_not_the_cache(tmp_path, capsys):
+def test_the_command_refuses_another_key_and_stores_the_derivation_where_asked(tmp_path, capsys, monkeypatch):
     from sloshrom.derivation import cache
 
-    assert cache.main(["--output", str(tmp_path / "elsewhere.pickle")]) == 2
-    assert "not at" in capsys.readouterr().err and not (tmp_path / "elsewhere.pickle").exists()
+    assert cache.main(["--output", str(tmp_path / "derivation-0123.pickle")]) == 2    # a key of other sources
+    assert "not derivation-0123.pickle" in capsys.readouterr().err and not list(tmp_path.iterdir())
+    # $SLOSHROM_DERIVATION_CACHE elsewhere: the rule's file is written as well (from the cache, not derived again)
+    monkeypatch.setattr(cache, "cached_derivation", lambda verbose=False: {"eq": "derived once"})
+    out = tmp_path / "results" / ".derivation_cache" / cache.cache_path().name
+    assert cache.main(["--output", str(out)]) == 0
+    with out.open("rb") as fh:
+        assert cache.pickle.load(fh) == {"eq": "derived once"}
 
 
 @pytest.mark.slow

@@ -112,17 +112,26 @@ def cached_derivation(use_cache: bool = True, verbose: bool = False) -> dict:
 
 
 def main(argv=None) -> int:
-    """``python -m sloshrom.derivation --output PATH``: compute the derivation (or find it cached) and check
-    that it is stored at PATH, the file the workflow's rule ``derivation`` promises (:func:`cache_path`)."""
+    """``python -m sloshrom.derivation --output PATH``: compute the derivation (or find it cached, :func:`cached_derivation`)
+    and store it at PATH too, the file the workflow's rule ``derivation`` promises. PATH must be named as
+    :func:`cache_path` names it (``derivation-<cache_key()>.pickle``), so that a rule naming another key (other
+    sources) fails here instead of leaving a file of these sources under a wrong name; its folder may differ from
+    :func:`cache_dir` (``$SLOSHROM_DERIVATION_CACHE`` set), and the jobs then find the derivation in theirs."""
     ap = argparse.ArgumentParser(prog="python -m sloshrom.derivation",
-                                 description="Compute the sympy derivation (or find it cached) at the path the workflow expects.")
+                                 description="Compute the sympy derivation (or find it cached) and store it at PATH.")
     ap.add_argument("--output", required=True, help="where the rule expects the pickled derivation")
     a = ap.parse_args(argv)
-    want = cache_path()
-    if Path(a.output).resolve() != want.resolve():
-        print(f"error: the derivation of these sources is cached at {want}, not at {a.output} (is "
-              "$SLOSHROM_DERIVATION_CACHE set? the workflow keeps it in results/.derivation_cache)", file=sys.stderr)
+    out, want = Path(a.output), cache_path()
+    if out.name != want.name:
+        print(f"error: the derivation of these sources is {want.name} (key of the sources, sympy and Python), "
+              f"not {out.name}: the rule was planned for other sources; run Snakemake again", file=sys.stderr)
         return 2
-    cached_derivation(verbose=True)
-    print(want)
+    D = cached_derivation(verbose=True)
+    if out.resolve() != want.resolve():
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_suffix(f".tmp{os.getpid()}")
+        with tmp.open("wb") as fh:
+            pickle.dump(D, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(tmp, out)
+    print(out)
     return 0
