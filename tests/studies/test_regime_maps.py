@@ -170,3 +170,26 @@ def test_progress_lines_give_points_done_of_total_and_an_eta(caplog, monkeypatch
     lines = [r.getMessage() for r in caplog.records]
     assert lines == ["map x tile 1/2: 20/40 points (50 %), 20 s elapsed, ETA 20 s",
                      "map x tile 1/2: 40/40 points (100 %), 30 s elapsed, ETA 0 s"]
+
+
+def test_an_escaped_trajectory_has_no_final_state_and_no_nearest_fixed_point():
+    """Softening spring (k < 0): trajectories over the barrier escape to infinity; their φ₂ is NaN and
+    fp_match is -1 (not the 0 that argmin gives NaN), computed without a floating-point warning."""
+    import warnings
+
+    from sloshrom.studies.regime_maps import map_spec_from_config
+
+    from conftest import CONFIG
+
+    reg = {**{k: CONFIG["regimes"][k] for k in ("steps_per_period", "thresholds", "state_tol")},
+           "horizon": {"transient": 40, "window": 40, "tol": 1e-9, "extensions": 0},
+           "initial_states": {"n_random": 2, "seed": 1, "box": [0.5, 0.5, 0.5, 0.5], "fixed_points": False}}
+    m = dict(CONFIG["regimes"]["maps"]["softening"], n_lam=2, n_A=2)
+    spec = map_spec_from_config("soft", m, reg)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        tr = compute_tile(spec, 0, 1)
+    esc = tr["escaped"].astype(bool)
+    assert esc.any() and (~esc).any(), tr["escaped"].tolist()
+    assert (tr.loc[esc, "fp_match"] == -1).all() and tr.loc[esc, ["phi2_re", "phi2_im", "fp_dist"]].isna().all().all()
+    assert (tr.loc[~esc, "fp_match"] >= 0).all() and np.isfinite(tr.loc[~esc, "fp_dist"]).all()

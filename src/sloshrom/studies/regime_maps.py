@@ -248,7 +248,8 @@ def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress: Progr
     Columns: i, j, lam, A, ic (index at the point), kind, u0, v0, du0, dv0, the prediction of
     :func:`analytic_prediction`, the table of :func:`~sloshrom.full.regimes.regime_statistics_many`,
     and the terminal stroboscopic amplitude φ₂ = ẇ + iw (τ = 2πn, eq. 9) as phi2_re, phi2_im with
-    the index (fp_match) and distance (fp_dist) of the nearest fixed point of (11).
+    the index (fp_match) and distance (fp_dist) of the nearest fixed point of (11); for a trajectory whose
+    final state is not finite (it escaped) these are NaN and fp_match is -1.
 
     With ``spec.attraction_balls`` a trajectory stops once it enters the attraction ball
     (:func:`~sloshrom.full.periodic_orbits.attraction_ball`) of a Floquet-stable orbit of its point
@@ -283,11 +284,16 @@ def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress: Progr
         res = regime_statistics_many(np.array(P), np.array(Y0), spec.horizon, spec.options, spec.thresholds,
                                      KnownOrbits.build(balls), ball_mode)
         df = pd.concat([pd.DataFrame(rows), res], axis=1)
-        phi2 = (df["du"] - df["dv"]).to_numpy() + 1j * (df["u"] - df["v"]).to_numpy()
-        match = np.array([int(np.argmin(np.abs(f - z))) for f, z in zip(fp_phi, phi2)])
+        # a trajectory that escaped (softening k < 0) ends at no finite state: no φ₂, no nearest fixed point
+        # (NaN, fp_match -1), rather than the NaN of inf arithmetic and the index 0 that argmin gives it
+        finite = np.isfinite(df[["u", "v", "du", "dv"]].to_numpy()).all(axis=1)
+        phi2 = np.full(len(df), np.nan + 1j * np.nan)
+        phi2[finite] = (df["du"] - df["dv"]).to_numpy()[finite] + 1j * (df["u"] - df["v"]).to_numpy()[finite]
+        match = np.array([int(np.argmin(np.abs(f - z))) if ok else -1 for f, z, ok in zip(fp_phi, phi2, finite)],
+                         dtype=int)
         df["phi2_re"], df["phi2_im"] = phi2.real, phi2.imag
         df["fp_match"] = match
-        df["fp_dist"] = [float(np.abs(f[m] - z)) for f, m, z in zip(fp_phi, match, phi2)]
+        df["fp_dist"] = [float(np.abs(f[m] - z)) if m >= 0 else np.nan for f, m, z in zip(fp_phi, match, phi2)]
         parts.append(df)
         progress.advance(len(As))
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
