@@ -8,9 +8,9 @@ version, so that any change of the algebra invalidates it. The cache lives in
 source checkout (never committed), else the system temporary directory.
 
 The workflow computes it in one job (rule ``derivation``, ``python -m sloshrom.derivation
---output PATH``: :func:`main`), before the two jobs that read it (ERRATA.md and the errata comparison figure), which
-would otherwise both compute it at once in a fresh checkout. The key is computed without importing
-sympy, so that the Snakefile can name the file.
+--output PATH``: :func:`main`), before the two jobs that read it (ERRATA.md and the errata
+comparison figure), which would otherwise both compute it at once in a fresh checkout. The key is
+computed without importing sympy, so that the Snakefile can name the file.
 """
 
 from __future__ import annotations
@@ -102,21 +102,27 @@ def cached_derivation(use_cache: bool = True, verbose: bool = False) -> dict:
     if verbose:
         print(f"derivation computed in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     if use_cache:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".tmp{os.getpid()}")
-        with tmp.open("wb") as fh:
-            pickle.dump(D, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, path)
+        _store(D, path)
     _MEMO[key] = D
     return D
 
 
+def _store(D: dict, path: Path) -> None:
+    """Pickle the derivation ``D`` to ``path`` atomically (a temporary file beside it, then renamed)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".tmp{os.getpid()}")
+    with tmp.open("wb") as fh:
+        pickle.dump(D, fh, protocol=pickle.HIGHEST_PROTOCOL)
+    os.replace(tmp, path)
+
+
 def main(argv=None) -> int:
-    """``python -m sloshrom.derivation --output PATH``: compute the derivation (or find it cached, :func:`cached_derivation`)
-    and store it at PATH too, the file the workflow's rule ``derivation`` promises. PATH must be named as
-    :func:`cache_path` names it (``derivation-<cache_key()>.pickle``), so that a rule naming another key (other
-    sources) fails here instead of leaving a file of these sources under a wrong name; its folder may differ from
-    :func:`cache_dir` (``$SLOSHROM_DERIVATION_CACHE`` set), and the jobs then find the derivation in theirs."""
+    """``python -m sloshrom.derivation --output PATH``: compute the derivation (or find it cached,
+    :func:`cached_derivation`) and store it at PATH too, the file the workflow's rule ``derivation`` promises.
+    PATH must be named as :func:`cache_path` names it (``derivation-<cache_key()>.pickle``), so that a rule
+    naming another key (other sources) fails here instead of leaving a file of these sources under a wrong
+    name; its folder may differ from :func:`cache_dir` (``$SLOSHROM_DERIVATION_CACHE`` set), and the jobs
+    then find the derivation in theirs."""
     ap = argparse.ArgumentParser(prog="python -m sloshrom.derivation",
                                  description="Compute the sympy derivation (or find it cached) and store it at PATH.")
     ap.add_argument("--output", required=True, help="where the rule expects the pickled derivation")
@@ -128,10 +134,6 @@ def main(argv=None) -> int:
         return 2
     D = cached_derivation(verbose=True)
     if out.resolve() != want.resolve():
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_suffix(f".tmp{os.getpid()}")
-        with tmp.open("wb") as fh:
-            pickle.dump(D, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, out)
+        _store(D, out)
     print(out)
     return 0

@@ -109,8 +109,8 @@ class _DefiningSystem:
     the bookkeeping around them, not arithmetic: every number is the result of the same floating-point
     operations as when the points are evaluated one at a time, so the continuation's answers are the same
     bits. It evaluates the 2·len(x) points of a central-difference Jacobian together and solves their
-    bordered systems for g in one stacked call; and it keeps the period map of the last single point, which Newton's method evaluates again (refine_point) and the
-    continuation needs for the point it accepted."""
+    bordered systems for g in one stacked call; and it keeps the period map of the last single point, which
+    Newton's method evaluates again (refine_point) and the continuation needs for the point it accepted."""
 
     def __init__(self, p: Params, kind: str, options: SolverOptions | None, lam: float | None = None):
         self.p, self.kind, self.lam = p, kind, lam

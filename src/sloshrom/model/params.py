@@ -96,29 +96,30 @@ class Params:
     A: float
 
     def __post_init__(self) -> None:
-        # Made ~10^4 times in a continuation of the full model: the common case (six finite floats in range)
-        # is tested first, and the checks that name a value (with their messages) run only when it fails.
-        values = (self.eps, self.sigma, self.beta, self.k, self.lam, self.A)
-        if (all(type(v) is float and math.isfinite(v) for v in values) and 0.0 < self.eps < 1.0
-                and 1.0 + self.eps * self.sigma > 0.0 and self.beta >= 0.0 and self.lam >= 0.0 and self.A >= 0.0):
-            return
-        for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            if isinstance(v, bool) or not isinstance(v, Real):
-                raise _fail(f.name, v, "a finite real number", "eq. (6)", f"got type {type(v).__name__}")
-            v = float(v)
+        # Made ~10^4 times in a continuation of the full model: six floats skip the conversion loop, and each
+        # range check builds its message only when it fails (require() would format it every time).
+        floats = all(type(getattr(self, n)) is float for n in PARAMETER_NAMES)
+        for n in PARAMETER_NAMES:
+            v = getattr(self, n)
+            if not floats:
+                if isinstance(v, bool) or not isinstance(v, Real):
+                    raise _fail(n, v, "a finite real number", "eq. (6)", f"got type {type(v).__name__}")
+                v = float(v)
+                object.__setattr__(self, n, v)
             if not math.isfinite(v):
-                raise _fail(f.name, v, "a finite real number", "eq. (6)")
-            object.__setattr__(self, f.name, v)
-        require(0.0 < self.eps < 1.0, "eps", self.eps, "0 < eps < 1",
-                "eq. (6): eps = m/M is the small mass ratio of the analysis")
-        require(1.0 + self.eps * self.sigma > 0.0, "sigma", self.sigma,
-                f"1 + eps*sigma > 0, i.e. sigma > {-1.0 / self.eps:g} at eps = {self.eps:g}",
-                "eq. (6): Omega = omega_1 / sqrt(1 + eps*sigma)")
-        require(self.beta >= 0.0, "beta", self.beta, "beta >= 0",
-                "eq. (6): eps*beta = (omega_2/omega_1)^2 (1 + eps*sigma)")
-        require(self.lam >= 0.0, "lam", self.lam, "lam >= 0", "eq. (6): lambda = c/(m Omega), c >= 0")
-        require(self.A >= 0.0, "A", self.A, "A >= 0", "eq. (6): eps*A = A_bar/(M Omega^2)")
+                raise _fail(n, v, "a finite real number", "eq. (6)")
+        if not 0.0 < self.eps < 1.0:
+            raise _fail("eps", self.eps, "0 < eps < 1", "eq. (6): eps = m/M is the small mass ratio of the analysis")
+        if not 1.0 + self.eps * self.sigma > 0.0:
+            raise _fail("sigma", self.sigma,
+                        f"1 + eps*sigma > 0, i.e. sigma > {-1.0 / self.eps:g} at eps = {self.eps:g}",
+                        "eq. (6): Omega = omega_1 / sqrt(1 + eps*sigma)")
+        if not self.beta >= 0.0:
+            raise _fail("beta", self.beta, "beta >= 0", "eq. (6): eps*beta = (omega_2/omega_1)^2 (1 + eps*sigma)")
+        if not self.lam >= 0.0:
+            raise _fail("lam", self.lam, "lam >= 0", "eq. (6): lambda = c/(m Omega), c >= 0")
+        if not self.A >= 0.0:
+            raise _fail("A", self.A, "A >= 0", "eq. (6): eps*A = A_bar/(M Omega^2)")
 
     @property
     def beta_bar(self) -> float:

@@ -23,7 +23,7 @@ __all__ = ["module_file", "imported_modules", "package_exports", "notebook_code"
 
 PACKAGE = "sloshrom"
 
-#: (file, mtime, size) -> the ``sloshrom`` modules the file imports (:func:`module_closure` parses each
+#: (root, file, module, mtime, size) -> the ``sloshrom`` modules the file imports (:func:`module_closure` parses each
 #: module once per process: the Snakefile asks for the closure of some 35 notebooks and jobs, which share
 #: most modules, and parsing them again for each cost ~3 s of every Snakemake start)
 _IMPORTS: dict = {}

@@ -5,19 +5,20 @@ table, in one kernel for all notebooks, and each result rendered to HTML.
         --output-dir results/notebooks NAME [NAME ...]
 
 The figure rules execute a notebook before the claim ledger exists (``snakemake -c2 paper_figures`` needs no
-regime stage), so its verdict cell can only say where the verdict will come from. The rules ``notebook_verdicts_*``
-(workflow/rules/notebooks.smk, half of the notebooks each) then run :func:`add_verdicts`: for each notebook ``NAME`` of ``--executed``, the
-parameters cells (papermill's ``parameters`` and ``injected-parameters``: assignments only) and the ``verdict``
-cells are executed, with $SLOSHROM_CLAIMS_TABLE naming the claim table, and their outputs replace those of the
-verdict cells; every other cell and output is kept as the figure rule made it. The notebook with its verdict is
-written to ``--output-dir``/NAME.ipynb and rendered to NAME.html (nbconvert's HTML exporter, as
-``jupyter nbconvert --to html`` renders it).
+regime stage), so its verdict cell can only say where the verdict will come from. The rules
+``notebook_verdicts_*`` (workflow/rules/notebooks.smk, half of the notebooks each) then run :func:`add_verdicts`:
+for each notebook ``NAME`` of ``--executed``, the parameters cells (papermill's ``parameters`` and
+``injected-parameters``: assignments only) and the ``verdict`` cells are executed, with $SLOSHROM_CLAIMS_TABLE
+naming the claim table, and their outputs replace those of the verdict cells; every other cell and output is
+kept as the figure rule made it. The notebook with its verdict is written to ``--output-dir``/NAME.ipynb and
+rendered to NAME.html (nbconvert's HTML exporter, as ``jupyter nbconvert --to html`` renders it).
 
 Why one kernel for many notebooks: the claim table is an input of every verdict, so every verdict is executed
 again whenever it changes; a job and a kernel per notebook (some twenty of each, and as many HTML renderings,
 each a Python start with nbconvert's imports) cost more than all the verdict cells themselves. (The workflow
-runs two such jobs, one per core of ``snakemake -c2``: this is the last stage, nothing else runs beside it.) Between notebooks the
-kernel's namespace is reset (``%reset -f``), so that no notebook's verdict can see another's parameters.
+runs two such jobs, one per core of ``snakemake -c2``: this is the last stage, nothing else runs beside it.)
+Between notebooks the kernel's namespace is reset (``%reset -f``), so that no notebook's verdict can see another's
+parameters.
 
 Nothing is written unless every notebook succeeds: each verdict cell must show a table or the statement that
 CLAIMS.md has no row on the figure (display metadata ``sloshrom.verdict``,
@@ -185,20 +186,18 @@ def add_verdicts(jobs, claims, timeout: int = 600) -> None:
     if not claims.is_file():
         raise FileNotFoundError(f"claim table {claims} does not exist (rule `claims` writes it with CLAIMS.md)")
     jobs = [(Path(n), Path(o), None if h is None else Path(h)) for n, o, h in jobs]
-    loaded = []
+    loaded = {}  # kernel name -> the notebooks it executes
     for notebook, output, html in jobs:
         nb = nbformat.read(notebook, as_version=4)
         run, targets = _verdict_run(nb, notebook)  # refused before any kernel starts
-        loaded.append((notebook, output, html, nb, run, targets))
-    kernels = {nb.metadata.get("kernelspec", {}).get("name", "python3") for *_, nb, _, _ in loaded}
+        kernel = nb.metadata.get("kernelspec", {}).get("name", "python3")
+        loaded.setdefault(kernel, []).append((notebook, output, html, nb, run, targets))
     exporter = None
     pending = []  # (temporary file, target)
     try:
-        for kernel in sorted(kernels):
+        for kernel in sorted(loaded):
             with _Kernel(kernel, claims) as k:
-                for notebook, output, html, nb, run, targets in loaded:
-                    if nb.metadata.get("kernelspec", {}).get("name", "python3") != kernel:
-                        continue
+                for notebook, output, html, nb, run, targets in loaded[kernel]:
                     k.execute(run, timeout)
                     final = verdict_notebook(nb, run, targets, notebook, claims)
                     text = nbformat.writes(final)
