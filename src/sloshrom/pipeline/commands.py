@@ -66,9 +66,10 @@ def papermill_command(python: str) -> str:
     """Execute ``{input.notebook}`` into ``{output.notebook}`` with papermill through
     :mod:`sloshrom.pipeline.notebook` (which refuses a parameter the notebook does not take), parameters
     ``{params.parameters}`` (one JSON object), stderr and the cell outputs to ``{log}``, where a failing
-    cell is named with the notebook."""
+    cell is named with the notebook; its kernel forked from a kernel server of this environment where one
+    answers (:mod:`sloshrom.pipeline.kernel_server`: the same kernel, its imports already done)."""
     return (f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
-            "--parameters {params.parameters:q} --kernel python3 > {log:q} 2>&1")
+            "--parameters {params.parameters:q} --kernel python3 --fork-kernel > {log:q} 2>&1")
 
 
 def module_command(python: str, module: str, args: str) -> str:

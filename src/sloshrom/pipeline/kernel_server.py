@@ -1,0 +1,558 @@
+"""Notebook kernels forked from a process that has already imported what the figure notebooks import.
+
+    python -m sloshrom.pipeline.kernel_server [--idle SECONDS]      (started by the first notebook job)
+    python -m sloshrom.pipeline.kernel_server --fingerprint         (what a job's kernel must match)
+
+Every figure is its own papermill job with a fresh kernel, so that a changed config section reruns that figure
+alone. A fresh kernel pays the interpreter's start and the imports of IPython, ipykernel, numpy, matplotlib,
+pandas, scipy, numba and sloshrom before the notebook's first line: about 2 s of the 3-6 s of a figure job
+(``benchmarks/forked_kernel.py``). Here a notebook job (:mod:`sloshrom.pipeline.notebook` ``--fork-kernel``)
+asks a *kernel server* for its kernel instead: the server has imported all that once, and forks a child that
+becomes the kernel (``ipykernel_launcher``'s own steps). The kernel is the same program with the same
+arguments, working directory and environment; it starts with those modules already imported.
+
+Same answers: a kernel is forked only by a server whose state a fresh kernel would have had, i.e. whose
+:func:`fingerprint` (interpreter, ``sys.path``, working directory, environment, the sloshrom sources' and the
+``sys.path`` folders' modification times, user) equals the job's. The server's name (an abstract Unix
+socket) is made from that fingerprint, so a job whose inputs differ in any of these finds no server with
+its name and starts one; an edited source file makes a new fingerprint, and the stale server, unused, ends
+after ``--idle`` seconds. Where no server answers yet (the first jobs of a build), where the kernel command
+is not this interpreter's ``-m ipykernel_launcher``, or where forking is impossible, the kernel is started as
+jupyter_client always starts it; the notebook is executed the same either way, and only its speed differs.
+
+Lifetime and faults: the server runs in its own session with no terminal and no inherited files, writes
+nothing, accepts only its own user (``SO_PEERCRED``), and ends when it has had no kernel for ``--idle``
+seconds. A kernel runs in its own session, as a Popen-started kernel does. A job that dies, however it
+dies, closes its connection, and the server then kills that job's kernel (its process group); a kernel
+whose server dies notices, as any kernel whose parent dies (ipykernel's parent poller).
+"""
+
+from __future__ import annotations
+
+import argparse
+import array
+import atexit
+import hashlib
+import json
+import os
+import select
+import signal
+import socket
+import struct
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["PRELOAD", "IDLE_SECONDS", "VOLATILE_ENV", "RELAYED", "fingerprint", "server_address", "ForkedKernel",
+           "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
+
+#: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
+#: figure notebook's kernel imports, from IPython's start to the notebook's own first cells. Not
+#: ``ipykernel.kernelapp``, whose class reads the kernel's own ``JPY_PARENT_PID`` when it is imported: the
+#: kernel imports it (see :func:`serve`, which refuses to fork kernels if a preloaded module imported it)
+PRELOAD = ("IPython", "ipykernel.ipkernel", "ipykernel.debugger", "matplotlib_inline.backend_inline",
+           "papermill", "nbformat", "nbclient", "jupyter_client.manager", "numpy",
+           "matplotlib", "matplotlib.figure", "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
+           "pandas", "scipy.optimize", "scipy.integrate", "scipy.interpolate", "numba", "sloshrom")
+
+#: seconds without a kernel after which the server ends
+IDLE_SECONDS = 60.0
+
+#: environment variables that differ between jobs of one build and that no preloaded module reads: left out
+#: of the fingerprint (the kernel is given the job's own value of every variable all the same)
+VOLATILE_ENV = ("_", "OLDPWD", "PWD", "SHLVL")
+
+_START_PATH = None  # in a server and its children: sys.path before the preload (which may add to it)
+_PRELOAD_ENV: dict = {}  # the variables the preload's imports set (debugpy's PYDEVD_USE_FRAME_EVAL ...)
+_PREFIX = "JPY_"  # set by jupyter_client for each kernel (also given to the kernel as the job's values)
+_HEADER = struct.Struct("!I")
+
+
+def fingerprint(env=None) -> dict:
+    """What a fresh kernel started by this process would find before its first import: the interpreter,
+    ``sys.path``, the working directory, the environment ``env`` (default this process's; less
+    :data:`VOLATILE_ENV` and jupyter_client's ``JPY_*``), the user, the
+    modification time and size of every sloshrom source file, the modification time of every ``sys.path``
+    folder (``pip install`` changes a ``site-packages`` folder) but the working directory, which the workflow
+    writes to, and of which the names of its ``*.py`` modules count instead. Two processes with equal
+    fingerprints import the same modules from the same files with the same settings."""
+    import sloshrom
+
+    package = Path(sloshrom.__file__).resolve().parent
+    sources = []
+    for f in sorted(package.rglob("*.py")):
+        st = f.stat()
+        sources.append((f.relative_to(package).as_posix(), st.st_mtime_ns, st.st_size))
+    cwd = os.getcwd()
+    path = list(sys.path if _START_PATH is None else _START_PATH)
+    folders = []
+    for p in path:
+        if os.path.abspath(p or ".") == cwd:  # written to by the workflow itself: its modules by name
+            folders.append((p, sorted(f.name for f in Path(cwd).glob("*.py"))))
+            continue
+        try:
+            folders.append((p, os.stat(p or ".").st_mtime_ns))
+        except OSError:
+            folders.append((p, None))
+    env = os.environ if env is None else env
+    env = {k: v for k, v in env.items() if k not in VOLATILE_ENV and not k.startswith(_PREFIX)}
+    return {"executable": sys.executable, "path": path, "cwd": cwd, "uid": os.getuid(),
+            "env": dict(sorted(env.items())), "package": str(package), "sources": sources, "folders": folders}
+
+
+def server_address(print_: dict) -> str:
+    """The abstract Unix socket name of the server for fingerprint ``print_`` (no file is made)."""
+    digest = hashlib.sha256(json.dumps(print_, sort_keys=True).encode()).hexdigest()[:32]
+    return f"\0sloshrom-kernels-{digest}"
+
+
+def _send(sock: socket.socket, message: dict, fds=()) -> None:
+    data = json.dumps(message).encode()
+    sock.sendmsg([_HEADER.pack(len(data)) + data],
+                 [(socket.SOL_SOCKET, socket.SCM_RIGHTS, array.array("i", fds))] if fds else [])
+
+
+def _receive(sock: socket.socket, with_fds: int = 0):
+    """(message, fds) from ``sock``; (None, []) at the end of the connection."""
+    msg, ancdata, _, _ = sock.recvmsg(_HEADER.size, socket.CMSG_SPACE(with_fds * 4) if with_fds else 0)
+    fds = []
+    for level, kind, data in ancdata:
+        if level == socket.SOL_SOCKET and kind == socket.SCM_RIGHTS:
+            fds += list(array.array("i", data[:len(data) - len(data) % 4]))
+    if len(msg) < _HEADER.size:
+        for fd in fds:
+            os.close(fd)
+        return None, []
+    (n,) = _HEADER.unpack(msg)
+    data = b""
+    while len(data) < n:
+        chunk = sock.recv(n - len(data))
+        if not chunk:
+            return None, fds
+        data += chunk
+    return json.loads(data), fds
+
+
+class ForkedKernel:
+    """The kernel process a server forked, as jupyter_client's provisioner uses a ``Popen``: ``pid``,
+    ``poll()``, ``wait()``, ``send_signal()``, ``terminate()``, ``kill()``, ``returncode``. It is the
+    server's child, not this process's: its exit status comes over the connection, which is kept open while
+    the kernel lives (closing it makes the server kill the kernel). Should the server end first, the kernel
+    is polled by its pid (and, orphaned, ends itself: ipykernel's parent poller)."""
+
+    stdin = stdout = stderr = None
+
+    def __init__(self, sock: socket.socket, pid: int):
+        self.sock, self.pid, self.returncode, self.lost = sock, pid, None, False
+
+    def _read(self, timeout) -> None:
+        if self.returncode is not None:
+            return
+        if self.sock is None:  # the server ended before the kernel
+            if not self._alive():
+                self.returncode = -signal.SIGKILL
+            elif timeout:
+                time.sleep(min(timeout, 0.05))
+            return
+        if not select.select([self.sock], [], [], timeout)[0]:
+            return
+        message, _ = _receive(self.sock)
+        self.sock.close()
+        self.sock = None
+        if message is not None:
+            self.returncode = int(message["status"])
+        else:
+            self.lost = True  # its status is lost with the server
+            if not self._alive():
+                self.returncode = -signal.SIGKILL
+
+    def _alive(self) -> bool:
+        try:
+            os.kill(self.pid, 0)
+        except ProcessLookupError:
+            return False
+        except PermissionError:
+            return True
+        return True
+
+    def poll(self):
+        self._read(0)
+        return self.returncode
+
+    def wait(self, timeout=None):
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while self.returncode is None:
+            left = None if deadline is None else deadline - time.monotonic()
+            if left is not None and left <= 0:
+                import subprocess
+
+                raise subprocess.TimeoutExpired(f"kernel {self.pid}", timeout)
+            self._read(1.0 if left is None else min(left, 1.0))
+        return self.returncode
+
+    def send_signal(self, signum: int) -> None:
+        if self.poll() is None:
+            try:
+                os.kill(self.pid, signum)
+            except ProcessLookupError:
+                pass
+
+    def terminate(self) -> None:
+        self.send_signal(signal.SIGTERM)
+
+    def kill(self) -> None:
+        self.send_signal(signal.SIGKILL)
+
+
+def _connect(print_: dict, start_env=None):
+    """A connection to the server of fingerprint ``print_``; None where none answers (one is then started
+    with environment ``start_env``, unless that is None)."""
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        sock.connect(server_address(print_))
+    except OSError:
+        sock.close()
+        if start_env is not None:
+            start_server(start_env)
+        return None
+    # an abstract name can be taken by anyone: only a server of this user gets the job's environment
+    _, uid, _ = struct.unpack("3i", sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i")))
+    if uid != os.getuid():
+        sock.close()
+        return None
+    return sock
+
+
+def _request(sock: socket.socket, message: dict, fds):
+    """Send ``message`` with ``fds``; the forked child's pid, or None (the server refused)."""
+    try:
+        _send(sock, message, fds=fds)
+        reply, _ = _receive(sock)
+    except OSError:
+        reply = None
+    if not reply or "pid" not in reply:
+        sock.close()
+        return None
+    return int(reply["pid"])
+
+
+def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print_: dict | None = None):
+    """A :class:`ForkedKernel` running ``kernel_cmd`` (``[python, "-m", "ipykernel_launcher", ...]``) with
+    environment ``env`` in ``cwd``, forked by the server of fingerprint ``fingerprint(env)``; None where there
+    is no such server (one is then started in the background, if ``start``, for the jobs that follow) or where
+    ``kernel_cmd`` is not this interpreter's ``-m ipykernel_launcher`` (a fresh kernel is what it asks for).
+    The kernel's stdout and stderr are this process's, as for a kernel jupyter_client launches."""
+    import shutil
+
+    cmd = [str(c) for c in kernel_cmd]
+    if len(cmd) < 3 or cmd[1:3] != ["-m", "ipykernel_launcher"]:
+        return None
+    exe = shutil.which(cmd[0], path=env.get("PATH", os.defpath)) if os.sep not in cmd[0] else cmd[0]
+    if exe is None or os.path.abspath(exe) != sys.executable:
+        return None
+    if cwd is not None and os.path.abspath(cwd) != os.getcwd():
+        return None
+    env = dict(env)
+    env.setdefault("JPY_PARENT_PID", str(os.getpid()))  # as jupyter_client's launch_kernel sets it
+    print_ = fingerprint(env) if print_ is None else print_
+    sock = _connect(print_, env if start else None)
+    if sock is None:
+        return None
+    devnull = os.open(os.devnull, os.O_RDONLY)
+    try:
+        pid = _request(sock, {"kind": "kernel", "fingerprint": print_, "argv": cmd[3:], "env": env},
+                       (devnull, sys.stdout.fileno(), sys.stderr.fileno()))
+    finally:
+        os.close(devnull)
+    return None if pid is None else ForkedKernel(sock, pid)
+
+
+#: the signals a job's client passes on to the forked job (the rest end the client, and so the job)
+RELAYED = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGUSR1, signal.SIGUSR2)
+
+_IN_CHILD = False  # True in a child the server forked: it asks for no job of its own
+
+
+def run_job(module: str, argv) -> int | None:
+    """Run ``module.main(argv)`` (a module of this package) in a child forked by the server of this
+    process's fingerprint, with this process's stdio, working directory and environment, and return its exit
+    status; None where no server answers (the caller then runs it itself). Signals :data:`RELAYED` are passed
+    on to the child; if this process dies the server kills the child."""
+    if _IN_CHILD:
+        return None
+    print_ = fingerprint()
+    sock = _connect(print_)
+    if sock is None:
+        return None
+    pid = _request(sock, {"kind": "job", "fingerprint": print_, "module": module, "argv": list(argv),
+                          "env": dict(os.environ)}, (0, 1, 2))
+    if pid is None:
+        return None
+    job = ForkedKernel(sock, pid)
+
+    def relay(signum, frame):
+        job.send_signal(signum)
+
+    saved = {s: signal.signal(s, relay) for s in RELAYED}
+    try:
+        while job.returncode is None and not job.lost:
+            job._read(1.0)
+    finally:
+        for s, handler in saved.items():
+            signal.signal(s, handler)
+    if job.lost:  # the server ended first: the job's status is unknown, so it has failed (and must write no more)
+        try:
+            os.killpg(job.pid, signal.SIGKILL)
+        except OSError:
+            pass
+        print(f"error: the kernel server ended while it ran this job (pid {job.pid}); the job was stopped",
+              file=sys.stderr)
+        return 1
+    status = job.returncode
+    return status if status >= 0 else 128 - status  # killed by signal N: the shell's status 128 + N
+
+
+def start_server(env=None, idle: float = IDLE_SECONDS):
+    """Start the kernel server of fingerprint ``fingerprint(env)`` in the background (its own session, no
+    files inherited, nothing written): ``python -m sloshrom.pipeline.kernel_server`` with this process's
+    interpreter and working directory and environment ``env`` (default this process's): what a fresh kernel
+    would be started with. Returns the ``Popen``; a second server of one fingerprint finds its name taken
+    and ends at once."""
+    import subprocess
+
+    return subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.kernel_server", "--idle", str(idle)],
+                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=dict(os.environ if env is None else env), start_new_session=True,
+                            close_fds=True)
+
+
+def _forking_manager():
+    from jupyter_client.manager import AsyncKernelManager
+
+    class ForkingKernelManager(AsyncKernelManager):
+        """jupyter_client's kernel manager, its kernel forked by the kernel server where one answers
+        (:func:`request_kernel`), else launched as usual."""
+
+        async def _async_launch_kernel(self, kernel_cmd, **kw):
+            from jupyter_client.provisioning import LocalProvisioner
+
+            process = None
+            if isinstance(self.provisioner, LocalProvisioner):
+                process = request_kernel(kernel_cmd, kw.get("env", os.environ), kw.get("cwd"))
+            if process is None:
+                return await super()._async_launch_kernel(kernel_cmd, **kw)
+            prov = self.provisioner
+            prov.process, prov.pid, prov.pgid = process, process.pid, process.pid
+            prov.cwd = kw.get("cwd", os.getcwd())
+            self.forked = True
+            self._reconcile_connection_info(prov.connection_info)
+
+    return ForkingKernelManager
+
+
+def __getattr__(name):
+    if name == "ForkingKernelManager":  # made on first use: jupyter_client is imported only then
+        cls = _forking_manager()
+        globals()[name] = cls
+        return cls
+    raise AttributeError(name)
+
+
+def _child(message: dict, fds, inherited) -> None:
+    """In a child the server forked: take the requester's stdio (``fds``) and environment, leave the server's
+    sockets (``inherited``) and its signal handling, then run what ``message`` asks and exit with its status:
+    the kernel ``python -m ipykernel_launcher *argv`` ("kernel") or ``module.main(argv)`` ("job")."""
+    global _IN_CHILD
+    _IN_CHILD = True
+    code = 1
+    try:
+        signal.set_wakeup_fd(-1)
+        for sig in (signal.SIGCHLD, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGUSR1, signal.SIGUSR2):
+            signal.signal(sig, signal.SIG_DFL)
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        for sock in inherited:
+            sock.close()
+        os.setsid()  # its own session, as jupyter_client starts a kernel: signals go to its process group
+        for target, fd in zip((0, 1, 2), fds):
+            os.dup2(fd, target)
+        for fd in fds:
+            if fd > 2:
+                os.close(fd)
+        os.environ.clear()
+        os.environ.update(message["env"])
+        if message["kind"] == "kernel":  # what its imports set in a fresh kernel (not in a papermill job)
+            os.environ.update(_PRELOAD_ENV)
+        if "numpy" in sys.modules:  # numpy's global generator: seeded afresh, as in a fresh process
+            sys.modules["numpy"].random.seed()
+        if message["kind"] == "kernel":
+            import ipykernel_launcher
+
+            sys.argv = [ipykernel_launcher.__file__, *message["argv"]]
+            # ipykernel_launcher's own step: the working directory leaves sys.path while the kernel loads
+            if sys.path and (sys.path[0] == "" or Path(sys.path[0]) == Path.cwd()):
+                del sys.path[0]
+            from ipykernel import kernelapp
+
+            kernelapp.launch_new_instance()
+            code = 0
+        else:
+            import importlib
+
+            module = importlib.import_module(message["module"])
+            sys.argv = [module.__file__, *message["argv"]]
+            code = module.main(message["argv"])
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    except BaseException:  # noqa: BLE001 - reported on the requester's stderr, then the child ends
+        import traceback
+
+        traceback.print_exc()
+    finally:
+        try:
+            atexit._run_exitfuncs()
+            sys.stdout.flush()
+            sys.stderr.flush()
+        finally:
+            os._exit(code if isinstance(code, int) else 1)
+
+
+def _preload(root: Path) -> None:
+    import importlib
+
+    for name in PRELOAD:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+    try:  # the sloshrom modules the notebooks of this checkout import
+        from . import dependencies
+
+        modules = set()
+        for nb in sorted((root / "notebooks").glob("*.ipynb")):
+            modules |= dependencies.module_closure(root, dependencies.notebook_modules(
+                root, dependencies.notebook_code(nb)))
+        for name in sorted(modules):
+            importlib.import_module(name)
+    except Exception:  # noqa: BLE001 - only speed depends on what is preloaded
+        pass
+
+
+def serve(idle: float = IDLE_SECONDS) -> int:
+    """Run the kernel server of this process's fingerprint until it has had no child for ``idle`` s."""
+    global _START_PATH
+    print_ = json.loads(json.dumps(fingerprint()))  # as a job sends it (tuples become lists)
+    _START_PATH = list(sys.path)  # what the children's own requests are fingerprinted with
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        listener.bind(server_address(print_))  # taken: another server of this fingerprint runs
+    except OSError:
+        return 0
+    before = dict(os.environ)
+    _preload(Path.cwd())
+    if "ipykernel.kernelapp" in sys.modules:  # its traits' defaults are the first kernel's (JPY_PARENT_PID)
+        return 0
+    _PRELOAD_ENV.update({k: v for k, v in os.environ.items() if before.get(k) != v})
+    # a child's end wakes the loop at once (its requester waits for the status)
+    wake, wakeup = socket.socketpair()
+    wake.setblocking(False)
+    wakeup.setblocking(False)
+    signal.set_wakeup_fd(wakeup.fileno())
+    signal.signal(signal.SIGCHLD, lambda *_: None)
+    listener.listen(16)
+    children: dict[int, socket.socket | None] = {}  # child pid -> its requester's connection (None: closed)
+    last = time.monotonic()
+    while children or time.monotonic() - last < idle:
+        open_ = [c for c in children.values() if c is not None]
+        try:
+            ready = select.select([listener, wake, *open_], [], [], 1.0)[0]
+        except InterruptedError:
+            ready = []
+        for sock in ready:
+            if sock is wake:
+                try:
+                    while wake.recv(512):
+                        pass
+                except BlockingIOError:
+                    pass
+            elif sock is listener:
+                conn, _ = listener.accept()
+                pid = _accept(conn, print_, [listener, wake, wakeup, *open_], children)
+                if pid is not None:
+                    children[pid] = conn
+                else:
+                    conn.close()
+            else:  # a requester's connection is readable only when it closed: it ended or died
+                pid = next(p for p, c in children.items() if c is sock)
+                sock.close()
+                children[pid] = None
+                try:
+                    os.killpg(pid, signal.SIGKILL)
+                except OSError:
+                    pass
+        while children:
+            try:
+                pid, status = os.waitpid(-1, os.WNOHANG)
+            except ChildProcessError:
+                break
+            if pid == 0:
+                break
+            conn = children.pop(pid, None)
+            if conn is not None:
+                try:
+                    _send(conn, {"status": os.waitstatus_to_exitcode(status)})
+                except OSError:
+                    pass
+                conn.close()
+            last = time.monotonic()
+    return 0
+
+
+def _accept(conn: socket.socket, print_: dict, inherited, children):
+    """Fork the child ``conn`` asks for; its pid, or None (refused: another user, another fingerprint, or a
+    job asked for by one of the server's own children, which runs its job itself)."""
+    creds = conn.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
+    peer, uid, _ = struct.unpack("3i", creds)
+    conn.settimeout(10)
+    try:
+        message, fds = _receive(conn, with_fds=3)
+    except (OSError, ValueError):
+        return None
+    if (uid != os.getuid() or not message or message.get("fingerprint") != print_ or len(fds) != 3
+            or message.get("kind") not in ("kernel", "job") or (message["kind"] == "job" and peer in children)):
+        for fd in fds:
+            os.close(fd)
+        return None
+    pid = os.fork()
+    if pid == 0:
+        _child(message, fds, [conn, *inherited])
+    for fd in fds:
+        os.close(fd)
+    try:
+        _send(conn, {"pid": pid})
+    except OSError:
+        os.kill(pid, signal.SIGKILL)
+    conn.settimeout(None)
+    return pid
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m sloshrom.pipeline.kernel_server",
+                                     description=__doc__.split("\n")[0])
+    parser.add_argument("--idle", type=float, default=IDLE_SECONDS,
+                        help=f"seconds without a kernel after which the server ends (default {IDLE_SECONDS:g})")
+    parser.add_argument("--fingerprint", action="store_true",
+                        help="print this environment's fingerprint and server name (JSON) and exit")
+    args = parser.parse_args(argv)
+    if args.fingerprint:
+        print_ = fingerprint()
+        json.dump({"server": server_address(print_)[1:], "fingerprint": print_}, sys.stdout, indent=1)
+        print()
+        return 0
+    return serve(args.idle)
+
+
+if __name__ == "__main__":
+    # the package's module, not this __main__ copy: its state (_IN_CHILD) is what the children's jobs import
+    from sloshrom.pipeline import kernel_server
+
+    sys.exit(kernel_server.main())

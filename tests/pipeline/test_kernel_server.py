@@ -1,0 +1,243 @@
+"""sloshrom.pipeline.kernel_server: a kernel forked from the server is the kernel a fresh start gives (same
+sys.path, environment, working directory), only with its imports done; a server answers only jobs of its
+own fingerprint; a job or kernel whose requester dies is killed; signals reach a forked job; a notebook job
+run through the server writes what a job without it writes."""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from sloshrom.pipeline import kernel_server as ks
+
+ROOT = Path(__file__).resolve().parents[2]
+
+#: printed by a kernel: what must not depend on how it was started (argv[-1], its connection file, does)
+PROBE_CODE = ("import sys, os, json; print(json.dumps({'path': sys.path, 'env': sorted(os.environ), "
+              "'cwd': os.getcwd(), 'argv': sys.argv[:-1], 'name': __name__, 'ppid': os.getppid(), "
+              "'numpy': 'numpy' in sys.modules, 'parent_handle': "
+              "sys.modules['ipykernel.kernelapp'].IPKernelApp.instance().parent_handle, "
+              "'JPY_PARENT_PID': int(os.environ['JPY_PARENT_PID'])}))")
+
+#: python -m probe MODE: start a kernel (forked: ForkingKernelManager; fresh: jupyter_client's own), run
+#: PROBE_CODE, print {'forked', 'pid', 'probe'}; "hang" prints the pid and waits to be killed
+PROBE = f'''
+import asyncio, json, os, sys, time
+from jupyter_client.manager import AsyncKernelManager
+from sloshrom.pipeline import kernel_server as ks
+
+async def main(mode):
+    km = (AsyncKernelManager if mode == "fresh" else ks.ForkingKernelManager)(kernel_name="python3")
+    await km.start_kernel()
+    pid = km.provisioner.pid
+    if mode == "hang":
+        print(json.dumps({{"forked": getattr(km, "forked", False), "pid": pid}}), flush=True)
+        time.sleep(60)
+    kc = km.client()
+    kc.start_channels()
+    await kc.wait_for_ready(timeout=60)
+    kc.execute({PROBE_CODE!r})
+    while True:
+        msg = await kc.get_iopub_msg(timeout=30)
+        if msg["msg_type"] == "stream":
+            probe = json.loads(msg["content"]["text"])
+            break
+    await km.shutdown_kernel()
+    print(json.dumps({{"forked": getattr(km, "forked", False), "pid": pid, "probe": probe}}))
+
+asyncio.run(main(sys.argv[1]))
+'''
+
+
+def _env(tmp_path) -> dict:
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("JPY_", "PYTEST_"))}
+    env.update(PYTHONPATH=str(tmp_path / "src"), JUPYTER_PREFER_ENV_PATH="1", PYTHONHASHSEED="0")
+    return env
+
+
+def _python(tmp_path, *args, timeout=120, **kw):
+    return subprocess.run([sys.executable, *args], cwd=tmp_path, env=_env(tmp_path), capture_output=True,
+                          text=True, timeout=timeout, **kw)
+
+
+def _address(tmp_path) -> str:
+    out = _python(tmp_path, "-m", "sloshrom.pipeline.kernel_server", "--fingerprint")
+    assert out.returncode == 0, out.stderr
+    return "\0" + json.loads(out.stdout)["server"]
+
+
+def _answers(address) -> bool:
+    with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as s:
+        try:
+            s.connect(address)
+        except OSError:
+            return False
+        return True
+
+
+def _gone(pid, seconds=10.0) -> bool:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        try:  # a child of this process (the fresh kernel's case) is reaped here
+            if os.waitpid(pid, os.WNOHANG)[0] == pid:
+                return True
+        except ChildProcessError:
+            pass
+        time.sleep(0.05)
+    return False
+
+
+@pytest.fixture
+def checkout(tmp_path):
+    """A working directory with this checkout's library as src/ and the probe module."""
+    (tmp_path / "src").symlink_to(ROOT / "src")
+    (tmp_path / "probe.py").write_text(PROBE)
+    return tmp_path
+
+
+@pytest.fixture
+def server(checkout):
+    """A kernel server of the checkout's fingerprint, run until the test ends."""
+    address = _address(checkout)
+    assert not _answers(address)
+    proc = subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.kernel_server", "--idle", "30"],
+                            cwd=checkout, env=_env(checkout), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            start_new_session=True)
+    deadline = time.monotonic() + 60
+    while not _answers(address):
+        assert proc.poll() is None, proc.stderr.read()
+        assert time.monotonic() < deadline, "the kernel server did not answer within 60 s"
+        time.sleep(0.1)
+    yield proc
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+
+
+@pytest.mark.slow
+def test_a_forked_kernel_is_the_kernel_a_fresh_start_gives(checkout, server):
+    fresh = json.loads(_python(checkout, "-m", "probe", "fresh").stdout)
+    forked = json.loads(_python(checkout, "-m", "probe", "forked").stdout)
+    assert forked["forked"] and not fresh["forked"]
+    assert forked["probe"]["ppid"] == server.pid  # the server's child ...
+    assert forked["probe"]["numpy"] and not fresh["probe"]["numpy"]  # ... with the imports done
+    # ipykernel reads its parent's pid when its kernelapp is imported: the kernel's own, not the server's
+    assert forked["probe"]["parent_handle"] == forked["probe"]["JPY_PARENT_PID"]
+    for key in ("path", "env", "cwd", "argv", "name"):
+        assert forked["probe"][key] == fresh["probe"][key], key
+    assert _gone(forked["pid"]) and _gone(fresh["pid"])
+
+
+@pytest.mark.slow
+def test_a_kernel_whose_job_dies_is_killed(checkout, server):
+    proc = subprocess.Popen([sys.executable, "-m", "probe", "hang"], cwd=checkout, env=_env(checkout),
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        started = json.loads(proc.stdout.readline())
+        assert started["forked"]
+        os.kill(started["pid"], 0)  # running
+    finally:
+        proc.kill()  # SIGKILL: the job cannot shut its kernel down; the server must
+        proc.wait()
+    assert _gone(started["pid"])
+
+
+def test_no_server_of_another_fingerprint_answers(checkout, server):
+    env = _env(checkout)
+    cmd = [sys.executable, "-m", "ipykernel_launcher", "-f", str(checkout / "k.json")]
+    other = dict(env, SLOSHROM_SOMETHING="1")  # a variable a preloaded module might read
+    print_ = ks.fingerprint(other)
+    assert ks.server_address(print_) != ks.server_address(ks.fingerprint(env))
+    assert ks.request_kernel(cmd, other, start=False, print_=print_) is None
+    # a volatile variable (set by the shell) does not make another fingerprint
+    assert ks.fingerprint(dict(env, SHLVL="7", _="/bin/x")) == ks.fingerprint(env)
+    # a kernel command other than this interpreter's -m ipykernel_launcher is never forked
+    assert ks.request_kernel(["/bin/python9", *cmd[1:]], env, start=False) is None
+    assert ks.request_kernel([sys.executable, "-m", "other_kernel", "-f", "k.json"], env, start=False) is None
+
+
+def test_an_edited_source_file_makes_another_server(tmp_path):
+    lib = tmp_path / "src" / "sloshrom"
+    lib.parent.mkdir()
+    subprocess.run(["cp", "-r", str(ROOT / "src" / "sloshrom"), str(lib)], check=True)
+    first = _address(tmp_path)
+    assert _address(tmp_path) == first
+    f = lib / "model" / "equations_of_motion.py"
+    st = f.stat()
+    os.utime(f, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000_000))
+    edited = _address(tmp_path)
+    assert edited != first
+    (tmp_path / "numpy.py").write_text("")  # a module of the working directory would shadow numpy
+    assert _address(tmp_path) not in (first, edited)
+
+
+def _job_notebook(path: Path, body: str) -> Path:
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("x: int = 1  # a number", metadata={"tags": ["parameters"]}),
+                nbformat.v4.new_code_cell(body)]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(nb, str(path))
+    return path
+
+
+def _outputs(path) -> list:
+    nb = nbformat.read(str(path), as_version=4)
+    return [(c.source, c.get("execution_count"), c.get("outputs")) for c in nb.cells]
+
+
+def _run_job(checkout, notebook, output, *extra, timeout=120):
+    proc = subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.notebook", notebook, output, "--parameters",
+                             '{"x": 21}', *extra], cwd=checkout, env=_env(checkout), stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    out, _ = proc.communicate(timeout=timeout)
+    return proc, out
+
+
+@pytest.mark.slow
+def test_a_notebook_job_through_the_server_writes_what_a_job_without_it_writes(checkout, server):
+    body = "import os\nprint(x * 2)\nprint(os.getppid(), os.environ['JPY_PARENT_PID'])"
+    _job_notebook(checkout / "n.ipynb", body)
+    results = {}
+    for mode in ("plain", "forked"):
+        proc, out = _run_job(checkout, "n.ipynb", f"{mode}.ipynb", *(["--fork-kernel"] if mode == "forked" else []))
+        assert proc.returncode == 0, out
+        cells = _outputs(checkout / f"{mode}.ipynb")
+        answer, parent, requester = cells[-1][2][0]["text"].split()
+        results[mode] = (proc.pid, cells, answer, int(parent), int(requester))
+    pid, plain, answer, parent, requester = results["plain"]
+    assert answer == "42" and parent == requester == pid  # a fresh kernel: the job's child
+    pid, forked, answer, parent, requester = results["forked"]
+    # forked: the kernel is the server's child, asked for by the job the server forked (not this process)
+    assert answer == "42" and parent == server.pid and requester not in (pid, server.pid)
+    assert [c[:2] for c in forked] == [c[:2] for c in plain]
+    assert [c[2] for c in forked[:-1]] == [c[2] for c in plain[:-1]]
+
+
+@pytest.mark.slow
+def test_a_forked_job_gets_the_signal_and_ends_with_it(checkout, server):
+    _job_notebook(checkout / "slow.ipynb", "open('started', 'w').close()\nimport time\ntime.sleep(120)")
+    proc = subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.notebook", "slow.ipynb", "out.ipynb",
+                             "--parameters", "{}", "--fork-kernel"], cwd=checkout, env=_env(checkout),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while not (checkout / "started").exists():
+        assert time.monotonic() < deadline and proc.poll() is None
+        time.sleep(0.05)
+    children = [int(p) for p in subprocess.run(["pgrep", "-P", str(server.pid)], capture_output=True,
+                                               text=True).stdout.split()]
+    assert len(children) == 2  # the job and its kernel
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=30) == 128 + signal.SIGTERM  # the job's own end: killed by SIGTERM
+    for pid in children:
+        assert _gone(pid)
