@@ -168,18 +168,25 @@ def test_no_server_of_another_fingerprint_answers(checkout, server):
 
 
 def test_an_edited_source_file_makes_another_server(tmp_path):
-    lib = tmp_path / "src" / "sloshrom"
-    lib.parent.mkdir()
+    co = tmp_path / "checkout"
+    lib = co / "src" / "sloshrom"
+    lib.parent.mkdir(parents=True)
     subprocess.run(["cp", "-r", str(ROOT / "src" / "sloshrom"), str(lib)], check=True)
-    first = _address(tmp_path)
-    assert _address(tmp_path) == first
+    first = _address(co)
+    assert _address(co) == first
     f = lib / "model" / "equations_of_motion.py"
     st = f.stat()
     os.utime(f, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000_000))
-    edited = _address(tmp_path)
+    edited = _address(co)
     assert edited != first
-    (tmp_path / "numpy.py").write_text("")  # a module of the working directory would shadow numpy
-    assert _address(tmp_path) not in (first, edited)
+    (co / "numpy.py").write_text("")  # a module of the working directory would shadow numpy
+    shadowed = _address(co)
+    assert shadowed not in (first, edited)
+    # the checkout made again at the same path, its files' times kept (cp -a): other files, another server
+    subprocess.run(["cp", "-a", str(co), str(tmp_path / "copy")], check=True)
+    subprocess.run(["rm", "-rf", str(co)], check=True)
+    (tmp_path / "copy").rename(co)
+    assert _address(co) not in (first, edited, shadowed)
 
 
 def _job_notebook(path: Path, body: str) -> Path:

@@ -24,7 +24,7 @@ import sys
 from pathlib import Path
 
 __all__ = ["LIBRARY", "python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
-           "module_command", "job_command"]
+           "kernel_server_command", "module_command", "job_command"]
 
 #: this checkout's library as the job's shell finds it: the working directory's src/
 LIBRARY = '"$PWD"/src'
@@ -70,6 +70,13 @@ def papermill_command(python: str) -> str:
     answers (:mod:`sloshrom.pipeline.kernel_server`: the same kernel, its imports already done)."""
     return (f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
             "--parameters {params.parameters:q} --kernel python3 --fork-kernel > {log:q} 2>&1")
+
+
+def kernel_server_command(python: str) -> str:
+    """Start, in the background, the kernel server of the notebook jobs' environment (the environment of
+    :func:`papermill_command`'s jobs, so that they find it: :mod:`sloshrom.pipeline.kernel_server`), unless
+    one answers; returns at once and writes nothing."""
+    return f"{notebook_env()} {python} -m sloshrom.pipeline.kernel_server --start"
 
 
 def module_command(python: str, module: str, args: str) -> str:

@@ -1,6 +1,7 @@
 """Notebook kernels forked from a process that has already imported what the figure notebooks import.
 
     python -m sloshrom.pipeline.kernel_server [--idle SECONDS]      (started by the first notebook job)
+    python -m sloshrom.pipeline.kernel_server --start               (in the background; Snakemake's onstart)
     python -m sloshrom.pipeline.kernel_server --fingerprint         (what a job's kernel must match)
 
 Every figure is its own papermill job with a fresh kernel, so that a changed config section reruns that figure
@@ -43,7 +44,7 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["PRELOAD", "IDLE_SECONDS", "VOLATILE_ENV", "RELAYED", "fingerprint", "server_address", "ForkedKernel",
+__all__ = ["PRELOAD", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED", "fingerprint", "server_address", "ForkedKernel",
            "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
@@ -57,6 +58,10 @@ PRELOAD = ("IPython", "ipykernel.ipkernel", "ipykernel.debugger", "matplotlib_in
 
 #: seconds without a kernel after which the server ends
 IDLE_SECONDS = 60.0
+
+#: seconds a job waits for the server's answer (a server that is still importing answers when it is done, in
+#: about 2 s) before it starts its own kernel
+REPLY_SECONDS = 30.0
 
 #: environment variables that differ between jobs of one build and that no preloaded module reads: left out
 #: of the fingerprint (the kernel is given the job's own value of every variable all the same)
@@ -72,7 +77,9 @@ def fingerprint(env=None) -> dict:
     """What a fresh kernel started by this process would find before its first import: the interpreter,
     ``sys.path``, the working directory, the environment ``env`` (default this process's; less
     :data:`VOLATILE_ENV` and jupyter_client's ``JPY_*``), the user, the
-    modification time and size of every sloshrom source file, the modification time of every ``sys.path``
+    modification time, size and inode of every sloshrom source file (a file copied with its times is
+    another file), the working directory's inode (a checkout made again at the same path is another
+    checkout), the modification time of every ``sys.path``
     folder (``pip install`` changes a ``site-packages`` folder) but the working directory, which the workflow
     writes to, and of which the names of its ``*.py`` modules count instead. Two processes with equal
     fingerprints import the same modules from the same files with the same settings."""
@@ -82,7 +89,7 @@ def fingerprint(env=None) -> dict:
     sources = []
     for f in sorted(package.rglob("*.py")):
         st = f.stat()
-        sources.append((f.relative_to(package).as_posix(), st.st_mtime_ns, st.st_size))
+        sources.append((f.relative_to(package).as_posix(), st.st_mtime_ns, st.st_size, st.st_ino))
     cwd = os.getcwd()
     path = list(sys.path if _START_PATH is None else _START_PATH)
     folders = []
@@ -96,7 +103,9 @@ def fingerprint(env=None) -> dict:
             folders.append((p, None))
     env = os.environ if env is None else env
     env = {k: v for k, v in env.items() if k not in VOLATILE_ENV and not k.startswith(_PREFIX)}
-    return {"executable": sys.executable, "path": path, "cwd": cwd, "uid": os.getuid(),
+    here = os.stat(cwd)
+    return {"executable": sys.executable, "path": path, "cwd": cwd, "cwd_id": (here.st_dev, here.st_ino),
+            "uid": os.getuid(),
             "env": dict(sorted(env.items())), "package": str(package), "sources": sources, "folders": folders}
 
 
@@ -224,11 +233,14 @@ def _connect(print_: dict, start_env=None):
 
 
 def _request(sock: socket.socket, message: dict, fds):
-    """Send ``message`` with ``fds``; the forked child's pid, or None (the server refused)."""
+    """Send ``message`` with ``fds``; the forked child's pid, or None (the server refused, or did not answer
+    within :data:`REPLY_SECONDS`)."""
     try:
+        sock.settimeout(REPLY_SECONDS)
         _send(sock, message, fds=fds)
         reply, _ = _receive(sock)
-    except OSError:
+        sock.settimeout(None)
+    except OSError:  # socket.timeout included
         reply = None
     if not reply or "pid" not in reply:
         sock.close()
@@ -260,7 +272,8 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print
         return None
     devnull = os.open(os.devnull, os.O_RDONLY)
     try:
-        pid = _request(sock, {"kind": "kernel", "fingerprint": print_, "argv": cmd[3:], "env": env},
+        pid = _request(sock, {"kind": "kernel", "fingerprint": print_, "argv": cmd[3:], "env": env,
+                              "cwd": os.getcwd()},
                        (devnull, sys.stdout.fileno(), sys.stderr.fileno()))
     finally:
         os.close(devnull)
@@ -285,7 +298,7 @@ def run_job(module: str, argv) -> int | None:
     if sock is None:
         return None
     pid = _request(sock, {"kind": "job", "fingerprint": print_, "module": module, "argv": list(argv),
-                          "env": dict(os.environ)}, (0, 1, 2))
+                          "env": dict(os.environ), "cwd": os.getcwd()}, (0, 1, 2))
     if pid is None:
         return None
     job = ForkedKernel(sock, pid)
@@ -378,6 +391,7 @@ def _child(message: dict, fds, inherited) -> None:
         for fd in fds:
             if fd > 2:
                 os.close(fd)
+        os.chdir(message["cwd"])  # the requester's (the fingerprint made sure it is the server's own)
         os.environ.clear()
         os.environ.update(message["env"])
         if message["kind"] == "kernel":  # what its imports set in a fresh kernel (not in a papermill job)
@@ -447,6 +461,8 @@ def serve(idle: float = IDLE_SECONDS) -> int:
         listener.bind(server_address(print_))  # taken: another server of this fingerprint runs
     except OSError:
         return 0
+    # requests that come while the modules load wait in the backlog (for at most REPLY_SECONDS)
+    listener.listen(64)
     before = dict(os.environ)
     _preload(Path.cwd())
     if "ipykernel.kernelapp" in sys.modules:  # its traits' defaults are the first kernel's (JPY_PARENT_PID)
@@ -458,7 +474,6 @@ def serve(idle: float = IDLE_SECONDS) -> int:
     wakeup.setblocking(False)
     signal.set_wakeup_fd(wakeup.fileno())
     signal.signal(signal.SIGCHLD, lambda *_: None)
-    listener.listen(16)
     children: dict[int, socket.socket | None] = {}  # child pid -> its requester's connection (None: closed)
     last = time.monotonic()
     while children or time.monotonic() - last < idle:
@@ -542,7 +557,15 @@ def main(argv=None) -> int:
                         help=f"seconds without a kernel after which the server ends (default {IDLE_SECONDS:g})")
     parser.add_argument("--fingerprint", action="store_true",
                         help="print this environment's fingerprint and server name (JSON) and exit")
+    parser.add_argument("--start", action="store_true",
+                        help="start the server of this environment in the background, unless one answers, and "
+                             "return at once (Snakemake's onstart: the first jobs find it)")
     args = parser.parse_args(argv)
+    if args.start:
+        sock = _connect(fingerprint(), start_env=dict(os.environ))
+        if sock is not None:
+            sock.close()
+        return 0
     if args.fingerprint:
         print_ = fingerprint()
         json.dump({"server": server_address(print_)[1:], "fingerprint": print_}, sys.stdout, indent=1)

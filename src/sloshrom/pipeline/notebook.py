@@ -21,10 +21,15 @@ import logging
 import sys
 
 __all__ = ["NotebookError", "reproducible_notebook", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
-           "kernel_died_starting", "with_kernel_retry", "KERNEL_START_ATTEMPTS", "main"]
+           "kernel_died_starting", "with_kernel_retry", "KERNEL_START_ATTEMPTS", "KERNEL_ARGUMENTS", "main"]
 
 #: how often a kernel that died while starting is started again (see :func:`with_kernel_retry`)
 KERNEL_START_ATTEMPTS = 3
+
+#: arguments of every kernel a job starts: IPython's input history in memory, not in the user's
+#: ``~/.ipython`` database, which all kernels share (a job writes nothing outside the checkout; two kernels
+#: at once waited for its lock, about 3 s at a kernel's end)
+KERNEL_ARGUMENTS = ("--HistoryManager.hist_file=:memory:",)
 
 
 class NotebookError(ValueError):
@@ -155,7 +160,8 @@ def main(argv=None) -> int:
             engine["kernel_manager_class"] = ForkingKernelManager
         attempts.append(engine)
         return papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
-                                          log_output=True, progress_bar=False, **engine)
+                                          log_output=True, progress_bar=False,
+                                          extra_arguments=list(KERNEL_ARGUMENTS), **engine)
 
     try:
         # a kernel that died while starting (two jobs' kernels on one port) is started again

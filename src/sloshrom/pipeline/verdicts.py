@@ -35,7 +35,7 @@ import tempfile
 from pathlib import Path
 
 from ..studies.claims.table import TABLE_ENV
-from .notebook import with_kernel_retry
+from .notebook import KERNEL_ARGUMENTS, with_kernel_retry
 
 __all__ = ["VerdictError", "VERDICT_TAG", "verdict_cells", "verdict_notebook", "render_html", "add_verdicts",
            "add_verdict", "main"]
@@ -131,7 +131,7 @@ class _Kernel:
         try:
             def start():
                 km = KernelManager(kernel_name=self.kernel_name)
-                km.start_kernel()
+                km.start_kernel(extra_arguments=list(KERNEL_ARGUMENTS))
                 kc = km.client()
                 kc.start_channels()
                 try:
