@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 #: printed by a kernel: what must not depend on how it was started (argv[-1], its connection file, does)
 PROBE_CODE = ("import sys, os, json; print(json.dumps({'path': sys.path, 'env': sorted(os.environ), "
               "'cwd': os.getcwd(), 'argv': sys.argv[:-1], 'name': __name__, 'ppid': os.getppid(), "
-              "'numpy': 'numpy' in sys.modules, 'parent_handle': "
+              "'preloaded': 'papermill' in sys.modules, 'parent_handle': "
               "sys.modules['ipykernel.kernelapp'].IPKernelApp.instance().parent_handle, "
               "'JPY_PARENT_PID': int(os.environ['JPY_PARENT_PID'])}))")
 
@@ -131,7 +131,7 @@ def test_a_forked_kernel_is_the_kernel_a_fresh_start_gives(checkout, server):
     forked = json.loads(_python(checkout, "-m", "probe", "forked").stdout)
     assert forked["forked"] and not fresh["forked"]
     assert forked["probe"]["ppid"] == server.pid  # the server's child ...
-    assert forked["probe"]["numpy"] and not fresh["probe"]["numpy"]  # ... with the imports done
+    assert forked["probe"]["preloaded"] and not fresh["probe"]["preloaded"]  # ... with the imports done
     # ipykernel reads its parent's pid when its kernelapp is imported: the kernel's own, not the server's
     assert forked["probe"]["parent_handle"] == forked["probe"]["JPY_PARENT_PID"]
     for key in ("path", "env", "cwd", "argv", "name"):

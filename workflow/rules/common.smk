@@ -83,8 +83,15 @@ def start_kernel_server(workflow):
     """
     if commands.conda_deployment(workflow) or not workflow.local_exec:
         return
-    if any(j.rule.shellcmd == PAPERMILL for j in workflow.dag.needrun_jobs()):
-        shell(commands.kernel_server_command(PYTHON))
+    jobs = [j for j in workflow.dag.needrun_jobs() if j.rule.shellcmd == PAPERMILL]
+    if jobs:
+        # in the environment Snakemake gives such a job (its threads' and tmpdir's variables): the
+        # server is found only by jobs of its own environment
+        shell(
+            commands.kernel_server_command(PYTHON),
+            threads=jobs[0].threads,
+            resources=jobs[0].resources,
+        )
 
 
 onstart:

@@ -28,6 +28,10 @@ FIGURES = {
     "atlas": "atlas_bifurcations",  # not in the paper: bifurcation atlas of (11) in (lambda, A)
 }
 
+#: figures whose notebook takes longest (the atlas: twice a typical figure), started before the others
+#: (priority 1, as the regime stage): on -c2 a long job started last would end the stage alone
+LONG_FIGURES = ("atlas",)
+
 
 for _fig, _nb in FIGURES.items():
 
@@ -48,6 +52,7 @@ for _fig, _nb in FIGURES.items():
             notebook=f"results/notebooks/executed/{_nb}.ipynb",
         log:
             f"results/logs/{_fig}.log",
+        priority: 1 if _fig in LONG_FIGURES else 0
         conda:
             "../envs/sloshrom.yaml"
         params:

@@ -50,11 +50,14 @@ __all__ = ["PRELOAD", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED"
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
 #: figure notebook's kernel imports, from IPython's start to the notebook's own first cells. Not
 #: ``ipykernel.kernelapp``, whose class reads the kernel's own ``JPY_PARENT_PID`` when it is imported: the
-#: kernel imports it (see :func:`serve`, which refuses to fork kernels if a preloaded module imported it)
+#: kernel imports it (the server forks no kernel once a preloaded module has imported it)
 PRELOAD = ("IPython", "ipykernel.ipkernel", "ipykernel.debugger", "matplotlib_inline.backend_inline",
            "papermill", "nbformat", "nbclient", "jupyter_client.manager", "numpy",
            "matplotlib", "matplotlib.figure", "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
            "pandas", "scipy.optimize", "scipy.integrate", "scipy.interpolate", "numba", "sloshrom")
+
+#: how many of the modules to preload (:data:`PRELOAD` first) the server imports before it answers
+FIRST = 6
 
 #: seconds without a kernel after which the server ends
 IDLE_SECONDS = 60.0
@@ -430,25 +433,32 @@ def _child(message: dict, fds, inherited) -> None:
             os._exit(code if isinstance(code, int) else 1)
 
 
-def _preload(root: Path) -> None:
-    import importlib
-
-    for name in PRELOAD:
-        try:
-            importlib.import_module(name)
-        except ImportError:
-            pass
-    try:  # the sloshrom modules the notebooks of this checkout import
+def _preload_names(root: Path) -> list[str]:
+    """:data:`PRELOAD`, then the sloshrom modules the notebooks of checkout ``root`` import."""
+    names = list(PRELOAD)
+    try:
         from . import dependencies
 
         modules = set()
         for nb in sorted((root / "notebooks").glob("*.ipynb")):
             modules |= dependencies.module_closure(root, dependencies.notebook_modules(
                 root, dependencies.notebook_code(nb)))
-        for name in sorted(modules):
-            importlib.import_module(name)
+        names += sorted(modules)
     except Exception:  # noqa: BLE001 - only speed depends on what is preloaded
         pass
+    return names
+
+
+def _preload_one(name: str, before: dict) -> None:
+    """Import ``name`` (an error only costs speed) and note the variables the import set (``before``: the
+    environment before any import)."""
+    import importlib
+
+    try:
+        importlib.import_module(name)
+    except Exception:  # noqa: BLE001 - the kernel imports it itself, and meets the error there
+        pass
+    _PRELOAD_ENV.update({k: v for k, v in os.environ.items() if before.get(k) != v})
 
 
 def serve(idle: float = IDLE_SECONDS) -> int:
@@ -463,11 +473,13 @@ def serve(idle: float = IDLE_SECONDS) -> int:
         return 0
     # requests that come while the modules load wait in the backlog (for at most REPLY_SECONDS)
     listener.listen(64)
+    # the first modules (what every job and kernel imports first) now, the rest between requests: a job
+    # that comes before a module is loaded imports it itself
     before = dict(os.environ)
-    _preload(Path.cwd())
-    if "ipykernel.kernelapp" in sys.modules:  # its traits' defaults are the first kernel's (JPY_PARENT_PID)
-        return 0
-    _PRELOAD_ENV.update({k: v for k, v in os.environ.items() if before.get(k) != v})
+    pending = _preload_names(Path.cwd())
+    for name in pending[:FIRST]:
+        _preload_one(name, before)
+    del pending[:FIRST]
     # a child's end wakes the loop at once (its requester waits for the status)
     wake, wakeup = socket.socketpair()
     wake.setblocking(False)
@@ -476,12 +488,15 @@ def serve(idle: float = IDLE_SECONDS) -> int:
     signal.signal(signal.SIGCHLD, lambda *_: None)
     children: dict[int, socket.socket | None] = {}  # child pid -> its requester's connection (None: closed)
     last = time.monotonic()
-    while children or time.monotonic() - last < idle:
+    while children or pending or time.monotonic() - last < idle:
         open_ = [c for c in children.values() if c is not None]
         try:
-            ready = select.select([listener, wake, *open_], [], [], 1.0)[0]
+            ready = select.select([listener, wake, *open_], [], [], 0 if pending else 1.0)[0]
         except InterruptedError:
             ready = []
+        if not ready and pending:
+            _preload_one(pending.pop(0), before)
+            continue
         for sock in ready:
             if sock is wake:
                 try:
@@ -533,7 +548,9 @@ def _accept(conn: socket.socket, print_: dict, inherited, children):
     except (OSError, ValueError):
         return None
     if (uid != os.getuid() or not message or message.get("fingerprint") != print_ or len(fds) != 3
-            or message.get("kind") not in ("kernel", "job") or (message["kind"] == "job" and peer in children)):
+            or message.get("kind") not in ("kernel", "job") or (message["kind"] == "job" and peer in children)
+            # ipykernel's kernelapp, imported, holds the JPY_PARENT_PID it read then: the kernel must import it
+            or (message["kind"] == "kernel" and "ipykernel.kernelapp" in sys.modules)):
         for fd in fds:
             os.close(fd)
         return None

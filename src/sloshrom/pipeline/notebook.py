@@ -152,7 +152,9 @@ def main(argv=None) -> int:
     attempts = []
 
     def execute():
-        # a forked kernel first; a kernel that died while starting is started again the usual way
+        # a forked kernel first; a kernel that died while starting is started again the usual way. The kernel
+        # is stopped at once when the last cell is done (every output has arrived, and the history is in
+        # memory): a graceful shutdown only waited ~0.2 s for it
         engine = {}
         if args.fork_kernel and not attempts:
             from .kernel_server import ForkingKernelManager
@@ -161,7 +163,8 @@ def main(argv=None) -> int:
         attempts.append(engine)
         return papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
                                           log_output=True, progress_bar=False,
-                                          extra_arguments=list(KERNEL_ARGUMENTS), **engine)
+                                          extra_arguments=list(KERNEL_ARGUMENTS), shutdown_kernel="immediate",
+                                          **engine)
 
     try:
         # a kernel that died while starting (two jobs' kernels on one port) is started again
