@@ -49,7 +49,6 @@ __all__ = [
     "use_style",
     "figure",
     "save_figure",
-    "LAYOUT_PASSES",
     "Preview",
     "SavedFigure",
     "read_figure_csv",
@@ -188,13 +187,6 @@ def figure(nrows: int = 1, ncols: int = 1, width: float = 6.4, height: float = 3
     return fig, fig.subplots(nrows, ncols, **kw)
 
 
-#: Constrained-layout passes at the figure's own dpi (``figure.dpi`` of :data:`STYLE`) that
-#: :func:`save_figure` runs before writing. A pass starts from the positions the previous one left (e.g. a
-#: legend placed relative to its axes) and uses that render's text metrics, so the saved layout depends, in
-#: the last digits, on the passes before it. Two passes are what a notebook's inline backend ran on a
-#: pyplot figure before the cell that saved it (pyplot's redraw, then the tight-bbox display): with them
-#: the files stay byte-identical to those builds, and do not depend on whether a figure was shown.
-LAYOUT_PASSES = 2
 
 
 def _header(title: str, axes_meaning: dict[str, tuple[str, str]], notes: list[str]) -> str:
@@ -212,7 +204,9 @@ def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
     ``axes_meaning`` maps each panel of ``frame`` to the meaning of its (x, y) (symbol and
     equation), written as the CSV header together with ``title`` and ``notes``.
     Returns the three paths (a :class:`SavedFigure`: a list that a notebook displays as the saved PNG).
-    Before writing, :data:`LAYOUT_PASSES` layout passes at the figure's dpi.
+    Each file's layout is the constrained layout its own ``savefig`` computes (the PDF's starts from where
+    the PNG's left it); no layout pass runs before, so the files do not depend on whether or how often the
+    figure was drawn for display (it never is: the figures are not pyplot's).
     """
     require(isinstance(dpi, (int, np.integer)) and dpi >= 200, "dpi", dpi, "an integer >= 200",
             "figure output: PNG at >= 200 dpi")
@@ -223,8 +217,6 @@ def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
     stem.parent.mkdir(parents=True, exist_ok=True)
     png, pdf, csv = (stem.with_suffix(s) for s in (".png", ".pdf", ".csv"))
     use_style()
-    for _ in range(LAYOUT_PASSES):
-        fig.draw_without_rendering()
     fig.savefig(png, dpi=dpi, metadata={"Software": None})
     fig.savefig(pdf, metadata={"CreationDate": None})
     buf = io.StringIO()

@@ -244,8 +244,6 @@ def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, perio
     for j, pre in enumerate(done):
         draw_time_history(axes[0, j], axes[1, j], frame, series, pre, labels.get(pre, ""))
     meaning = {pre + panel: m for pre in done for panel, m in AXES_MEANING.items()}
-    # save_figure runs the two layout passes of a figure shown before it was saved (plotting.LAYOUT_PASSES;
-    # the legend above each time panel is placed relative to its axes, so they matter in the last digits)
     paths = save_figure(
         fig, frame, output_stem, dpi,
         title=f"{title}; eps = {p.eps}, k = {p.k}, sigma = {p.sigma}, beta = {p.beta}, lambda = {p.lam}, A = {p.A}",
