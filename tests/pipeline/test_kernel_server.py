@@ -248,3 +248,17 @@ def test_a_forked_job_gets_the_signal_and_ends_with_it(checkout, server):
     assert proc.wait(timeout=30) == 128 + signal.SIGTERM  # the job's own end: killed by SIGTERM
     for pid in children:
         assert _gone(pid)
+
+
+def test_the_switch_turns_the_server_off(checkout, server, monkeypatch):
+    """With SLOSHROM_KERNEL_SERVER=off nothing is asked of a server that would answer."""
+    out = _python(checkout, "-m", "sloshrom.pipeline.kernel_server", "--fingerprint")
+    print_ = json.loads(out.stdout)["fingerprint"]  # the server's own
+    cmd = [sys.executable, "-m", "ipykernel_launcher", "-f", str(checkout / "k.json")]
+    monkeypatch.setattr(ks, "fingerprint", lambda env=None: print_)
+    monkeypatch.chdir(checkout)
+    assert ks.run_job("sloshrom.pipeline.notebook", ["--help"]) == 0  # answered: the server's child ran it
+    monkeypatch.setenv(ks.SWITCH, "off")
+    assert not ks.enabled() and ks.enabled({})
+    assert ks.run_job("sloshrom.pipeline.notebook", ["--help"]) is None
+    assert ks.request_kernel(cmd, dict(os.environ), start=False, print_=print_) is None

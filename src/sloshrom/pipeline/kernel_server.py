@@ -44,7 +44,8 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["PRELOAD", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED", "fingerprint", "server_address", "ForkedKernel",
+__all__ = ["PRELOAD", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED", "SWITCH", "enabled",
+           "fingerprint", "server_address", "ForkedKernel",
            "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
@@ -228,11 +229,20 @@ def _connect(print_: dict, start_env=None):
             start_server(start_env)
         return None
     # an abstract name can be taken by anyone: only a server of this user gets the job's environment
-    _, uid, _ = struct.unpack("3i", sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i")))
+    _, uid, _ = _peer(sock)
     if uid != os.getuid():
         sock.close()
         return None
     return sock
+
+
+def _peer(sock: socket.socket) -> tuple[int, int, int]:
+    """(pid, uid, gid) of the process at the other end of Unix socket ``sock``."""
+    return struct.unpack("3i", sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i")))
+
+
+def _peer_pid(sock: socket.socket) -> int:
+    return _peer(sock)[0]
 
 
 def _request(sock: socket.socket, message: dict, fds):
@@ -260,7 +270,7 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print
     import shutil
 
     cmd = [str(c) for c in kernel_cmd]
-    if len(cmd) < 3 or cmd[1:3] != ["-m", "ipykernel_launcher"]:
+    if not enabled(env) or len(cmd) < 3 or cmd[1:3] != ["-m", "ipykernel_launcher"]:
         return None
     exe = shutil.which(cmd[0], path=env.get("PATH", os.defpath)) if os.sep not in cmd[0] else cmd[0]
     if exe is None or os.path.abspath(exe) != sys.executable:
@@ -273,6 +283,7 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print
     sock = _connect(print_, env if start else None)
     if sock is None:
         return None
+    server = _peer_pid(sock)
     devnull = os.open(os.devnull, os.O_RDONLY)
     try:
         pid = _request(sock, {"kind": "kernel", "fingerprint": print_, "argv": cmd[3:], "env": env,
@@ -280,7 +291,10 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print
                        (devnull, sys.stdout.fileno(), sys.stderr.fileno()))
     finally:
         os.close(devnull)
-    return None if pid is None else ForkedKernel(sock, pid)
+    if pid is None:
+        return None
+    print(f"kernel server {server}: the kernel is its child {pid}", file=sys.stderr, flush=True)
+    return ForkedKernel(sock, pid)
 
 
 #: the signals a job's client passes on to the forked job (the rest end the client, and so the job)
@@ -288,23 +302,33 @@ RELAYED = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.
 
 _IN_CHILD = False  # True in a child the server forked: it asks for no job of its own
 
+#: the environment variable that, set to ``off``, makes every job start its own kernel as before (no server)
+SWITCH = "SLOSHROM_KERNEL_SERVER"
+
+
+def enabled(env=None) -> bool:
+    """Whether jobs may use a kernel server: unless :data:`SWITCH` is ``off`` in ``env`` (this process's)."""
+    return (os.environ if env is None else env).get(SWITCH, "").lower() != "off"
+
 
 def run_job(module: str, argv) -> int | None:
     """Run ``module.main(argv)`` (a module of this package) in a child forked by the server of this
     process's fingerprint, with this process's stdio, working directory and environment, and return its exit
     status; None where no server answers (the caller then runs it itself). Signals :data:`RELAYED` are passed
     on to the child; if this process dies the server kills the child."""
-    if _IN_CHILD:
+    if _IN_CHILD or not enabled():
         return None
     print_ = fingerprint()
     sock = _connect(print_)
     if sock is None:
         return None
+    server = _peer_pid(sock)
     pid = _request(sock, {"kind": "job", "fingerprint": print_, "module": module, "argv": list(argv),
                           "env": dict(os.environ), "cwd": os.getcwd()}, (0, 1, 2))
     if pid is None:
         return None
     job = ForkedKernel(sock, pid)
+    print(f"kernel server {server}: this job runs in its child {pid}", file=sys.stderr, flush=True)
 
     def relay(signum, frame):
         job.send_signal(signum)
@@ -356,6 +380,8 @@ def _forking_manager():
             if isinstance(self.provisioner, LocalProvisioner):
                 process = request_kernel(kernel_cmd, kw.get("env", os.environ), kw.get("cwd"))
             if process is None:
+                print(f"no kernel server of this environment answered ({SWITCH}="
+                      f"{os.environ.get(SWITCH, '')!r}): the kernel is started afresh", file=sys.stderr, flush=True)
                 return await super()._async_launch_kernel(kernel_cmd, **kw)
             prov = self.provisioner
             prov.process, prov.pid, prov.pgid = process, process.pid, process.pid
@@ -540,8 +566,7 @@ def serve(idle: float = IDLE_SECONDS) -> int:
 def _accept(conn: socket.socket, print_: dict, inherited, children):
     """Fork the child ``conn`` asks for; its pid, or None (refused: another user, another fingerprint, or a
     job asked for by one of the server's own children, which runs its job itself)."""
-    creds = conn.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
-    peer, uid, _ = struct.unpack("3i", creds)
+    peer, uid, _ = _peer(conn)
     conn.settimeout(10)
     try:
         message, fds = _receive(conn, with_fds=3)
@@ -579,6 +604,8 @@ def main(argv=None) -> int:
                              "return at once (Snakemake's onstart: the first jobs find it)")
     args = parser.parse_args(argv)
     if args.start:
+        if not enabled():
+            return 0
         sock = _connect(fingerprint(), start_env=dict(os.environ))
         if sock is not None:
             sock.close()
