@@ -14,7 +14,8 @@ the notebook's code cells (its parameters cell as written, the output stem moved
 
 and prints for each the time until the kernel answers, the time of the cells, and the CPU seconds of the kernel
 process (user + system, from the exit status), best of ``--repeat``, with the ratio forked / fresh. It changes
-nothing in the workflow: it is the measurement behind the next step named in the closing note of issue 12.
+nothing in the workflow: it is the measurement behind :mod:`sloshrom.pipeline.kernel_server`, which forks the
+figure jobs' kernels (and the jobs) from such a preloaded process.
 """
 
 from __future__ import annotations

@@ -159,12 +159,12 @@ def test_no_server_of_another_fingerprint_answers(checkout, server):
     other = dict(env, SLOSHROM_SOMETHING="1")  # a variable a preloaded module might read
     print_ = ks.fingerprint(other)
     assert ks.server_address(print_) != ks.server_address(ks.fingerprint(env))
-    assert ks.request_kernel(cmd, other, start=False, print_=print_) is None
+    assert ks.request_kernel(cmd, other, print_=print_) is None
     # a volatile variable (set by the shell) does not make another fingerprint
     assert ks.fingerprint(dict(env, SHLVL="7", _="/bin/x")) == ks.fingerprint(env)
     # a kernel command other than this interpreter's -m ipykernel_launcher is never forked
-    assert ks.request_kernel(["/bin/python9", *cmd[1:]], env, start=False) is None
-    assert ks.request_kernel([sys.executable, "-m", "other_kernel", "-f", "k.json"], env, start=False) is None
+    assert ks.request_kernel(["/bin/python9", *cmd[1:]], env) is None
+    assert ks.request_kernel([sys.executable, "-m", "other_kernel", "-f", "k.json"], env) is None
 
 
 def test_an_edited_source_file_makes_another_server(tmp_path):
@@ -261,4 +261,4 @@ def test_the_switch_turns_the_server_off(checkout, server, monkeypatch):
     monkeypatch.setenv(ks.SWITCH, "off")
     assert not ks.enabled() and ks.enabled({})
     assert ks.run_job("sloshrom.pipeline.notebook", ["--help"]) is None
-    assert ks.request_kernel(cmd, dict(os.environ), start=False, print_=print_) is None
+    assert ks.request_kernel(cmd, dict(os.environ), print_=print_) is None

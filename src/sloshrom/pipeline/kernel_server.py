@@ -1,31 +1,40 @@
-"""Notebook kernels forked from a process that has already imported what the figure notebooks import.
+"""Notebook jobs and their kernels forked from a process that has already imported what the notebooks import.
 
-    python -m sloshrom.pipeline.kernel_server [--idle SECONDS]      (started by the first notebook job)
-    python -m sloshrom.pipeline.kernel_server --start               (in the background; Snakemake's onstart)
-    python -m sloshrom.pipeline.kernel_server --fingerprint         (what a job's kernel must match)
+    python -m sloshrom.pipeline.kernel_server --start          (Snakemake's onstart: in the background)
+    python -m sloshrom.pipeline.kernel_server [--idle SECONDS] (the server itself, in the foreground)
+    python -m sloshrom.pipeline.kernel_server --fingerprint    (what a job must match to be served)
 
-Every figure is its own papermill job with a fresh kernel, so that a changed config section reruns that figure
-alone. A fresh kernel pays the interpreter's start and the imports of IPython, ipykernel, numpy, matplotlib,
-pandas, scipy, numba and sloshrom before the notebook's first line: about 2 s of the 3-6 s of a figure job
-(``benchmarks/forked_kernel.py``). Here a notebook job (:mod:`sloshrom.pipeline.notebook` ``--fork-kernel``)
-asks a *kernel server* for its kernel instead: the server has imported all that once, and forks a child that
-becomes the kernel (``ipykernel_launcher``'s own steps). The kernel is the same program with the same
-arguments, working directory and environment; it starts with those modules already imported.
+Every figure is its own papermill job with a fresh kernel, so that a changed config section reruns that
+figure alone. A fresh job and kernel pay two interpreter starts and the imports of papermill, IPython,
+ipykernel, numpy, matplotlib, pandas, scipy, numba and sloshrom before the notebook's first line: about 2 s
+of the 3-6 s of a figure job (``benchmarks/forked_kernel.py``). Here a notebook job
+(:mod:`sloshrom.pipeline.notebook` ``--fork-kernel``) asks a *kernel server* instead: the server has
+imported all that once; the job runs in a child forked from it (:func:`run_job`: the client passes its
+stdio, working directory and environment, relays signals and returns the child's exit status), and the
+kernel that job's papermill starts is another child (:class:`ForkingKernelManager`, :func:`request_kernel`)
+that becomes the kernel by ``ipykernel_launcher``'s own steps. The kernel is the same program with the
+same arguments, ``sys.path``, working directory and environment as a fresh one; it starts with those
+modules imported (and with the variables their imports set, as in a fresh kernel).
 
-Same answers: a kernel is forked only by a server whose state a fresh kernel would have had, i.e. whose
-:func:`fingerprint` (interpreter, ``sys.path``, working directory, environment, the sloshrom sources' and the
-``sys.path`` folders' modification times, user) equals the job's. The server's name (an abstract Unix
-socket) is made from that fingerprint, so a job whose inputs differ in any of these finds no server with
-its name and starts one; an edited source file makes a new fingerprint, and the stale server, unused, ends
-after ``--idle`` seconds. Where no server answers yet (the first jobs of a build), where the kernel command
-is not this interpreter's ``-m ipykernel_launcher``, or where forking is impossible, the kernel is started as
-jupyter_client always starts it; the notebook is executed the same either way, and only its speed differs.
+Same answers: a job is served only by a server whose state a fresh process would have had, i.e. whose
+:func:`fingerprint` (interpreter, ``sys.path``, working directory, environment, user, the sloshrom
+sources and the ``sys.path`` folders) equals the job's. The server's name (an abstract Unix socket) is a
+hash of that fingerprint, so a job whose inputs differ in any of these finds no server of its name, and
+starts its own kernel as before; an edited source file makes another fingerprint, and the stale server,
+unused, ends after ``--idle`` seconds. Where no server answers, where the kernel command is not this
+interpreter's ``-m ipykernel_launcher``, or where ``SLOSHROM_KERNEL_SERVER=off``, the job runs and starts
+its kernel as jupyter_client always does; the notebook is executed the same either way, and only its speed
+differs. Each job's log says which.
 
-Lifetime and faults: the server runs in its own session with no terminal and no inherited files, writes
-nothing, accepts only its own user (``SO_PEERCRED``), and ends when it has had no kernel for ``--idle``
-seconds. A kernel runs in its own session, as a Popen-started kernel does. A job that dies, however it
-dies, closes its connection, and the server then kills that job's kernel (its process group); a kernel
-whose server dies notices, as any kernel whose parent dies (ipykernel's parent poller).
+Lifetime and faults: only ``--start`` starts a server (the workflow's ``onstart`` does, for notebook jobs run
+on this machine, in the environment Snakemake gives such a job); a job never does, so a job on a cluster
+node, or run by hand, pays for no server it may not use. The server runs in its own session with no
+terminal and no inherited files, writes nothing, accepts only its own user (``SO_PEERCRED``, checked on both
+sides), and ends when it has had no child for ``--idle`` seconds. Requests that come while it imports wait
+for it (at most :data:`REPLY_SECONDS`). Each child runs in its own session, as a Popen-started kernel does.
+A requester that dies, however it dies, closes its connection, and the server then kills that child (its
+process group): a dead job takes its job child with it, a dead job child its kernel. A child whose server
+dies lives on; its requester then sees the status lost, and a job stops its job child and fails.
 """
 
 from __future__ import annotations
@@ -261,11 +270,11 @@ def _request(sock: socket.socket, message: dict, fds):
     return int(reply["pid"])
 
 
-def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print_: dict | None = None):
+def request_kernel(kernel_cmd, env: dict, cwd=None, *, print_: dict | None = None):
     """A :class:`ForkedKernel` running ``kernel_cmd`` (``[python, "-m", "ipykernel_launcher", ...]``) with
-    environment ``env`` in ``cwd``, forked by the server of fingerprint ``fingerprint(env)``; None where there
-    is no such server (one is then started in the background, if ``start``, for the jobs that follow) or where
-    ``kernel_cmd`` is not this interpreter's ``-m ipykernel_launcher`` (a fresh kernel is what it asks for).
+    environment ``env`` in ``cwd``, forked by the server of fingerprint ``fingerprint(env)`` (``print_``,
+    if given); None where no such server answers, where ``kernel_cmd`` is not this interpreter's ``-m
+    ipykernel_launcher`` (a fresh kernel is what it asks for) or where the server is switched off.
     The kernel's stdout and stderr are this process's, as for a kernel jupyter_client launches."""
     import shutil
 
@@ -280,7 +289,7 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, start: bool = True, print
     env = dict(env)
     env.setdefault("JPY_PARENT_PID", str(os.getpid()))  # as jupyter_client's launch_kernel sets it
     print_ = fingerprint(env) if print_ is None else print_
-    sock = _connect(print_, env if start else None)
+    sock = _connect(print_)
     if sock is None:
         return None
     server = _peer_pid(sock)
