@@ -22,6 +22,7 @@ import json
 import os
 
 from snakemake.exceptions import WorkflowError
+from snakemake.logging import logger
 
 from sloshrom.derivation import cache as derivation_cache
 from sloshrom.pipeline import checkout, commands, dependencies, jobs
@@ -83,15 +84,22 @@ def start_kernel_server(workflow):
     """
     if commands.conda_deployment(workflow) or not workflow.local_exec:
         return
-    jobs = [j for j in workflow.dag.needrun_jobs() if j.rule.shellcmd == PAPERMILL]
-    if jobs:
+    notebook_jobs = [
+        j for j in workflow.dag.needrun_jobs() if j.rule.shellcmd == PAPERMILL
+    ]
+    if not notebook_jobs:
+        return
+    try:
         # in the environment Snakemake gives such a job (its threads' and tmpdir's variables): the
         # server is found only by jobs of its own environment
         shell(
             commands.kernel_server_command(PYTHON),
-            threads=jobs[0].threads,
-            resources=jobs[0].resources,
+            threads=notebook_jobs[0].threads,
+            resources=notebook_jobs[0].resources,
         )
+    # only speed depends on the server: without it the jobs start their own kernels
+    except Exception as exc:
+        logger.warning(f"the notebook jobs' kernel server did not start ({exc})")
 
 
 onstart:
