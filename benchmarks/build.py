@@ -12,9 +12,10 @@ In a temporary copy of the repository (no outputs, no caches: what a fresh clone
 3. split of each figure notebook's execution, from the per-cell durations papermill stores in the
    executed notebooks: imports cell, and computation + plotting + saving (all other cells).
 
-Prints wall times and ratios against the baseline. A notebook job costs about baseline + imports +
-work; the kernel start-up share is (number of notebooks × baseline) / Σ(baseline + imports + work). Targets
-on 2 cores: clean build <= 60 s, no-op <= 3 s.
+Prints wall times and ratios against the baseline. A notebook job is papermill's time outside the cells
+(kernel start and shutdown: about the baseline for a fresh kernel, less for one the kernel server forked,
+which each job's log names), the imports cell and the work. Targets on 2 cores (issue 12): paper figures
+<= 25 s, no-op <= 3 s.
 
 4. stage times of the clean build: every job's wall time (start to finish, from the Snakemake log, 1 s
    resolution) summed per stage (:data:`STAGES`: the regime map tiles, basins, convergence, merges, ...),
@@ -148,6 +149,17 @@ def timed(cmd, cwd, env=None) -> tuple[float, subprocess.CompletedProcess]:
     return dt, proc
 
 
+def _forked_notebooks(repo: Path) -> set[str]:
+    """Stems of the executed notebooks whose job log says the kernel server forked their kernel."""
+    out = set()
+    for log in (repo / "results" / "logs").glob("*.log"):
+        text = log.read_text(errors="replace")
+        m = re.search(r"^Output Notebook:\s+\S*/([^/\s]+)\.ipynb$", text, re.M)
+        if m and re.search(r"^kernel server \d+: the kernel is its child", text, re.M):
+            out.add(m.group(1))
+    return out
+
+
 def empty_notebook(path: Path) -> None:
     nb = nbformat.v4.new_notebook(metadata={
         "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
@@ -186,6 +198,7 @@ def main() -> None:
         base = statistics.median(timed(pm, tmp)[0] for _ in range(args.repeat))
 
         rows = []
+        forked = _forked_notebooks(repo)
         # the figure rules' executed notebooks (the paper's figures and the atlas)
         for f in sorted((repo / "results" / "notebooks" / "executed").glob("*.ipynb")):
             meta = json.loads(f.read_text())
@@ -193,28 +206,28 @@ def main() -> None:
                          for c in meta["cells"] if c["cell_type"] == "code"]
             # cell 0: parameters, cell 1: injected parameters, cell 2: imports, rest: work
             total = meta["metadata"]["papermill"]["duration"]
-            rows.append((f.stem, total, durations[2], sum(durations[3:])))
+            rows.append((f.stem, total, total - sum(durations), durations[2], sum(durations[3:]),
+                         f.stem in forked))
 
     n = len(rows)
-    jobs = sum(r[1] for r in rows)
-    imports = sum(r[2] for r in rows)
-    work = sum(r[3] for r in rows)
+    jobs, fixed, imports, work = (sum(r[k] for r in rows) for k in (1, 2, 3, 4))
     print(f"target {args.target!r} on {args.cores} cores, {n} notebooks")
-    print(f"{'clean build':28s} {clean:7.1f} s   ({clean / base:5.1f} x empty notebook)   target <= 60 s")
+    print(f"{'clean build':28s} {clean:7.1f} s   ({clean / base:5.1f} x empty notebook)   target <= 25 s (paper_figures)")
     print(f"{'no-op rebuild':28s} {noop:7.1f} s   ({noop / base:5.1f} x empty notebook)   target <= 3 s")
-    print(f"{'empty notebook (baseline)':28s} {base:7.2f} s   papermill + kernel start-up + shutdown")
+    print(f"{'empty notebook (baseline)':28s} {base:7.2f} s   papermill + a fresh kernel's start-up + shutdown")
     print()
-    print(f"{'notebook':34s} {'job s':>7s} {'imports s':>10s} {'work s':>8s}   (job: papermill's duration, kernel start included)")
-    for name, total, imp, wk in rows:
-        print(f"{name:34s} {total:7.2f} {imp:10.2f} {wk:8.2f}")
-    print(f"{'sum':34s} {jobs:7.2f} {imports:10.2f} {work:8.2f}")
+    print(f"{'notebook':34s} {'job s':>7s} {'fixed s':>8s} {'imports s':>10s} {'work s':>8s}  kernel"
+          "   (job: papermill's duration; fixed: the part outside the cells)")
+    for name, total, fx, imp, wk, fk in rows:
+        print(f"{name:34s} {total:7.2f} {fx:8.2f} {imp:10.2f} {wk:8.2f}  {'forked' if fk else 'fresh'}")
+    print(f"{'sum':34s} {jobs:7.2f} {fixed:8.2f} {imports:10.2f} {work:8.2f}  "
+          f"{sum(r[5] for r in rows)} of {n} forked by the kernel server")
     print()
-    startup = n * base
-    cost = startup + imports + work
-    print(f"notebook jobs, estimated   {cost:6.1f} s CPU = n x baseline + imports + work")
-    print(f"  kernel/papermill start-up {startup:6.1f} s = {startup / cost:5.1%}")
-    print(f"  imports in the notebooks  {imports:6.1f} s = {imports / cost:5.1%}")
-    print(f"  computation + plot + save {work:6.1f} s = {work / cost:5.1%}")
+    print(f"notebook jobs              {jobs:6.1f} s = kernel start, shutdown and papermill + imports + work")
+    print(f"  outside the cells         {fixed:6.1f} s = {fixed / jobs:5.1%}  (a fresh kernel each: about "
+          f"{n * base:.0f} s)")
+    print(f"  imports in the notebooks  {imports:6.1f} s = {imports / jobs:5.1%}")
+    print(f"  computation + plot + save {work:6.1f} s = {work / jobs:5.1%}")
     print(f"(the rest of the clean build: HTML rendering and Snakemake itself; {args.cores} jobs in parallel)")
     print()
     print_stages(build_log, base_text)
