@@ -25,7 +25,13 @@ PROBE_CODE = ("import sys, os, json; print(json.dumps({'path': sys.path, 'env': 
               "'cwd': os.getcwd(), 'argv': sys.argv[:-1], 'name': __name__, 'ppid': os.getppid(), "
               "'preloaded': 'papermill' in sys.modules, 'parent_handle': "
               "sys.modules['ipykernel.kernelapp'].IPKernelApp.instance().parent_handle, "
-              "'JPY_PARENT_PID': int(os.environ['JPY_PARENT_PID'])}))")
+              "'JPY_PARENT_PID': int(os.environ['JPY_PARENT_PID']), "
+              "'rcParams': repr(sorted(__import__('matplotlib').rcParams.items())), "
+              "'mathtext': __import__('matplotlib.mathtext').mathtext.MathTextParser._parser is not None, "
+              "'warnings': [__import__(m) for m in ('numpy', 'pandas', 'scipy.optimize', 'numba', 'sloshrom.figures.plotting')] "
+              "and sorted(map(repr, __import__('warnings').filters)), 'umask': os.umask(os.umask(0)), "
+              "'signals': [repr(__import__('signal').getsignal(s)) for s in (2, 15, 17)], "
+              "'cwd_real': os.path.realpath('.'), 'tmp': __import__('tempfile').gettempdir()}))")
 
 #: python -m probe MODE: start a kernel (forked: ForkingKernelManager; fresh: jupyter_client's own), run
 #: PROBE_CODE, print {'forked', 'pid', 'probe'}; "hang" prints the pid and waits to be killed
@@ -116,10 +122,12 @@ def server(checkout):
                             cwd=checkout, env=_env(checkout), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             start_new_session=True)
     deadline = time.monotonic() + 60
-    while not _answers(address):
+    print_ = json.loads(_python(checkout, "-m", "sloshrom.pipeline.kernel_server", "--fingerprint").stdout)
+    while (ks.server_status(print_["fingerprint"]) or {"pending": -1})["pending"] != 0:  # all preloaded
         assert proc.poll() is None, proc.stderr.read()
-        assert time.monotonic() < deadline, "the kernel server did not answer within 60 s"
+        assert time.monotonic() < deadline, "the kernel server did not finish its preload within 60 s"
         time.sleep(0.1)
+    assert ks.server_status(print_["fingerprint"])["pid"] == proc.pid
     yield proc
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -134,7 +142,15 @@ def test_a_forked_kernel_is_the_kernel_a_fresh_start_gives(checkout, server):
     assert forked["probe"]["preloaded"] and not fresh["probe"]["preloaded"]  # ... with the imports done
     # ipykernel reads its parent's pid when its kernelapp is imported: the kernel's own, not the server's
     assert forked["probe"]["parent_handle"] == forked["probe"]["JPY_PARENT_PID"]
-    for key in ("path", "env", "cwd", "argv", "name"):
+    # the warnings filters, once the notebooks' modules are imported, are a fresh kernel's (their order is
+    # the order of the imports, which adds them: a preloaded module's come before the kernel's own), and
+    # those that papermill's imports (requests, urllib3: preloaded for the jobs) add for their own warnings
+    extra = set(forked["probe"]["warnings"]) - set(fresh["probe"]["warnings"])
+    assert set(fresh["probe"]["warnings"]) <= set(forked["probe"]["warnings"])
+    assert extra and all("urllib3.exceptions" in f or "requests.exceptions" in f for f in extra), extra
+    # matplotlib's text warmed in the server (its mathtext parser built), its settings a fresh kernel's
+    assert forked["probe"]["mathtext"] and not fresh["probe"]["mathtext"]
+    for key in ("path", "env", "cwd", "argv", "name", "rcParams", "umask", "signals", "cwd_real", "tmp"):
         assert forked["probe"][key] == fresh["probe"][key], key
     assert _gone(forked["pid"]) and _gone(fresh["pid"])
 

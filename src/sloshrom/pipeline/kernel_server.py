@@ -13,8 +13,12 @@ imported all that once; the job runs in a child forked from it (:func:`run_job`:
 stdio, working directory and environment, relays signals and returns the child's exit status), and the
 kernel that job's papermill starts is another child (:class:`ForkingKernelManager`, :func:`request_kernel`)
 that becomes the kernel by ``ipykernel_launcher``'s own steps. The kernel is the same program with the
-same arguments, ``sys.path``, working directory and environment as a fresh one; it starts with those
-modules imported (and with the variables their imports set, as in a fresh kernel).
+same arguments, ``sys.path``, working directory, environment, umask, signal handlers and matplotlib
+settings as a fresh one; it starts with those modules imported (with the variables their imports set, as in
+a fresh kernel, and ``MPLBACKEND`` set before matplotlib's import, as ipykernel sets it), matplotlib's text
+machinery warmed (:data:`WARM`), and the job side's modules (papermill, nbclient, requests) imported too,
+whose only global trace is four warnings filters for urllib3's and requests' own warning classes
+(tests/pipeline/test_kernel_server.py compares a forked kernel with a fresh one on all of this).
 
 Same answers: a job is served only by a server whose state a fresh process would have had, i.e. whose
 :func:`fingerprint` (interpreter, ``sys.path``, working directory, environment, user, the sloshrom
@@ -55,7 +59,7 @@ from pathlib import Path
 
 __all__ = ["PRELOAD", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED", "SWITCH", "enabled",
            "fingerprint", "server_address", "ForkedKernel",
-           "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
+           "server_status", "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
 #: figure notebook's kernel imports, from IPython's start to the notebook's own first cells. Not
@@ -65,6 +69,9 @@ PRELOAD = ("IPython", "ipykernel.ipkernel", "ipykernel.debugger", "matplotlib_in
            "papermill", "nbformat", "nbclient", "jupyter_client.manager", "numpy",
            "matplotlib", "matplotlib.figure", "matplotlib.backends.backend_agg", "matplotlib.backends.backend_pdf",
            "pandas", "scipy.optimize", "scipy.integrate", "scipy.interpolate", "numba", "sloshrom")
+
+#: the last preload step, after the modules: matplotlib's text machinery warmed (:func:`_warm_text`)
+WARM = "<matplotlib text, warmed>"
 
 #: how many of the modules to preload (:data:`PRELOAD` first) the server imports before it answers
 FIRST = 6
@@ -270,6 +277,23 @@ def _request(sock: socket.socket, message: dict, fds):
     return int(reply["pid"])
 
 
+def server_status(print_: dict | None = None) -> dict | None:
+    """The state of the server of fingerprint ``print_`` (default this process's): ``{"pid", "pending"}``,
+    the number of modules it has still to preload (0: fully loaded); None where none answers."""
+    print_ = fingerprint() if print_ is None else print_
+    sock = _connect(print_)
+    if sock is None:
+        return None
+    with sock:
+        try:
+            sock.settimeout(REPLY_SECONDS)
+            _send(sock, {"kind": "status", "fingerprint": print_})
+            reply, _ = _receive(sock)
+        except OSError:
+            return None
+        return None if not reply else {"pid": _peer_pid(sock), "pending": int(reply["pending"])}
+
+
 def request_kernel(kernel_cmd, env: dict, cwd=None, *, print_: dict | None = None):
     """A :class:`ForkedKernel` running ``kernel_cmd`` (``[python, "-m", "ipykernel_launcher", ...]``) with
     environment ``env`` in ``cwd``, forked by the server of fingerprint ``fingerprint(env)`` (``print_``,
@@ -469,7 +493,7 @@ def _child(message: dict, fds, inherited) -> None:
 
 
 def _preload_names(root: Path) -> list[str]:
-    """:data:`PRELOAD`, then the sloshrom modules the notebooks of checkout ``root`` import."""
+    """:data:`PRELOAD`, the sloshrom modules the notebooks of checkout ``root`` import, then :data:`WARM`."""
     names = list(PRELOAD)
     try:
         from . import dependencies
@@ -481,7 +505,30 @@ def _preload_names(root: Path) -> list[str]:
         names += sorted(modules)
     except Exception:  # noqa: BLE001 - only speed depends on what is preloaded
         pass
-    return names
+    return names + [WARM]
+
+
+def _warm_text() -> None:
+    """Draw a figure with text and mathtext in the figures' style to PNG and PDF in memory (rcParams
+    restored): matplotlib then has its mathtext parser built and its font list and text caches filled,
+    which each figure job paid for again (about 0.25 s; the FreeType fonts themselves matplotlib opens
+    again after a fork). Only caches change: the paper's figures were the same bytes with and
+    without it, and tests/pipeline/test_kernel_server.py checks that a kernel's rcParams are a fresh one's."""
+    import io
+
+    import matplotlib
+    from matplotlib.figure import Figure
+
+    from sloshrom.figures import plotting
+
+    with matplotlib.rc_context(plotting.STYLE):
+        fig = Figure(layout="constrained")
+        ax = fig.subplots()
+        ax.plot([0, 1], [0, 1], label=r"$|\varphi_2|$ and $\tau$")
+        ax.set_xlabel(r"$4|C(T_1)|^2$")
+        ax.legend()
+        fig.savefig(io.BytesIO(), format="png", dpi=300)
+        fig.savefig(io.BytesIO(), format="pdf")
 
 
 def _preload_one(name: str, before: dict) -> None:
@@ -490,7 +537,10 @@ def _preload_one(name: str, before: dict) -> None:
     import importlib
 
     try:
-        importlib.import_module(name)
+        if name == WARM:
+            _warm_text()
+        else:
+            importlib.import_module(name)
     except Exception:  # noqa: BLE001 - the kernel imports it itself, and meets the error there
         pass
     _PRELOAD_ENV.update({k: v for k, v in os.environ.items() if before.get(k) != v})
@@ -511,6 +561,10 @@ def serve(idle: float = IDLE_SECONDS) -> int:
     # the first modules (what every job and kernel imports first) now, the rest between requests: a job
     # that comes before a module is loaded imports it itself
     before = dict(os.environ)
+    # ipykernel's own default for its kernels (IPKernelApp.init_gui_pylab), which a fresh kernel sets before
+    # it imports matplotlib, so that matplotlib's rcParams["backend"] is read from it at import
+    if not os.environ.get("MPLBACKEND"):
+        os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
     pending = _preload_names(Path.cwd())
     for name in pending[:FIRST]:
         _preload_one(name, before)
@@ -541,7 +595,7 @@ def serve(idle: float = IDLE_SECONDS) -> int:
                     pass
             elif sock is listener:
                 conn, _ = listener.accept()
-                pid = _accept(conn, print_, [listener, wake, wakeup, *open_], children)
+                pid = _accept(conn, print_, [listener, wake, wakeup, *open_], children, pending)
                 if pid is not None:
                     children[pid] = conn
                 else:
@@ -572,14 +626,21 @@ def serve(idle: float = IDLE_SECONDS) -> int:
     return 0
 
 
-def _accept(conn: socket.socket, print_: dict, inherited, children):
+def _accept(conn: socket.socket, print_: dict, inherited, children, pending):
     """Fork the child ``conn`` asks for; its pid, or None (refused: another user, another fingerprint, or a
-    job asked for by one of the server's own children, which runs its job itself)."""
+    job asked for by one of the server's own children, which runs its job itself; or answered: a "status"
+    request, told how many modules are still to preload)."""
     peer, uid, _ = _peer(conn)
     conn.settimeout(10)
     try:
         message, fds = _receive(conn, with_fds=3)
     except (OSError, ValueError):
+        return None
+    if uid == os.getuid() and message and message.get("kind") == "status" and message.get("fingerprint") == print_:
+        try:
+            _send(conn, {"pending": len(pending)})
+        except OSError:
+            pass
         return None
     if (uid != os.getuid() or not message or message.get("fingerprint") != print_ or len(fds) != 3
             or message.get("kind") not in ("kernel", "job") or (message["kind"] == "job" and peer in children)
