@@ -149,6 +149,17 @@ def timed(cmd, cwd, env=None) -> tuple[float, subprocess.CompletedProcess]:
     return dt, proc
 
 
+def _imports_only(source: str) -> bool:
+    """Whether notebook cell ``source`` holds only import statements (and at least one)."""
+    import ast
+
+    try:
+        body = ast.parse(source).body
+    except SyntaxError:
+        return False
+    return bool(body) and all(isinstance(n, (ast.Import, ast.ImportFrom)) for n in body)
+
+
 def _forked_notebooks(repo: Path) -> set[str]:
     """Stems of the executed notebooks whose job log says the kernel server forked their kernel."""
     out = set()
@@ -202,12 +213,15 @@ def main() -> None:
         # the figure rules' executed notebooks (the paper's figures and the atlas)
         for f in sorted((repo / "results" / "notebooks" / "executed").glob("*.ipynb")):
             meta = json.loads(f.read_text())
-            durations = [c["metadata"].get("papermill", {}).get("duration") or 0.0
-                         for c in meta["cells"] if c["cell_type"] == "code"]
-            # cell 0: parameters, cell 1: injected parameters, cell 2: imports, rest: work
+            code = [c for c in meta["cells"] if c["cell_type"] == "code"]
+            durations = [c["metadata"].get("papermill", {}).get("duration") or 0.0 for c in code]
+            # cells 0, 1: the parameters and papermill's injected ones; then a cell of imports only counts as
+            # imports, any other as work (a cell that imports and computes, as fig10-15's, is work)
+            imports = [_imports_only("".join(c["source"])) for c in code]
             total = meta["metadata"]["papermill"]["duration"]
-            rows.append((f.stem, total, total - sum(durations), durations[2], sum(durations[3:]),
-                         f.stem in forked))
+            rows.append((f.stem, total, total - sum(durations),
+                         sum(d for d, i in zip(durations[2:], imports[2:]) if i),
+                         sum(d for d, i in zip(durations[2:], imports[2:]) if not i), f.stem in forked))
 
     n = len(rows)
     jobs, fixed, imports, work = (sum(r[k] for r in rows) for k in (1, 2, 3, 4))

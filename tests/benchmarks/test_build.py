@@ -73,6 +73,13 @@ def _tree(root: Path, found, attractors, verdict):
                                     f"| M1 | s | x | y | **{verdict}** | 9/10 | f.png |\n")
 
 
+def test_a_cell_counts_as_imports_only_if_it_only_imports():
+    build = _load("build")
+    assert build._imports_only("import numpy as np\nfrom sloshrom import figures as f\n")
+    assert not build._imports_only("import sloshrom as s\np = s.Params(eps=0.05)\n")  # fig10-15's cell
+    assert not build._imports_only("") and not build._imports_only("x = (")
+
+
 def test_the_notebooks_whose_kernel_the_server_forked_are_read_from_their_job_logs(tmp_path):
     """The lines sloshrom.pipeline.kernel_server and the papermill wrapper write to a job's log."""
     from sloshrom.pipeline import kernel_server
