@@ -187,8 +187,6 @@ def figure(nrows: int = 1, ncols: int = 1, width: float = 6.4, height: float = 3
     return fig, fig.subplots(nrows, ncols, **kw)
 
 
-
-
 def _header(title: str, axes_meaning: dict[str, tuple[str, str]], notes: list[str]) -> str:
     lines = [f"# {title}", "# columns: panel, series, segment, x, y (one row per plotted point)"]
     for panel, (xm, ym) in axes_meaning.items():

@@ -58,7 +58,7 @@ import time
 from pathlib import Path
 
 __all__ = ["PRELOAD", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED", "SWITCH", "enabled",
-           "fingerprint", "server_address", "ForkedKernel",
+           "fingerprint", "server_address", "ForkedChild",
            "server_status", "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
@@ -76,7 +76,7 @@ WARM = "<matplotlib text, warmed>"
 #: how many of the modules to preload (:data:`PRELOAD` first) the server imports before it answers
 FIRST = 6
 
-#: seconds without a kernel after which the server ends
+#: seconds without a child (kernel or job) after which the server ends
 IDLE_SECONDS = 60.0
 
 #: seconds a job waits for the server's answer (a server that is still importing answers when it is done, in
@@ -94,15 +94,17 @@ _HEADER = struct.Struct("!I")
 
 
 def fingerprint(env=None) -> dict:
-    """What a fresh kernel started by this process would find before its first import: the interpreter,
-    ``sys.path``, the working directory, the environment ``env`` (default this process's; less
-    :data:`VOLATILE_ENV` and jupyter_client's ``JPY_*``), the user, the
-    modification time, size and inode of every sloshrom source file (a file copied with its times is
-    another file), the working directory's inode (a checkout made again at the same path is another
-    checkout), the modification time of every ``sys.path``
-    folder (``pip install`` changes a ``site-packages`` folder) but the working directory, which the workflow
-    writes to, and of which the names of its ``*.py`` modules count instead. Two processes with equal
-    fingerprints import the same modules from the same files with the same settings."""
+    """What a fresh kernel started by this process would find before its first import:
+    - the interpreter, ``sys.path``, the user;
+    - the environment ``env`` (default this process's), less :data:`VOLATILE_ENV` and jupyter_client's
+      ``JPY_*``;
+    - the working directory and its inode (a checkout made again at the same path is another checkout);
+    - the modification time, size and inode of every sloshrom source file (a file copied with its times is
+      another file);
+    - the modification time of every ``sys.path`` folder (``pip install`` changes ``site-packages``), but the
+      working directory's, which the workflow writes to: the names of its ``*.py`` modules count instead.
+    Two processes with equal fingerprints import the same modules from the same files with the same
+    settings."""
     import sloshrom
 
     package = Path(sloshrom.__file__).resolve().parent
@@ -162,12 +164,13 @@ def _receive(sock: socket.socket, with_fds: int = 0):
     return json.loads(data), fds
 
 
-class ForkedKernel:
-    """The kernel process a server forked, as jupyter_client's provisioner uses a ``Popen``: ``pid``,
-    ``poll()``, ``wait()``, ``send_signal()``, ``terminate()``, ``kill()``, ``returncode``. It is the
-    server's child, not this process's: its exit status comes over the connection, which is kept open while
-    the kernel lives (closing it makes the server kill the kernel). Should the server end first, the kernel
-    is polled by its pid (and, orphaned, ends itself: ipykernel's parent poller)."""
+class ForkedChild:
+    """A child the server forked for this process (a kernel or a job), as jupyter_client's provisioner uses a
+    ``Popen``: ``pid``, ``poll()``, ``wait()``, ``send_signal()``, ``terminate()``, ``kill()``,
+    ``returncode``. It is the server's child, not this process's: its exit status comes over the connection,
+    which is kept open while the child lives (closing it makes the server kill the child). Should the server
+    end first, ``lost`` is set and the child is polled by its pid (an orphaned kernel ends itself:
+    ipykernel's parent poller)."""
 
     stdin = stdout = stderr = None
 
@@ -233,16 +236,13 @@ class ForkedKernel:
         self.send_signal(signal.SIGKILL)
 
 
-def _connect(print_: dict, start_env=None):
-    """A connection to the server of fingerprint ``print_``; None where none answers (one is then started
-    with environment ``start_env``, unless that is None)."""
+def _connect(print_: dict):
+    """A connection to the server of fingerprint ``print_``; None where none of this user answers."""
     sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
         sock.connect(server_address(print_))
     except OSError:
         sock.close()
-        if start_env is not None:
-            start_server(start_env)
         return None
     # an abstract name can be taken by anyone: only a server of this user gets the job's environment
     _, uid, _ = _peer(sock)
@@ -257,20 +257,22 @@ def _peer(sock: socket.socket) -> tuple[int, int, int]:
     return struct.unpack("3i", sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i")))
 
 
-def _peer_pid(sock: socket.socket) -> int:
-    return _peer(sock)[0]
-
-
-def _request(sock: socket.socket, message: dict, fds):
-    """Send ``message`` with ``fds``; the forked child's pid, or None (the server refused, or did not answer
-    within :data:`REPLY_SECONDS`)."""
+def _ask(sock: socket.socket, message: dict, fds=()) -> dict | None:
+    """Send ``message`` with ``fds`` and return the server's answer; None where it refused (closed the
+    connection) or did not answer within :data:`REPLY_SECONDS`."""
     try:
         sock.settimeout(REPLY_SECONDS)
         _send(sock, message, fds=fds)
         reply, _ = _receive(sock)
         sock.settimeout(None)
     except OSError:  # socket.timeout included
-        reply = None
+        return None
+    return reply
+
+
+def _request(sock: socket.socket, message: dict, fds):
+    """Ask for a child (:func:`_ask`); its pid, or None (the connection is then closed)."""
+    reply = _ask(sock, message, fds)
     if not reply or "pid" not in reply:
         sock.close()
         return None
@@ -285,17 +287,12 @@ def server_status(print_: dict | None = None) -> dict | None:
     if sock is None:
         return None
     with sock:
-        try:
-            sock.settimeout(REPLY_SECONDS)
-            _send(sock, {"kind": "status", "fingerprint": print_})
-            reply, _ = _receive(sock)
-        except OSError:
-            return None
-        return None if not reply else {"pid": _peer_pid(sock), "pending": int(reply["pending"])}
+        reply = _ask(sock, {"kind": "status", "fingerprint": print_})
+        return None if not reply else {"pid": _peer(sock)[0], "pending": int(reply["pending"])}
 
 
 def request_kernel(kernel_cmd, env: dict, cwd=None, *, print_: dict | None = None):
-    """A :class:`ForkedKernel` running ``kernel_cmd`` (``[python, "-m", "ipykernel_launcher", ...]``) with
+    """A :class:`ForkedChild` running ``kernel_cmd`` (``[python, "-m", "ipykernel_launcher", ...]``) with
     environment ``env`` in ``cwd``, forked by the server of fingerprint ``fingerprint(env)`` (``print_``,
     if given); None where no such server answers, where ``kernel_cmd`` is not this interpreter's ``-m
     ipykernel_launcher`` (a fresh kernel is what it asks for) or where the server is switched off.
@@ -316,7 +313,7 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, print_: dict | None = Non
     sock = _connect(print_)
     if sock is None:
         return None
-    server = _peer_pid(sock)
+    server = _peer(sock)[0]
     devnull = os.open(os.devnull, os.O_RDONLY)
     try:
         pid = _request(sock, {"kind": "kernel", "fingerprint": print_, "argv": cmd[3:], "env": env,
@@ -327,7 +324,7 @@ def request_kernel(kernel_cmd, env: dict, cwd=None, *, print_: dict | None = Non
     if pid is None:
         return None
     print(f"kernel server {server}: the kernel is its child {pid}", file=sys.stderr, flush=True)
-    return ForkedKernel(sock, pid)
+    return ForkedChild(sock, pid)
 
 
 #: the signals a job's client passes on to the forked job (the rest end the client, and so the job)
@@ -355,12 +352,12 @@ def run_job(module: str, argv) -> int | None:
     sock = _connect(print_)
     if sock is None:
         return None
-    server = _peer_pid(sock)
+    server = _peer(sock)[0]
     pid = _request(sock, {"kind": "job", "fingerprint": print_, "module": module, "argv": list(argv),
                           "env": dict(os.environ), "cwd": os.getcwd()}, (0, 1, 2))
     if pid is None:
         return None
-    job = ForkedKernel(sock, pid)
+    job = ForkedChild(sock, pid)
     print(f"kernel server {server}: this job runs in its child {pid}", file=sys.stderr, flush=True)
 
     def relay(signum, frame):
@@ -456,11 +453,10 @@ def _child(message: dict, fds, inherited) -> None:
         os.chdir(message["cwd"])  # the requester's (the fingerprint made sure it is the server's own)
         os.environ.clear()
         os.environ.update(message["env"])
-        if message["kind"] == "kernel":  # what its imports set in a fresh kernel (not in a papermill job)
-            os.environ.update(_PRELOAD_ENV)
         if "numpy" in sys.modules:  # numpy's global generator: seeded afresh, as in a fresh process
             sys.modules["numpy"].random.seed()
         if message["kind"] == "kernel":
+            os.environ.update(_PRELOAD_ENV)  # what its imports set in a fresh kernel (not in a papermill job)
             import ipykernel_launcher
 
             sys.argv = [ipykernel_launcher.__file__, *message["argv"]]
@@ -676,8 +672,10 @@ def main(argv=None) -> int:
     if args.start:
         if not enabled():
             return 0
-        sock = _connect(fingerprint(), start_env=dict(os.environ))
-        if sock is not None:
+        sock = _connect(fingerprint())
+        if sock is None:
+            start_server()
+        else:
             sock.close()
         return 0
     if args.fingerprint:

@@ -132,8 +132,7 @@ def main(argv=None) -> int:
     if args.fork_kernel:  # the whole job in a child of the kernel server (papermill already imported there)
         from . import kernel_server
 
-        status = kernel_server.run_job(__name__ if __name__ != "__main__" else "sloshrom.pipeline.notebook",
-                                       sys.argv[1:] if argv is None else argv)
+        status = kernel_server.run_job("sloshrom.pipeline.notebook", sys.argv[1:] if argv is None else argv)
         if status is not None:
             return status
 
