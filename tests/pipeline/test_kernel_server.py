@@ -31,7 +31,11 @@ PROBE_CODE = ("import sys, os, json; print(json.dumps({'path': sys.path, 'env': 
               "'warnings': [__import__(m) for m in ('numpy', 'pandas', 'scipy.optimize', 'numba', 'sloshrom.figures.plotting')] "
               "and sorted(map(repr, __import__('warnings').filters)), 'umask': os.umask(os.umask(0)), "
               "'signals': [repr(__import__('signal').getsignal(s)) for s in (2, 15, 17)], "
-              "'cwd_real': os.path.realpath('.'), 'tmp': __import__('tempfile').gettempdir()}))")
+              "'cwd_real': os.path.realpath('.'), 'tmp': __import__('tempfile').gettempdir(), "
+              "'numba_ready': __import__('numba.core.runtime').core.runtime.rtsys._init, 'frozen': __import__('gc').get_freeze_count(), "
+              "'gc': [__import__('gc').isenabled(), __import__('gc').get_threshold()], "
+              "'cpu_features': __import__('sloshrom.full.kernels') and __import__('numba.core.registry').core."
+              "registry.cpu_target.target_context.codegen()._tm_features}))")
 
 #: python -m probe MODE: start a kernel (forked: ForkingKernelManager; fresh: jupyter_client's own), run
 #: PROBE_CODE, print {'forked', 'pid', 'probe'}; "hang" prints the pid and waits to be killed
@@ -107,8 +111,10 @@ def _gone(pid, seconds=10.0) -> bool:
 
 @pytest.fixture
 def checkout(tmp_path):
-    """A working directory with this checkout's library as src/ and the probe module."""
+    """A working directory with this checkout's library as src/, its notebooks (what the server preloads
+    follows from their imports) and the probe module."""
     (tmp_path / "src").symlink_to(ROOT / "src")
+    (tmp_path / "notebooks").symlink_to(ROOT / "notebooks")
     (tmp_path / "probe.py").write_text(PROBE)
     return tmp_path
 
@@ -144,13 +150,19 @@ def test_a_forked_kernel_is_the_kernel_a_fresh_start_gives(checkout, server):
     assert forked["probe"]["parent_handle"] == forked["probe"]["JPY_PARENT_PID"]
     # the warnings filters, once the notebooks' modules are imported, are a fresh kernel's (their order is
     # the order of the imports, which adds them: a preloaded module's come before the kernel's own), and
-    # those that papermill's imports (requests, urllib3: preloaded for the jobs) add for their own warnings
+    # those that papermill's imports (requests, urllib3: preloaded for the jobs) and sympy (preloaded for the
+    # notebooks that import sloshrom.derivation) add for their own warnings
     extra = set(forked["probe"]["warnings"]) - set(fresh["probe"]["warnings"])
     assert set(fresh["probe"]["warnings"]) <= set(forked["probe"]["warnings"])
-    assert extra and all("urllib3.exceptions" in f or "requests.exceptions" in f for f in extra), extra
+    assert extra and all(any(f"'{m}." in f for m in ("urllib3", "requests", "sympy")) for f in extra), extra
     # matplotlib's text warmed in the server (its mathtext parser built), its settings a fresh kernel's
     assert forked["probe"]["mathtext"] and not fresh["probe"]["mathtext"]
-    for key in ("path", "env", "cwd", "argv", "name", "rcParams", "umask", "signals", "cwd_real", "tmp"):
+    # numba's CPU target made in the server, after sloshrom.full.kernels chose the CPU features: a fresh
+    # kernel's features (the same machine code); the server's objects frozen, the collector as a fresh one's
+    assert forked["probe"]["numba_ready"] and not fresh["probe"]["numba_ready"]
+    assert forked["probe"]["frozen"] > 100_000 and fresh["probe"]["frozen"] == 0
+    for key in ("path", "env", "cwd", "argv", "name", "rcParams", "umask", "signals", "cwd_real", "tmp",
+                "cpu_features", "gc"):
         assert forked["probe"][key] == fresh["probe"][key], key
     assert _gone(forked["pid"]) and _gone(fresh["pid"])
 

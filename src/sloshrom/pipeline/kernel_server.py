@@ -16,9 +16,12 @@ that becomes the kernel by ``ipykernel_launcher``'s own steps. The kernel is the
 same arguments, ``sys.path``, working directory, environment, umask, signal handlers and matplotlib
 settings as a fresh one; it starts with those modules imported (with the variables their imports set, as in
 a fresh kernel, and ``MPLBACKEND`` set before matplotlib's import, as ipykernel sets it), matplotlib's text
-machinery warmed (:data:`WARM`), and the job side's modules (papermill, nbclient, requests) imported too,
-whose only global trace is four warnings filters for urllib3's and requests' own warning classes
-(tests/pipeline/test_kernel_server.py compares a forked kernel with a fresh one on all of this).
+machinery warmed (:data:`WARM`), numba's CPU target initialized (:data:`NUMBA_TARGET`), the server's objects
+frozen out of the cyclic garbage collector's work (``gc.freeze``), and the job side's modules (papermill,
+nbclient, requests) imported too. Their only global trace is in the warnings filters: four for urllib3's
+and requests' own warning classes, and one for sympy's (preloaded for the notebooks that import
+:mod:`sloshrom.derivation`); tests/pipeline/test_kernel_server.py compares a forked kernel with a fresh one
+on all of this.
 
 Same answers: a job is served only by a server whose state a fresh process would have had, i.e. whose
 :func:`fingerprint` (interpreter, ``sys.path``, working directory, environment, user, the sloshrom
@@ -46,6 +49,7 @@ from __future__ import annotations
 import argparse
 import array
 import atexit
+import gc
 import hashlib
 import json
 import os
@@ -57,8 +61,8 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["PRELOAD", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED", "SWITCH", "enabled",
-           "fingerprint", "server_address", "ForkedChild",
+__all__ = ["PRELOAD", "WARM", "NUMBA_TARGET", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED",
+           "SWITCH", "enabled", "fingerprint", "server_address", "ForkedChild",
            "server_status", "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
@@ -72,6 +76,9 @@ PRELOAD = ("IPython", "ipykernel.ipkernel", "ipykernel.debugger", "matplotlib_in
 
 #: the last preload step, after the modules: matplotlib's text machinery warmed (:func:`_warm_text`)
 WARM = "<matplotlib text, warmed>"
+
+#: a preload step after the modules: numba's CPU target made ready (:func:`_warm_numba`)
+NUMBA_TARGET = "<numba's CPU target, initialized>"
 
 #: how many of the modules to preload (:data:`PRELOAD` first) the server imports before it answers
 FIRST = 6
@@ -489,7 +496,8 @@ def _child(message: dict, fds, inherited) -> None:
 
 
 def _preload_names(root: Path) -> list[str]:
-    """:data:`PRELOAD`, the sloshrom modules the notebooks of checkout ``root`` import, then :data:`WARM`."""
+    """:data:`PRELOAD`, the sloshrom modules the notebooks of checkout ``root`` import, then
+    :data:`NUMBA_TARGET` and :data:`WARM`."""
     names = list(PRELOAD)
     try:
         from . import dependencies
@@ -501,7 +509,7 @@ def _preload_names(root: Path) -> list[str]:
         names += sorted(modules)
     except Exception:  # noqa: BLE001 - only speed depends on what is preloaded
         pass
-    return names + [WARM]
+    return names + [NUMBA_TARGET, WARM]
 
 
 def _warm_text() -> None:
@@ -527,6 +535,21 @@ def _warm_text() -> None:
         fig.savefig(io.BytesIO(), format="pdf")
 
 
+def _warm_numba() -> None:
+    """Initialize numba's CPU target (its typing and target contexts, with their registries of numpy and
+    builtin implementations), which the first compiled function of a process pays for whether it is compiled
+    or loaded from numba's cache: about 0.3 s in each figure job that integrates (5). Only once
+    :mod:`sloshrom.full.kernels` has chosen the CPU features (``numba.config.CPU_FEATURES``), which the
+    target reads when it is made: a kernel then compiles for the features a fresh kernel would
+    (tests/pipeline/test_kernel_server.py compares them)."""
+    if "sloshrom.full.kernels" not in sys.modules:
+        return
+    from numba.core.registry import cpu_target
+
+    cpu_target.typing_context.refresh()
+    cpu_target.target_context.refresh()
+
+
 def _preload_one(name: str, before: dict) -> None:
     """Import ``name`` (an error only costs speed) and note the variables the import set (``before``: the
     environment before any import)."""
@@ -535,6 +558,8 @@ def _preload_one(name: str, before: dict) -> None:
     try:
         if name == WARM:
             _warm_text()
+        elif name == NUMBA_TARGET:
+            _warm_numba()
         else:
             importlib.import_module(name)
     except Exception:  # noqa: BLE001 - the kernel imports it itself, and meets the error there
@@ -645,6 +670,11 @@ def _accept(conn: socket.socket, print_: dict, inherited, children, pending):
         for fd in fds:
             os.close(fd)
         return None
+    # the server's objects out of the cyclic collector's reach (gc.freeze, as the gc docs advise before a
+    # fork): a child's full collections no longer traverse the ~300 000 objects of the preloaded modules,
+    # 0.2 s each, one or two in every figure job. Nothing the child computes changes; only garbage cycles
+    # among the server's objects are no longer collected in the child, which ends with its notebook
+    gc.freeze()
     pid = os.fork()
     if pid == 0:
         _child(message, fds, [conn, *inherited])
