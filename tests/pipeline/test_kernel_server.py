@@ -290,3 +290,67 @@ def test_the_switch_turns_the_server_off(checkout, server, monkeypatch):
     assert not ks.enabled() and ks.enabled({})
     assert ks.run_job("sloshrom.pipeline.notebook", ["--help"]) is None
     assert ks.request_kernel(cmd, dict(os.environ), print_=print_) is None
+
+
+
+class _Channel:
+    """A fake channel of jupyter_client: message i can be received from ``at[i]`` s after the channel was
+    made; ``get_msg(timeout)`` waits for the next one at most ``timeout`` s, else raises queue.Empty."""
+
+    def __init__(self, messages, at):
+        import time
+
+        self.messages, self.at, self.t0 = list(messages), list(at), time.monotonic()
+
+    async def get_msg(self, timeout=None):
+        import asyncio
+        import queue
+        import time
+
+        now = time.monotonic() - self.t0
+        if not self.messages or (timeout is not None and self.at[0] > now + timeout):
+            await asyncio.sleep(timeout)
+            raise queue.Empty
+        await asyncio.sleep(max(0.0, self.at[0] - now))
+        self.at.pop(0)
+        return self.messages.pop(0)
+
+
+def _message(msg_type, parent, **content):
+    return {"msg_type": msg_type, "parent_header": {"msg_id": parent}, "content": content}
+
+
+@pytest.mark.parametrize("lost_idle", [False, True])
+def test_wait_for_ready_flushes_iopub_up_to_the_idle_status_of_the_answered_kernel_info(lost_idle):
+    import asyncio
+
+    # the first kernel_info is answered before IOPub connects (at 0.25 s): a second is sent at 0.2 s; its
+    # status messages follow the welcome, and 0.1 s after them a message that the next request (an
+    # execute) makes, which is not the flush's to take (jupyter_client's flush, until 0.2 s of silence, takes it)
+    later = _message("stream", "execute-1", text="x")
+    statuses = [_message("status", "info-2", execution_state="busy")] + (
+        [] if lost_idle else [_message("status", "info-2", execution_state="idle")])
+
+    class Client(ks.ReadyKernelClient):
+        sent = []
+        shell_channel = _Channel([_message("kernel_info_reply", "info-1"), _message("kernel_info_reply", "info-2")],
+                                 [0.0, 0.2])
+        iopub_channel = _Channel([_message("iopub_welcome", None), *statuses, later],
+                                 [0.25] * (1 + len(statuses)) + [0.35])
+
+        def kernel_info(self):
+            self.sent.append(f"info-{len(self.sent) + 1}")
+            return self.sent[-1]
+
+        def _handle_kernel_info_reply(self, msg):
+            self.answered = msg["parent_header"]["msg_id"]
+
+        async def _async_is_alive(self):
+            return True
+
+    client = Client()
+    asyncio.run(client.wait_for_ready(timeout=10))
+    assert client.sent == ["info-1", "info-2"] and client.answered == "info-2"
+    # the idle status lost, the flush ends at 0.2 s of silence, as jupyter_client's, having taken the later
+    # message; else it stops at the idle status and leaves that message to its own request
+    assert Client.iopub_channel.messages == ([] if lost_idle else [later])

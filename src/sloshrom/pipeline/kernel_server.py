@@ -63,7 +63,8 @@ from pathlib import Path
 
 __all__ = ["PRELOAD", "WARM", "NUMBA_TARGET", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED",
            "SWITCH", "enabled", "fingerprint", "server_address", "ForkedChild",
-           "server_status", "request_kernel", "run_job", "start_server", "ForkingKernelManager", "serve", "main"]
+           "server_status", "request_kernel", "run_job", "start_server", "ForkingKernelManager", "ReadyKernelClient",
+           "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
 #: figure notebook's kernel imports, from IPython's start to the notebook's own first cells. Not
@@ -403,12 +404,63 @@ def start_server(env=None, idle: float = IDLE_SECONDS):
                             close_fds=True)
 
 
+def _ready_client():
+    import queue
+
+    from jupyter_client.asynchronous import AsyncKernelClient
+
+    class ReadyKernelClient(AsyncKernelClient):
+        """jupyter_client's asynchronous client, whose ``wait_for_ready`` ends its IOPub flush when the flush
+        is done instead of 0.2 s later."""
+
+        async def wait_for_ready(self, timeout: float | None = None) -> None:
+            """jupyter_client's own steps (``KernelClient._async_wait_for_ready``, for a client its kernel
+            manager made): send kernel_info until a reply comes on the shell channel and IOPub delivers a
+            message, then flush IOPub. jupyter_client flushes until IOPub has been silent for 0.2 s, a wait
+            every job paid; here the flush ends at the idle status of the request that was answered (the
+            last message that request makes the kernel publish), or, should that status have been lost
+            (published before IOPub connected), at 0.2 s of silence as before."""
+            deadline = time.time() + (float("inf") if timeout is None else timeout)
+            while True:
+                self.kernel_info()
+                try:
+                    reply = await self.shell_channel.get_msg(timeout=1)
+                except queue.Empty:
+                    reply = None
+                if reply is not None and reply["msg_type"] == "kernel_info_reply":
+                    try:  # IOPub connected: else start over, as jupyter_client does
+                        msg = await self.iopub_channel.get_msg(timeout=0.2)
+                    except queue.Empty:
+                        pass
+                    else:
+                        self._handle_kernel_info_reply(reply)
+                        break
+                if not await self._async_is_alive():
+                    raise RuntimeError("Kernel died before replying to kernel_info")
+                if time.time() > deadline:
+                    raise RuntimeError(f"Kernel didn't respond in {timeout:.0f} seconds")
+            answered = reply["parent_header"].get("msg_id")
+            while not (msg["msg_type"] == "status" and msg["content"].get("execution_state") == "idle"
+                       and msg["parent_header"].get("msg_id") == answered):
+                try:
+                    msg = await self.iopub_channel.get_msg(timeout=0.2)
+                except queue.Empty:
+                    break
+
+    return ReadyKernelClient
+
+
 def _forking_manager():
     from jupyter_client.manager import AsyncKernelManager
+    from traitlets import default
 
     class ForkingKernelManager(AsyncKernelManager):
         """jupyter_client's kernel manager, its kernel forked by the kernel server where one answers
-        (:func:`request_kernel`), else launched as usual."""
+        (:func:`request_kernel`), else launched as usual; its clients are :class:`ReadyKernelClient`."""
+
+        @default("client_factory")
+        def _client_factory_default(self):
+            return sys.modules[__name__].ReadyKernelClient  # made on first use (the module's __getattr__)
 
         async def _async_launch_kernel(self, kernel_cmd, **kw):
             from jupyter_client.provisioning import LocalProvisioner
@@ -430,8 +482,9 @@ def _forking_manager():
 
 
 def __getattr__(name):
-    if name == "ForkingKernelManager":  # made on first use: jupyter_client is imported only then
-        cls = _forking_manager()
+    # made on first use: jupyter_client is imported only then
+    if name in ("ForkingKernelManager", "ReadyKernelClient"):
+        cls = (_forking_manager if name == "ForkingKernelManager" else _ready_client)()
         globals()[name] = cls
         return cls
     raise AttributeError(name)
