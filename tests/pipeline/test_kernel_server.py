@@ -354,3 +354,26 @@ def test_wait_for_ready_flushes_iopub_up_to_the_idle_status_of_the_answered_kern
     # the idle status lost, the flush ends at 0.2 s of silence, as jupyter_client's, having taken the later
     # message; else it stops at the idle status and leaves that message to its own request
     assert Client.iopub_channel.messages == ([] if lost_idle else [later])
+
+
+def test_the_end_of_a_kernel_is_polled_every_10_ms(monkeypatch):
+    import asyncio
+
+    # shutdown_kernel kills the kernel and polls until it is gone: the server reports a killed child within
+    # milliseconds, so the manager polls at 10 ms (jupyter_client's 100 ms made every job sleep 0.1 s)
+    km = ks.ForkingKernelManager(kernel_name="python3")
+    alive, slept = iter([True, True, False]), []
+
+    async def is_alive():
+        return next(alive)
+
+    real_sleep = asyncio.sleep
+
+    async def sleep(seconds):
+        slept.append(seconds)
+        await real_sleep(0)
+
+    monkeypatch.setattr(km, "_async_is_alive", is_alive)
+    monkeypatch.setattr(asyncio, "sleep", sleep)
+    asyncio.run(km._async_wait())
+    assert slept == [0.01, 0.01]

@@ -478,6 +478,12 @@ def _forking_manager():
             self.forked = True
             self._reconcile_connection_info(prov.connection_info)
 
+        async def _async_wait(self, pollinterval: float = 0.1) -> None:
+            # a kernel's end (shutdown_kernel's kill, a job's last step) is polled every 10 ms, not every
+            # 100 ms: the server reports a killed child's status within milliseconds, and the first poll
+            # after the kill, always too early, cost every job a 0.1 s sleep
+            await super()._async_wait(pollinterval=min(pollinterval, 0.01))
+
     return ForkingKernelManager
 
 
