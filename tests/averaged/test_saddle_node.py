@@ -128,3 +128,18 @@ def test_printed_eq18_refuses_where_no_saddle_node_exists_for_any_lambda(changes
     # independently: the numerical locus of (11) is empty at every damping
     for lam in np.concatenate([[0.0, 1e-3], np.linspace(0.01, 3.0, 40)]):
         assert sn_locus(p.replace(lam=float(lam))).size == 0
+
+
+@pytest.mark.parametrize("changes", [{}, {"sigma": 0.5, "beta": 2.0, "k": -1.0}, {"sigma": 0.0, "beta": 1.0}])
+def test_sn_points_at_zero_damping_match_the_closed_form_16(changes):
+    # at lambda = 0 the branch meets A = 0 on the backbone, where phi_20 of (13) is 0/0: the numerical route
+    # (Jacobian determinant along the branch) must still find that fold, A = 0 (16), and the upper one,
+    # without a NaN (it used to stop in brentq, "the function value is NaN")
+    from sloshrom.averaged.saddle_node import sn_forcing_closed, sn_points
+
+    p = FIG8.replace(lam=0.0, **changes)
+    A, N = sn_points(p)
+    closed = sn_forcing_closed(p)
+    assert np.all(np.isfinite(A)) and np.all(np.isfinite(N)) and len(A) == len(closed)
+    # A from (13) at the root N: the root to 1e-14 (brentq), A = 0 to round-off of the backbone's q ~ 1e-16
+    np.testing.assert_allclose(A, closed, rtol=1e-9, atol=1e-12)

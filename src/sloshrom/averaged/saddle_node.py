@@ -145,7 +145,13 @@ def sn_points(p: Params, grid_points: int | None = None) -> tuple[np.ndarray, np
         return np.empty(0), np.empty(0)
 
     def det(N):
-        return np.linalg.det(jacobian_real(p, branch_phi2(p, N)))
+        # at λ = 0 the branch meets A = 0 where S + (3k/4)(1 − σ)N² = 0 (the backbone of the free oscillation):
+        # φ₂₀ = A/(λ(1 − σ) − i(...)) (13) is 0/0 there, its phase undefined; at A = 0 (11) is invariant under
+        # φ → φe^{iθ}, so the determinant of (22) takes the same value at every phase, e.g. φ₂₀ = N. Not at
+        # N = 0, the trivial state, which is no fold of the branch (Z₀ > 0, as in (16)): NaN, no root, there
+        with np.errstate(invalid="ignore", divide="ignore"):
+            phi2 = branch_phi2(p, N)
+            return np.linalg.det(jacobian_real(p, np.where(np.isfinite(phi2) | (N == 0.0), phi2, N)))
 
     kw = {} if grid_points is None else {"n": grid_points}
     N = np.asarray(branch_roots(det, 0.0, n_max(p), **kw))
