@@ -119,24 +119,62 @@ def checkout(tmp_path):
     return tmp_path
 
 
-@pytest.fixture
-def server(checkout):
-    """A kernel server of the checkout's fingerprint, run until the test ends."""
-    address = _address(checkout)
-    assert not _answers(address)
-    proc = subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.kernel_server", "--idle", "30"],
+def _start_server(checkout, *args) -> subprocess.Popen:
+    """A kernel server of the checkout's fingerprint (``args``: its options), once it has preloaded all."""
+    assert not _answers(_address(checkout))
+    proc = subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.kernel_server", *args],
                             cwd=checkout, env=_env(checkout), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             start_new_session=True)
     deadline = time.monotonic() + 60
-    print_ = json.loads(_python(checkout, "-m", "sloshrom.pipeline.kernel_server", "--fingerprint").stdout)
-    while (ks.server_status(print_["fingerprint"]) or {"pending": -1})["pending"] != 0:  # all preloaded
+    print_ = _fingerprint(checkout)
+    while (ks.server_status(print_) or {"pending": -1})["pending"] != 0:  # all preloaded
         assert proc.poll() is None, proc.stderr.read()
         assert time.monotonic() < deadline, "the kernel server did not finish its preload within 60 s"
         time.sleep(0.1)
-    assert ks.server_status(print_["fingerprint"])["pid"] == proc.pid
+    assert ks.server_status(print_)["pid"] == proc.pid
+    return proc
+
+
+def _fingerprint(checkout) -> dict:
+    return json.loads(_python(checkout, "-m", "sloshrom.pipeline.kernel_server", "--fingerprint").stdout)[
+        "fingerprint"]
+
+
+@pytest.fixture
+def server(checkout):
+    """A kernel server of the checkout's fingerprint, run until the test ends."""
+    proc = _start_server(checkout, "--idle", "30")
     yield proc
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
+
+
+@pytest.mark.slow
+def test_a_server_lives_as_long_as_the_runs_it_watches(checkout):
+    # Snakemake's onstart: --start --watch <the run's pid> starts the server or, when one answers, has it watch
+    # that run as well; the server then outlives its idle time (1 s here) as long as a watched run lives,
+    # as a build's regime stage holds the cores for minutes between two notebook jobs
+    runs = [subprocess.Popen(["sleep", "120"]) for _ in range(2)]
+    proc = _start_server(checkout, "--idle", "1", "--watch", str(runs[0].pid))
+    try:
+        out = _python(checkout, "-m", "sloshrom.pipeline.kernel_server", "--start", "--watch", str(runs[1].pid))
+        assert out.returncode == 0, out.stderr
+        print_ = _fingerprint(checkout)
+        with ks._connect(print_) as sock:
+            assert ks._ask(sock, {"kind": "status", "fingerprint": print_})["watching"] == sorted(r.pid for r in runs)
+        for run in runs:
+            time.sleep(3)  # three times the idle time, with no child
+            assert proc.poll() is None and ks.server_status(print_)["pid"] == proc.pid
+            run.kill()
+            run.wait()
+        proc.wait(timeout=15)  # the last watched run ended: the server ends after its idle time
+    finally:
+        for run in runs:
+            run.kill()
+            run.wait()
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
 
 
 @pytest.mark.slow

@@ -319,13 +319,22 @@ def built(tmp_path_factory):
     env = {**os.environ, "PYTHONPATH": str(repo / "src")}
     # the paper's figures (this stage); other stages (regimes, errata, ...) have their own end-to-end tests
     args = ["-c2", "paper_figures", "--configfile", "config.yaml", "tests/config_ci.yaml"]
-    _run(args, repo, env)
-    SERVERS[repo] = _kernel_servers(repo)  # now: they end a minute after their last kernel
+    run = subprocess.Popen(SNAKEMAKE + args, cwd=repo, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True)
+    out, err = run.communicate()
+    assert run.returncode == 0, f"snakemake {' '.join(args)} failed:\n{out}\n{err}"
+    # now: they end a minute after the run they watch has ended
+    SERVERS[repo] = {pid: (Path("/proc") / str(pid) / "cmdline").read_bytes().split(b"\0")
+                     for pid in _kernel_servers(repo)}
+    RUNS[repo] = run.pid
     return repo, env, args, _hashes(repo)
 
 
-#: checkout -> pids of the kernel servers working there, right after the build (fixture `built`)
+#: checkout -> {pid: command line} of the kernel servers working there, right after the build (fixture `built`)
 SERVERS: dict = {}
+
+#: checkout -> pid of the Snakemake run of fixture `built`
+RUNS: dict = {}
 
 
 def _kernel_servers(repo: Path) -> list[int]:
@@ -368,7 +377,10 @@ def test_the_figure_jobs_kernels_come_from_the_one_kernel_server_snakemake_start
     one (another environment would have made the first job start a second server), and every kernel is its
     child (sloshrom.pipeline.kernel_server; each job's log names the server)."""
     repo, *_ = built
-    (server,) = SERVERS[repo]
+    ((server, cmdline),) = SERVERS[repo].items()
+    # it lives as long as the run (--watch: its pid, from onstart), whose regime stage may hold both cores for
+    # longer than the server's idle time between two notebook jobs
+    assert cmdline[cmdline.index(b"--watch") + 1] == str(RUNS[repo]).encode()
     for fig in FIGURES:
         log = (repo / "results" / "logs" / f"{fig}.log").read_text()
         assert f"kernel server {server}: the kernel is its child" in log, fig

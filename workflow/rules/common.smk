@@ -91,9 +91,10 @@ def start_kernel_server(workflow):
         return
     try:
         # in the environment Snakemake gives such a job (its threads' and tmpdir's variables): the
-        # server is found only by jobs of its own environment
+        # server is found only by jobs of its own environment; it lives as long as this run (its pid:
+        # the regime stage may hold both cores for minutes between two notebook jobs)
         shell(
-            commands.kernel_server_command(PYTHON),
+            commands.kernel_server_command(PYTHON, watch=os.getpid()),
             threads=notebook_jobs[0].threads,
             resources=notebook_jobs[0].resources,
         )

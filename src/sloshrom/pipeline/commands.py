@@ -72,11 +72,13 @@ def papermill_command(python: str) -> str:
             "--parameters {params.parameters:q} --kernel python3 --fork-kernel > {log:q} 2>&1")
 
 
-def kernel_server_command(python: str) -> str:
+def kernel_server_command(python: str, watch: int | None = None) -> str:
     """Start, in the background, the kernel server of the notebook jobs' environment (the environment of
     :func:`papermill_command`'s jobs, so that they find it: :mod:`sloshrom.pipeline.kernel_server`), unless
-    one answers; returns at once and writes nothing."""
-    return f"{notebook_env()} {python} -m sloshrom.pipeline.kernel_server --start"
+    one answers; it (the one started or found) lives at least as long as process ``watch`` (the Snakemake
+    run). Returns at once and writes nothing."""
+    return (f"{notebook_env()} {python} -m sloshrom.pipeline.kernel_server --start"
+            + ("" if watch is None else f" --watch {int(watch)}"))
 
 
 def module_command(python: str, module: str, args: str) -> str:

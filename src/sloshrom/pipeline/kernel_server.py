@@ -1,7 +1,7 @@
 """Notebook jobs and their kernels forked from a process that has already imported what the notebooks import.
 
-    python -m sloshrom.pipeline.kernel_server --start          (Snakemake's onstart: in the background)
-    python -m sloshrom.pipeline.kernel_server [--idle SECONDS] (the server itself, in the foreground)
+    python -m sloshrom.pipeline.kernel_server --start [--watch PID]   (Snakemake's onstart: in the background)
+    python -m sloshrom.pipeline.kernel_server [--idle S] [--watch PID] (the server itself, in the foreground)
     python -m sloshrom.pipeline.kernel_server --fingerprint    (what a job must match to be served)
 
 Every figure is its own papermill job with a fresh kernel, so that a changed config section reruns that
@@ -37,7 +37,9 @@ Lifetime and faults: only ``--start`` starts a server (the workflow's ``onstart`
 on this machine, in the environment Snakemake gives such a job); a job never does, so a job on a cluster
 node, or run by hand, pays for no server it may not use. The server runs in its own session with no
 terminal and no inherited files, writes nothing, accepts only its own user (``SO_PEERCRED``, checked on both
-sides), and ends when it has had no child for ``--idle`` seconds. Requests that come while it imports wait
+sides), and ends when it has had no child for ``--idle`` seconds and the processes it watches (``--watch``:
+the Snakemake run that started it, or found it running) have ended: a build whose regime stage holds the
+cores for minutes between two notebook jobs keeps its server. Requests that come while it imports wait
 for it (at most :data:`REPLY_SECONDS`). Each child runs in its own session, as a Popen-started kernel does.
 A requester that dies, however it dies, closes its connection, and the server then kills that child (its
 process group): a dead job takes its job child with it, a dead job child its kernel. A child whose server
@@ -62,9 +64,8 @@ import time
 from pathlib import Path
 
 __all__ = ["PRELOAD", "WARM", "NUMBA_TARGET", "FIRST", "IDLE_SECONDS", "REPLY_SECONDS", "VOLATILE_ENV", "RELAYED",
-           "SWITCH", "enabled", "fingerprint", "server_address", "ForkedChild",
-           "server_status", "request_kernel", "run_job", "start_server", "ForkingKernelManager", "ReadyKernelClient",
-           "serve", "main"]
+           "SWITCH", "enabled", "fingerprint", "server_address", "ForkedChild", "server_status", "watch",
+           "request_kernel", "run_job", "start_server", "ForkingKernelManager", "ReadyKernelClient", "serve", "main"]
 
 #: imported by the server before it forks kernels (besides the sloshrom modules the notebooks import): what a
 #: figure notebook's kernel imports, from IPython's start to the notebook's own first cells. Not
@@ -287,6 +288,41 @@ def _request(sock: socket.socket, message: dict, fds):
     return int(reply["pid"])
 
 
+def watch(pid: int, print_: dict | None = None) -> bool:
+    """Ask the server of fingerprint ``print_`` (default this process's) to live at least as long as process
+    ``pid``; whether one answered."""
+    print_ = fingerprint() if print_ is None else print_
+    sock = _connect(print_)
+    if sock is None:
+        return False
+    with sock:
+        return bool(_ask(sock, {"kind": "watch", "pid": int(pid), "fingerprint": print_}))
+
+
+def _process_handle(pid: int):
+    """A handle on process ``pid`` for :func:`_ended`: its pidfd (Linux: immune to the reuse of the pid),
+    else the pid alone (None); False if there is no such process."""
+    try:
+        return os.pidfd_open(pid)
+    except ProcessLookupError:
+        return False
+    except (AttributeError, OSError):
+        return None
+
+
+def _ended(pid: int, handle) -> bool:
+    """Whether the watched process ``pid`` (``handle`` from :func:`_process_handle`) has ended."""
+    if handle is not None:
+        return bool(select.select([handle], [], [], 0)[0])  # a pidfd is readable once its process ended
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:
+        pass
+    return False
+
+
 def server_status(print_: dict | None = None) -> dict | None:
     """The state of the server of fingerprint ``print_`` (default this process's): ``{"pid", "pending"}``,
     the number of modules it has still to preload (0: fully loaded); None where none answers."""
@@ -390,15 +426,16 @@ def run_job(module: str, argv) -> int | None:
     return status if status >= 0 else 128 - status  # killed by signal N: the shell's status 128 + N
 
 
-def start_server(env=None, idle: float = IDLE_SECONDS):
+def start_server(env=None, idle: float = IDLE_SECONDS, watch=()):
     """Start the kernel server of fingerprint ``fingerprint(env)`` in the background (its own session, no
     files inherited, nothing written): ``python -m sloshrom.pipeline.kernel_server`` with this process's
     interpreter and working directory and environment ``env`` (default this process's): what a fresh kernel
-    would be started with. Returns the ``Popen``; a second server of one fingerprint finds its name taken
-    and ends at once."""
+    would be started with; it lives at least as long as the processes ``watch`` (pids). Returns the
+    ``Popen``; a second server of one fingerprint finds its name taken and ends at once."""
     import subprocess
 
-    return subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.kernel_server", "--idle", str(idle)],
+    return subprocess.Popen([sys.executable, "-m", "sloshrom.pipeline.kernel_server", "--idle", str(idle),
+                             *(a for pid in watch for a in ("--watch", str(int(pid))))],
                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             env=dict(os.environ if env is None else env), start_new_session=True,
                             close_fds=True)
@@ -508,8 +545,11 @@ def _child(message: dict, fds, inherited) -> None:
         for sig in (signal.SIGCHLD, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGUSR1, signal.SIGUSR2):
             signal.signal(sig, signal.SIG_DFL)
         signal.signal(signal.SIGINT, signal.default_int_handler)
-        for sock in inherited:
-            sock.close()
+        for sock in inherited:  # the server's sockets, and the pidfds of the processes it watches
+            if isinstance(sock, int):
+                os.close(sock)
+            else:
+                sock.close()
         os.setsid()  # its own session, as jupyter_client starts a kernel: signals go to its process group
         for target, fd in zip((0, 1, 2), fds):
             os.dup2(fd, target)
@@ -626,8 +666,9 @@ def _preload_one(name: str, before: dict) -> None:
     _PRELOAD_ENV.update({k: v for k, v in os.environ.items() if before.get(k) != v})
 
 
-def serve(idle: float = IDLE_SECONDS) -> int:
-    """Run the kernel server of this process's fingerprint until it has had no child for ``idle`` s."""
+def serve(idle: float = IDLE_SECONDS, watch=()) -> int:
+    """Run the kernel server of this process's fingerprint until it has had no child for ``idle`` s and the
+    processes ``watch`` (pids; more come with "watch" requests) have ended."""
     global _START_PATH
     print_ = json.loads(json.dumps(fingerprint()))  # as a job sends it (tuples become lists)
     _START_PATH = list(sys.path)  # what the children's own requests are fingerprinted with
@@ -656,8 +697,19 @@ def serve(idle: float = IDLE_SECONDS) -> int:
     signal.set_wakeup_fd(wakeup.fileno())
     signal.signal(signal.SIGCHLD, lambda *_: None)
     children: dict[int, socket.socket | None] = {}  # child pid -> its requester's connection (None: closed)
+    watched: dict[int, int | None] = {}  # watched pid -> its handle (_process_handle)
+    for pid in watch:
+        _watch(watched, pid)
     last = time.monotonic()
-    while children or pending or time.monotonic() - last < idle:
+    while True:
+        for pid, handle in list(watched.items()):
+            if _ended(pid, handle):  # idle time counts from the end of the run too
+                del watched[pid]
+                if handle is not None:
+                    os.close(handle)
+                last = max(last, time.monotonic())
+        if not (children or pending or watched or time.monotonic() - last < idle):
+            break
         open_ = [c for c in children.values() if c is not None]
         try:
             ready = select.select([listener, wake, *open_], [], [], 0 if pending else 1.0)[0]
@@ -675,7 +727,8 @@ def serve(idle: float = IDLE_SECONDS) -> int:
                     pass
             elif sock is listener:
                 conn, _ = listener.accept()
-                pid = _accept(conn, print_, [listener, wake, wakeup, *open_], children, pending)
+                pid = _accept(conn, print_, [listener, wake, wakeup, *open_, *(h for h in watched.values() if h)],
+                              children, pending, watched)
                 if pid is not None:
                     children[pid] = conn
                 else:
@@ -706,19 +759,31 @@ def serve(idle: float = IDLE_SECONDS) -> int:
     return 0
 
 
-def _accept(conn: socket.socket, print_: dict, inherited, children, pending):
+def _watch(watched: dict, pid) -> None:
+    """Add process ``pid`` (an int; anything else is ignored) to ``watched``, unless it has ended."""
+    if isinstance(pid, int) and pid > 0 and pid not in watched:
+        handle = _process_handle(pid)
+        if handle is not False:
+            watched[pid] = handle
+
+
+def _accept(conn: socket.socket, print_: dict, inherited, children, pending, watched):
     """Fork the child ``conn`` asks for; its pid, or None (refused: another user, another fingerprint, or a
     job asked for by one of the server's own children, which runs its job itself; or answered: a "status"
-    request, told how many modules are still to preload)."""
+    request, told how many modules are still to preload, or a "watch" request, whose process is added to
+    ``watched``)."""
     peer, uid, _ = _peer(conn)
     conn.settimeout(10)
     try:
         message, fds = _receive(conn, with_fds=3)
     except (OSError, ValueError):
         return None
-    if uid == os.getuid() and message and message.get("kind") == "status" and message.get("fingerprint") == print_:
+    if (uid == os.getuid() and message and message.get("kind") in ("status", "watch")
+            and message.get("fingerprint") == print_):
+        if message["kind"] == "watch":
+            _watch(watched, message.get("pid"))
         try:
-            _send(conn, {"pending": len(pending)})
+            _send(conn, {"pending": len(pending), "watching": sorted(watched)})
         except OSError:
             pass
         return None
@@ -757,22 +822,27 @@ def main(argv=None) -> int:
     parser.add_argument("--start", action="store_true",
                         help="start the server of this environment in the background, unless one answers, and "
                              "return at once (Snakemake's onstart: the first jobs find it)")
+    parser.add_argument("--watch", type=int, action="append", default=[], metavar="PID",
+                        help="the server (started, or found by --start) lives at least as long as process PID "
+                             "(Snakemake's onstart: the run's own process)")
     args = parser.parse_args(argv)
     if args.start:
         if not enabled():
             return 0
         sock = _connect(fingerprint())
         if sock is None:
-            start_server()
+            start_server(watch=args.watch)
         else:
             sock.close()
+            for pid in args.watch:
+                watch(pid)
         return 0
     if args.fingerprint:
         print_ = fingerprint()
         json.dump({"server": server_address(print_)[1:], "fingerprint": print_}, sys.stdout, indent=1)
         print()
         return 0
-    return serve(args.idle)
+    return serve(args.idle, args.watch)
 
 
 if __name__ == "__main__":
