@@ -32,7 +32,8 @@ PROBE_CODE = ("import sys, os, json; print(json.dumps({'path': sys.path, 'env': 
               "and sorted(map(repr, __import__('warnings').filters)), 'umask': os.umask(os.umask(0)), "
               "'signals': [repr(__import__('signal').getsignal(s)) for s in (2, 15, 17)], "
               "'cwd_real': os.path.realpath('.'), 'tmp': __import__('tempfile').gettempdir(), "
-              "'numba_ready': __import__('numba.core.runtime').core.runtime.rtsys._init, 'frozen': __import__('gc').get_freeze_count(), "
+              "'numba_ready': __import__('numba.core.runtime').core.runtime.rtsys._init, "
+              "'frozen': __import__('gc').get_freeze_count(), "
               "'gc': [__import__('gc').isenabled(), __import__('gc').get_threshold()], "
               "'cpu_features': __import__('sloshrom.full.kernels') and __import__('numba.core.registry').core."
               "registry.cpu_target.target_context.codegen()._tm_features}))")
