@@ -4,8 +4,10 @@ own fingerprint; a job or kernel whose requester dies is killed; signals reach a
 run through the server writes what a job without it writes."""
 from __future__ import annotations
 
+import asyncio
 import json
 import os
+import queue
 import signal
 import socket
 import subprocess
@@ -161,8 +163,7 @@ def test_a_server_lives_as_long_as_the_runs_it_watches(checkout):
         out = _python(checkout, "-m", "sloshrom.pipeline.kernel_server", "--start", "--watch", str(runs[1].pid))
         assert out.returncode == 0, out.stderr
         print_ = _fingerprint(checkout)
-        with ks._connect(print_) as sock:
-            assert ks._ask(sock, {"kind": "status", "fingerprint": print_})["watching"] == sorted(r.pid for r in runs)
+        assert ks.server_status(print_)["watching"] == sorted(r.pid for r in runs)
         for run in runs:
             time.sleep(3)  # three times the idle time, with no child
             assert proc.poll() is None and ks.server_status(print_)["pid"] == proc.pid
@@ -337,15 +338,9 @@ class _Channel:
     made; ``get_msg(timeout)`` waits for the next one at most ``timeout`` s, else raises queue.Empty."""
 
     def __init__(self, messages, at):
-        import time
-
         self.messages, self.at, self.t0 = list(messages), list(at), time.monotonic()
 
     async def get_msg(self, timeout=None):
-        import asyncio
-        import queue
-        import time
-
         now = time.monotonic() - self.t0
         if not self.messages or (timeout is not None and self.at[0] > now + timeout):
             await asyncio.sleep(timeout)
@@ -361,8 +356,6 @@ def _message(msg_type, parent, **content):
 
 @pytest.mark.parametrize("lost_idle", [False, True])
 def test_wait_for_ready_flushes_iopub_up_to_the_idle_status_of_the_answered_kernel_info(lost_idle):
-    import asyncio
-
     # the first kernel_info is answered before IOPub connects (at 0.25 s): a second is sent at 0.2 s; its
     # status messages follow the welcome, and 0.1 s after them a message that the next request (an
     # execute) makes, which is not the flush's to take (jupyter_client's flush, until 0.2 s of silence, takes it)
@@ -396,8 +389,6 @@ def test_wait_for_ready_flushes_iopub_up_to_the_idle_status_of_the_answered_kern
 
 
 def test_the_end_of_a_kernel_is_polled_every_10_ms(monkeypatch):
-    import asyncio
-
     # shutdown_kernel kills the kernel and polls until it is gone: the server reports a killed child within
     # milliseconds, so the manager polls at 10 ms (jupyter_client's 100 ms made every job sleep 0.1 s)
     km = ks.ForkingKernelManager(kernel_name="python3")

@@ -288,30 +288,27 @@ def _request(sock: socket.socket, message: dict, fds):
     return int(reply["pid"])
 
 
-def watch(pid: int, print_: dict | None = None) -> bool:
-    """Ask the server of fingerprint ``print_`` (default this process's) to live at least as long as process
-    ``pid``; whether one answered."""
+def _state(print_: dict | None, **request) -> dict | None:
+    """The server's answer to a "status" or "watch" ``request`` (fingerprint ``print_``, default this
+    process's): ``{"pid", "pending", "watching"}``; None where none answers."""
     print_ = fingerprint() if print_ is None else print_
     sock = _connect(print_)
     if sock is None:
-        return False
-    with sock:
-        return bool(_ask(sock, {"kind": "watch", "pid": int(pid), "fingerprint": print_}))
-
-
-def _process_handle(pid: int):
-    """A handle on process ``pid`` for :func:`_ended`: its pidfd (Linux: immune to the reuse of the pid),
-    else the pid alone (None); False if there is no such process."""
-    try:
-        return os.pidfd_open(pid)
-    except ProcessLookupError:
-        return False
-    except (AttributeError, OSError):
         return None
+    with sock:
+        reply = _ask(sock, {**request, "fingerprint": print_})
+        return None if not reply else {"pid": _peer(sock)[0], "pending": int(reply["pending"]),
+                                       "watching": list(reply["watching"])}
+
+
+def watch(pid: int, print_: dict | None = None) -> bool:
+    """Ask the server of fingerprint ``print_`` (default this process's) to live at least as long as process
+    ``pid``; whether one answered."""
+    return _state(print_, kind="watch", pid=int(pid)) is not None
 
 
 def _ended(pid: int, handle) -> bool:
-    """Whether the watched process ``pid`` (``handle`` from :func:`_process_handle`) has ended."""
+    """Whether the watched process ``pid`` has ended (``handle``: its pidfd, or None, see :func:`_watch`)."""
     if handle is not None:
         return bool(select.select([handle], [], [], 0)[0])  # a pidfd is readable once its process ended
     try:
@@ -324,15 +321,10 @@ def _ended(pid: int, handle) -> bool:
 
 
 def server_status(print_: dict | None = None) -> dict | None:
-    """The state of the server of fingerprint ``print_`` (default this process's): ``{"pid", "pending"}``,
-    the number of modules it has still to preload (0: fully loaded); None where none answers."""
-    print_ = fingerprint() if print_ is None else print_
-    sock = _connect(print_)
-    if sock is None:
-        return None
-    with sock:
-        reply = _ask(sock, {"kind": "status", "fingerprint": print_})
-        return None if not reply else {"pid": _peer(sock)[0], "pending": int(reply["pending"])}
+    """The state of the server of fingerprint ``print_`` (default this process's): ``{"pid", "pending",
+    "watching"}``, the number of modules it has still to preload (0: fully loaded) and the processes it
+    watches; None where none answers."""
+    return _state(print_, kind="status")
 
 
 def request_kernel(kernel_cmd, env: dict, cwd=None, *, print_: dict | None = None):
@@ -697,7 +689,7 @@ def serve(idle: float = IDLE_SECONDS, watch=()) -> int:
     signal.set_wakeup_fd(wakeup.fileno())
     signal.signal(signal.SIGCHLD, lambda *_: None)
     children: dict[int, socket.socket | None] = {}  # child pid -> its requester's connection (None: closed)
-    watched: dict[int, int | None] = {}  # watched pid -> its handle (_process_handle)
+    watched: dict[int, int | None] = {}  # watched pid -> its pidfd or None (_watch)
     for pid in watch:
         _watch(watched, pid)
     last = time.monotonic()
@@ -760,11 +752,16 @@ def serve(idle: float = IDLE_SECONDS, watch=()) -> int:
 
 
 def _watch(watched: dict, pid) -> None:
-    """Add process ``pid`` (an int; anything else is ignored) to ``watched``, unless it has ended."""
-    if isinstance(pid, int) and pid > 0 and pid not in watched:
-        handle = _process_handle(pid)
-        if handle is not False:
-            watched[pid] = handle
+    """Add process ``pid`` (an int; anything else is ignored) to ``watched``, unless it has ended, with its
+    pidfd (immune to the reuse of the pid) or, where the system gives none, None (the pid alone)."""
+    if not (isinstance(pid, int) and pid > 0) or pid in watched:
+        return
+    try:
+        watched[pid] = os.pidfd_open(pid)
+    except ProcessLookupError:  # it has ended
+        pass
+    except (AttributeError, OSError):
+        watched[pid] = None
 
 
 def _accept(conn: socket.socket, print_: dict, inherited, children, pending, watched):
