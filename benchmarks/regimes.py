@@ -32,7 +32,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from sloshrom.pipeline import config as pipeline_config  # noqa: E402
-from sloshrom.studies import cases as regime_cases  # noqa: E402
+from sloshrom.studies import regime_cases  # noqa: E402
 
 #: the keys of `regimes:` every simulation job reads (workflow/rules/regimes_common.smk REG_COMMON_KEYS)
 COMMON_KEYS = ["steps_per_period", "horizon", "thresholds", "initial_states", "state_tol", "attraction_balls"]

@@ -1,6 +1,6 @@
 """The sympy derivation (sloshrom.derivation), its comparison with the printed forms, and ERRATA.md.
 
-The verdicts themselves are enforced by ``compare.records`` (a verdict must follow from its
+The verdicts themselves are enforced by ``printed_vs_derived.records`` (a verdict must follow from its
 checks); here: that every printed equation is covered, that the table's test references exist,
 that the comparison can fail, and the main findings by routes independent of the algebra
 (quadrature, the eigenvalue route, the numeric fixed points of the library).
@@ -19,7 +19,7 @@ from sloshrom.derivation import printed as PR
 from sloshrom.derivation import symbols as S
 from sloshrom.derivation.algebra import Check, compare
 from sloshrom.derivation.cache import cache_key, cached_derivation
-from sloshrom.derivation.compare import HOLDS, VERDICTS, Record, records
+from sloshrom.derivation.printed_vs_derived import HOLDS, VERDICTS, Record, records
 from sloshrom.derivation.effects import sim_thresholds
 from sloshrom.derivation.errata import parameter_sets, render
 from sloshrom.averaged.hopf import hopf_points

@@ -32,7 +32,7 @@ from sloshrom.derivation import symbols as S
 from sloshrom.derivation.cache import cached_derivation
 from sloshrom.derivation.effects import fixed_point_polynomial
 from sloshrom.derivation.equations import X, Xd, u, ud, v, vd, w, wd
-from sloshrom.derivation.sim import ETH
+from sloshrom.derivation.slow_invariant_manifold import ETH
 
 D = cached_derivation()
 PARAMS = S.PARAMS

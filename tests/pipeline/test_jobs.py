@@ -109,4 +109,4 @@ def test_job_sources_follow_the_job_module():
     assert {"src/sloshrom/studies/convergence.py", "src/sloshrom/studies/regime_maps.py",
             "src/sloshrom/full/regimes.py"} <= set(conv)
     avf = jobs.job_sources(ROOT, "regime_averaged_vs_full")
-    assert "src/sloshrom/studies/regime_maps.py" not in avf and "src/sloshrom/studies/cases.py" in avf
+    assert "src/sloshrom/studies/regime_maps.py" not in avf and "src/sloshrom/studies/regime_cases.py" in avf

@@ -57,7 +57,7 @@ def test_bad_arguments():
 
 def test_figure_cases_are_the_time_history_figures():
     from sloshrom import Params
-    from sloshrom.studies.cases import FIGURE_CASE_SECTIONS, figure_cases
+    from sloshrom.studies.regime_cases import FIGURE_CASE_SECTIONS, figure_cases
 
     from conftest import CONFIG
 

@@ -34,7 +34,7 @@ def test_fig11_has_two_periodic_attractors_with_the_paper_initial_states_in_diff
 
 
 def test_basin_cases_are_named_once_and_read_from_the_config():
-    from sloshrom.studies.cases import basin_case_names, basin_cases
+    from sloshrom.studies.regime_cases import basin_case_names, basin_cases
 
     from conftest import CONFIG
 

@@ -20,7 +20,7 @@ from sloshrom.studies import claim_inputs
 from sloshrom.studies.claims import CLAIMS, VERDICTS, Results, evaluate, render
 from sloshrom.studies.claims.maps import basin_attractors
 from sloshrom.studies.claims.registry import share
-from sloshrom.studies.claims.thresholds import quoted_threshold
+from sloshrom.studies.claims.quoted_thresholds import quoted_threshold
 
 from conftest import FIG8, FIG13
 

@@ -15,7 +15,7 @@ from sloshrom.averaged.saddle_node import sn_points
 from sloshrom.averaged.slow_flow import averaged_rhs_real
 from sloshrom.model.equations_of_motion import rhs_uv
 from sloshrom.model.params import Params
-from sloshrom.validation import auto07p, compare
+from sloshrom.validation import auto07p, auto07p_table
 
 FIG6_8 = dict(eps=0.05, k=4.0 / 3.0, sigma=5.0, beta=5.0)
 
@@ -69,56 +69,56 @@ def test_full_rhs_auto_equals_rhs_uv_on_the_cycle():
 # --------------------------------------------------------------------------------------------------
 
 def test_rel_diff_and_verdict():
-    assert compare.rel_diff(1.0, 1.0) == 0.0
-    assert compare.rel_diff(0.0, 0.0) == 0.0
-    assert compare.rel_diff(2.0, 1.0) == pytest.approx(0.5)
-    assert compare.rel_diff(1.0, 2.0) == pytest.approx(0.5)
-    assert math.isnan(compare.rel_diff(1.0, math.nan))
-    assert compare.verdict(1e-7, 1e-6) == "pass"
-    assert compare.verdict(1e-6, 1e-6) == "pass"
-    assert compare.verdict(1.1e-6, 1e-6) == "fail"
-    assert compare.verdict(math.nan, 1e-6) == "fail"
+    assert auto07p_table.rel_diff(1.0, 1.0) == 0.0
+    assert auto07p_table.rel_diff(0.0, 0.0) == 0.0
+    assert auto07p_table.rel_diff(2.0, 1.0) == pytest.approx(0.5)
+    assert auto07p_table.rel_diff(1.0, 2.0) == pytest.approx(0.5)
+    assert math.isnan(auto07p_table.rel_diff(1.0, math.nan))
+    assert auto07p_table.verdict(1e-7, 1e-6) == "pass"
+    assert auto07p_table.verdict(1e-6, 1e-6) == "pass"
+    assert auto07p_table.verdict(1.1e-6, 1e-6) == "fail"
+    assert auto07p_table.verdict(math.nan, 1e-6) == "fail"
 
 
 def test_pair_nearest_pairs_closest_and_keeps_the_unpaired():
-    pairs = compare.pair_nearest([1.0, 2.0, 5.0], [2.01, 0.99])
+    pairs = auto07p_table.pair_nearest([1.0, 2.0, 5.0], [2.01, 0.99])
     assert sorted(p for p in pairs if None not in p) == [(0, 1), (1, 0)]
     assert (2, None) in pairs and len(pairs) == 3
-    assert compare.pair_nearest([], [3.0]) == [(None, 0)]
+    assert auto07p_table.pair_nearest([], [3.0]) == [(None, 0)]
 
 
 def test_point_rows_tolerances_and_missing_points():
-    rows = compare.point_rows("averaged", "s", "fold", 0.1, [1.0, 2.0, 3.0], [1.0 + 5e-7, 2.0 + 5e-6], "m")
+    rows = auto07p_table.point_rows("averaged", "s", "fold", 0.1, [1.0, 2.0, 3.0], [1.0 + 5e-7, 2.0 + 5e-6], "m")
     by_A = {r["A_sloshrom"]: r for r in rows}
     assert by_A[1.0]["verdict"] == "pass" and by_A[1.0]["tolerance"] == 1e-6
     assert by_A[2.0]["verdict"] == "fail"                      # 2.5e-6 > 1e-6
     assert by_A[3.0]["verdict"] == "fail" and "sloshrom only" in by_A[3.0]["note"]
-    rows = compare.point_rows("full", "s", "torus", 0.1, [], [1.4], "m")
+    rows = auto07p_table.point_rows("full", "s", "torus", 0.1, [], [1.4], "m")
     assert rows[0]["verdict"] == "fail" and rows[0]["note"] == "found by AUTO only"
-    assert compare.point_rows("full", "s", "torus", 0.1, [1.4], [1.4 * (1 + 0.9e-4)], "m")[0]["verdict"] == "pass"
-    assert compare.point_rows("full", "s", "fold", 0.1, [1.4], [1.4 + 2e-4], "m")[0]["verdict"] == "fail"
-    df = compare.table(rows)
-    assert list(df.columns) == compare.COLUMNS
+    assert auto07p_table.point_rows("full", "s", "torus", 0.1, [1.4], [1.4 * (1 + 0.9e-4)], "m")[0]["verdict"] == "pass"
+    assert auto07p_table.point_rows("full", "s", "fold", 0.1, [1.4], [1.4 + 2e-4], "m")[0]["verdict"] == "fail"
+    df = auto07p_table.table(rows)
+    assert list(df.columns) == auto07p_table.COLUMNS
 
 
 def test_codim2_rows_uses_the_worse_of_lambda_and_A_and_explains_spurious_points():
     ours = [("cusp", 0.5, 2.0), ("bautin", 0.26, 1.6)]
     theirs = [("cusp", 0.5, 2.0 * (1 + 2e-5)), ("bautin", 0.26 * (1 + 1e-6), 1.6), ("bautin", 0.24, 1.64)]
-    rows = compare.codim2_rows("s", ours, theirs, "m", explain=lambda k, l, a: "pole" if l == 0.24 else None)
+    rows = auto07p_table.codim2_rows("s", ours, theirs, "m", explain=lambda k, l, a: "pole" if l == 0.24 else None)
     cusp = [r for r in rows if r["kind"] == "cusp"]
     assert cusp[0]["verdict"] == "fail" and cusp[0]["rel_diff"] == pytest.approx(2e-5, rel=1e-3)
     b = sorted((r for r in rows if r["kind"] == "bautin"), key=lambda r: r["lam"])
     assert b[0]["verdict"] == "n/a" and "pole" in b[0]["note"]
     assert b[1]["verdict"] == "pass"
     # without an explanation an AUTO-only point fails
-    rows = compare.codim2_rows("s", ours, theirs, "m")
+    rows = auto07p_table.codim2_rows("s", ours, theirs, "m")
     assert sum(r["verdict"] == "fail" for r in rows) == 2
-    assert compare.failures(compare.table(rows))["kind"].tolist() == ["bautin", "cusp"]
+    assert auto07p_table.failures(auto07p_table.table(rows))["kind"].tolist() == ["bautin", "cusp"]
 
 
 def test_summary_markdown_counts_verdicts():
-    df = compare.table(compare.point_rows("averaged", "s", "hopf", 0.1, [1.0, 2.0, 3.0], [1.0, 2.0], "m"))
-    md = compare.summary_markdown(df, {"seconds": 1.0, "notes": ["a note"]})
+    df = auto07p_table.table(auto07p_table.point_rows("averaged", "s", "hopf", 0.1, [1.0, 2.0, 3.0], [1.0, 2.0], "m"))
+    md = auto07p_table.summary_markdown(df, {"seconds": 1.0, "notes": ["a note"]})
     assert "3 points: 2 pass, 1 fail, 0 n/a" in md and "- a note" in md and md.count("| averaged |") == 3
 
 
@@ -135,7 +135,7 @@ def test_missing_compiler_gives_the_install_message(monkeypatch):
     assert "gfortran" in msg and "apt-get install gfortran" in msg and 'pip install -e ".[validation]"' in msg
     # the workflow job stops with the same message before any computation
     with pytest.raises(auto07p.AutoUnavailable, match="gfortran"):
-        compare.auto07p_job({"validation": {}}, [])
+        auto07p_table.auto07p_job({"validation": {}}, [])
 
 
 def test_missing_bifpy_gives_the_install_message(monkeypatch):

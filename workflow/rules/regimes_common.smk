@@ -1,7 +1,7 @@
 # Definitions of the regimes stage (workflow/rules/regimes.smk), kept apart from its rules;
 # included by the Snakefile after common.smk, before regimes.smk. The case lists come from
-# sloshrom.studies.cases, which the jobs use too.
-from sloshrom.studies import cases as regime_cases
+# sloshrom.studies.regime_cases, which the jobs use too.
+from sloshrom.studies import regime_cases
 
 REG = CONFIG["regimes"]
 REG_MAPS = list(REG["maps"])

@@ -5,7 +5,7 @@
 #                             points in A at several lambda, the fold and Hopf curves in (lambda, A) with
 #                             their codimension-two points; on the full model (5), made autonomous by an
 #                             appended oscillator: folds and torus points of the 2 pi-periodic orbits;
-#                             each set against sloshrom's value (sloshrom.validation.compare)
+#                             each set against sloshrom's value (sloshrom.validation.auto07p_table)
 #   rule validation           the target: `snakemake -c2 validation`
 #
 # Needs gfortran and bifpy (`apt-get install gfortran`, `pip install -e ".[validation]"`); without them

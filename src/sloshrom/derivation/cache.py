@@ -30,7 +30,7 @@ __all__ = ["derive_all", "cached_derivation", "cache_dir", "cache_key", "cache_p
 
 #: the modules whose code makes the derivation, in the order they run
 DERIVATION_MODULES = ("symbols", "algebra", "equations", "averaging", "periodic", "stability", "hopf",
-                      "multiple_scales", "sim", "cache")
+                      "multiple_scales", "slow_invariant_manifold", "cache")
 
 _HERE = Path(__file__).resolve().parent
 _MEMO: dict = {}
@@ -43,11 +43,11 @@ def derive_all() -> dict:
     from . import hopf
     from . import multiple_scales
     from . import periodic
-    from . import sim
+    from . import slow_invariant_manifold
     from . import stability
 
     D: dict = {}
-    for mod in (equations, averaging, periodic, stability, hopf, multiple_scales, sim):
+    for mod in (equations, averaging, periodic, stability, hopf, multiple_scales, slow_invariant_manifold):
         mod.derive(D)
     return D
 

@@ -27,7 +27,7 @@ import sympy as sp
 from . import printed as PR
 from . import symbols as S
 from .cache import cached_derivation
-from .compare import rational_subs
+from .printed_vs_derived import rational_subs
 
 __all__ = ["Effect", "EFFECTS", "effects_for", "hopf_amplitudes", "sim_thresholds", "figure_data"]
 
@@ -141,7 +141,7 @@ def sim_thresholds(D, p, expansion: str):
 
 
 def _paper_values(D):
-    from .sim import generic_values
+    from .slow_invariant_manifold import generic_values
     return generic_values(D["eq28.coefficients"])
 
 
@@ -336,7 +336,7 @@ def _eq43(D, sets, cfg):
 
 def _quoted(key):
     def f(D, sets, cfg):
-        from .compare import QUOTED_FORMS
+        from .printed_vs_derived import QUOTED_FORMS
         where, pset, value = PR.QUOTED[key]
         p = sets[pset]
         lib = {"lambda_cr_SN": "lambda_sn_critical_numeric", "lambda_cr_H": "lambda_hopf_critical_numeric",

@@ -23,10 +23,10 @@ import sympy as sp
 
 from ..model.params import Params
 from .cache import cached_derivation, cache_key
-from .compare import CHANGES, VERDICTS, records
+from .printed_vs_derived import CHANGES, VERDICTS, records
 from .effects import effects_for
 from . import symbols as S
-from .sim import ETH
+from .slow_invariant_manifold import ETH
 
 __all__ = ["parameter_sets", "render", "main"]
 

@@ -20,7 +20,7 @@ import sympy as sp
 from . import symbols as S
 from .equations import (Abar, Om, X, Xd, Xdd, c, k1, k2, kbar, m, M, u, ud, udd, v, vd, vdd, w, wd, wdd, w1, w2)
 from .multiple_scales import T0, T1
-from .sim import C2, ETH
+from .slow_invariant_manifold import C2, ETH
 from .stability import C_SYMBOLS
 
 __all__ = ["Printed", "PRINTED", "printed", "QUOTED"]

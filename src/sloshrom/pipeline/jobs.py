@@ -40,7 +40,7 @@ JOBS: dict[str, str] = {
     "regime_map_boundaries": "sloshrom.studies.regime_maps:boundaries_job",
     "regime_map_full_model": "sloshrom.studies.regime_maps:full_model_job",
     # thresholds, figure cases, basins, averaged vs full, convergence
-    "regime_thresholds": "sloshrom.studies.quoted_thresholds:thresholds_job",
+    "regime_thresholds": "sloshrom.studies.thresholds:thresholds_job",
     "regime_figure_cases": "sloshrom.studies.regime_maps:figure_cases_job",
     "regime_basins": "sloshrom.studies.basins:basins_job",
     "regime_averaged_vs_full": "sloshrom.studies.averaged_vs_full:averaged_vs_full_job",
@@ -51,7 +51,7 @@ JOBS: dict[str, str] = {
     "claim_bifurcation_structure": "sloshrom.studies.claim_inputs:bifurcation_structure",
     "claims": "sloshrom.studies.claims.render:ledger",
     # validation (workflow/rules/validation.smk)
-    "validation_auto07p": "sloshrom.validation.compare:auto07p_job",
+    "validation_auto07p": "sloshrom.validation.auto07p_table:auto07p_job",
 }
 
 

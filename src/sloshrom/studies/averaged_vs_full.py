@@ -131,8 +131,8 @@ def compare_averaged_full(p: Params, y0, periods: int, part_tol: float, persist:
 
 def averaged_vs_full_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Workflow job (sloshrom.pipeline.jobs): :func:`compare_averaged_full` for every figure case
-    (:func:`~sloshrom.studies.cases.figure_cases`): the series of all cases and one summary row per case."""
-    from .cases import figure_cases
+    (:func:`~sloshrom.studies.regime_cases.figure_cases`): the series of all cases and one summary row per case."""
+    from .regime_cases import figure_cases
 
     reg = prm["regimes"]
     av = reg["averaged_vs_full"]

@@ -151,11 +151,11 @@ def basin_shares(df: pd.DataFrame) -> pd.DataFrame:
 
 def basins_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Workflow job (sloshrom.pipeline.jobs): the basins of case ``prm["case"]`` (one of
-    :func:`~sloshrom.studies.cases.basin_case_names`) and their shares, with the case's parameters."""
+    :func:`~sloshrom.studies.regime_cases.basin_case_names`) and their shares, with the case's parameters."""
     import logging
     import time
 
-    from .cases import basin_cases
+    from .regime_cases import basin_cases
 
     case = prm["case"]
     spec = basin_spec_from_config(case, basin_cases(prm)[case], prm["regimes"])

@@ -431,11 +431,11 @@ def full_model_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
 
 
 def figure_cases_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
-    """Every time-history figure case (:func:`~sloshrom.studies.cases.figure_cases`) classified on the full
+    """Every time-history figure case (:func:`~sloshrom.studies.regime_cases.figure_cases`) classified on the full
     model, with the predictions of the analysis (:func:`analytic_prediction`) and of the Floquet
     multipliers (:func:`~sloshrom.full.periodic_orbits.floquet_prediction`)."""
     from ..full.regimes import STAT_FIELDS, regime_statistics
-    from .cases import figure_cases
+    from .regime_cases import figure_cases
 
     reg = prm["regimes"]
     horizon = RegimeHorizon.from_mapping(reg["horizon"])

@@ -174,7 +174,7 @@ def averaged_two_parameter(p: Params, lam_start: float, A_max: float, lam_min: f
     CP, GH, ZH and BT points with lam_min < λ < lam_max, duplicates (the same point met twice) merged.
 
     AUTO's GH test function changes sign also across the pole of l₁ at a zero-Hopf point, so a GH next to a
-    ZH may be no Bautin point; :func:`sloshrom.validation.compare.codim2_rows` sorts those out."""
+    ZH may be no Bautin point; :func:`sloshrom.validation.auto07p_table.codim2_rows` sorts those out."""
     auto = require_auto()
     starts = [pt for pt, _ in _special(_averaged_run(auto, p, lam_start, A_max), "averaged", ("fold", "hopf"))]
 

@@ -17,8 +17,8 @@ where its λ lies. Verdicts:
 * ``not checkable`` — nothing in the model can test it (comparisons with experiments).
 
 Tolerances of the verdicts are the constants of :mod:`.tolerances`, stated in CLAIMS.md. Modules:
-:mod:`.thresholds` (T*), :mod:`.structure` (B*: the bifurcation structure behind the Hopf scenario, and
-the criticality the Hopf rows state), :mod:`.maps` (M*, S*, P*, F8*), :mod:`.cases` (F10–F15c, AV-*, H1),
+:mod:`.quoted_thresholds` (T*), :mod:`.structure` (B*: the bifurcation structure behind the Hopf scenario, and
+the criticality the Hopf rows state), :mod:`.maps` (M*, S*, P*, F8*), :mod:`.time_histories` (F10–F15c, AV-*, H1),
 :mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`, :func:`render`, the job :func:`ledger`, which
 also writes the claim table results/claims.csv), :mod:`.table` (the claim table and the verdict table that ends
 every notebook: :func:`verdict`). The rules ``notebook_verdicts_*`` execute every notebook's verdict cells

@@ -8,7 +8,7 @@ from __future__ import annotations
 import pandas as pd
 
 # the claim modules, imported in the order of the ledger: importing them registers their claims
-from . import thresholds, structure, maps, cases, experiments  # noqa: F401
+from . import quoted_thresholds, structure, maps, time_histories, experiments  # noqa: F401
 from .registry import CLAIMS, Claim, fmt
 from .results import Results
 from .table import claims_frame

@@ -32,7 +32,7 @@ from .algebra import Check, compare, average
 from .cache import cached_derivation
 from .equations import Om, k2, m, u, ud, udd, v, vd, vdd, w1, w2
 from .multiple_scales import T0, T1
-from .sim import ETH, conj_eth
+from .slow_invariant_manifold import ETH, conj_eth
 from .stability import C_SYMBOLS
 
 __all__ = ["VERDICTS", "HOLDS", "NO_EFFECT", "CHANGES", "APPROXIMATION", "UNDECIDED", "Record", "Context",

@@ -1,4 +1,4 @@
-"""The registry of record functions of sloshrom.derivation.compare: the paper's order, every equation of the
+"""The registry of record functions of sloshrom.derivation.printed_vs_derived: the paper's order, every equation of the
 ERRATA.md table, each function returning exactly the records it declares, and the shared substitution."""
 import inspect
 import re
@@ -6,10 +6,11 @@ import re
 import pytest
 import sympy as sp
 
-from sloshrom.derivation import compare, effects
+from sloshrom.derivation import effects
+from sloshrom.derivation import printed_vs_derived as compare
 from sloshrom.derivation import symbols as S
 from sloshrom.derivation.cache import cached_derivation
-from sloshrom.derivation.compare import RECORDS, Record, RecordFunction, judges, rational_subs, records
+from sloshrom.derivation.printed_vs_derived import RECORDS, Record, RecordFunction, judges, rational_subs, records
 from sloshrom.derivation.errata import parameter_sets
 
 from conftest import FIG8, FIG13
