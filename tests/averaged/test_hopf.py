@@ -1,9 +1,12 @@
 """Hopf condition (24), frequency, closed form (25), and the eigenvalue route."""
 import numpy as np
 import pytest
+from hypothesis import assume, event, given, settings
+from hypothesis import strategies as st
 
-from sloshrom import ParameterError, fixed_points, hopf_locus, lambda_hopf_critical
-from sloshrom.averaged.hopf import hopf_frequency, hopf_points, hopf_points_closed, paper_hopf_frequency
+from sloshrom import ParameterError, Params, fixed_points, hopf_locus, lambda_hopf_critical
+from sloshrom.averaged.hopf import (hopf_frequency, hopf_linear_coefficient, hopf_points, hopf_points_closed,
+                                    paper_hopf_frequency)
 from sloshrom.averaged.fixed_points import branch_phi2
 from sloshrom.averaged.stability import eigenvalues
 from sloshrom.studies.thresholds import lambda_hopf_critical_numeric
@@ -73,11 +76,7 @@ def test_stability_flag_flips_across_a_hopf_point_on_the_lower_branch():
 # (24)/(-gamma_1^2 eps (1+eps sigma)^2 / (16 (1+eps)^2)) = (27/16) y^2 + 3u y + u^2 + lam^2 (1+eps)^2, y = k(1+eps)Z,
 # u = eps*beta*(1+eps) + eps*sigma - 1: roots of one sign (product > 0), sum -16u/9, so Z > 0 needs k*u < 0.
 
-from hypothesis import assume, event, given, settings
-from hypothesis import strategies as st
 
-from sloshrom import Params
-from sloshrom.averaged.hopf import hopf_linear_coefficient
 
 #: dampings scanned by the numerical checks: every lambda_H,cr of the sets below is < 3
 LAM_GRID = np.concatenate([np.geomspace(1e-3, 0.05, 8), np.linspace(0.06, 3.0, 40)])

@@ -7,7 +7,7 @@ from sloshrom.averaged.hopf import hopf_points
 from sloshrom.averaged.saddle_node import sn_points
 from sloshrom.averaged.fixed_points import branch_phi2
 from sloshrom.averaged.slow_flow import averaged_rhs_real, to_real
-from sloshrom.averaged.stability import (characteristic_coefficients, eigenvalues, is_stable, jacobian_complex, jacobian_real,
+from sloshrom.averaged.stability import (characteristic_coefficients, eigenvalues, jacobian_complex, jacobian_real,
                                 paper_characteristic_coefficients)
 
 from conftest import FIG8, FIG13

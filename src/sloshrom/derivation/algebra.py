@@ -17,7 +17,7 @@ and the decision whether a printed and a derived expression agree.
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import sympy as sp
 

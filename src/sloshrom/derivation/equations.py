@@ -81,7 +81,7 @@ def derive(D: dict) -> None:
         c: lam * eps * M * Om_val,
         Abar: eps * AA * M * Om_val**2,
     }
-    U, Vv, U1, V1, U2, V2 = u, v, ud, vd, udd, vdd  # the same symbols now mean d/dτ
+    U1, V1, U2, V2 = ud, vd, udd, vdd  # the same symbols now mean d/dτ
     time = {ud: Om * U1, vd: Om * V1, udd: Om**2 * U2, vdd: Om**2 * V2}
     e4u, e4v = (e.xreplace(time).subs(sp.cos(Om * t), sp.cos(S.tau)) for e in D["eq4"])
     e4u = e4u.subs(six).subs(Om, Om_val)

@@ -21,7 +21,6 @@ import sympy as sp
 
 from . import symbols as S
 from .algebra import taylor
-from .stability import C_SYMBOLS
 
 __all__ = ["derive", "T0", "T1"]
 
@@ -30,7 +29,6 @@ T0, T1 = sp.symbols("T_0 T_1", real=True)
 
 def _reduce_to_phi2(D):
     tau = S.tau
-    c = D["appB"]
     p1, p2, p2c = (sp.Function(n)(tau) for n in ("p1", "p2", "p2c"))
     rhs1 = D["eq11.phi1"].subs({S.phi1: p1, S.phi2: p2})
     rhs2 = D["eq11.phi2"].subs({S.phi1: p1, S.phi2: p2, S.phi2c: p2c})

@@ -43,6 +43,10 @@ import re
 import sys
 from pathlib import Path
 from types import SimpleNamespace
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # the claim table's type, for the annotations only (pandas is imported where it is read)
+    import pandas
 
 __all__ = ["GALLERY", "INDEX", "DOCS", "render_caption",
            "caption_title", "gallery_markdown", "published_index", "write_gallery", "normalize_notebook",
@@ -110,7 +114,7 @@ def _docs_figure(f: dict) -> str:
     return f"figures/{Path(f['png']).name}"
 
 
-def gallery_markdown(spec: dict, claims: "pandas.DataFrame", captions: dict[str, str]) -> str:
+def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, str]) -> str:
     """The gallery page of docs/ (GitHub-flavoured Markdown): for each figure of ``spec["figures"]``
     (dicts with ``name``, ``png``, ``notebook``, ``category``) its image, its caption (``captions[name]``,
     from :func:`render_caption`), the rows of the claim table ``claims`` (results/claims.csv,

@@ -18,11 +18,9 @@ sloshrom's values:
 
 from __future__ import annotations
 
-import importlib
 import math
 import time
 
-import numpy as np
 import pandas as pd
 
 from ..model.params import Params
