@@ -21,7 +21,7 @@ PKG = ROOT / "src" / "sloshrom"
 
 #: rank of each subpackage; a module may import only ranks <= its own (the tools may import anything,
 #: nothing below them may import a tool)
-LAYERS = {"model": 0, "averaged": 1, "full": 2, "studies": 3, "figures": 4,
+LAYERS = {"numerics": 0, "model": 0, "averaged": 1, "full": 2, "studies": 3, "figures": 4,
           "derivation": 5, "provenance": 5, "pipeline": 5, "validation": 5,
           "cli": 6}  # the `sloshrom` command, on top of everything
 

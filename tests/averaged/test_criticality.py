@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from sloshrom import ParameterError
-from sloshrom.averaged.continuation import SlowFlowField, VectorField
+from sloshrom.averaged.defining_systems import SlowFlowField, VectorField
 from sloshrom.averaged.criticality import (complexify2, complexify3, critical_eigenvectors,
                                            first_lyapunov_coefficient, hopf_criticality)
 from sloshrom.averaged.hopf import hopf_frequency, hopf_points_closed

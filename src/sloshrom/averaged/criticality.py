@@ -16,11 +16,12 @@ Hopf bifurcation is supercritical (a stable cycle is born); l₁ > 0: subcritica
 For (11) the only nonlinearity is the cubic term c₂₄|φ₂|²φ₂ (Appendix B). At an equilibrium with
 φ₂ = φ₂₀ ≠ 0 the shifted system has the quadratic part B(x,x) = 2c₂₄(δ²φ̄₂₀ + 2φ₂₀δδ̄) and the cubic
 part C(x,x,x) = 6c₂₄δ²δ̄ (δ = x₃ + i x₄); both are used exactly
-(:class:`~sloshrom.averaged.continuation.SlowFlowField`), no finite differences.
+(:class:`~sloshrom.averaged.defining_systems.SlowFlowField`), no finite differences.
 
 The general routine :func:`first_lyapunov_coefficient` takes any real Jacobian and the
-(complex-multilinear) forms B, C; :func:`complexify2`, :func:`complexify3` extend real multilinear
-forms to complex arguments.
+(complex-multilinear) forms B, C; :func:`~sloshrom.numerics.multilinear.complexify2`,
+:func:`~sloshrom.numerics.multilinear.complexify3` (importable from here too) extend real multilinear forms to
+complex arguments.
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model.params import Params, require
+from ..numerics.multilinear import complexify2, complexify3
+from .defining_systems import SlowFlowField, VectorField, hopf_points_at
 
 __all__ = [
     "complexify2",
@@ -37,37 +40,10 @@ __all__ = [
     "Q_NORM_SQ",
     "critical_eigenvectors",
     "first_lyapunov_coefficient",
+    "l1_at",
     "HopfCriticality",
     "hopf_criticality",
 ]
-
-
-def complexify2(b):
-    """Complex-bilinear extension of a real bilinear form ``b(u, v)`` (real vectors → real vector)."""
-
-    def B(u, v):
-        u = np.asarray(u, dtype=complex)
-        v = np.asarray(v, dtype=complex)
-        ur, ui, vr, vi = u.real, u.imag, v.real, v.imag
-        return (np.asarray(b(ur, vr)) - np.asarray(b(ui, vi))
-                + 1j * (np.asarray(b(ur, vi)) + np.asarray(b(ui, vr))))
-
-    return B
-
-
-def complexify3(c):
-    """Complex-trilinear extension of a real trilinear form ``c(u, v, w)``: the sum over the 8 choices
-    of real/imaginary parts, each weighted by i^(number of imaginary parts)."""
-
-    def C(u, v, w):
-        parts = [(np.real(np.asarray(x, dtype=complex)), np.imag(np.asarray(x, dtype=complex))) for x in (u, v, w)]
-        out = 0j
-        for mask in range(8):
-            args = [parts[j][(mask >> j) & 1] for j in range(3)]
-            out = out + (1j ** bin(mask).count("1")) * np.asarray(c(*args))
-        return out
-
-    return C
 
 
 #: ⟨q, q⟩ of the critical eigenvector. l₁ scales with ⟨q, q⟩ (only its sign is invariant); with 1/2 the
@@ -124,6 +100,15 @@ def first_lyapunov_coefficient(J, B, C, omega: float, q=None, p=None, norm_sq: f
     return float(np.real(val) / (2.0 * omega))
 
 
+def l1_at(vf: VectorField, y, a, omega: float) -> float:
+    """l₁ (:func:`first_lyapunov_coefficient`) of the Hopf point (y, α) with frequency ω of ``vf``, with its exact
+    B and C; NaN where J is singular (a fold–Hopf point, where l₁ has a pole)."""
+    try:
+        return first_lyapunov_coefficient(vf.jac(y, a), vf.B_at(y, a), vf.C_at(y, a), omega)
+    except np.linalg.LinAlgError:
+        return float("nan")
+
+
 @dataclass(frozen=True)
 class HopfCriticality:
     """A Hopf point of (11) at damping ``lam`` and its first Lyapunov coefficient.
@@ -158,8 +143,6 @@ def hopf_criticality(p: Params) -> list[HopfCriticality]:
         k = 0 (the Jacobian (22) is the same at every fixed point: no Hopf point, (24)); λ ≤ 0 (the
         eigenvalues of (22) come in pairs ±μ, every centre would count, (22)–(23)).
     """
-    from .continuation import SlowFlowField, hopf_points_at
-
     require(p.k != 0.0, "k", p.k, "k != 0", "eq. (24): with k = 0 the Jacobian (22) is constant along the branch")
     require(p.lam > 0.0, "lam", p.lam, "lam > 0", "eqs. (22)-(24): at lambda = 0, gamma_1 = gamma_3 = 0")
     vf = SlowFlowField(p)

@@ -57,6 +57,7 @@ import numpy as np
 import pandas as pd
 
 from ..model.params import ParameterError, Params, require
+from ..numerics.continuation import ContinuationOptions, null_vector, trace
 from .periodic_orbits import complex_abs_max, full_branch, period_map
 from .simulation import SolverOptions
 
@@ -379,106 +380,72 @@ def ns_criticality_by_simulation(p: Params, point: BifurcationPoint, dA: float, 
 # two-parameter continuation in (lambda, A)
 # ------------------------------------------------------------------------------------------------
 
-def _null(J, ref):
-    t = np.linalg.svd(J)[2][-1]
-    return t if t @ ref >= 0 else -t
+class _CurveProblem:
+    """The fold / NS defining system with λ free as a continuation problem (:mod:`sloshrom.numerics.continuation`):
+    G = (Φ − y, g) at x = (y, A, λ) bordered with ``border`` = (b, c), renewed at each accepted point from the
+    singular vectors of M − I or ∧²M − I there; the monodromies of the accepted points are kept for their rows."""
+
+    def __init__(self, system: _DefiningSystem, x):
+        self.system = system
+        self.monodromy = {}
+        self.refresh(x)
+
+    def G(self, x):
+        return self.system.residual(x, self.border)[0]
+
+    def DG(self, x):
+        return self.system.jacobian(x, self.border)
+
+    def refresh(self, x):
+        M = self.system.maps(x)[1]  # kept from the corrector's last residual at x
+        self.monodromy[x.tobytes()] = M
+        self.border = _borders(_test_matrix(self.system.kind, M))
+
+    def pair_turned_real(self, x):
+        """The reason to stop at x where the critical pair of an NS curve is real (θ → 0: a 1:1 resonance where
+        the NS curve meets a fold; θ → π: 1:2), else None."""
+        m, _ = _critical_pair(self.system.maps(x)[1])
+        if abs(m.imag) < 1e-8:
+            return "pair_turned_real(theta=0:1:1)" if m.real > 0 else "pair_turned_real(theta=pi:1:2)"
+        return None
+
+    def row(self, x) -> dict:
+        """The row of the accepted point x: curve, lam, A, N, theta, complex_pair, u, v, du, dv."""
+        kind, y = self.system.kind, x[:4]
+        m, _ = _critical_pair(self.monodromy[x.tobytes()]) if kind == "ns" else (1.0 + 0j, 0.0)
+        return {"curve": kind, "lam": float(x[5]), "A": abs(float(x[4])),
+                "N": float(np.hypot(y[2] - y[3], y[0] - y[1])), "theta": abs(float(np.angle(m))),
+                "complex_pair": bool(abs(m.imag) > 1e-8), "u": y[0], "v": y[1], "du": y[2], "dv": y[3]}
 
 
 def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_max: float,
-                   options: SolverOptions | None = None, ds: float = 0.01, ds_min: float = 1e-6,
+                   options: SolverOptions | None = None, *, ds: float = 0.01, ds_min: float = 1e-6,
                    ds_max: float = 0.03, max_steps: int = 2000, direction: float = 1.0):
-    """Pseudo-arclength continuation of the fold / NS defining system with λ free, in
-    x = (y, A, λ) ∈ R⁶, from ``start``: Euler predictor along the null vector of the 5×6 Jacobian,
-    Newton corrector with the arclength condition; the bordering vectors are renewed at each
-    accepted point. Stops outside lam_range or 0 < A ≤ A_max, or (NS) where the critical pair turns
-    real (θ → 0: a 1:1 resonance where the NS curve meets a fold; θ → π: 1:2). ``direction`` orients
-    the first tangent (+1: towards larger λ).
+    """Pseudo-arclength continuation (:func:`sloshrom.numerics.continuation.trace`) of the fold / NS defining
+    system with λ free, in x = (y, A, λ) ∈ R⁶, from ``start``: Euler predictor along the null vector of the 5×6
+    Jacobian (its right singular vector, oriented along the previous one), Newton corrector with the
+    arclength condition until the residual is below 1e-11 (at most 10 iterations; a point outside (6), λ < 0,
+    is a failed correction), a step accepted if it advances at most 3·ds; the bordering vectors are renewed at
+    each accepted point. ``max_steps`` counts every trial step. Stops outside lam_range or 0 < A ≤ A_max, or
+    (NS) where the critical pair turns real (θ → 0: a 1:1 resonance where the NS curve meets a fold; θ → π:
+    1:2). ``direction`` orients the first tangent (+1: towards larger λ).
 
     Returns (rows, lam_turns, end): rows of dicts (curve, lam, A, N, theta, complex_pair, u, v, du,
-    dv); λ at each turning point
-    in λ (located where the λ-component of the tangent changes sign, by a secant on the arclength);
-    the reason the continuation stopped."""
+    dv); λ at each turning point in λ (located where the λ-component of the tangent changes sign, by a secant
+    on the arclength); the reason the continuation stopped."""
     require(lam_range[0] > 0, "lam_range", tuple(lam_range), "lam_range[0] > 0",
             "continuation of a bifurcation of (5) in lambda (central differences in lambda need lambda > 0)")
     x = np.r_[start.y, start.A, start.lam]
-    system = _DefiningSystem(p, kind, options)
-    M = system.maps(x)[1]
-    borders = _borders(_test_matrix(kind, M))
-
-    def correct(xp, t, bd):
-        try:
-            return _correct(xp, t, bd)
-        except ParameterError:  # a predictor or Newton iterate at lam < 0 or A out of (6): shorter step
-            return None, 10
-
-    def _correct(xp, t, bd):
-        z = xp.copy()
-        if z[5] <= 0:
-            return None, 0
-        for it in range(10):
-            r = np.r_[system.residual(z, bd)[0], t @ (z - xp)]
-            if not np.all(np.isfinite(r)):
-                return None, it
-            if np.max(np.abs(r)) < 1e-11:
-                return z, it
-            J = np.vstack([system.jacobian(z, bd), t])
-            z = z - np.linalg.solve(J, r)
-            if z[5] < 0:
-                return None, it
-        return None, 10
-
-    def tangent(z, bd, ref):
-        return _null(system.jacobian(z, bd), ref)
-
-    t = tangent(x, borders, np.r_[np.zeros(5), direction])
-    rows, turns, end = [], [], "max_steps"
-
-    def record(z, M):
-        m, _ = _critical_pair(M) if kind == "ns" else (1.0 + 0j, 0.0)
-        y = z[:4]
-        rows.append({"curve": kind, "lam": float(z[5]), "A": abs(float(z[4])),
-                     "N": float(np.hypot(y[2] - y[3], y[0] - y[1])), "theta": abs(float(np.angle(m))),
-                     "complex_pair": bool(abs(m.imag) > 1e-8), "u": y[0], "v": y[1], "du": y[2], "dv": y[3]})
-
-    record(x, M)
-    h = ds
-    for _ in range(max_steps):
-        xn, it = correct(x + h * t, t, borders)
-        if xn is None or np.linalg.norm(xn - x) > 3 * h:
-            h *= 0.5
-            if h < ds_min:
-                end = "step_too_small"
-                break
-            continue
-        Mn = system.maps(xn)[1]  # kept from the corrector's last residual at xn
-        if kind == "ns":
-            m, _ = _critical_pair(Mn)
-            if abs(m.imag) < 1e-8:
-                end = "pair_turned_real(theta=0:1:1)" if m.real > 0 else "pair_turned_real(theta=pi:1:2)"
-                break
-        bn = _borders(_test_matrix(kind, Mn))
-        tn = tangent(xn, bn, t)
-        if t[5] * tn[5] < 0:  # turning point in lambda between x and xn: secant on the arclength
-            s0, f0, s1, f1 = 0.0, t[5], h, tn[5]
-            zt = xn
-            for _ in range(30):
-                s = s1 - f1 * (s1 - s0) / (f1 - f0)
-                zt, _ = correct(x + s * t, t, borders)
-                if zt is None:
-                    zt = xn
-                    break
-                ft = tangent(zt, borders, t)[5]
-                s0, f0, s1, f1 = s1, f1, s, ft
-                if abs(ft) < 1e-12 or abs(s1 - s0) < 1e-12:
-                    break
-            turns.append(float(zt[5]))
-        x, t, M, borders = xn, tn, Mn, bn
-        record(x, M)
-        if not (lam_range[0] <= x[5] <= lam_range[1]) or not (0 < x[4] <= A_max):
-            end = "left_range"
-            break
-        h = min(ds_max, h * 1.3) if it <= 3 else h
-    return rows, turns, end
+    problem = _CurveProblem(_DefiningSystem(p, kind, options), x)
+    t = null_vector(problem.DG(x), np.r_[np.zeros(5), direction])
+    steps = ContinuationOptions(h0=ds, hmin=ds_min, hmax=ds_max, max_steps=max_steps, count_rejected=True,
+                                grow=1.3, corrector="residual", tol=1e-11, maxit=10, max_correction=None,
+                                max_advance=3.0, min_cos=None, tangent="svd", failures=(ParameterError,),
+                                land_on_box=False, closed_curves=False, turning_index=5)
+    # 0 < A as a closed interval of floats: A >= the smallest positive float
+    box = ((5, lam_range[0], lam_range[1]), (4, np.nextafter(0.0, 1.0), A_max))
+    path = trace(problem, x, t, steps, box, stop=problem.pair_turned_real if kind == "ns" else None)
+    return [problem.row(z) for z in path.points], [float(z[5]) for z in path.turns], path.end
 
 
 @dataclass
