@@ -144,3 +144,10 @@ def test_newton_tangent_and_fixed_coordinate():
     assert np.allclose(null_vector(D, np.array([-1.0, 0.0])), [-0.8, 0.6], atol=1e-15)
     u, ok, _ = solve_with_fixed(cubic(), np.array([1.3, -1.0]), 1, -1.0)
     assert ok and abs(u[0] - real_root(-1.0)) < 1e-14
+
+
+def test_unknown_corrector_or_tangent_is_refused():
+    with pytest.raises(ValueError, match="corrector"):
+        ContinuationOptions(corrector="secant")
+    with pytest.raises(ValueError, match="tangent"):
+        ContinuationOptions(tangent="qr")

@@ -34,29 +34,12 @@ from .defining_systems import (Curve, SlowFlowField, VectorField, fold_points_at
 from .hopf import hopf_linear_coefficient, lambda_hopf_critical
 from .saddle_node import lambda_sn_critical, sn_exists
 
-__all__ = [
-    "VectorField",
-    "SlowFlowField",
-    "Curve",
-    "BifurcationCurves",
-    "Codim2Point",
-    "newton",
-    "fold_residual",
-    "hopf_residual",
-    "refine_fold",
-    "refine_hopf",
-    "hopf_start",
-    "continue_fold",
-    "continue_hopf",
-    "locate_codim2",
-    "hopf_turning_points",
-    "bifurcation_curves",
-    "codim2_points",
-    "cusp_point",
-    "hopf_lambda_max",
-    "fold_points_at",
-    "hopf_points_at",
-]
+__all__ = ["BifurcationCurves", "continue_fold", "continue_hopf", "bifurcation_curves", "codim2_points", "cusp_point",
+           "hopf_lambda_max",
+           # defined in defining_systems, codim2 and numerics.continuation, importable from here as before
+           "VectorField", "SlowFlowField", "Curve", "Codim2Point", "newton", "fold_residual", "hopf_residual",
+           "refine_fold", "refine_hopf", "hopf_start", "locate_codim2", "hopf_turning_points", "fold_points_at",
+           "hopf_points_at"]
 
 
 def _par_index(vf, kind):

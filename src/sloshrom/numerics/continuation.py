@@ -57,12 +57,17 @@ class ContinuationOptions:
     maxit: int = 8
     max_correction: float | None = 0.5  # ‖v − u_p‖ < max_correction·h + 1e-12
     max_advance: float | None = None    # ‖v − u‖ ≤ max_advance·h
-    min_cos: float | None = 0.9         # tᵀt' > min_cos (t' bordered with the step's own border)
+    min_cos: float | None = 0.9         # tᵀt' > min_cos (t' at v with the step's border)
     tangent: str = "bordered"           # "bordered" or "svd"
     failures: tuple = ()                # exceptions of G, DG that count as a failed correction
     land_on_box: bool = True
     closed_curves: bool = True
     turning_index: int | None = None
+
+    def __post_init__(self):
+        if self.corrector not in ("step", "residual") or self.tangent not in ("bordered", "svd"):
+            raise ValueError(f"corrector {self.corrector!r} (not 'step' or 'residual') or tangent "
+                             f"{self.tangent!r} (not 'bordered' or 'svd')")
 
 
 @dataclass
