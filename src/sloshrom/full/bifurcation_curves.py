@@ -219,15 +219,20 @@ class BifurcationPoint:
         return self.theta / (2 * np.pi)
 
 
+def _orbit_numbers(kind: str, x, M) -> dict:
+    """A, N, θ and whether the critical pair is complex, of the orbit x = (y, A, ...) with monodromy M."""
+    m, _ = _critical_pair(M) if kind == "ns" else (1.0 + 0j, 0.0)
+    y = x[:4]
+    return {"A": abs(float(x[4])), "N": float(np.hypot(y[2] - y[3], y[0] - y[1])), "theta": abs(float(np.angle(m))),
+            "complex_pair": bool(abs(m.imag) > 1e-8)}
+
+
 def _point(system: _DefiningSystem, x, borders, ok, A_guess=np.nan):
     kind, lam = system.kind, system.lam
     G, M = system.residual(x, borders)
     mu = np.linalg.eigvals(M)
     mu = mu[np.argsort(-np.abs(mu), kind="stable")]
-    m, _ = _critical_pair(M) if kind == "ns" else (1.0 + 0j, 0.0)
-    y = x[:4]
-    return BifurcationPoint(kind=kind, lam=float(lam), A=abs(float(x[4])), N=float(np.hypot(y[2] - y[3], y[0] - y[1])),
-                            y=y.copy(), theta=abs(float(np.angle(m))), complex_pair=bool(abs(m.imag) > 1e-8),
+    return BifurcationPoint(kind=kind, lam=float(lam), **_orbit_numbers(kind, x, M), y=x[:4].copy(),
                             residual=float(np.max(np.abs(G[:4]))), g=float(G[4]),
                             det=float(np.linalg.det(_test_matrix(kind, M))), multipliers=mu, converged=ok,
                             A_guess=float(A_guess))
@@ -412,10 +417,8 @@ class _CurveProblem:
     def row(self, x) -> dict:
         """The row of the accepted point x: curve, lam, A, N, theta, complex_pair, u, v, du, dv."""
         kind, y = self.system.kind, x[:4]
-        m, _ = _critical_pair(self.monodromy[x.tobytes()]) if kind == "ns" else (1.0 + 0j, 0.0)
-        return {"curve": kind, "lam": float(x[5]), "A": abs(float(x[4])),
-                "N": float(np.hypot(y[2] - y[3], y[0] - y[1])), "theta": abs(float(np.angle(m))),
-                "complex_pair": bool(abs(m.imag) > 1e-8), "u": y[0], "v": y[1], "du": y[2], "dv": y[3]}
+        return {"curve": kind, "lam": float(x[5]), **_orbit_numbers(kind, x, self.monodromy[x.tobytes()]),
+                "u": y[0], "v": y[1], "du": y[2], "dv": y[3]}
 
 
 def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_max: float,
