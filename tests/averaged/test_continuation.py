@@ -358,3 +358,65 @@ def test_a_set_without_hopf_points_has_no_hopf_curve():
     assert _kinds(pts) == ["cusp"]
     assert pts[0].lam == pytest.approx(lambda_sn_critical(p), abs=1e-10)
     assert pts[0].A == pytest.approx(a_sn_critical(p), abs=1e-10)
+
+
+# --- the path the engine takes for (11) ---------------------------------------------------------------
+
+def reference_trace(sys, u0, t0, box, h0=0.01, hmin=1e-9, hmax=0.05):
+    """The pseudo-arclength rules of the curves of (11), written out: Euler predictor, Newton until the step is
+    below 1e-11 (1 + |v|) (8 iterations), a step kept if the correction is < h/2 and the tangent (bordered
+    solve) turns by less than arccos 0.9, else halved; the box boundary landed on with that coordinate fixed;
+    the border renewed at every kept point; h grown by 1.5 up to hmax after at most 3 iterations."""
+    def tangent(D, t):
+        s = np.linalg.solve(np.vstack([D, t]), np.r_[np.zeros(len(D)), 1.0])
+        return s / np.linalg.norm(s)
+
+    def newton(H, DH, x, tol, maxit):
+        for it in range(1, maxit + 1):
+            dx = np.linalg.solve(DH(x), -H(x))
+            x = x + dx
+            if np.linalg.norm(dx) <= tol * (1.0 + np.linalg.norm(x)):
+                return x, True, it
+        return x, False, maxit
+
+    us, u, t, h = [u0], u0, t0, h0
+    while True:
+        up = u + h * t
+        v, ok, it = newton(lambda x: np.append(sys.G(x), t @ (x - up)), lambda x: np.vstack([sys.DG(x), t]),
+                           up, 1e-11, 8)
+        if not (ok and np.linalg.norm(v - up) < 0.5 * h + 1e-12 and tangent(sys.DG(v), t) @ t > 0.9):
+            h *= 0.5
+            assert h >= hmin
+            continue
+        out = [((b - u[i]) / (v[i] - u[i]), i, b) for i, lo, hi in box for b in (lo, hi)
+               if (v[i] < lo if b == lo else v[i] > hi)]
+        if out:
+            s, i, b = min(out)
+            e = np.eye(len(u))[i]
+            w, ok, _ = newton(lambda x: np.append(sys.G(x), x[i] - b), lambda x: np.vstack([sys.DG(x), e]),
+                              u + s * (v - u), 1e-13, 20)
+            return us + [w] * ok
+        us.append(v)
+        sys.refresh(v)
+        t, u = tangent(sys.DG(v), t), v
+        h = min(1.5 * h, hmax) if it <= 3 else h
+
+
+def test_fold_curve_of_eq11_is_the_path_of_the_written_out_rules():
+    """The fold curve of (11) at the Fig. 6/8 set, as bifurcation_curves traces it (both ways from its start at
+    λ = λ_SN,cr/2), equals the path of :func:`reference_trace`, bit for bit."""
+    from sloshrom.averaged.defining_systems import SlowFlowField, fold_points_at, fold_system_at
+
+    vf = SlowFlowField(FIG8)
+    lam0 = 0.5 * lambda_sn_critical(FIG8)
+    u0 = fold_points_at(vf, lam0)[0]
+    box = [(4, 1e-3, 1.0), (5, 0.0, 5.0)]
+    t0 = np.linalg.svd(fold_system_at(vf, u0).DG(u0))[2][-1]
+    t0 = t0 / np.linalg.norm(t0)
+    fwd = reference_trace(fold_system_at(vf, u0), u0, t0, box)
+    bwd = reference_trace(fold_system_at(vf, u0), u0, -t0, box)
+    ref = np.array(bwd[::-1] + fwd[1:])
+    got = continue_fold(vf, u0, ((1e-3, 1.0), (0.0, 5.0))).u
+    assert got.shape == ref.shape and len(ref) > 50
+    assert np.array_equal(got, ref)
+    assert np.array_equal(bifurcation_curves(FIG8).fold_curves[0].u, ref)

@@ -17,9 +17,9 @@ matrix M = ∂Φ/∂y (variational equation of (5), :func:`~sloshrom.full.period
 
 Both systems are square at fixed λ (5 equations, 5 unknowns) and solved by Newton's method
 (:func:`fold_points`, :func:`neimark_sacker_points`, from the interpolated guesses of ``full_branch``);
-with λ free they define curves, continued by pseudo-arclength (:func:`full_bifurcation_curves`), through
-their turning points in λ, whose largest λ are the full model's counterparts of λ_SN,cr (17) and
-λ_H,cr (25).
+with λ free they define curves, continued by pseudo-arclength (:func:`full_bifurcation_curves`, with the
+library's one engine :mod:`sloshrom.numerics.continuation`, as the curves of (11) are), through their
+turning points in λ, whose largest λ are the full model's counterparts of λ_SN,cr (17) and λ_H,cr (25).
 
 Derivatives. The residuals (Φ − y and g) are evaluated exactly (to RK4 round-off); the Jacobian of
 the defining system is formed by central differences with the step h = 1e-6 (1 + |x_j|) in each
