@@ -209,8 +209,8 @@ def test_escape_over_a_softening_barrier_is_flagged():
 
 def test_ensemble_kernel_is_the_single_trajectory_kernel_bit_for_bit():
     """More trajectories than LANES, of mixed parameters (periodic, modulated, escaping, extended): every
-    field of the ensemble table equals the single-trajectory route exactly (same arithmetic per lane; the
-    lanes refill and compact, which must not mix their states)."""
+    field of the ensemble table equals the single-trajectory route (the kernel with one trajectory in one
+    lane) exactly: the lanes refill and compact, which must not mix their states."""
     from sloshrom import Params
     from sloshrom.full.regimes import LANES
 
@@ -256,10 +256,48 @@ def test_a_run_stops_in_the_attraction_ball_of_a_stable_orbit_with_the_same_labe
     expect = np.repeat([n for n, _ in orbits], 3)
     assert list(stop["on_orbit"]) == list(expect) == list(mark["on_orbit"])
     assert list(plain["on_orbit"]) == [-1] * len(Y0)
-    assert (stop["periods_total"] < plain["periods_total"]).all() and (stop["periods_total"] == mark["on_orbit_period"]).all()
+    assert (stop["periods_total"] < plain["periods_total"]).all()
+    assert (stop["periods_total"] == mark["on_orbit_period"]).all()
     assert (stop["regime"] == "periodic").all() and (plain["regime"] == "periodic").all() and stop["converged"].all()
     zs = (stop["du"] - stop["dv"]) + 1j * (stop["u"] - stop["v"])
     zp = (plain["du"] - plain["dv"]) + 1j * (plain["u"] - plain["v"])
     assert np.max(np.abs(zs - zp)) < 1e-3
     for col in ("periods_total", "regime", "u", "lle"):  # mode 2 runs on exactly as without balls
         assert plain[col].equals(mark[col])
+
+
+def test_envelope_run_is_one_lane_of_the_ensemble_bit_for_bit():
+    """envelope_run (one trajectory) and regime_statistics_many (LANES + 9 trajectories in refilled and
+    compacted lanes) give the same bits for every field of one pass, on parameter sets and initial states
+    that settle (converged), escape, are stopped during the transient or run the whole window. The record is
+    assembled from the transient and the window segments: the tangent vector does not act on the state, so
+    it is the record of the run without transient, bit for bit, and its window statistics are the row's."""
+    from sloshrom import Params
+    from sloshrom.full.regimes import INFO_FIELDS, LANES, envelope_run, envelope_statistics
+
+    rng = np.random.default_rng(22)
+    soft = Params(eps=0.05, sigma=0.0, beta=1.0, k=-4 / 3, lam=0.1, A=0.01)
+    p10 = FIG8.replace(lam=0.6, A=1.0)
+    orbit = periodic_orbit(p10, np.zeros(4), SolverOptions(64, 1)).y  # settles at once, or within the window:
+    cases = [(soft, np.array([3.0, 0, 0, 0])), (p10, orbit), (p10, orbit + 1e-5), (p10, orbit + 1e-3)]
+    for n in range(LANES + 6):
+        p = (FIG13 if n % 2 else FIG8).replace(lam=float(rng.uniform(0.05, 0.6)), A=float(rng.uniform(0.05, 1.5)))
+        cases.append((p, rng.uniform(-1, 1, 4)))
+    o, (transient, window, tol) = SolverOptions(64, 1), (30, 50, 1e-7)
+    P = np.array([[q.eps, q.sigma, q.beta, q.k, q.lam, q.A] for q, _ in cases])
+    df = regime_statistics_many(P, np.array([y for _, y in cases]), RegimeHorizon(transient, window, tol, 0), o)
+    runs = [envelope_run(q, y, transient + window, transient, tol, o) for q, y in cases]
+    stopped = [row["periods_run"] < transient + window for row, _ in runs]
+    assert df["escaped"].any() and df["converged"].any() and any(stopped) and not all(stopped)
+    assert any(row["periods_run"] <= transient for row, _ in runs)
+    for (row, rec), ens in zip(runs, df.to_dict("records")):
+        for key in row:
+            assert row[key] == ens[key] or (np.isnan(row[key]) and np.isnan(ens[key])), (key, row[key], ens[key])
+        assert rec.size == 2 * row["periods_run"]
+    for q, y in cases[1:]:
+        row, rec = envelope_run(q, y, transient + window, transient, -1.0, o)
+        row0, rec0 = envelope_run(q, y, transient + window, 0, -1.0, o)
+        assert rec.tobytes() == rec0.tobytes()
+        assert [row[k] for k in INFO_FIELDS[3:]] == [row0[k] for k in INFO_FIELDS[3:]]
+        stats = envelope_statistics(rec[2 * transient:])
+        assert all(stats[k] == row[k] or (np.isnan(stats[k]) and np.isnan(row[k])) for k in stats)

@@ -82,17 +82,15 @@ def test_bad_input_errors():
 
 # ---- envelope-record kernel (the regime maps' integrator) -------------------------------------
 
-from sloshrom.full.simulation import INFO_FIELDS, envelope_run, state_from_amplitudes  # noqa: E402
+from sloshrom.full.regimes import envelope_run  # noqa: E402
+from sloshrom.full.simulation import state_from_amplitudes  # noqa: E402
 from sloshrom.averaged.slow_flow import complex_amplitudes  # noqa: E402
 from sloshrom.model.equations_of_motion import state_uv_to_Xw  # noqa: E402
 
 
 def _run(p, y0, periods, transient=0, spp=128, tol=-1.0):  # tol < 0: never stop early
-    rec = np.full(2 * periods, np.nan)
-    info = np.empty(len(INFO_FIELDS))
-    envelope_run(np.asarray(y0, float), spp, periods, transient, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, tol,
-                 rec, info)
-    return rec, dict(zip(INFO_FIELDS, info))
+    row, rec = envelope_run(p, y0, periods, transient, tol, SolverOptions(spp, 1))
+    return rec, row
 
 
 def test_envelope_kernel_same_trajectory_as_simulate():

@@ -37,7 +37,7 @@ PROBE_CODE = ("import sys, os, json; print(json.dumps({'path': sys.path, 'env': 
               "'numba_ready': __import__('numba.core.runtime').core.runtime.rtsys._init, "
               "'frozen': __import__('gc').get_freeze_count(), "
               "'gc': [__import__('gc').isenabled(), __import__('gc').get_threshold()], "
-              "'cpu_features': __import__('sloshrom.full.kernels') and __import__('numba.core.registry').core."
+              "'cpu_features': __import__('sloshrom.full.jit') and __import__('numba.core.registry').core."
               "registry.cpu_target.target_context.codegen()._tm_features}))")
 
 #: python -m probe MODE: start a kernel (forked: ForkingKernelManager; fresh: jupyter_client's own), run
@@ -197,7 +197,7 @@ def test_a_forked_kernel_is_the_kernel_a_fresh_start_gives(checkout, server):
     assert extra and all(any(f"'{m}." in f for m in ("urllib3", "requests", "sympy")) for f in extra), extra
     # matplotlib's text warmed in the server (its mathtext parser built), its settings a fresh kernel's
     assert forked["probe"]["mathtext"] and not fresh["probe"]["mathtext"]
-    # numba's CPU target made in the server, after sloshrom.full.kernels chose the CPU features: a fresh
+    # numba's CPU target made in the server, after sloshrom.full.jit chose the CPU features: a fresh
     # kernel's features (the same machine code); the server's objects frozen, the collector as a fresh one's
     assert forked["probe"]["numba_ready"] and not fresh["probe"]["numba_ready"]
     assert forked["probe"]["frozen"] > 100_000 and fresh["probe"]["frozen"] == 0

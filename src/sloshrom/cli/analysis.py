@@ -134,7 +134,7 @@ def regime_horizon(cfg: dict, periods):
 
 def envelope_times(n_samples: int) -> np.ndarray:
     """τ at the centre of each half-period mean of the envelope record (two per forcing period 2π, from
-    τ = 0: :func:`~sloshrom.full.simulation.envelope_run`)."""
+    τ = 0: :func:`~sloshrom.full.regimes.envelope_run`)."""
     return (np.arange(n_samples) + 0.5) * np.pi
 
 

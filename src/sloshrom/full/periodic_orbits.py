@@ -5,7 +5,7 @@ stability (eigenvalues of (22)). This module computes the same objects for the f
 no averaging: a 2π-periodic orbit of (5) is a fixed point of the stroboscopic (period) map
 y ↦ Φ(y), found by Newton's method on Φ(y) − y with the monodromy matrix M = ∂Φ/∂y from the
 variational equation of (5), both integrated with the same RK4 steps as the simulations
-(:func:`sloshrom.full.kernels.rk4_step`, :func:`~sloshrom.full.kernels.rk4_tangent_step`). The
+(:func:`sloshrom.full.rk4.rk4_step`, :func:`~sloshrom.full.rk4.rk4_tangent_step`). The
 Floquet multipliers μ are the eigenvalues of M, and the Floquet exponents ν = log(μ)/(2π) are what
 the eigenvalues of (22) approximate (the rotation e^{iτ} of (9) is 2π-periodic, so no frequency
 shift enters). A periodic response is stable when every |μ| < 1; it loses stability through
@@ -27,8 +27,9 @@ import numpy as np
 
 from ..model.params import Params, require
 from ..averaged.fixed_points import fixed_points
-from .kernels import jit, rk4_step, rk4_tangent_step
-from .simulation import SolverOptions, state_from_amplitudes
+from .jit import jit
+from .rk4 import rk4_step, rk4_tangent_step
+from .simulation import SolverOptions, param_row, state_from_amplitudes
 
 __all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
            "AttractionBall", "attraction_ball", "BALL_SAFETY",
@@ -37,33 +38,34 @@ __all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_average
 
 
 @jit()
-def _period_map(y0, spp, eps, sigma, beta, k, lam, A, y, M):
-    # RK4 over one forcing period (tau: 0 -> 2 pi) for the state of (5) and, along the same steps, the
-    # 4 columns of the monodromy matrix by the variational equation of (5) (M starts at the identity)
+def _period_map(y0, spp, prm, y, M):
+    # RK4 over one forcing period (tau: 0 -> 2 pi) for the state of (5), prm = (eps, sigma, beta, k, lam, A),
+    # and, along the same steps, the 4 columns of the monodromy matrix by the variational equation of (5)
+    # (M starts at the identity)
     h = 2.0 * np.pi / spp
-    u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
+    eps, A = prm[0], prm[5]
+    coef = (prm[0], prm[1], prm[2], prm[3], prm[4])
+    x = (y0[0], y0[1], y0[2], y0[3])
     for c in range(4):
         for r in range(4):
             M[r, c] = 1.0 if r == c else 0.0
     for s in range(spp):
         # the step's forcing from its index (no accumulated t), as period_map always has
         t = s * h
-        f0 = eps * A * np.cos(t)
-        fh = eps * A * np.cos(t + 0.5 * h)
-        f1 = eps * A * np.cos(t + h)
-        u1, v1, du1, dv1, r1, r2, r3, r4 = rk4_step(f0, fh, f1, h, u, v, du, dv, eps, sigma, beta, k, lam)
+        f = (eps * A * np.cos(t), eps * A * np.cos(t + 0.5 * h), eps * A * np.cos(t + h))
+        x, r = rk4_step(f, h, x, coef)
         for c in range(4):
-            M[0, c], M[1, c], M[2, c], M[3, c] = rk4_tangent_step(r1, r2, r3, r4, h, M[0, c], M[1, c], M[2, c],
-                                                                  M[3, c], eps, sigma, beta, k, lam)
-        u, v, du, dv = u1, v1, du1, dv1
-    y[0], y[1], y[2], y[3] = u, v, du, dv
+            M[0, c], M[1, c], M[2, c], M[3, c] = rk4_tangent_step(r, h, (M[0, c], M[1, c], M[2, c], M[3, c]), coef)
+    y[0], y[1], y[2], y[3] = x
 
 
 @jit()
-def _period_states(Y0, spp, eps, sigma, beta, k, lam, A, out):
+def _period_states(Y0, spp, prm, out):
     # the period map (state only, the same steps as _period_map's state) of every row of Y0; the rows are the
     # inner loop, which LLVM vectorizes (the probes of attraction_ball)
     h = 2.0 * np.pi / spp
+    eps, A = prm[0], prm[5]
+    coef = (prm[0], prm[1], prm[2], prm[3], prm[4])
     m = Y0.shape[0]
     U = Y0[:, 0].copy()
     V = Y0[:, 1].copy()
@@ -71,12 +73,9 @@ def _period_states(Y0, spp, eps, sigma, beta, k, lam, A, out):
     DV = Y0[:, 3].copy()
     for s in range(spp):
         t = s * h
-        f0 = eps * A * np.cos(t)
-        fh = eps * A * np.cos(t + 0.5 * h)
-        f1 = eps * A * np.cos(t + h)
+        f = (eps * A * np.cos(t), eps * A * np.cos(t + 0.5 * h), eps * A * np.cos(t + h))
         for j in range(m):
-            U[j], V[j], DU[j], DV[j], _r1, _r2, _r3, _r4 = rk4_step(f0, fh, f1, h, U[j], V[j], DU[j], DV[j], eps,
-                                                                    sigma, beta, k, lam)
+            U[j], V[j], DU[j], DV[j] = rk4_step(f, h, (U[j], V[j], DU[j], DV[j]), coef)[0]
     for j in range(m):
         out[j, 0], out[j, 1], out[j, 2], out[j, 3] = U[j], V[j], DU[j], DV[j]
 
@@ -87,7 +86,7 @@ def period_map(p: Params, y0, options: SolverOptions | None = None) -> tuple[np.
     options = options or SolverOptions()
     y = np.empty(4)
     M = np.empty((4, 4))
-    _period_map(np.asarray(y0, dtype=float), options.steps_per_period, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, y, M)
+    _period_map(np.asarray(y0, dtype=float), options.steps_per_period, param_row(p), y, M)
     return y, M
 
 
@@ -230,8 +229,8 @@ def attraction_ball(p: Params, orbit: PeriodicOrbit, options: SolverOptions | No
     is z ↦ Λz + q(z) with |Λz|₂ ≤ ρ|z|₂ (ρ = max|μ| < 1) and |q(z)|₂ ≤ (C/2)|z|₂², so for |z|₂ < (1 − ρ)/C
     it contracts, |Φ(z)|₂ < ((1 + ρ)/2)|z|₂, and every stroboscopic sequence that enters the ball converges to
     y*. C is measured by second differences 2|W⁻¹(Φ(y* + x) − y* − Mx)|₂/|z|₂² along ± the real and imaginary
-    parts of every eigenvector at |z|₂ = :data:`BALL_PROBES` (one compiled call); the radius is :data:`BALL_SAFETY` times the bound
-    (1 − ρ)/C, to cover directions not sampled.
+    parts of every eigenvector at |z|₂ = :data:`BALL_PROBES` (one compiled call); the radius is
+    :data:`BALL_SAFETY` times the bound (1 − ρ)/C, to cover directions not sampled.
 
     The radius is also kept below periodic_depth·N*/(2√2 |W|₂), N* = |φ₂*| (9): inside it |φ₂ − φ₂*| stays
     below half the periodic depth of :class:`~sloshrom.full.regimes.RegimeThresholds` times N* for every
@@ -260,7 +259,7 @@ def attraction_ball(p: Params, orbit: PeriodicOrbit, options: SolverOptions | No
     X = np.concatenate([s * d * dirs for d in BALL_PROBES for s in (1.0, -1.0)])
     out = np.empty_like(X)
     options = options or SolverOptions()
-    _period_states(y + X, options.steps_per_period, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, out)
+    _period_states(y + X, options.steps_per_period, param_row(p), out)
     q = (out - Phi - X @ M.T) @ winv.T
     C = float(np.max(2.0 * np.linalg.norm(q, axis=1) / D ** 2))
     w2 = float(sv[0])

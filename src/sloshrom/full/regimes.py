@@ -29,16 +29,16 @@ Decision rule (thresholds in :class:`RegimeThresholds`, stated in config.yaml):
    ``peak_cv`` > ``max_peak_cv``, or ``lle`` > ``chaos_lle``;
 4. *weak-qp* otherwise (a sustained, regular modulation that is not deep or has no jumps).
 
-A run whose state leaves every bounded region (``escaped``: |y|∞ > ESCAPE of
-:mod:`sloshrom.full.simulation`, or not finite; possible only for softening k < 0, past the barrier of the
-coupling potential) is no response regime at all and has no meaningful envelope statistics: it is labelled
-*escape* (before the rule above is applied) and flagged ``escaped`` in the tables.
+A run whose state leaves every bounded region (``escaped``: |y|∞ > :data:`ESCAPE`, or not finite; possible
+only for softening k < 0, past the barrier of the coupling potential) is no response regime at all and has no
+meaningful envelope statistics: it is labelled *escape* (before the rule above is applied) and flagged
+``escaped`` in the tables.
 
 How the trajectories are integrated (:func:`regime_statistics_many`): LANES trajectories at a time in one
-compiled loop whose lane loops LLVM vectorizes (AVX-512 on the reference machine), each lane doing exactly
-the operations of the scalar :func:`~sloshrom.full.simulation.envelope_run`, so the table is the same bit for
-bit as one run per trajectory (tests/full/test_regimes.py); the transient is run without the tangent
-vector, the window with it. Given :class:`KnownOrbits`, a run also stops — as converged, rule 1 — once its
+compiled loop (:func:`_ensemble`) whose lane loops LLVM vectorizes (AVX-512 on the reference machine), each
+lane doing the operations of one run, so the table is the same bit for bit as one run per trajectory
+(:func:`envelope_run` is that kernel with one trajectory; tests/full/test_regimes.py); the transient is run
+without the tangent vector, the window with it. Given :class:`KnownOrbits`, a run also stops — as converged, rule 1 — once its
 stroboscopic state enters the attraction ball of a Floquet-stable orbit
 (:func:`~sloshrom.full.periodic_orbits.attraction_ball`): from there it provably converges to that orbit,
 and the ball is small enough that a later window would read periodic as well, so no label changes
@@ -48,13 +48,15 @@ and the ball is small enough that a later window would read periodic as well, so
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
 from ..model.params import Params, require
-from .kernels import jit, rk4_step, rk4_tangent_step
-from .simulation import ESCAPE, INFO_FIELDS, SolverOptions, envelope_run
+from .jit import jit
+from .rk4 import rk4_step, rk4_tangent_step
+from .simulation import SolverOptions, param_row
 
 __all__ = [
     "REGIMES",
@@ -68,6 +70,9 @@ __all__ = [
     "classify_statistics",
     "regime_statistics",
     "regime_statistics_many",
+    "envelope_run",
+    "INFO_FIELDS",
+    "ESCAPE",
     "classify_regime",
 ]
 
@@ -286,6 +291,17 @@ def _window_stats(rec, n, n_transient, out):
         out[:] = np.nan
 
 
+# --------------------------------------------------------------------------------------------
+# The envelope-record integrator: what the classification needs, without storing whole trajectories.
+# --------------------------------------------------------------------------------------------
+
+#: Layout of the ``info`` row of a run of the envelope integrator (:func:`envelope_run`, one row per trajectory).
+INFO_FIELDS = ("periods_run", "converged", "lle", "u", "v", "du", "dv")
+
+#: A run stops when max(|u|, |v|, |u'|, |v'|) exceeds this: an unbounded response (escape over the
+#: barrier of a softening potential, k < 0), not a regime of a bounded attractor.
+ESCAPE = 1e6
+
 #: Trajectories integrated together by :func:`_ensemble`, one SIMD lane each (an AVX-512 register holds 8
 #: doubles; of 8, 16, 32 and 64 lanes, 32 measured fastest: 4-5x the scalar kernel's trajectories per second).
 LANES = 32
@@ -295,231 +311,283 @@ LANES = 32
 TAIL = 40
 
 
+class Segment(NamedTuple):
+    """Periods ``n_start`` .. ``n_stop`` − 1 of a pass (:func:`_ensemble`): ``spp`` RK4 steps per period,
+    the statistics' window from ``n_transient`` on, the stroboscopic tolerance ``tol``; ``tangent``: carry the
+    Lyapunov tangent vector (the window); ``mode``: the test against known orbits (0 none, 1 stop, 2 record)."""
+
+    spp: int
+    n_start: int
+    n_stop: int
+    n_transient: int
+    tol: float
+    tangent: bool
+    mode: int
+
+
+class Balls(NamedTuple):
+    """The attraction balls of :class:`KnownOrbits` as the kernel takes them: ``ids`` (m, K) rows of the
+    ball arrays per trajectory (-1: none), centre ``y``, W⁻¹ = ``winv_re`` + i ``winv_im``, ``radius``,
+    ``prefilter``, ``tags``."""
+
+    ids: np.ndarray
+    y: np.ndarray
+    winv_re: np.ndarray
+    winv_im: np.ndarray
+    radius: np.ndarray
+    prefilter: np.ndarray
+    tags: np.ndarray
+
+
+class Outputs(NamedTuple):
+    """What :func:`_ensemble` writes, one row per trajectory: ``info`` (:data:`INFO_FIELDS`), ``stats``
+    (:data:`STAT_FIELDS`), ``going`` (1: reached the segment's end without stopping), ``tails`` (its last
+    TAIL rec values, for the next segment; read at load), ``hit`` (ball tag, period; -1: none) and
+    ``record`` (the half-period means of N, (m, 2·periods); or (0, 0): not kept)."""
+
+    info: np.ndarray
+    stats: np.ndarray
+    going: np.ndarray
+    tails: np.ndarray
+    hit: np.ndarray
+    record: np.ndarray
+
+
+#: Rows of the lanes' float array X (:class:`Lanes`): the state (u, v, u̇, v̇), the state at the period's start,
+#: the tangent vector (a, b, ȧ, ḃ), the parameters ε, σ, β, k, λ, the envelope sums of the period's two halves,
+#: the Lyapunov sum; and the rows of the integer array I: the trajectory, its period count, its end (0: going on,
+#: 1: stopped, 2: stopped as converged).
+_U, _V, _DU, _DV, _U0, _V0, _DU0, _DV0, _TA, _TB, _TDA, _TDB, _E, _S, _B, _K, _LM, _S1, _S2, _LOG = range(20)
+_TRAJ, _NN, _END = 0, 1, 2
+
+
+class Lanes(NamedTuple):
+    """The LANES trajectories in flight in :func:`_ensemble`, lane l in column l: X (rows ``_U`` …), I (rows
+    ``_TRAJ``, ``_NN``, ``_END``), the forcing table F[i, l] = εA cos(i·h/2), and the rec values R[l] (two per period).
+    Plain arrays, which the per-lane code indexes without touching reference counts (per period and lane,
+    that would cost as much as the RK4 steps at 16 steps per period)."""
+
+    X: np.ndarray
+    I: np.ndarray
+    F: np.ndarray
+    R: np.ndarray
+
+
+@jit()
+def _new_lanes(spp, n_stop):
+    return Lanes(np.empty((20, LANES)), np.empty((3, LANES), np.int64), np.empty((2 * spp + 1, LANES)),
+                 np.empty((LANES, 2 * n_stop)))
+
+
 @jit(inline="always")
-def _lane_load(l, j, Y0, P, ctab, U, V, DU, DV, E, S, B, K, LM, F, R, TAILS, traj, nn, logsum, n_start):
-    # put trajectory j into lane l: its state, parameters, forcing table eps*A*cos (the same products as
-    # envelope_run's ftab, so the same bits) and the rec values of the periods before n_start
-    U[l], V[l], DU[l], DV[l] = Y0[j, 0], Y0[j, 1], Y0[j, 2], Y0[j, 3]
-    E[l], S[l], B[l], K[l], LM[l] = P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4]
+def _lane_load(g, l, j, src, n_start):
+    # put trajectory j into lane l: its state, tangent vector (1, 0, 0, 0), parameters, forcing table eps*A*cos
+    # (eps*A first, then the cos: one rounding order for every run) and the rec values of the periods before
+    # n_start; src = (Y0, P, the cos table, the tails of the previous segment)
+    Y0, P, ctab, tails = src
+    X = g.X
+    X[_U, l], X[_V, l], X[_DU, l], X[_DV, l] = Y0[j, 0], Y0[j, 1], Y0[j, 2], Y0[j, 3]
+    X[_TA, l], X[_TB, l], X[_TDA, l], X[_TDB, l] = 1.0, 0.0, 0.0, 0.0
+    X[_E, l], X[_S, l], X[_B, l], X[_K, l], X[_LM, l] = P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4]
+    X[_LOG, l] = 0.0
     for i in range(ctab.size):
-        F[i, l] = P[j, 0] * P[j, 5] * ctab[i]
-    lo = max(0, 2 * n_start - TAIL)
-    for i in range(lo, 2 * n_start):
-        R[l, i] = TAILS[j, i - (2 * n_start - TAIL)]
-    traj[l] = j
-    nn[l] = n_start
-    logsum[l] = 0.0
+        g.F[i, l] = P[j, 0] * P[j, 5] * ctab[i]
+    for i in range(max(0, 2 * n_start - TAIL), 2 * n_start):
+        g.R[l, i] = tails[j, i - (2 * n_start - TAIL)]
+    g.I[_TRAJ, l] = j
+    g.I[_NN, l] = n_start
+    g.I[_END, l] = 0
 
 
 @jit(inline="always")
-def _lane_move(l, k, U, V, DU, DV, E, S, B, K, LM, F, R, TA, TB, TDA, TDB, traj, nn, logsum, n_hi):
+def _lane_move(g, l, k):
     # lane k -> lane l (compaction: the active lanes stay 0 .. na-1, so the SIMD loops run over them only)
-    U[l], V[l], DU[l], DV[l] = U[k], V[k], DU[k], DV[k]
-    TA[l], TB[l], TDA[l], TDB[l] = TA[k], TB[k], TDA[k], TDB[k]
-    E[l], S[l], B[l], K[l], LM[l] = E[k], S[k], B[k], K[k], LM[k]
-    for i in range(F.shape[0]):
-        F[i, l] = F[i, k]
-    for i in range(n_hi):
-        R[l, i] = R[k, i]
-    traj[l] = traj[k]
-    nn[l] = nn[k]
-    logsum[l] = logsum[k]
+    for i in range(g.X.shape[0]):
+        g.X[i, l] = g.X[i, k]
+    for i in range(g.F.shape[0]):
+        g.F[i, l] = g.F[i, k]
+    for i in range(2 * g.I[_NN, k]):
+        g.R[l, i] = g.R[k, i]
+    for i in range(g.I.shape[0]):
+        g.I[i, l] = g.I[i, k]
+
+
+@jit()
+def _advance_period(X, F, na, spp, tangent):
+    # one forcing period of RK4 steps (5) of lanes 0 .. na-1, and of the tangent vector by the variational
+    # equation if `tangent`; S1, S2 accumulate N = |phi_2| (9) at the step nodes of each half period
+    U, V, DU, DV, TA, TB, TDA, TDB = X[_U], X[_V], X[_DU], X[_DV], X[_TA], X[_TB], X[_TDA], X[_TDB]
+    E, S, B, K, LM, S1, S2 = X[_E], X[_S], X[_B], X[_K], X[_LM], X[_S1], X[_S2]
+    U0, V0, DU0, DV0 = X[_U0], X[_V0], X[_DU0], X[_DV0]
+    h = 2.0 * np.pi / spp
+    half = spp // 2
+    for l in range(na):
+        U0[l], V0[l], DU0[l], DV0[l] = U[l], V[l], DU[l], DV[l]
+        S1[l] = 0.0
+        S2[l] = 0.0
+    for s in range(spp):
+        f0r = F[2 * s]
+        fhr = F[2 * s + 1]
+        f1r = F[2 * s + 2]
+        acc = S1 if s < half else S2
+        # two copies of one loop body (with and without the tangent vector), so that no branch is left
+        # inside the vectorized lane loops
+        if tangent:
+            for l in range(na):
+                u, v, du, dv = U[l], V[l], DU[l], DV[l]
+                acc[l] += np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
+                coef = (E[l], S[l], B[l], K[l], LM[l])
+                (U[l], V[l], DU[l], DV[l]), r = rk4_step((f0r[l], fhr[l], f1r[l]), h, (u, v, du, dv), coef)
+                TA[l], TB[l], TDA[l], TDB[l] = rk4_tangent_step(r, h, (TA[l], TB[l], TDA[l], TDB[l]), coef)
+        else:
+            for l in range(na):
+                u, v, du, dv = U[l], V[l], DU[l], DV[l]
+                acc[l] += np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
+                coef = (E[l], S[l], B[l], K[l], LM[l])
+                (U[l], V[l], DU[l], DV[l]), r = rk4_step((f0r[l], fhr[l], f1r[l]), h, (u, v, du, dv), coef)
+
+
+@jit(inline="always")
+def _in_ball(balls, j, y):
+    # the index of the first ball of trajectory j holding the stroboscopic state y, in the norm
+    # |W^-1 (y - y*)|_2 (checked only where the cheaper |y - y*|_inf < prefilter); -1 if none
+    for t in range(balls.ids.shape[1]):
+        b = balls.ids[j, t]
+        if b < 0:
+            break
+        x0, x1, x2, x3 = y[0] - balls.y[b, 0], y[1] - balls.y[b, 1], y[2] - balls.y[b, 2], y[3] - balls.y[b, 3]
+        if max(abs(x0), abs(x1), abs(x2), abs(x3)) >= balls.prefilter[b]:
+            continue
+        nz2 = 0.0
+        for r in range(4):
+            wr, wi = balls.winv_re[b, r], balls.winv_im[b, r]
+            zr = wr[0] * x0 + wr[1] * x1 + wr[2] * x2 + wr[3] * x3
+            zi = wi[0] * x0 + wi[1] * x1 + wi[2] * x2 + wi[3] * x3
+            nz2 += zr * zr + zi * zi
+        if nz2 < balls.radius[b] * balls.radius[b]:
+            return b
+    return -1
+
+
+@jit()
+def _period_ends(X, I, R, na, seg, balls, hit):
+    # lanes 0 .. na-1 at their period end: the record of the two half periods, the tangent vector's
+    # renormalization and Lyapunov sum, then the stopping tests, whose outcome goes to I[_END] (0: go on,
+    # 1: stop, 2: stop as converged); one call per period, so that no reference count is touched per lane
+    half = seg.spp // 2
+    for l in range(na):
+        n = I[_NN, l]
+        R[l, 2 * n] = X[_S1, l] / half
+        R[l, 2 * n + 1] = X[_S2, l] / (seg.spp - half)
+        I[_NN, l] = n + 1
+        if seg.tangent:
+            a, b, da, db = X[_TA, l], X[_TB, l], X[_TDA, l], X[_TDB, l]
+            nrm = np.sqrt(a * a + b * b + da * da + db * db)
+            X[_LOG, l] += np.log(nrm)
+            X[_TA, l], X[_TB, l], X[_TDA, l], X[_TDB, l] = a / nrm, b / nrm, da / nrm, db / nrm
+        u, v, du, dv = X[_U, l], X[_V, l], X[_DU, l], X[_DV, l]
+        scale = 1.0 + max(abs(u), abs(v), abs(du), abs(dv))
+        move = max(abs(u - X[_U0, l]), abs(v - X[_V0, l]), abs(du - X[_DU0, l]), abs(dv - X[_DV0, l]))
+        j = I[_TRAJ, l]
+        if not np.isfinite(move) or scale > ESCAPE:
+            I[_END, l] = 1
+        elif move < seg.tol * scale:
+            I[_END, l] = 2
+        elif seg.mode > 0 and hit[j, 0] < 0:
+            k = _in_ball(balls, j, (u, v, du, dv))
+            if k >= 0:
+                hit[j, 0] = balls.tags[k]
+                hit[j, 1] = n + 1
+                if seg.mode == 1:
+                    I[_END, l] = 2
+
+
+@jit(inline="always")
+def _finish(X, I, R, l, seg, out):
+    # the trajectory of lane l stopped or reached the segment's end: its info, and its window statistics if it
+    # stopped or the window ended, else its last TAIL rec values for the next segment; its record if kept
+    j = I[_TRAJ, l]
+    nd = I[_NN, l]
+    stop = I[_END, l] > 0
+    info = out.info
+    info[j, 0] = nd
+    info[j, 1] = 1.0 if I[_END, l] == 2 else 0.0
+    n_tan = nd - seg.n_transient
+    info[j, 2] = X[_LOG, l] / (n_tan * 2.0 * np.pi) if (seg.tangent and n_tan > 0) else np.nan
+    info[j, 3], info[j, 4], info[j, 5], info[j, 6] = X[_U, l], X[_V, l], X[_DU, l], X[_DV, l]
+    if stop or seg.tangent:
+        out.going[j] = 0
+        _window_stats(R[l], nd, seg.n_transient, out.stats[j])
+    else:
+        out.going[j] = 1
+        for i in range(TAIL):
+            q = 2 * nd - TAIL + i
+            out.tails[j, i] = R[l, q] if q >= 0 else np.nan
+    if out.record.shape[0] > 0:
+        for i in range(2 * seg.n_start, 2 * nd):
+            out.record[j, i] = R[l, i]
 
 
 @jit(nogil=True)
-def _ensemble(J, Y0, P, spp, n_start, n_stop, n_transient, tol, tangent, TAILS, info, stats, going,
-              TGT, TY, TWr, TWi, TRAD, TPRE, TTAG, mode, HIT):
-    """Periods n_start .. n_stop - 1 of the trajectories J (rows of Y0, P; Y0 is the state at period
-    n_start), LANES at a time: exactly :func:`~sloshrom.full.simulation.envelope_run`'s arithmetic per
-    trajectory (same RK4 steps, forcing products, rec means, stopping tests, tangent renormalization), so
-    the same bits, with the lane loops vectorized by LLVM (no reduction across lanes, no reordering).
-    ``tangent``: carry the Lyapunov tangent vector (the segment after the transient; it starts at
-    (1, 0, 0, 0) at n_start = n_transient). A trajectory that stops (converged, escaped) or reaches
-    n_stop gets info (INFO_FIELDS) and, if it stopped or n_stop is the horizon's end, its window
-    statistics; ``going[j]`` = 1 if it reached n_stop without stopping, and then TAILS[j] holds its
-    last TAIL rec values (for the next segment).
+def _ensemble(J, Y0, P, seg, balls, out):
+    """Periods seg.n_start .. seg.n_stop − 1 (:class:`Segment`) of the trajectories J (rows of Y0, P; Y0 is
+    the state at period n_start), LANES at a time (:class:`Lanes`), each lane with the arithmetic of one run
+    (RK4 steps (5), forcing products, record means, stopping tests, tangent renormalization), the lane loops
+    vectorized by LLVM (no reduction across lanes, no reordering): a trajectory's bits do not depend on its
+    lane or on the others. ``seg.tangent``: carry the Lyapunov tangent vector (the window; it starts at
+    (1, 0, 0, 0) at n_start = n_transient). A trajectory that stops (converged, escaped) or reaches n_stop
+    gets its row of ``out`` (:class:`Outputs`).
 
-    Known orbits (:class:`KnownOrbits`): trajectory j may be tested against the attraction balls of the
-    orbits TGT[j] (-1: none) at each period end, in the norm |W⁻¹(y − y*)|₂ (W = TWr + i TWi, checked only
-    where the cheaper |y − y*|∞ < TPRE); inside one, HIT[j] = (its tag TTAG, the period) and, for mode 1,
-    the run stops as converged (mode 2: only recorded, the run goes on; mode 0: no test)."""
-    m = J.size
-    L = LANES
-    h = 2.0 * np.pi / spp
-    half = spp // 2
-    ctab = np.empty(2 * spp + 1)
-    for i in range(2 * spp + 1):
+    Known orbits (:class:`Balls`): with ``seg.mode`` > 0 trajectory j is tested at each period end against the
+    attraction balls of its orbits (:func:`_in_ball`); inside one, hit[j] = (its tag, the period) and, for
+    mode 1, the run stops as converged (mode 2: only recorded, the run goes on)."""
+    g = _new_lanes(seg.spp, seg.n_stop)
+    X, I, R, hit = g.X, g.I, g.R, out.hit
+    h = 2.0 * np.pi / seg.spp
+    ctab = np.empty(2 * seg.spp + 1)
+    for i in range(2 * seg.spp + 1):
         ctab[i] = np.cos(0.5 * h * i)
-    U = np.empty(L)
-    V = np.empty(L)
-    DU = np.empty(L)
-    DV = np.empty(L)
-    TA = np.empty(L)
-    TB = np.empty(L)
-    TDA = np.empty(L)
-    TDB = np.empty(L)
-    E = np.empty(L)
-    S = np.empty(L)
-    B = np.empty(L)
-    K = np.empty(L)
-    LM = np.empty(L)
-    S1 = np.empty(L)
-    S2 = np.empty(L)
-    U0 = np.empty(L)
-    V0 = np.empty(L)
-    DU0 = np.empty(L)
-    DV0 = np.empty(L)
-    F = np.empty((2 * spp + 1, L))
-    R = np.empty((L, 2 * n_stop))
-    traj = np.empty(L, np.int64)
-    nn = np.empty(L, np.int64)
-    logsum = np.empty(L)
+    src = (Y0, P, ctab, out.tails)
     nxt = 0
     na = 0
-    while na < L and nxt < m:
-        _lane_load(na, J[nxt], Y0, P, ctab, U, V, DU, DV, E, S, B, K, LM, F, R, TAILS, traj, nn, logsum, n_start)
-        TA[na], TB[na], TDA[na], TDB[na] = 1.0, 0.0, 0.0, 0.0
+    while na < LANES and nxt < J.size:
+        _lane_load(g, na, J[nxt], src, seg.n_start)
         nxt += 1
         na += 1
     while na > 0:
-        for l in range(na):
-            U0[l], V0[l], DU0[l], DV0[l] = U[l], V[l], DU[l], DV[l]
-            S1[l] = 0.0
-            S2[l] = 0.0
-        for s in range(spp):
-            f0r = F[2 * s]
-            fhr = F[2 * s + 1]
-            f1r = F[2 * s + 2]
-            # the envelope sum of the step's half period (the same additions as envelope_run's s1, s2)
-            acc = S1 if s < half else S2
-            # two copies of one loop body (with and without the tangent vector), so that no branch is left
-            # inside the vectorized lane loops
-            if tangent:
-                for l in range(na):
-                    u, v, du, dv = U[l], V[l], DU[l], DV[l]
-                    acc[l] += np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
-                    U[l], V[l], DU[l], DV[l], r1, r2, r3, r4 = rk4_step(
-                        f0r[l], fhr[l], f1r[l], h, u, v, du, dv, E[l], S[l], B[l], K[l], LM[l])
-                    TA[l], TB[l], TDA[l], TDB[l] = rk4_tangent_step(
-                        r1, r2, r3, r4, h, TA[l], TB[l], TDA[l], TDB[l], E[l], S[l], B[l], K[l], LM[l])
-            else:
-                for l in range(na):
-                    u, v, du, dv = U[l], V[l], DU[l], DV[l]
-                    acc[l] += np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
-                    U[l], V[l], DU[l], DV[l], r1, r2, r3, r4 = rk4_step(
-                        f0r[l], fhr[l], f1r[l], h, u, v, du, dv, E[l], S[l], B[l], K[l], LM[l])
-        # period end, lane by lane (scalar): record, Lyapunov sum, stopping tests, refill or compact
+        _advance_period(X, g.F, na, seg.spp, seg.tangent)
+        _period_ends(X, I, R, na, seg, balls, hit)
+        # lanes whose run ended: their results, then refill or compact
         l = 0
         while l < na:
-            n = nn[l]
-            R[l, 2 * n] = S1[l] / half
-            R[l, 2 * n + 1] = S2[l] / (spp - half)
-            nn[l] = n + 1
-            if tangent:
-                nrm = np.sqrt(TA[l] * TA[l] + TB[l] * TB[l] + TDA[l] * TDA[l] + TDB[l] * TDB[l])
-                logsum[l] += np.log(nrm)
-                TA[l] /= nrm
-                TB[l] /= nrm
-                TDA[l] /= nrm
-                TDB[l] /= nrm
-            u, v, du, dv = U[l], V[l], DU[l], DV[l]
-            scale = 1.0 + max(abs(u), abs(v), abs(du), abs(dv))
-            move = max(abs(u - U0[l]), abs(v - V0[l]), abs(du - DU0[l]), abs(dv - DV0[l]))
-            stop = False
-            converged = 0.0
-            j = traj[l]
-            nd = nn[l]
-            if not np.isfinite(move) or scale > ESCAPE:
-                stop = True
-            elif move < tol * scale:
-                stop = True
-                converged = 1.0
-            elif mode > 0 and HIT[j, 0] < 0:
-                for t in range(TGT.shape[1]):
-                    g = TGT[j, t]
-                    if g < 0:
-                        break
-                    x0, x1, x2, x3 = u - TY[g, 0], v - TY[g, 1], du - TY[g, 2], dv - TY[g, 3]
-                    if max(abs(x0), abs(x1), abs(x2), abs(x3)) >= TPRE[g]:
-                        continue
-                    nz2 = 0.0
-                    for r in range(4):
-                        zr = TWr[g, r, 0] * x0 + TWr[g, r, 1] * x1 + TWr[g, r, 2] * x2 + TWr[g, r, 3] * x3
-                        zi = TWi[g, r, 0] * x0 + TWi[g, r, 1] * x1 + TWi[g, r, 2] * x2 + TWi[g, r, 3] * x3
-                        nz2 += zr * zr + zi * zi
-                    if nz2 < TRAD[g] * TRAD[g]:
-                        HIT[j, 0] = TTAG[g]
-                        HIT[j, 1] = nd
-                        if mode == 1:
-                            stop = True
-                            converged = 1.0
-                        break
-            if not stop and nd < n_stop:
+            if I[_END, l] == 0 and I[_NN, l] < seg.n_stop:
                 l += 1
                 continue
-            info[j, 0] = nd
-            info[j, 1] = converged
-            n_tan = nd - n_transient
-            info[j, 2] = logsum[l] / (n_tan * 2.0 * np.pi) if (tangent and n_tan > 0) else np.nan
-            info[j, 3], info[j, 4], info[j, 5], info[j, 6] = u, v, du, dv
-            if stop or tangent:
-                going[j] = 0
-                _window_stats(R[l], nd, n_transient, stats[j])
-            else:
-                going[j] = 1
-                for i in range(TAIL):
-                    q = 2 * nd - TAIL + i
-                    TAILS[j, i] = R[l, q] if q >= 0 else np.nan
-            if nxt < m:
-                _lane_load(l, J[nxt], Y0, P, ctab, U, V, DU, DV, E, S, B, K, LM, F, R, TAILS, traj, nn, logsum,
-                           n_start)
-                TA[l], TB[l], TDA[l], TDB[l] = 1.0, 0.0, 0.0, 0.0
+            _finish(X, I, R, l, seg, out)
+            if nxt < J.size:
+                _lane_load(g, l, J[nxt], src, seg.n_start)
                 nxt += 1
                 l += 1
             else:
                 na -= 1
                 if l < na:
-                    _lane_move(l, na, U, V, DU, DV, E, S, B, K, LM, F, R, TA, TB, TDA, TDB, traj, nn, logsum,
-                               2 * nn[na])
-                    # lane na has not had its period end yet: it is handled next, as lane l
-                    U0[l], V0[l], DU0[l], DV0[l] = U0[na], V0[na], DU0[na], DV0[na]
-                    S1[l], S2[l] = S1[na], S2[na]
+                    _lane_move(g, l, na)  # lane na (its period end done) is looked at next, as lane l
 
 
-def _ensemble_threads(J, *args) -> None:
+def _ensemble_threads(J, Y0, P, seg: Segment, balls: Balls, out: Outputs) -> None:
     """:func:`_ensemble` on the trajectories J split in interleaved chunks, one per numba thread
     (``NUMBA_NUM_THREADS``), run in Python threads: the kernel releases the GIL (nogil), so no parallel
     (parfor) version has to be compiled. A trajectory's result does not depend on its chunk."""
     chunks = max(1, min(numba.get_num_threads(), -(-J.size // LANES)))
     if chunks == 1:
-        _ensemble(J, *args)
+        _ensemble(J, Y0, P, seg, balls, out)
         return
     from concurrent.futures import ThreadPoolExecutor
 
     with ThreadPoolExecutor(chunks) as pool:
-        for f in [pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), *args) for c in range(chunks)]:
+        for f in [pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), Y0, P, seg, balls, out)
+                  for c in range(chunks)]:
             f.result()
-
-
-def _run_ensemble(Y0, P, spp, n_periods, n_transient, tol, info, stats, known=None, mode=0, hit=None):
-    """Every trajectory (rows of Y0, P) over one pass of n_periods (:func:`_ensemble`): the transient without
-    the tangent vector, then the survivors over the window with it. Fills info, stats and ``hit`` (m, 2)."""
-    m = Y0.shape[0]
-    known = known if known is not None else KnownOrbits.none(m)
-    hit = np.full((m, 2), -1, dtype=np.int64) if hit is None else hit
-    arrays = (known.ids, known.y, known.winv.real.copy(), known.winv.imag.copy(), known.radius, known.prefilter,
-              known.tags, mode if known.y.shape[0] else 0, hit)
-    tails = np.full((m, TAIL), np.nan)
-    going = np.zeros(m, dtype=np.int64)
-    J = np.arange(m, dtype=np.int64)
-    if n_transient > 0:
-        _ensemble_threads(J, Y0, P, spp, 0, n_transient, n_transient, tol, False, tails, info, stats, going, *arrays)
-        J = np.nonzero(going)[0].astype(np.int64)
-        Y0 = np.ascontiguousarray(info[:, 3:7]).copy()
-    if J.size:
-        _ensemble_threads(J, Y0, P, spp, n_transient, n_periods, n_transient, tol, True, tails, info, stats, going,
-                          *arrays)
-    return hit
 
 
 @dataclass(frozen=True)
@@ -544,6 +612,11 @@ class KnownOrbits:
     def none(cls, m: int) -> "KnownOrbits":
         return cls(np.full((m, 1), -1, dtype=np.int64), np.zeros((0, 4)), np.zeros((0, 4, 4), complex), np.zeros(0),
                    np.zeros(0), np.zeros(0, dtype=np.int64))
+
+    def balls(self, rows=slice(None)) -> Balls:
+        """The kernel's form (:class:`Balls`) for the trajectories ``rows``."""
+        return Balls(np.ascontiguousarray(self.ids[rows]), self.y, self.winv.real.copy(), self.winv.imag.copy(),
+                     self.radius, self.prefilter, self.tags)
 
     @classmethod
     def build(cls, balls_per_trajectory) -> "KnownOrbits":
@@ -581,6 +654,83 @@ def _rows_to_dicts(info, stats):
     return [dict(zip(INFO_FIELDS + STAT_FIELDS, np.concatenate([a, b]).tolist())) for a, b in zip(info, stats)]
 
 
+def _one_pass(Y0, P, seg: Segment, balls: Balls, out: Outputs) -> None:
+    """Every trajectory (rows of Y0, P) over one pass of ``seg.n_stop`` periods (:func:`_ensemble`): the
+    transient (``seg.n_transient`` periods) without the tangent vector, then the survivors over the window
+    with it. Fills ``out``."""
+    J = np.arange(Y0.shape[0], dtype=np.int64)
+    if seg.n_transient > 0:
+        _ensemble_threads(J, Y0, P, seg._replace(n_start=0, n_stop=seg.n_transient, tangent=False), balls, out)
+        J = np.nonzero(out.going)[0].astype(np.int64)
+        Y0 = np.ascontiguousarray(out.info[:, 3:7]).copy()
+    if J.size:
+        _ensemble_threads(J, Y0, P, seg._replace(n_start=seg.n_transient, tangent=True), balls, out)
+
+
+def _outputs(m: int, n_periods: int, hit: np.ndarray, record: bool) -> Outputs:
+    return Outputs(np.empty((m, len(INFO_FIELDS))), np.empty((m, len(STAT_FIELDS))), np.zeros(m, dtype=np.int64),
+                   np.full((m, TAIL), np.nan), hit, np.empty((m, 2 * n_periods) if record else (0, 0)))
+
+
+def envelope_run(p: Params, y0, periods: int, transient: int = 0, tol: float = 1e-9,
+                 options: SolverOptions | None = None) -> tuple[dict, np.ndarray]:
+    """One run of (5) from ``y0`` at τ = 0: the ensemble kernel :func:`_ensemble` with one lane (every table
+    of :func:`regime_statistics_many` holds the same bits). RK4 (:func:`~sloshrom.full.rk4.rk4_step`) with
+    h = 2π/steps_per_period; per half period the mean of N = |φ₂| (9) over the step nodes goes to the record.
+    Stops at the first period end n ≥ 1 where the stroboscopic state moved by less than tol·(1 + |y|∞) (a
+    T-periodic response; tol < 0: never), or where the state left the bounded region (|y|∞ > ESCAPE or not
+    finite), else after ``periods``. From period ``transient`` on, a tangent vector (a, b, ȧ, ḃ), started at
+    (1, 0, 0, 0), is carried along by the variational equation of (5)
+    (:func:`~sloshrom.full.rk4.rk4_tangent_step`) and renormalized each period; the largest Lyapunov exponent
+    ``lle`` is the mean log growth per unit τ.
+
+    Returns (the row :data:`INFO_FIELDS` + :data:`STAT_FIELDS` as a dict, the record up to the stop)."""
+    from .simulation import check_initial_state
+
+    options = options or SolverOptions()
+    y = np.ascontiguousarray(check_initial_state(y0).reshape(1, 4))
+    out = _outputs(1, int(periods), np.full((1, 2), -1, dtype=np.int64), True)
+    seg = Segment(options.steps_per_period, 0, int(periods), int(transient), float(tol), False, 0)
+    _one_pass(y, param_row(p).reshape(1, 6), seg, KnownOrbits.none(1).balls(), out)
+    return _rows_to_dicts(out.info, out.stats)[0], out.record[0, :2 * int(out.info[0, 0])]
+
+
+def _passes(P, Y0, horizon: RegimeHorizon, options: SolverOptions, thresholds: RegimeThresholds,
+            known: KnownOrbits, mode: int, record: bool = False):
+    """Passes of the horizon over every trajectory: a trajectory whose window is not settled (and that did not
+    escape) is continued from its final state, at most ``horizon.extensions`` times; each pass starts at a
+    period end, where the forcing phase is again 0, so restarting at τ = 0 is exact. Returns (info, stats of
+    the last pass, periods_total, passes, hit, records: per trajectory the list of its passes' records if
+    ``record``)."""
+    m = Y0.shape[0]
+    hit = np.full((m, 2), -1, dtype=np.int64)
+    info = np.empty((m, len(INFO_FIELDS)))
+    stats = np.empty((m, len(STAT_FIELDS)))
+    total = np.zeros(m)
+    passes = np.zeros(m, dtype=int)
+    records = [[] for _ in range(m)]
+    todo = np.arange(m)
+    start = Y0
+    seg = Segment(options.steps_per_period, 0, horizon.periods, horizon.transient, horizon.tol, False,
+                  mode if known.y.shape[0] else 0)
+    for _ in range(horizon.extensions + 1):
+        out = _outputs(todo.size, horizon.periods, np.ascontiguousarray(hit[todo]), record)
+        _one_pass(np.ascontiguousarray(start), np.ascontiguousarray(P[todo]), seg, known.balls(todo), out)
+        info[todo], stats[todo], hit[todo] = out.info, out.stats, out.hit
+        total[todo] += out.info[:, 0]
+        passes[todo] += 1
+        for r, j in enumerate(todo if record else ()):
+            records[j].append(out.record[r, :2 * int(out.info[r, 0])])
+        rows = _rows_to_dicts(out.info, out.stats)
+        again = np.array([not is_settled(r, bool(r["converged"]), thresholds) and not _escaped(i[3:7])
+                          for r, i in zip(rows, out.info)], dtype=bool)
+        todo = todo[again]
+        if todo.size == 0:
+            break
+        start = info[todo, 3:7]
+    return info, stats, total, passes, hit, records
+
+
 def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options: SolverOptions | None = None,
                            thresholds: RegimeThresholds | None = None, known: KnownOrbits | None = None,
                            mode: int = 1):
@@ -605,16 +755,13 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     ``on_orbit`` (tag of the ball entered, -1 if none; with ``mode`` = 2 also ``on_orbit_period``, the
     period of the pass at which it entered).
 
-    The trajectories are integrated LANES at a time in one compiled loop (:func:`_ensemble`), each with
-    exactly the arithmetic of :func:`~sloshrom.full.simulation.envelope_run`: without ``known`` the table is
-    the same, bit for bit, as one :func:`regime_statistics` call per trajectory.
+    The trajectories are integrated LANES at a time in one compiled loop (:func:`_ensemble`): without
+    ``known`` the table is the same, bit for bit, as one :func:`regime_statistics` call per trajectory.
     """
     import pandas as pd
 
     from .simulation import check_initial_state
 
-    horizon = horizon or RegimeHorizon()
-    options = options or SolverOptions()
     t = thresholds or RegimeThresholds()
     Y0 = np.ascontiguousarray(check_initial_state(Y0, many=True).reshape(-1, 4))
     P = np.ascontiguousarray(np.asarray(P, dtype=float).reshape(-1, 6))
@@ -626,32 +773,8 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     require(mode in (1, 2), "mode", mode, "1 (stop in a ball) or 2 (record only)", "regime_statistics_many")
     known = known if known is not None else KnownOrbits.none(m)
     require(known.ids.shape[0] == m, "known", known.ids.shape, f"ids for {m} trajectories", "regime_statistics_many")
-    hit = np.full((m, 2), -1, dtype=np.int64)
-    info = np.empty((m, len(INFO_FIELDS)))
-    stats = np.empty((m, len(STAT_FIELDS)))
-    total = np.zeros(m)
-    passes = np.zeros(m, dtype=int)
-    todo = np.arange(m)
-    start = Y0
-    for _ in range(horizon.extensions + 1):
-        inf = np.empty((todo.size, len(INFO_FIELDS)))
-        st = np.empty((todo.size, len(STAT_FIELDS)))
-        # each pass starts at a period end, where the forcing phase is again 0: restarting at tau = 0 is exact
-        sub = KnownOrbits(np.ascontiguousarray(known.ids[todo]), known.y, known.winv, known.radius, known.prefilter,
-                          known.tags)
-        h = np.ascontiguousarray(hit[todo])
-        _run_ensemble(np.ascontiguousarray(start), np.ascontiguousarray(P[todo]), options.steps_per_period,
-                      horizon.periods, horizon.transient, horizon.tol, inf, st, sub, mode, h)
-        info[todo], stats[todo], hit[todo] = inf, st, h
-        total[todo] += inf[:, 0]
-        passes[todo] += 1
-        rows = _rows_to_dicts(inf, st)
-        again = np.array([not is_settled(r, bool(r["converged"]), t) and not _escaped(i[3:7])
-                          for r, i in zip(rows, inf)], dtype=bool)
-        todo = todo[again]
-        if todo.size == 0:
-            break
-        start = info[todo, 3:7]
+    info, stats, total, passes, hit, _ = _passes(P, Y0, horizon or RegimeHorizon(), options or SolverOptions(), t,
+                                                 known, mode)
     rows = _rows_to_dicts(info, stats)
     df = pd.DataFrame(rows, columns=list(INFO_FIELDS + STAT_FIELDS))
     df["converged"] = df["converged"].astype(bool)
@@ -675,31 +798,16 @@ def regime_statistics(p: Params, y0, horizon: RegimeHorizon | None = None, optio
     period, from τ = 0 to the end of the last pass."""
     from .simulation import check_initial_state
 
-    horizon = horizon or RegimeHorizon()
-    options = options or SolverOptions()
     t = thresholds or RegimeThresholds()
-    y = check_initial_state(y0).astype(float)
-    records = []
-    total = 0
-    info = np.empty(len(INFO_FIELDS))
-    stats = np.empty(len(STAT_FIELDS))
-    for k in range(horizon.extensions + 1):
-        rec = np.empty(2 * horizon.periods)
-        envelope_run(y, options.steps_per_period, horizon.periods, horizon.transient, p.eps, p.sigma, p.beta,
-                     p.k, p.lam, p.A, horizon.tol, rec, info)
-        n = int(info[0])
-        _window_stats(rec, n, horizon.transient, stats)
-        records.append(rec[:2 * n])
-        total += n
-        d = dict(zip(INFO_FIELDS + STAT_FIELDS, np.concatenate([info, stats]).tolist()))
-        if is_settled(d, bool(d["converged"]), t) or _escaped(info[3:7]):
-            break
-        y = info[3:7].copy()
+    y = check_initial_state(y0).reshape(1, 4)
+    info, stats, total, passes, _, records = _passes(param_row(p).reshape(1, 6), y, horizon or RegimeHorizon(),
+                                                     options or SolverOptions(), t, KnownOrbits.none(1), 1, True)
+    d = _rows_to_dicts(info, stats)[0]
     d["converged"] = bool(d["converged"])
-    esc = _escaped(info[3:7])
-    d.update(periods_total=total, passes=k + 1, settled=esc or is_settled(d, d["converged"], t), escaped=esc,
-             regime=ESCAPE_LABEL if esc else classify_statistics(d, d["converged"], d["lle"], t))
-    return d, np.concatenate(records)
+    esc = _escaped(info[0, 3:7])
+    d.update(periods_total=int(total[0]), passes=int(passes[0]), settled=esc or is_settled(d, d["converged"], t),
+             escaped=esc, regime=ESCAPE_LABEL if esc else classify_statistics(d, d["converged"], d["lle"], t))
+    return d, np.concatenate(records[0])
 
 
 def classify_regime(p: Params, y0, periods: int | None = None, thresholds: RegimeThresholds | None = None,

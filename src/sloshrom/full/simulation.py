@@ -1,7 +1,7 @@
 """Time integration of the full equations of motion (5) (equivalently (8)).
 
 A fixed-step classical Runge–Kutta method (RK4), compiled with numba, advances
-(5) in (u, v, u̇, v̇) with the step of :mod:`sloshrom.full.kernels`; many trajectories
+(5) in (u, v, u̇, v̇) with the step of :mod:`sloshrom.full.rk4`; many trajectories
 are integrated in parallel on all cores by :func:`simulate_many`. Results expose (u, v) and (X, w) of (7) and the
 slow envelopes |φ₁|, |φ₂| of (9).
 
@@ -16,10 +16,11 @@ import numba
 import numpy as np
 
 from ..model.params import Params, require
-from .kernels import jit, rk4_step, rk4_tangent_step
+from .jit import jit
+from .rk4 import rk4_step
 
 __all__ = ["SolverOptions", "SimulationResult", "simulate", "simulate_many", "state_from_amplitudes",
-           "check_initial_state", "check_bounded", "physical_memory", "envelope_run", "INFO_FIELDS", "ESCAPE"]
+           "check_initial_state", "check_bounded", "physical_memory", "param_row"]
 
 TWO_PI = 2.0 * np.pi
 
@@ -52,26 +53,27 @@ class SolverOptions:
 
 
 @jit()
-def _rk4(y0, t0, h, nsamples, stride, eps, sigma, beta, k, lam, A, out):
-    # (5) from tau = t0 with `stride` RK4 steps between stored samples; tau accumulates t += h and the
-    # forcing is evaluated as cos at each stage time, as simulate() always has (bit-for-bit results)
-    u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
-    out[0, 0], out[0, 1], out[0, 2], out[0, 3] = u, v, du, dv
+def _rk4(y0, t0, h, nsamples, stride, prm, out):
+    # (5) from tau = t0 with `stride` RK4 steps between stored samples, prm = (eps, sigma, beta, k, lam, A);
+    # tau accumulates t += h and the forcing is evaluated as cos at each stage time, as simulate() always has
+    # (bit-for-bit results)
+    eps, A = prm[0], prm[5]
+    coef = (prm[0], prm[1], prm[2], prm[3], prm[4])
+    y = (y0[0], y0[1], y0[2], y0[3])
+    out[0, 0], out[0, 1], out[0, 2], out[0, 3] = y
     t = t0
     for i in range(1, nsamples):
         for _ in range(stride):
-            f0 = eps * A * np.cos(t)
-            fh = eps * A * np.cos(t + 0.5 * h)
-            f1 = eps * A * np.cos(t + h)
-            u, v, du, dv, _r1, _r2, _r3, _r4 = rk4_step(f0, fh, f1, h, u, v, du, dv, eps, sigma, beta, k, lam)
+            f = (eps * A * np.cos(t), eps * A * np.cos(t + 0.5 * h), eps * A * np.cos(t + h))
+            y = rk4_step(f, h, y, coef)[0]
             t += h
-        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = u, v, du, dv
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = y
 
 
 @jit(parallel=True)
 def _rk4_many(Y0, t0, h, nsamples, stride, P, out):
     for j in numba.prange(Y0.shape[0]):
-        _rk4(Y0[j], t0, h, nsamples, stride, P[j, 0], P[j, 1], P[j, 2], P[j, 3], P[j, 4], P[j, 5], out[j])
+        _rk4(Y0[j], t0, h, nsamples, stride, P[j], out[j])
 
 
 @dataclass(frozen=True)
@@ -115,6 +117,12 @@ class SimulationResult:
     def envelope1(self) -> np.ndarray:
         """|φ₁| = √(Ẋ² + X²), eq. (9)."""
         return np.hypot(self.dX, self.X)
+
+
+def param_row(p: Params) -> np.ndarray:
+    """(ε, σ, β, k, λ, A) of (5) as one float row, the field order of :class:`Params`: how the compiled
+    integrators take the parameters."""
+    return np.array([p.eps, p.sigma, p.beta, p.k, p.lam, p.A], dtype=float)
 
 
 def _grid(periods: float, options: SolverOptions, n_trajectories: int = 1):
@@ -178,7 +186,8 @@ def check_bounded(out: np.ndarray, tau, p: Params, options: SolverOptions) -> No
         "steps_per_period, or lower A); sloshrom.full.regimes.classify_regime labels such runs 'escape'")
 
 
-def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None, tau0: float = 0.0) -> SimulationResult:
+def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None,
+             tau0: float = 0.0) -> SimulationResult:
     """Integrate the full equations of motion (5) from ``y0 = (u0, v0, du0, dv0)`` at τ = ``tau0``.
 
     Parameters
@@ -194,7 +203,7 @@ def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None
     y0 = check_initial_state(y0)
     h, stride, n = _grid(periods, options)
     out = np.empty((n, 4))
-    _rk4(y0, float(tau0), h, n, stride, p.eps, p.sigma, p.beta, p.k, p.lam, p.A, out)
+    _rk4(y0, float(tau0), h, n, stride, param_row(p), out)
     tau = tau0 + h * stride * np.arange(n)
     check_bounded(out, tau, p, options)
     return SimulationResult(p, tau, out[:, 0], out[:, 1], out[:, 2], out[:, 3])
@@ -230,7 +239,7 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
     Y0 = np.ascontiguousarray(check_initial_state(Y0, many=True).reshape(-1, 4))
     plist = [params] * len(Y0) if isinstance(params, Params) else list(params)
     require(len(plist) == len(Y0), "params", len(plist), f"one Params or {len(Y0)} of them", "simulate_many")
-    P = np.array([[q.eps, q.sigma, q.beta, q.k, q.lam, q.A] for q in plist], dtype=float)
+    P = np.array([param_row(q) for q in plist])
     h, stride, n = _grid(periods, options, len(Y0))
     out = np.empty((len(Y0), n, 4))
     _rk4_many(Y0, 0.0, h, n, stride, P, out)
@@ -238,79 +247,3 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
         j = int(np.argmin(np.isfinite(out).reshape(len(out), -1).all(axis=1)))
         check_bounded(out[j], h * stride * np.arange(n), plist[j], options)
     return out
-
-
-# --------------------------------------------------------------------------------------------
-# Envelope-record kernel: what the regime maps need, without storing whole trajectories.
-# --------------------------------------------------------------------------------------------
-
-#: Layout of the ``info`` vector written by :func:`envelope_run` (one row per trajectory).
-INFO_FIELDS = ("periods_run", "converged", "lle", "u", "v", "du", "dv")
-
-#: A run stops when max(|u|, |v|, |u'|, |v'|) exceeds this: an unbounded response (escape over the
-#: barrier of a softening potential, k < 0), not a regime of a bounded attractor.
-ESCAPE = 1e6
-
-
-@jit()
-def envelope_run(y0, spp, n_periods, n_transient, eps, sigma, beta, k, lam, A, tol, rec, info):
-    """RK4 (:func:`~sloshrom.full.kernels.rk4_step`) on (5) from τ = 0 with h = 2π/spp; per half
-    period the mean of N = |φ₂| (9) over the step nodes goes to rec[2n], rec[2n+1]. Stops at the first period end n ≥ 1 where the
-    stroboscopic state moved by less than tol·(1 + |y|∞) (a T-periodic response reached), or
-    where the state left the bounded region (|y|∞ > ESCAPE or not finite).
-    From period n_transient on, a tangent vector (a, b, ȧ, ḃ), started at (1, 0, 0, 0), is carried
-    along by the variational equation of (5) (:func:`~sloshrom.full.kernels.rk4_tangent_step`) and
-    renormalized each period; the largest Lyapunov exponent is the mean log growth per unit τ.
-    Returns nothing; fills info (INFO_FIELDS)."""
-    h = 2.0 * np.pi / spp
-    half = spp // 2
-    # forcing eps*A*cos at the step nodes and midpoints: the step times are a fixed periodic grid, so
-    # cos comes from a table (no libm call per stage, no drift of an accumulated t)
-    ftab = np.empty(2 * spp + 1)
-    for i in range(2 * spp + 1):
-        ftab[i] = eps * A * np.cos(0.5 * h * i)
-    u, v, du, dv = y0[0], y0[1], y0[2], y0[3]
-    a, b, da, db = 1.0, 0.0, 0.0, 0.0
-    logsum = 0.0
-    converged = 0.0
-    n_done = 0
-    for n in range(n_periods):
-        u0, v0, du0, dv0 = u, v, du, dv
-        tangent = n >= n_transient
-        s1 = 0.0
-        s2 = 0.0
-        for s in range(spp):
-            env = np.sqrt((du - dv) * (du - dv) + (u - v) * (u - v))
-            if s < half:
-                s1 += env
-            else:
-                s2 += env
-            f0 = ftab[2 * s]
-            fh = ftab[2 * s + 1]
-            f1 = ftab[2 * s + 2]
-            u1, v1, du1, dv1, r1, r2, r3, r4 = rk4_step(f0, fh, f1, h, u, v, du, dv, eps, sigma, beta, k, lam)
-            if tangent:
-                a, b, da, db = rk4_tangent_step(r1, r2, r3, r4, h, a, b, da, db, eps, sigma, beta, k, lam)
-            u, v, du, dv = u1, v1, du1, dv1
-        rec[2 * n] = s1 / half
-        rec[2 * n + 1] = s2 / (spp - half)
-        n_done = n + 1
-        if tangent:
-            nrm = np.sqrt(a * a + b * b + da * da + db * db)
-            logsum += np.log(nrm)
-            a /= nrm
-            b /= nrm
-            da /= nrm
-            db /= nrm
-        scale = 1.0 + max(abs(u), abs(v), abs(du), abs(dv))
-        move = max(abs(u - u0), abs(v - v0), abs(du - du0), abs(dv - dv0))
-        if not np.isfinite(move) or scale > ESCAPE:
-            break
-        if move < tol * scale:
-            converged = 1.0
-            break
-    info[0] = n_done
-    info[1] = converged
-    n_tan = n_done - n_transient
-    info[2] = logsum / (n_tan * 2.0 * np.pi) if n_tan > 0 else np.nan
-    info[3], info[4], info[5], info[6] = u, v, du, dv

@@ -25,7 +25,7 @@ def acceleration_uv(f, u, v, du, dv, eps, sigma, beta, k, lam):
     ü = f − (1 + εσ)u − ε²β(u − v) − ελ(u̇ − v̇) − εk(u − v)³,
     v̈ = εβ(u − v) + λ(u̇ − v̇) + k(u − v)³.
 
-    Plain Python on floats: :func:`rhs_uv` calls it, and :mod:`sloshrom.full.kernels` compiles this
+    Plain Python on floats: :func:`rhs_uv` calls it, and :mod:`sloshrom.full.rk4` compiles this
     same function with numba for the RK4 integrators, so the two right-hand sides of (5) are one
     source. The forcing enters as a value because the integrators take cos τ on their step grids
     each in their own way. The order of the floating-point operations is part of the contract:
@@ -48,7 +48,7 @@ def tangent_acceleration_uv(r, a, b, da, db, eps, sigma, beta, k, lam):
 
     i.e. the Jacobian of :func:`acceleration_uv` applied to the perturbation (the forcing drops out;
     the state enters only through r, since (5) is nonlinear only in u − v). Compiled by
-    :mod:`sloshrom.full.kernels` for the Lyapunov-exponent tangent vector and the monodromy matrix.
+    :mod:`sloshrom.full.rk4` for the Lyapunov-exponent tangent vector and the monodromy matrix.
     """
     q = a - b
     dq = da - db

@@ -630,10 +630,10 @@ def _warm_numba() -> None:
     """Initialize numba's CPU target (its typing and target contexts, with their registries of numpy and
     builtin implementations), which the first compiled function of a process pays for whether it is compiled
     or loaded from numba's cache: about 0.3 s in each figure job that integrates (5). Only once
-    :mod:`sloshrom.full.kernels` has chosen the CPU features (``numba.config.CPU_FEATURES``), which the
+    :mod:`sloshrom.full.jit` has chosen the CPU features (``numba.config.CPU_FEATURES``), which the
     target reads when it is made: a kernel then compiles for the features a fresh kernel would
     (tests/pipeline/test_kernel_server.py compares them)."""
-    if "sloshrom.full.kernels" not in sys.modules:
+    if "sloshrom.full.jit" not in sys.modules:
         return
     from numba.core.registry import cpu_target
 

@@ -1,10 +1,10 @@
-"""The compiled kernel of (5): one source with rhs_uv, the variational equation as the Jacobian of (5),
-the RK4 step and its tangent step, and the integrators built on them."""
+"""The compiled RK4 step of (5): one source with rhs_uv, the variational equation as the Jacobian of (5),
+the RK4 step and its tangent step, the integrators built on them, and the kernel cache of full.jit."""
 import numpy as np
 import pytest
 
 from sloshrom import Params, SolverOptions, simulate
-from sloshrom.full.kernels import acceleration, rk4_step, rk4_tangent_step, tangent_acceleration
+from sloshrom.full.rk4 import acceleration, rk4_step, rk4_tangent_step, tangent_acceleration
 from sloshrom.full.periodic_orbits import period_map
 from sloshrom.model.equations_of_motion import rhs_uv
 
@@ -60,11 +60,11 @@ def test_rk4_step_is_the_classical_rk4_step_of_rhs_uv(p):
         k4 = rhs_uv(t + h, y + h * k3, p)
         ref = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         f0, fh, f1 = (p.eps * p.A * np.cos(s) for s in (t, t + h / 2, t + h))
-        out = rk4_step(f0, fh, f1, h, *y, *_args(p))
-        assert np.allclose(out[:4], ref, rtol=0, atol=1e-14)
+        out, r = rk4_step((f0, fh, f1), h, tuple(y), _args(p))
+        assert np.allclose(out, ref, rtol=0, atol=1e-14)
         # stage values of u - v, for the tangent step
         stages = [y, y + h / 2 * k1, y + h / 2 * k2, y + h * k3]
-        assert np.allclose(out[4:], [s[0] - s[1] for s in stages], rtol=0, atol=1e-14)
+        assert np.allclose(r, [s[0] - s[1] for s in stages], rtol=0, atol=1e-14)
 
 
 @pytest.mark.parametrize("p", P)
@@ -73,11 +73,11 @@ def test_rk4_tangent_step_is_the_derivative_of_the_rk4_step(p):
     h, dh = 2 * np.pi / 64, 1e-6
     for _ in range(20):
         y, d = rng.normal(size=(2, 4))
-        f = rng.normal(size=3)
-        plus = np.array(rk4_step(*f, h, *(y + dh * d), *_args(p))[:4])
-        minus = np.array(rk4_step(*f, h, *(y - dh * d), *_args(p))[:4])
-        r = rk4_step(*f, h, *y, *_args(p))[4:]
-        tangent = np.array(rk4_tangent_step(*r, h, *d, *_args(p)))
+        f = tuple(rng.normal(size=3))
+        plus = np.array(rk4_step(f, h, tuple(y + dh * d), _args(p))[0])
+        minus = np.array(rk4_step(f, h, tuple(y - dh * d), _args(p))[0])
+        r = rk4_step(f, h, tuple(y), _args(p))[1]
+        tangent = np.array(rk4_tangent_step(r, h, tuple(d), _args(p)))
         assert np.allclose(tangent, (plus - minus) / (2 * dh), rtol=1e-8, atol=1e-8 * (1 + abs(p.k)))
 
 
@@ -90,10 +90,10 @@ def test_period_map_and_simulate_are_built_on_the_kernel_steps():
     y = np.array([0.29, -0.5, 0.9, -0.15])
     M = np.eye(4)
     for s in range(spp):
-        f0, fh, f1 = (p.eps * p.A * np.cos(s * h + c) for c in (0.0, 0.5 * h, h))
-        out = rk4_step(f0, fh, f1, h, *y, *_args(p))
-        M = np.column_stack([rk4_tangent_step(*out[4:], h, *M[:, c], *_args(p)) for c in range(4)])
-        y = np.array(out[:4])
+        f = tuple(p.eps * p.A * np.cos(s * h + c) for c in (0.0, 0.5 * h, h))
+        out, r = rk4_step(f, h, tuple(y), _args(p))
+        M = np.column_stack([rk4_tangent_step(r, h, tuple(M[:, c]), _args(p)) for c in range(4)])
+        y = np.array(out)
     Phi, Mon = period_map(p, [0.29, -0.5, 0.9, -0.15], SolverOptions(spp, 1))
     assert np.allclose(Phi, y, rtol=0, atol=1e-13) and np.allclose(Mon, M, rtol=0, atol=1e-12)
     r = simulate(p, [0.29, -0.5, 0.9, -0.15], 1, SolverOptions(spp, 1))
@@ -101,27 +101,27 @@ def test_period_map_and_simulate_are_built_on_the_kernel_steps():
 
 
 def test_every_kernel_is_cached_under_the_hash_of_the_kernel_sources():
-    """numba's cache checks only the cached function's own file; kernels.jit keys the cache folder by
+    """numba's cache checks only the cached function's own file; full.jit.jit keys the cache folder by
     all kernel sources, so an edited rk4_step or acceleration can never be served from an old cache."""
     import numba
 
-    from sloshrom.full import kernels, periodic_orbits, regimes, simulation
+    from sloshrom.full import jit, periodic_orbits, regimes, simulation
 
     dispatchers = [obj for mod in (simulation, regimes, periodic_orbits) for obj in vars(mod).values()
                    if isinstance(obj, numba.core.registry.CPUDispatcher) and obj.__module__ == mod.__name__]
     assert len(dispatchers) >= 6
     for d in dispatchers:
-        assert d._cache is not None and kernels.KERNEL_SOURCES_KEY in d._cache._cache_path, d.__name__
+        assert d._cache is not None and jit.KERNEL_SOURCES_KEY in d._cache._cache_path, d.__name__
 
 
 def test_the_kernel_key_follows_every_kernel_source(tmp_path):
-    from sloshrom.full import kernels
+    from sloshrom.full import jit
 
-    names = {f.name for f in kernels.kernel_sources()}
-    assert {"kernels.py", "simulation.py", "regimes.py", "periodic_orbits.py", "equations_of_motion.py"} <= names
+    names = {f.name for f in jit.kernel_sources()}
+    assert {"rk4.py", "jit.py", "simulation.py", "regimes.py", "periodic_orbits.py", "equations_of_motion.py"} <= names
     a, b = tmp_path / "a.py", tmp_path / "b.py"
     a.write_text("x = 1\n")
     b.write_text("y = 2\n")
-    key = kernels.sources_key([a, b])
+    key = jit.sources_key([a, b])
     b.write_text("y = 3\n")
-    assert kernels.sources_key([a, b]) != key
+    assert jit.sources_key([a, b]) != key
