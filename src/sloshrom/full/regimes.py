@@ -363,8 +363,8 @@ _TRAJ, _NN, _END = 0, 1, 2
 
 class Lanes(NamedTuple):
     """The LANES trajectories in flight in :func:`_ensemble`, lane l in column l: X (rows ``_U`` …), I (rows
-    ``_TRAJ``, ``_NN``, ``_END``), the forcing table F[i, l] = εA cos(i·h/2), and the rec values R[l] (two per period).
-    Plain arrays, which the per-lane code indexes without touching reference counts (per period and lane,
+    ``_TRAJ``, ``_NN``, ``_END``), the forcing table F[i, l] = εA cos(i·h/2), and the rec values R[l] (two per
+    period). Plain arrays, which the per-lane code indexes without touching reference counts (per period and lane,
     that would cost as much as the RK4 steps at 16 steps per period)."""
 
     X: np.ndarray
@@ -375,6 +375,7 @@ class Lanes(NamedTuple):
 
 @jit()
 def _new_lanes(spp, n_stop):
+    # empty lanes for a segment up to period n_stop with spp RK4 steps per period
     return Lanes(np.empty((20, LANES)), np.empty((3, LANES), np.int64), np.empty((2 * spp + 1, LANES)),
                  np.empty((LANES, 2 * n_stop)))
 
@@ -668,6 +669,7 @@ def _one_pass(Y0, P, seg: Segment, balls: Balls, out: Outputs) -> None:
 
 
 def _outputs(m: int, n_periods: int, hit: np.ndarray, record: bool) -> Outputs:
+    """Empty :class:`Outputs` for m trajectories over a pass of ``n_periods``; the record only if ``record``."""
     return Outputs(np.empty((m, len(INFO_FIELDS))), np.empty((m, len(STAT_FIELDS))), np.zeros(m, dtype=np.int64),
                    np.full((m, TAIL), np.nan), hit, np.empty((m, 2 * n_periods) if record else (0, 0)))
 
