@@ -611,8 +611,8 @@ class KnownOrbits:
 
     @classmethod
     def none(cls, m: int) -> "KnownOrbits":
-        return cls(np.full((m, 1), -1, dtype=np.int64), np.zeros((0, 4)), np.zeros((0, 4, 4), complex), np.zeros(0),
-                   np.zeros(0), np.zeros(0, dtype=np.int64))
+        """No ball for any of m trajectories."""
+        return cls.build([[]] * m)
 
     def balls(self, rows=slice(None)) -> Balls:
         """The kernel's form (:class:`Balls`) for the trajectories ``rows``."""
