@@ -93,11 +93,15 @@ def test_continued_branch_is_made_of_periodic_orbits():
 
     p = FIG8.replace(lam=0.4)
     b = full_branch(p, 2.5)
-    assert b.A[0] == 0 and b.A[-1] >= 2.5 and np.sum(np.diff(b.A) < 0) > 0  # it turns back
+    assert b.A[0] == 0 and np.sum(np.diff(b.A) < 0) > 0  # it turns back
+    assert b.A[-1] >= 2.5 and np.all(b.A[:-1] < 2.5)      # it ends at its first orbit with A >= A_max
     for i in (len(b.A) // 4, len(b.A) // 2, 3 * len(b.A) // 4):
         q = p.replace(A=float(b.A[i]))
         s = solve_ivp(rhs_uv, (0, 2 * np.pi), b.y[i], args=(q,), method="DOP853", rtol=1e-12, atol=1e-13)
         assert np.max(np.abs(s.y[:, -1] - b.y[i])) < 1e-6
+        mu = np.linalg.eigvals(period_map(q, b.y[i])[1])   # the multipliers are those of this orbit
+        assert np.allclose(b.multipliers[i], mu[np.argsort(-np.abs(mu))], rtol=0, atol=1e-8)
+    assert len(full_branch(p, 0.0).A) == 1                # the rest state is already at A_max = 0
 
 
 def test_full_model_critical_damping_brackets_and_is_near_eq25():

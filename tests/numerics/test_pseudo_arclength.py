@@ -121,6 +121,22 @@ def test_max_steps_counts_accepted_or_every_trial():
     assert trials.end == "max_steps" and len(trials.points) < 11
 
 
+def test_relative_residual_tolerance_scales_with_the_point():
+    """On the circle |u|²/R − R = 0 of radius R = 1000 the residual is computed to about 1e-13 (the rounding of
+    values ~R), so max|H| < 1e-15 is out of reach but max|H| < 1e-15 (1 + max|u|) ~ 1e-12 is not."""
+    R, tol = 1000.0, 1e-15
+    big = Problem(lambda u: np.array([(u[0] ** 2 + u[1] ** 2) / R - R]), lambda u: np.array([2 * u / R]))
+    o = {**FULL.__dict__, "h0": 1.0, "hmax": 50.0, "tol": tol, "closed_curves": True}
+    path = trace(big, [0.0, R], np.array([1.0, 0.0]), ContinuationOptions(**{**o, "relative_tol": True}))
+    P = np.array(path.points)
+    assert path.end == "closed" and len(P) > 100                       # once around, 2πR/50 steps at least
+    res = np.abs((P[:, 0] ** 2 + P[:, 1] ** 2) / R - R)
+    assert np.all(res < tol * (1.0 + np.max(np.abs(P), axis=1))) and np.max(res) > tol  # relative, not absolute
+    assert np.max(np.abs(np.hypot(P[:, 0], P[:, 1]) - R)) < 1e-11 * R
+    absolute = trace(big, [0.0, R], np.array([1.0, 0.0]), ContinuationOptions(**o))
+    assert absolute.end == "step_too_small"
+
+
 def test_failed_corrections_halve_the_step_down_to_hmin():
     class Outside(Exception):
         pass

@@ -27,6 +27,7 @@ import numpy as np
 
 from ..model.params import Params, require
 from ..averaged.fixed_points import fixed_points
+from ..numerics.continuation import ContinuationOptions, null_vector, trace
 from .jit import jit
 from .rk4 import rk4_step, rk4_tangent_step
 from .simulation import SolverOptions, param_row, state_from_amplitudes
@@ -359,66 +360,57 @@ class FullBranch:
         return float(self.A[i]), abs(float(np.angle(crit_mu))) / (2 * np.pi)
 
 
-def _residual(p: Params, z: np.ndarray, options):
-    """Φ(y; A) − y, the monodromy M and ∂Φ/∂A (forward difference, h = 1e-7(1 + |A|): the Newton
-    corrector tolerates its O(h) error, the residual itself is exact). A < 0 is mirrored (A ≥ 0, eq. 6)."""
-    y, A = z[:4], abs(z[4])
-    Phi, M = period_map(p.replace(A=A), y, options)
-    h = 1e-7 * (1.0 + A)
-    dA = (period_map(p.replace(A=A + h), y, options)[0] - Phi) / h
-    return Phi - y, M, dA
+class _BranchProblem:
+    """Φ(y; A) − y = 0 in z = (y, A) as a problem of :func:`sloshrom.numerics.continuation.trace`: G = Φ − y,
+    DG = [M − I | ∂Φ/∂A] (forward difference, h = 1e-7(1 + |A|): the corrector tolerates its O(h) error, G is
+    exact), A < 0 mirrored (eq. 6), no ``border``; ``refresh`` keeps the monodromy M of each accepted point."""
 
+    border = None
 
-def _tangent(M: np.ndarray, dA: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
-    """Unit null vector of [M − I | ∂Φ/∂A], oriented along ``previous`` (or towards larger A)."""
-    J = np.hstack([M - np.eye(4), dA[:, None]])
-    t = np.linalg.svd(J)[2][-1]
-    ref = previous if previous is not None else np.array([0, 0, 0, 0, 1.0])
-    return t if t @ ref >= 0 else -t
+    def __init__(self, p: Params, options):
+        self.p, self.options, self.z, self.monodromies = p, options, None, []
+
+    def _at(self, z):
+        # the corrector asks G then DG at one iterate, the tangent DG at the accepted one: one evaluation each
+        if self.z is None or not np.array_equal(z, self.z):
+            y, A, h = z[:4], abs(z[4]), 1e-7 * (1.0 + abs(z[4]))
+            Phi, M = period_map(self.p.replace(A=A), y, self.options)
+            dA = (period_map(self.p.replace(A=A + h), y, self.options)[0] - Phi) / h
+            self.z, self.maps = z.copy(), (Phi - y, M, dA)
+        return self.maps
+
+    def G(self, z):
+        r, M, _ = self._at(z)
+        return r if np.all(np.isfinite(M)) else np.full(4, np.nan)  # a non-finite M fails the corrector
+
+    def DG(self, z):
+        _, M, dA = self._at(z)
+        return np.hstack([M - np.eye(4), dA[:, None]])
+
+    def refresh(self, z):
+        self.monodromies.append(self._at(z)[1])
 
 
 def full_branch(p: Params, A_max: float, options: SolverOptions | None = None, ds: float = 0.02,
                 ds_min: float = 1e-5, ds_max: float = 0.05, max_steps: int = 20000) -> FullBranch:
-    """The periodic branch of the full model (5) at damping p.lam, from A = 0 (the rest state is
-    the orbit there) to A = ``A_max``, by pseudo-arclength continuation in (y, A): Euler predictor
-    along the tangent, Newton corrector on Φ(y; A) − y = 0 with the arclength condition. No
-    averaging is used. The step adapts within [ds_min, ds_max]. ``p.A`` is unused."""
+    """The periodic branch of the full model (5) at damping p.lam, from A = 0 (the rest state is the orbit
+    there) to the first orbit with A ≥ ``A_max``, by pseudo-arclength continuation in (y, A) of Φ(y; A) − y = 0
+    (:func:`sloshrom.numerics.continuation.trace`; no averaging): tangent the null vector of [M − I | ∂Φ/∂A],
+    Newton until max|residual| < 1e-11 (1 + max|z|), a step accepted if it advances at most 3·ds, the step within
+    [ds_min, ds_max] (× 1.3 after an easy correction), ``max_steps`` counting every trial. ``p.A`` is unused."""
+    problem = _BranchProblem(p, options)
     z = np.zeros(5)
-    r, M, dA = _residual(p, z, options)
-    t = _tangent(M, dA, None)
-    rows = [(z.copy(), M)]
-    h = ds
-    steps = 0
-    while z[4] < A_max and steps < max_steps:
-        steps += 1
-        zp = z + h * t
-        zn, ok, it = zp.copy(), False, 0
-        for it in range(8):
-            r, M, dA = _residual(p, zn, options)
-            if not (np.all(np.isfinite(r)) and np.all(np.isfinite(M))):
-                break
-            g = t @ (zn - zp)
-            if max(np.max(np.abs(r)), abs(g)) < 1e-11 * (1.0 + np.max(np.abs(zn))):
-                ok = True
-                break
-            J = np.vstack([np.hstack([M - np.eye(4), dA[:, None]]), t[None, :]])
-            zn = zn - np.linalg.solve(J, np.concatenate([r, [g]]))
-        if not ok or np.linalg.norm(zn - z) > 3 * h:
-            h *= 0.5
-            if h < ds_min:
-                break
-            continue
-        t = _tangent(M, dA, t)
-        z = zn
-        rows.append((z.copy(), M))
-        h = min(ds_max, h * 1.3) if it <= 3 else h
-    Z = np.array([r[0] for r in rows])
-    mus = []
-    for _, M in rows:
-        mu = np.linalg.eigvals(M)
-        mus.append(mu[np.argsort(-np.abs(mu), kind="stable")])
-    N = np.hypot(Z[:, 2] - Z[:, 3], Z[:, 0] - Z[:, 1])
-    return FullBranch(A=Z[:, 4], N=N, multipliers=np.array(mus), y=Z[:, :4])
+    t = null_vector(problem.DG(z), np.array([0, 0, 0, 0, 1.0]))  # towards larger A
+    problem.refresh(z)
+    steps = ContinuationOptions(h0=ds, hmin=ds_min, hmax=ds_max, max_steps=max_steps if A_max > 0 else 0,
+                                count_rejected=True, grow=1.3, corrector="residual", relative_tol=True,
+                                max_correction=None, max_advance=3.0, min_cos=None, tangent="svd",
+                                land_on_box=False, closed_curves=False)
+    # the curve ends at its first point outside the box, A > hi: with hi the float below A_max, A >= A_max
+    Z = np.array(trace(problem, z, t, steps, box=((4, -np.inf, np.nextafter(A_max, -np.inf)),)).points)
+    mus = [np.linalg.eigvals(M) for M in problem.monodromies]
+    mus = np.array([mu[np.argsort(-np.abs(mu), kind="stable")] for mu in mus])  # by descending modulus
+    return FullBranch(A=Z[:, 4], N=np.hypot(Z[:, 2] - Z[:, 3], Z[:, 0] - Z[:, 1]), multipliers=mus, y=Z[:, :4])
 
 
 def full_model_bifurcations(p: Params, A_max: float, options: SolverOptions | None = None) -> dict:

@@ -4,7 +4,7 @@ Keller's method (H. B. Keller, *Numerical solution of bifurcation and nonlinear 
 E. L. Allgower & K. Georg, *Numerical Continuation Methods*, 1990), laid out as BifurcationKit.jl's
 ``continuation``: one engine, and each curve a *problem* that brings its residual. It serves the fold and Hopf
 curves of the averaged system (11) in (λ, A) (:mod:`sloshrom.averaged.continuation`) and the fold and
-Neimark–Sacker curves of the full model (5) (:mod:`sloshrom.full.bifurcation_curves`).
+Neimark–Sacker curves and the periodic branch in A of the full model (5) (:mod:`sloshrom.full`).
 
 A problem has ``G(u)`` (n − 1 equations), ``DG(u)`` ((n − 1) × n), ``refresh(u)``, which renews at an accepted
 point the data the defining system is bordered or normalised with, and the attribute ``border`` holding those
@@ -13,7 +13,8 @@ the curve with unit tangent t (DG(u) t = 0) and step h:
 
 * predictor: the Euler step u_p = u + h t;
 * corrector: Newton's method on H(v) = (G(v), tᵀ(v − u_p)) = 0, either until its step is small
-  (‖Δv‖ ≤ tol (1 + ‖v‖), ``corrector="step"``) or until its residual is (max|H| < tol, ``"residual"``);
+  (‖Δv‖ ≤ tol (1 + ‖v‖), ``corrector="step"``) or its residual (max|H| < tol, ``"residual"``; with
+  ``relative_tol``, max|H| < tol (1 + max|v|));
 * acceptance: the corrector converged, the corrected point lies within ``max_correction``·h of the predictor
   and/or ``max_advance``·h of u, and (``min_cos``) the tangent turned by less than arccos(min_cos) (a larger
   turn may be a jump to another branch); otherwise h is halved, down to ``hmin``;
@@ -54,6 +55,7 @@ class ContinuationOptions:
     easy: int = 3                       # at most this many corrector iterations count as easy
     corrector: str = "step"             # "step" or "residual" convergence test of Newton's method
     tol: float = 1e-11
+    relative_tol: bool = False          # "residual": max|H| < tol (1 + max|v|), not max|H| < tol
     maxit: int = 8
     max_correction: float | None = 0.5  # ‖v − u_p‖ < max_correction·h + 1e-12
     max_advance: float | None = None    # ‖v − u‖ ≤ max_advance·h
@@ -98,15 +100,15 @@ def newton(H, DH, u, tol: float = 1e-12, maxit: int = 20):
     return u, False, maxit
 
 
-def newton_residual(H, DH, u, tol: float, maxit: int):
-    """Newton's method for H(u) = 0 (square), until max|H(u)| < tol. Returns (u, converged, the number of
-    Newton steps taken)."""
+def newton_residual(H, DH, u, tol: float, maxit: int, relative: bool = False):
+    """Newton's method for H(u) = 0 (square), until max|H(u)| < tol, or < tol (1 + max|u|) if ``relative``.
+    Returns (u, converged, the number of Newton steps taken)."""
     z = np.array(u, dtype=float)
     for it in range(maxit):
         r = H(z)
         if not np.all(np.isfinite(r)):
             return z, False, it
-        if np.max(np.abs(r)) < tol:
+        if np.max(np.abs(r)) < (tol * (1.0 + np.max(np.abs(z))) if relative else tol):
             return z, True, it
         z = z - np.linalg.solve(DH(z), r)
     return z, False, maxit
@@ -154,7 +156,7 @@ def correct(problem, up, t, o: ContinuationOptions):
     try:
         if o.corrector == "step":
             return newton(H, DH, up, tol=o.tol, maxit=o.maxit)
-        return newton_residual(H, DH, up, o.tol, o.maxit)
+        return newton_residual(H, DH, up, o.tol, o.maxit, o.relative_tol)
     except o.failures:
         return up, False, o.maxit
 
