@@ -329,6 +329,47 @@ def test_key_sources_follow_snakemakes_merge():
     assert pc.key_sources([("config.yaml", base)], merged) == {}  # not what Snakemake holds: no file named
 
 
+@pytest.mark.parametrize("base, over", [
+    ({"a": {"x": 1, "y": {"p": 1}}, "b": 2}, {"a": {"x": 5, "y": 3}, "c": {"z": 1}}),  # a scalar replaces a mapping
+    ({"a": 1, "b": None}, {"a": {"x": 1}, "b": {"y": [1]}}),  # a mapping replaces a scalar
+    ({"a": 1, "b": {"x": 1}, "n": None}, {"a": {}, "b": {}, "c": {}, "n": {}}),  # an empty mapping: only a new key
+    ({"a": [1, 2], "b": {"x": {"y": 1}}}, {"a": [3], "b": {"x": {"z": 2}}}),  # lists are replaced, not merged
+])
+def test_merge_layers_is_snakemakes_merge(base, over):
+    from snakemake.utils import update_config
+
+    expected = copy.deepcopy(base)
+    update_config(expected, copy.deepcopy(over))
+    merged, sources = pc.merge_layers([("config.yaml", base), ("o.yaml", over)])
+    assert merged == expected
+    assert pc.key_sources([("config.yaml", base), ("o.yaml", over)], expected) == sources != {}
+
+
+def test_the_workflow_the_command_and_verify_merge_an_overlay_identically(tmp_path, monkeypatch):
+    """config.yaml <- an overlay that replaces a set's value, a nested value, a list and adds nothing else:
+    Snakemake's merge (which the workflow's config is, its sources checked against it), ``sloshrom``'s
+    (read_configs) and verify's (current_config, from the manifest's record of the build) give one config."""
+    from snakemake.utils import update_config
+
+    from sloshrom.provenance.manifest import config_record
+    from sloshrom.provenance.verify import current_config
+
+    overlay = tmp_path / "over.yaml"
+    overlay.write_text("parameter_sets:\n  fig6_8: {eps: 0.1}\nfig08: {lams: [0.5, 0.3, 0.2]}\n"
+                       "regimes:\n  maps:\n    softening: {n_lam: 70}\n")
+    snakemake = copy.deepcopy(RAW)
+    update_config(snakemake, yaml.safe_load(overlay.read_text()))
+    monkeypatch.chdir(ROOT)
+    layers = pc.load_layers(["config.yaml", overlay])
+    assert pc.key_sources(layers, snakemake) != {}  # the workflow's sources: the merge Snakemake made
+    command = pc.read_configs([overlay])[0]
+    records = config_record(["config.yaml"], [str(overlay)], {}, False, ROOT)
+    verify = current_config(ROOT, records)[0]
+    assert command == verify == snakemake
+    assert snakemake["parameter_sets"]["fig6_8"]["k"] == RAW["parameter_sets"]["fig6_8"]["k"]  # merged, not replaced
+    assert snakemake["regimes"]["maps"]["softening"]["n_lam"] == 70 != RAW["regimes"]["maps"]["softening"]["n_lam"]
+
+
 def test_an_error_names_the_file_the_bad_value_came_from():
     over = {"fig08": {"lams": [-0.6, 0.4, 0.1]}, "regimes": {"maps": {"softening": {"n_lam": 1}}}}
     merged = copy.deepcopy(RAW)

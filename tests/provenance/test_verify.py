@@ -2,6 +2,7 @@
 missing and stray outputs, overlay configs, a streamed rebuild, interruption; never a traceback, never a
 temporary directory left behind."""
 import io
+import json
 import os
 import shutil
 import signal
@@ -149,13 +150,37 @@ def test_csv_description_header_is_compared_exactly(tmp_path):
     assert ok and "column 'x', row 0" in text
 
 
-def test_config_files_merge_recursively_like_snakemake():
-    from sloshrom.provenance.verify import merge_config
+def with_overlay(repo, text):
+    """The manifest of ``built`` recording a build with ``--configfile over.yaml`` holding ``text``."""
+    (repo / "over.yaml").write_text(text)
+    m = json.loads((repo / "out" / "MANIFEST.json").read_text())
+    m["config_files"] = config_record(["config.yaml"], ["over.yaml"], {}, False, repo)
+    write_manifest(m, repo / "out" / "MANIFEST.json")
 
-    base = {"regimes": {"tiles": 8, "maps": {"a": {"n": 100, "k": 1}}}, "fig08": {"N_max": 2.0}}
-    over = {"regimes": {"tiles": 2, "maps": {"a": {"n": 8}}}}
-    assert merge_config(base, over) == {"regimes": {"tiles": 2, "maps": {"a": {"n": 8, "k": 1}}},
-                                        "fig08": {"N_max": 2.0}}
+
+def test_a_duplicate_key_is_refused_naming_file_line_and_key(built, capsys):
+    """As the workflow refuses it (sloshrom.pipeline.config); YAML would keep the last value silently."""
+    repo, _ = built
+    with_overlay(repo, "secB:\n  w: 2.0\n  w: 3.0\n")
+    assert main(["--repo", str(repo), "--manifest", "out/MANIFEST.json"]) == 2
+    err = capsys.readouterr().err
+    assert err.splitlines() == ["verify: cannot verify: config file over.yaml, line 3: duplicate key 'w' (first "
+                                "written at line 2); YAML would silently keep only the last one - write each key once"]
+
+
+def test_a_bad_value_is_refused_naming_the_file_it_came_from(built, capsys):
+    """Where the checkout holds the workflow's schema, the merged config is validated as the workflow
+    validates it: the message names the key, its value, what is allowed, the rule and the file."""
+    repo, _ = built
+    (repo / "workflow" / "schemas").mkdir(parents=True)
+    (repo / "workflow" / "schemas" / "config.schema.yaml").write_text(
+        "type: object\nproperties:\n  secB:\n    type: object\n    properties:\n      w: {type: number, minimum: 0}\n")
+    with_overlay(repo, "secB:\n  w: -1.0\n")
+    assert main(["--repo", str(repo), "--manifest", "out/MANIFEST.json"]) == 2
+    err = capsys.readouterr().err
+    assert err.splitlines() == ["verify: cannot verify: config key secB.w = -1.0 is invalid: -1.0 is less than the "
+                                "minimum of 0 (schema: properties/secB/properties/w/minimum; read by rule secB; "
+                                "set in over.yaml)"]
 
 
 def test_exported_tree_without_git_copies_sources_but_not_outputs(tmp_path):

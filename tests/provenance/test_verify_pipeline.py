@@ -14,8 +14,9 @@ from pathlib import Path
 
 import pytest
 
+from sloshrom.pipeline.config import load_layers, merge_layers
 from sloshrom.provenance.manifest import section_hash
-from sloshrom.provenance.verify import copy_sources, config_changes, load_config, verify
+from sloshrom.provenance.verify import copy_sources, config_changes, verify
 
 ROOT = Path(__file__).parents[2]
 CONFIGS = ["config.yaml", "tests/config_ci.yaml"]
@@ -39,7 +40,7 @@ def built(tmp_path_factory):
 
 
 def _config(repo):
-    return load_config(repo, CONFIGS)
+    return merge_layers(load_layers([repo / f for f in CONFIGS]))[0]
 
 
 def test_manifest_covers_every_output_with_its_sections(built):

@@ -13,15 +13,18 @@ complete once its set is filled in) and the resolution; every message names the 
 is allowed. :func:`manifest_sections` names the config sections an output is made from, adding
 ``parameter_sets`` where one of them refers to a set, so that the manifest reports a changed set.
 
-Beyond JSON Schema: :func:`load_config_file` reads a config file strictly (a duplicate key, which YAML
-and Snakemake silently resolve to the last one, is an error naming the key and both lines);
-:func:`config_layers` and :func:`key_sources` record, as Snakemake merges ``--configfile`` overlays into
-config.yaml's values, which file set each key last, so that a message names the file a bad value came
-from. :func:`schema_errors` also refuses NaN and infinities anywhere (``.nan`` passes ``minimum``), takes
-``integer`` as an int only (JSON Schema accepts 300.0), and checks the schema's own keyword
-``x-compare`` (``[lhs, op, rhs, why]``, op ``<``, ``<=`` or ``divides``; paths relative to the mapping,
-``/``-separated, ``*`` for every key or item), which states the ranges (lam_min < lam_max) and
-divisibilities (samples_per_period divides steps_per_period) that one key alone cannot.
+This is the one config loader of the workflow (workflow/rules/common.smk), the ``sloshrom`` command
+(:func:`read_configs`) and ``sloshrom verify`` (:mod:`sloshrom.provenance.verify`). Beyond JSON Schema:
+:func:`parse_config` reads a config file strictly (a duplicate key, which YAML and Snakemake silently
+resolve to the last one, is an error naming the file, the key and both lines); :func:`merge_layers`
+merges overlays as Snakemake merges ``--configfile`` overlays into config.yaml's values and records which
+file set each key last (:func:`key_sources`, :func:`config_layers` for the workflow), so that a message
+names the file a bad value came from. :func:`schema_errors` also refuses NaN and infinities anywhere
+(``.nan`` passes ``minimum``), takes ``integer`` as an int only (JSON Schema accepts 300.0), and checks
+the schema's own keyword ``x-compare`` (``[lhs, op, rhs, why]``, op ``<``, ``<=`` or ``divides``; paths
+relative to the mapping, ``/``-separated, ``*`` for every key or item), which states the ranges
+(lam_min < lam_max) and divisibilities (samples_per_period divides steps_per_period) that one key alone
+cannot.
 """
 
 from __future__ import annotations
@@ -35,10 +38,10 @@ import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-__all__ = ["SETS", "REFERENCE", "ConfigError", "repo_root", "load_schema", "load_config_file", "config_layers",
-           "key_sources", "source_of", "nonfinite_errors", "schema_errors", "section_keys", "references", "resolve",
-           "resolve_config", "manifest_sections", "wildcard_alternatives", "read_config", "parameter_set",
-           "paper_params"]
+__all__ = ["SETS", "REFERENCE", "ConfigError", "repo_root", "load_schema", "parse_config", "load_config_file",
+           "load_layers", "config_layers", "merge_layers", "key_sources", "source_of", "nonfinite_errors",
+           "schema_errors", "section_keys", "references", "resolve", "resolve_config", "manifest_sections",
+           "wildcard_alternatives", "read_configs", "read_config", "parameter_set", "paper_params"]
 
 #: the top-level section holding the named parameter sets
 SETS = "parameter_sets"
@@ -96,42 +99,40 @@ def _strict_loader():
     return StrictLoader
 
 
-def load_config_file(path) -> dict:
-    """The mapping of config file ``path`` (YAML or JSON), read strictly: a duplicate key at any level, a
-    YAML syntax error or a top level that is no mapping is a :class:`ConfigError` naming the file (and
-    line)."""
+def parse_config(text: str, name: str) -> dict:
+    """The mapping of config text ``text`` (YAML or JSON), read strictly: a duplicate key at any level, a
+    YAML syntax error or a top level that is no mapping is a :class:`ConfigError` naming the source
+    (``name``, e.g. ``config file over.yaml``) and the line."""
     import yaml
 
-    label = _label(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError([f"config file {label} cannot be read: {exc.strerror or exc}"]) from None
     loader = _strict_loader()(text)
-    loader.name = f"config file {label}"
+    loader.name = name
     try:
         data = loader.get_single_data()
     except yaml.YAMLError as exc:
-        raise ConfigError([f"config file {label} is not valid YAML: {exc}"]) from None
+        raise ConfigError([f"{name} is not valid YAML: {exc}"]) from None
     finally:
         loader.dispose()
     if data is None:
         return {}
     if not isinstance(data, Mapping):
-        raise ConfigError([f"config file {label} must hold a mapping of sections, not {type(data).__name__}"])
+        raise ConfigError([f"{name} must hold a mapping of sections, not {type(data).__name__}"])
     return dict(data)
 
 
-def config_layers(workflow) -> list[tuple[str, dict]]:
-    """The config as Snakemake merged it, layer by layer, each file read again strictly
-    (:func:`load_config_file`): (label, mapping) in merge order - the Snakefile's ``configfile:`` (unless
-    ``--replace-workflow-config``), then the ``--configfile`` overlays in order, then ``--config``.
-    Snakemake merges each layer into the previous ones (``snakemake.utils.update_config``), it does not
-    replace them."""
-    settings = workflow.config_settings
-    cli = [str(f) for f in settings.configfiles]
-    own = [str(f) for f in workflow.configfiles[len(cli):]]
-    files = ([] if getattr(settings, "replace_workflow_config", False) else own) + cli
+def load_config_file(path) -> dict:
+    """The mapping of config file ``path``, read strictly (:func:`parse_config`)."""
+    label = _label(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError([f"config file {label} cannot be read: {exc.strerror or exc}"]) from None
+    return parse_config(text, f"config file {label}")
+
+
+def load_layers(files: Iterable) -> list[tuple[str, dict]]:
+    """(label, mapping) of each config file of ``files``, in order, each read strictly
+    (:func:`load_config_file`); the problems of all of them in one :class:`ConfigError`."""
     layers, errors = [], []
     for f in files:
         try:
@@ -140,6 +141,18 @@ def config_layers(workflow) -> list[tuple[str, dict]]:
             errors.extend(exc.lines)
     if errors:
         raise ConfigError(errors)
+    return layers
+
+
+def config_layers(workflow) -> list[tuple[str, dict]]:
+    """The config as Snakemake merged it, layer by layer, each file read again strictly
+    (:func:`load_layers`): (label, mapping) in merge order - the Snakefile's ``configfile:`` (unless
+    ``--replace-workflow-config``), then the ``--configfile`` overlays in order, then ``--config``.
+    Snakemake merges each layer into the previous ones (:func:`merge_layers`), it does not replace them."""
+    settings = workflow.config_settings
+    cli = [str(f) for f in settings.configfiles]
+    own = [str(f) for f in workflow.configfiles[len(cli):]]
+    layers = load_layers(([] if getattr(settings, "replace_workflow_config", False) else own) + cli)
     if settings.config:
         layers.append(("--config", copy.deepcopy(dict(settings.config))))
     return layers
@@ -149,11 +162,12 @@ def _canonical(obj) -> str:
     return json.dumps(obj, sort_keys=True, default=str)
 
 
-def key_sources(layers: Iterable[tuple[str, Mapping]], expected: Mapping | None = None) -> dict[tuple, list[str]]:
-    """Which layer (:func:`config_layers`) set each key: key path -> labels of the layers that set it or a
-    key below it, in merge order; the last one set a value. A value replaces what an earlier layer had
-    there (and below), a mapping is merged key by key, as Snakemake does. Empty if the merge does not
-    give ``expected`` (the config Snakemake holds): then no message names a file rather than a wrong one."""
+def merge_layers(layers: Iterable[tuple[str, Mapping]]) -> tuple[dict, dict[tuple, list[str]]]:
+    """The layers (label, mapping) merged in order as Snakemake merges ``--configfile`` overlays
+    (``snakemake.utils.update_config``): a mapping is merged key by key, any other value replaces what an
+    earlier layer had there (and below); an empty mapping leaves a key that is there as it is. Returns
+    (merged config, sources): key path -> labels of the layers that set it or a key below it, in merge
+    order; the last one set a value."""
     merged: dict = {}
     sources: dict[tuple, list[str]] = {}
 
@@ -170,20 +184,27 @@ def key_sources(layers: Iterable[tuple[str, Mapping]], expected: Mapping | None 
     def put(dst, src, path, label):
         for key, value in src.items():
             p = (*path, str(key))
-            if isinstance(value, Mapping):
+            if not isinstance(value, Mapping):
+                dst[key] = copy.deepcopy(value)
+                drop(p)
+                sources[p] = [label]
+            elif value or key not in dst:  # Snakemake merges an empty mapping into nothing
                 if not isinstance(dst.get(key), Mapping):
                     dst[key] = {}
                     drop(p)
                     sources.pop(p, None)
                 put(dst[key], value, p, label)
                 touch(p, label)
-            else:
-                dst[key] = copy.deepcopy(value)
-                drop(p)
-                sources[p] = [label]
 
     for label, layer in layers:
         put(merged, layer, (), label)
+    return merged, sources
+
+
+def key_sources(layers: Iterable[tuple[str, Mapping]], expected: Mapping | None = None) -> dict[tuple, list[str]]:
+    """Which layer (:func:`config_layers`) set each key (:func:`merge_layers`). Empty if the merge does not
+    give ``expected`` (the config Snakemake holds): then no message names a file rather than a wrong one."""
+    merged, sources = merge_layers(layers)
     if expected is not None and _canonical(merged) != _canonical(expected):
         return {}
     return sources
@@ -472,14 +493,19 @@ def wildcard_alternatives(names: Iterable[str]) -> str:
     return "|".join(re.escape(str(n)) for n in names)
 
 
-def read_config(path=None, schema=None) -> dict:
-    """config.yaml of this checkout (or ``path``), read strictly (:func:`load_config_file`), validated and
-    resolved."""
+def read_configs(overlays: Iterable = (), path=None, schema=None) -> tuple[dict, dict]:
+    """(raw, resolved) config: config.yaml of this checkout (or ``path``) with the files ``overlays`` merged
+    into it in order, as ``snakemake --configfile config.yaml FILE ...`` merges them (:func:`merge_layers`),
+    each file read strictly (:func:`load_layers`); validated and resolved (:func:`resolve_config`), every
+    message naming the file its value came from."""
     path = Path(path) if path is not None else repo_root() / "config.yaml"
-    cfg = load_config_file(path)
-    label = _label(path)
-    return resolve_config(cfg, schema if schema is not None else load_schema(),
-                          sources=key_sources([(label, cfg)]))
+    raw, sources = merge_layers(load_layers([path, *overlays]))
+    return raw, resolve_config(raw, schema if schema is not None else load_schema(), sources=sources)
+
+
+def read_config(path=None, schema=None) -> dict:
+    """config.yaml of this checkout (or ``path``), read strictly, validated and resolved (:func:`read_configs`)."""
+    return read_configs((), path, schema)[1]
 
 
 def parameter_set(cfg: Mapping, name: str) -> dict:

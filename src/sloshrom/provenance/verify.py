@@ -8,8 +8,10 @@
 2. repeats the build's config merge (``config.yaml``, then each ``--configfile``
    overlay, then ``--config`` values, as the manifest records them,
    :func:`sloshrom.provenance.manifest.config_record`) from the files on disk, or from
-   the recorded content where an overlay is no longer on disk, and reports which
-   config sections changed since the build and the outputs they touch;
+   the recorded content where an overlay is no longer on disk, with the workflow's
+   loader (:mod:`sloshrom.pipeline.config`: strict about duplicate keys, validated,
+   each error naming its file), and reports which config sections changed since the
+   build and the outputs they touch;
 3. copies the repository's tracked files into a temporary directory, writes there the
    overlays it does not track, and runs the workflow there (``snakemake -c N`` with the
    same overlays), streaming Snakemake's progress to the console;
@@ -42,18 +44,21 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
+from ..pipeline.config import ConfigError, load_schema, merge_layers, parse_config, resolve_config
 from .manifest import ManifestError, load_manifest, section_hash, sha256_file
 
 __all__ = ["Verdict", "VerifyError", "compare_files", "compare_csv", "config_changes", "copy_sources",
-           "current_config", "load_config", "merge_config", "stray_files", "rebuild_config_args",
-           "run_streaming", "output_dirs", "verify", "main", "DEFAULT_RTOL", "OUTPUT_DIRS"]
+           "current_config", "stray_files", "rebuild_config_args", "run_streaming", "output_dirs", "verify", "main",
+           "DEFAULT_RTOL", "OUTPUT_DIRS", "SCHEMA"]
 
 #: Relative tolerance for "numerically equal" CSV values: a few hundred ulps of
 #: double precision, enough for a different libm/BLAS on smooth quantities;
 #: long chaotic time histories may legitimately exceed it on another platform.
 DEFAULT_RTOL = 1e-10
+
+#: the workflow's config schema, relative to the checkout (the rebuild's config is validated against it)
+SCHEMA = "workflow/schemas/config.schema.yaml"
 
 #: the folders the workflow writes its outputs to (with the top folder of every file the manifest lists);
 #: a file there that nothing makes is stray
@@ -153,23 +158,6 @@ def config_changes(manifest: dict, config: dict) -> dict[str, list[str]]:
     return touched
 
 
-def merge_config(base: dict, overlay: dict) -> dict:
-    """Merge ``overlay`` into ``base`` recursively, as Snakemake merges several ``--configfile``s."""
-    out = dict(base)
-    for key, value in overlay.items():
-        out[key] = merge_config(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
-    return out
-
-
-def load_config(repo, config_files) -> dict:
-    """The workflow's config from ``config_files`` (relative to ``repo``), later files overriding earlier ones."""
-    config: dict = {}
-    for f in config_files:
-        with open(Path(repo) / f) as fh:
-            config = merge_config(config, yaml.safe_load(fh) or {})
-    return config
-
-
 def _source_text(repo: Path, rec: dict) -> tuple[str | None, str]:
     """Text of one recorded config source as it is now, and a note on where it came from.
 
@@ -190,28 +178,31 @@ def _source_text(repo: Path, rec: dict) -> tuple[str | None, str]:
 
 
 def current_config(repo, records) -> tuple[dict, list[str], list[str | None]]:
-    """Repeat the build's merge (the manifest's ``config_files``, in order) with today's files: the merged
-    config, one line per source (role, path, sections set, whether it changed), and each source's text
-    (None for a discarded one)."""
+    """Repeat the build's merge (the manifest's ``config_files``, in order) with today's files, read, merged
+    and, where ``repo`` holds the workflow's schema, validated as the workflow does it
+    (:mod:`sloshrom.pipeline.config`: a duplicate key, or a bad value, is a :class:`VerifyError` naming the
+    file it came from): the merged config, one line per source (role, path, sections set, whether it
+    changed), and each source's text (None for a discarded one)."""
     repo = Path(repo)
-    config: dict = {}
-    lines, texts = [], []
-    for rec in records:
-        if rec.get("replaced"):
-            lines.append(f"config source {rec['path']} ({rec['role']}): discarded (--replace-workflow-config)")
-            texts.append(None)
-            continue
-        text, note = _source_text(repo, rec)
-        texts.append(text)
-        try:
-            values = yaml.safe_load(text) or {}
-        except yaml.YAMLError as exc:
-            raise VerifyError(f"config file {rec['path']} is not valid YAML: {exc}") from None
-        if not isinstance(values, dict):
-            raise VerifyError(f"config file {rec['path']} holds {type(values).__name__}, not a mapping of sections")
-        config = merge_config(config, values)
-        name = rec["path"] if rec["path"] is not None else "--config values"
-        lines.append(f"config source {name} ({rec['role']}; sets {', '.join(rec['sections']) or 'nothing'}){note}")
+    layers, lines, texts = [], [], []
+    try:
+        for rec in records:
+            if rec.get("replaced"):
+                lines.append(f"config source {rec['path']} ({rec['role']}): discarded (--replace-workflow-config)")
+                texts.append(None)
+                continue
+            text, note = _source_text(repo, rec)
+            texts.append(text)
+            label, name = (rec["path"], f"config file {rec['path']}") if rec["path"] is not None else (
+                "--config", "--config values")
+            layers.append((label, parse_config(text, name)))
+            lines.append(f"config source {name.removeprefix('config file ')} ({rec['role']}; "
+                         f"sets {', '.join(rec['sections']) or 'nothing'}){note}")
+        config, sources = merge_layers(layers)
+        if (repo / SCHEMA).is_file():
+            resolve_config(config, load_schema(repo / SCHEMA), sources=sources)
+    except ConfigError as exc:
+        raise VerifyError("\n".join(exc.lines)) from None
     return config, lines, texts
 
 
@@ -489,7 +480,8 @@ def main(argv=None, prog: str = "python -m sloshrom.provenance.verify") -> int:
     try:
         return verify(a.repo, a.manifest, a.rebuilt, a.cores, a.rtol, a.keep)
     except VerifyError as exc:
-        print(f"verify: cannot verify: {exc}", file=sys.stderr)
+        for line in str(exc).splitlines():
+            print(f"verify: cannot verify: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("verify: interrupted; the temporary checkout was removed, the checkout is untouched", file=sys.stderr)
