@@ -89,3 +89,21 @@ def test_config_files_are_merged_into_config_yaml_as_snakemake_does(tmp_path):
         load_config(parse("--config", str(bad)))
     with pytest.raises(CLIError, match="--config nofile.yaml: no such file"):
         load_config(parse("--config", "nofile.yaml"))
+
+
+def test_a_duplicate_key_or_a_bad_value_is_one_line_naming_its_file(tmp_path, capsys):
+    from sloshrom.cli import main
+
+    dup = tmp_path / "dup.yaml"
+    dup.write_text("fig09:\n  lam: 0.2\n  lam: 0.3\n")
+    assert main(["thresholds", "--config", str(dup)]) == 2
+    assert capsys.readouterr().err.splitlines() == [
+        f"sloshrom thresholds: error: config file {dup}, line 3: duplicate key 'lam' (first written at line 2); "
+        "YAML would silently keep only the last one - write each key once"]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("fig09:\n  lam: -1.0\n")
+    assert main(["fixed-points", "--config", str(bad)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("sloshrom fixed-points: error: config key fig09.lam = -1.0 is "
+                                               "invalid: -1.0 is less than the minimum of 0 (schema: ")
+    assert err[0].endswith(f"; set in {bad})")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sloshrom.full.periodic_orbits import FullBranch
-from sloshrom.pipeline.thresholds import paper_sets
+from sloshrom.cli.threshold_report import paper_sets
 from sloshrom.studies.thresholds import report
 
 from conftest import CONFIG, FIG8, FIG13

@@ -1,5 +1,5 @@
 """The subcommands that compute at one parameter set: ``fixed-points``, ``loci`` and ``regime``
-(``thresholds`` is :mod:`sloshrom.pipeline.thresholds`).
+(``thresholds`` is :mod:`.threshold_report`).
 
 Each returns the text it prints; every number in it comes from the library function named beside it:
 

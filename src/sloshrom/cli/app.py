@@ -57,7 +57,7 @@ def _sub(subparsers, name, summary, description, example, **kwargs):
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``sloshrom`` and its subcommands (``verify`` passes its arguments on, see :func:`main`)."""
-    from ..pipeline import thresholds
+    from . import threshold_report
     from .options import add_parameter_options
 
     parser = _Parser(prog="sloshrom", usage="sloshrom [-h] [--version] COMMAND [options]", description=DESCRIPTION)
@@ -69,7 +69,7 @@ def build_parser() -> argparse.ArgumentParser:
              "lambda_cr,SN (17), lambda_cr,H (25) and A_cr,SMR (45), by closed form and numerical route: with no\n"
              "option at the sets where the paper quotes them, else at --paper-set NAME with the values given.",
              "sloshrom thresholds --paper-set fig13 --lam 0.3")
-    thresholds.add_arguments(p)
+    threshold_report.add_arguments(p)
 
     p = _sub(sub, "fixed-points", "fixed points of (11) with stability and eigenvalues",
              "The fixed points of the averaged system (11): N0 (14), theta0 (13), stability and the eigenvalues\n"
@@ -119,7 +119,7 @@ def _run(args) -> int:
     from .options import load_config, params_from_args
 
     if args.command == "thresholds":
-        from ..pipeline.thresholds import thresholds_text
+        from .threshold_report import thresholds_text
 
         print(thresholds_text(args))
         return 0

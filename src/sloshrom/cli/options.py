@@ -18,11 +18,26 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..model.params import PARAMETER_NAMES, Params
-from ..pipeline.config import parameter_set, repo_root
-from ..pipeline.thresholds import CONFIG_HELP, DEFAULT_SET, PARAMETER_HELP
+from ..pipeline.config import parameter_set, read_configs, repo_root
 
-__all__ = ["CLIError", "PROTECTED", "add_parameter_options", "given_values", "load_config",
+__all__ = ["DEFAULT_SET", "CONFIG_HELP", "PARAMETER_HELP", "CLIError", "PROTECTED", "add_parameter_options", "given_values", "load_config",
            "ParameterChoice", "params_from_args", "check_output_dir", "fmt", "fmt_complex"]
+
+#: the parameter set of config.yaml's ``parameter_sets`` used when none is named (Figs. 4-8, 10-12)
+DEFAULT_SET = "fig6_8"
+
+#: help of the --config option of every subcommand
+CONFIG_HELP = "a config file merged into config.yaml, as snakemake --configfile does (repeatable)"
+
+#: one-line help of each parameter option (eq. (6))
+PARAMETER_HELP = {
+    "eps": "mass ratio eps, 0 < eps < 1",
+    "sigma": "detuning sigma, 1 + eps*sigma > 0",
+    "beta": "linear coupling beta >= 0",
+    "k": "cubic coupling k (> 0 hardening)",
+    "lam": "damping lambda >= 0",
+    "A": "forcing amplitude A >= 0",
+}
 
 #: folders of the checkout no output of the command may be written into (the canonical figures, the
 #: workflow's outputs and logs, the published copy, the sources)
@@ -51,9 +66,8 @@ def given_values(args: argparse.Namespace, names=PARAMETER_NAMES) -> dict[str, f
 
 def load_config(args: argparse.Namespace, raw: bool = False):
     """The resolved config: config.yaml of this checkout with the ``--config`` files merged into it
-    (:func:`sloshrom.pipeline.thresholds.read_configs`); with ``raw``, (merged raw, resolved)."""
-    from ..pipeline.thresholds import read_configs
-
+    (:func:`sloshrom.pipeline.config.read_configs`, the workflow's loader); with ``raw``, (merged raw,
+    resolved)."""
     for f in args.config:
         if not Path(f).is_file():
             raise CLIError(f"--config {f}: no such file")

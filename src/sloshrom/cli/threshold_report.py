@@ -1,5 +1,5 @@
-"""The three thresholds of the paper, two ways each, at the paper's sets or at any other: the command
-``python -m sloshrom.pipeline.thresholds`` (the same as ``sloshrom thresholds``, :mod:`sloshrom.cli`).
+"""``sloshrom thresholds``: the three thresholds of the paper, two ways each, at the paper's sets or at
+any other.
 
 * With no parameter option: the table of :func:`sloshrom.studies.thresholds.report` at the sets where the
   paper quotes the thresholds, as config.yaml states them (``errata: parameter_sets: fig6_8, fig13``: the
@@ -12,65 +12,23 @@
   no Hopf point by (24), no SMR fold by (41)) is reported as such, with the library's reason.
 
 ``--config FILE`` merges a config file into config.yaml, as ``snakemake --configfile`` does
-(:func:`read_configs`; repeatable), validated like the workflow's. Unknown arguments and bad
-values are errors (exit status 2) naming what is allowed.
+(:func:`sloshrom.cli.options.load_config`; repeatable), validated like the workflow's.
 """
 
 from __future__ import annotations
 
 import argparse
-import copy
-import sys
 from dataclasses import dataclass
-from pathlib import Path
 
-from ..model.params import PARAMETER_NAMES, ParameterError, Params
-from .config import ConfigError, key_sources, load_config_file, load_schema, parameter_set, repo_root, resolve_config
+from ..model.params import PARAMETER_NAMES, Params
+from ..pipeline.config import parameter_set
+from .options import DEFAULT_SET, add_parameter_options, load_config
 
-__all__ = ["DEFAULT_SET", "THRESHOLD_PARAMETERS", "CONFIG_HELP", "PARAMETER_HELP", "read_configs", "paper_sets",
-           "ThresholdRow", "thresholds_at", "format_thresholds", "describe_params", "add_arguments",
-           "thresholds_text", "main"]
-
-#: the parameter set of config.yaml's ``parameter_sets`` used when none is named (Figs. 4-8, 10-12)
-DEFAULT_SET = "fig6_8"
+__all__ = ["THRESHOLD_PARAMETERS", "paper_sets", "ThresholdRow", "thresholds_at", "format_thresholds",
+           "describe_params", "add_arguments", "thresholds_text"]
 
 #: the parameters the thresholds take on the command line (A enters none of (17), (25), (45))
 THRESHOLD_PARAMETERS = ("eps", "sigma", "beta", "k", "lam")
-
-#: help of the --config option (here and in every subcommand of ``sloshrom``)
-CONFIG_HELP = "a config file merged into config.yaml, as snakemake --configfile does (repeatable)"
-
-#: one-line help of each parameter option (eq. (6))
-PARAMETER_HELP = {
-    "eps": "mass ratio eps, 0 < eps < 1",
-    "sigma": "detuning sigma, 1 + eps*sigma > 0",
-    "beta": "linear coupling beta >= 0",
-    "k": "cubic coupling k (> 0 hardening)",
-    "lam": "damping lambda >= 0",
-    "A": "forcing amplitude A >= 0",
-}
-
-
-def _merge(dst: dict, src: dict) -> dict:
-    for key, value in src.items():
-        if isinstance(value, dict) and isinstance(dst.get(key), dict):
-            _merge(dst[key], value)
-        else:
-            dst[key] = copy.deepcopy(value)
-    return dst
-
-
-def read_configs(overlays=()) -> tuple[dict, dict]:
-    """(raw, resolved) config: this checkout's config.yaml with the files ``overlays`` merged into it in
-    order, as ``snakemake --configfile config.yaml FILE ...`` merges them (a mapping key by key, any other
-    value replaced), each file read strictly; validated and resolved, every message naming the file its
-    value came from (:mod:`sloshrom.pipeline.config`)."""
-    files = [repo_root() / "config.yaml", *map(Path, overlays)]
-    layers = [(str(f), load_config_file(f)) for f in files]
-    raw: dict = {}
-    for _, layer in layers:
-        _merge(raw, layer)
-    return raw, resolve_config(raw, load_schema(), sources=key_sources(layers))
 
 
 def paper_sets(cfg: dict) -> dict[str, Params]:
@@ -146,21 +104,19 @@ def describe_params(p: Params, names=PARAMETER_NAMES) -> str:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """The options of the thresholds command (here and in ``sloshrom thresholds``)."""
-    group = parser.add_argument_group("parameter set")
-    group.add_argument("--config", metavar="FILE", action="append", default=[], help=CONFIG_HELP)
-    group.add_argument("--paper-set", metavar="NAME",
-                       help=f"a set of config.yaml's parameter_sets (default {DEFAULT_SET} when a value is given)")
-    for name in THRESHOLD_PARAMETERS:
-        group.add_argument(f"--{name}", type=float, metavar="X", help=PARAMETER_HELP[name])
+    """The options of ``sloshrom thresholds``: those of :func:`~sloshrom.cli.options.add_parameter_options`
+    for the parameters of :data:`THRESHOLD_PARAMETERS`."""
+    add_parameter_options(parser, THRESHOLD_PARAMETERS,
+                          f"a set of config.yaml's parameter_sets (default {DEFAULT_SET} when a value is given)")
 
 
 def thresholds_text(args: argparse.Namespace) -> str:
     """What the command prints for the parsed ``args`` (:func:`add_arguments`); raises
-    :class:`ParameterError` / :class:`~sloshrom.pipeline.config.ConfigError` on bad values."""
+    :class:`~sloshrom.model.params.ParameterError` / :class:`~sloshrom.pipeline.config.ConfigError` /
+    :class:`~sloshrom.cli.options.CLIError` on bad values."""
     from ..studies.thresholds import report
 
-    cfg = read_configs(args.config)[1]
+    cfg = load_config(args)
     given = {n: getattr(args, n) for n in THRESHOLD_PARAMETERS if getattr(args, n) is not None}
     if args.paper_set is None and not given:
         sets = paper_sets(cfg)
@@ -176,26 +132,3 @@ def thresholds_text(args: argparse.Namespace) -> str:
     head = f"at {describe_params(p, shown)} (parameter set {name}" + (
         f" with {', '.join(given)} given)" if given else ")")
     return head + "\n" + format_thresholds(thresholds_at(p, lam_given="lam" in given))
-
-
-def main(argv=None) -> int:
-    """``python -m sloshrom.pipeline.thresholds [--config FILE] [--paper-set NAME] [--eps X ...]``."""
-    parser = argparse.ArgumentParser(
-        prog="python -m sloshrom.pipeline.thresholds",
-        description="lambda_cr,SN (17), lambda_cr,H (25), A_cr,SMR (45): closed form and numerical route, at "
-                    "the paper's sets or at --paper-set NAME with --eps --sigma --beta --k --lam given",
-        epilog="example: python -m sloshrom.pipeline.thresholds --paper-set fig13 --lam 0.2 "
-               "(the same as: sloshrom thresholds ...)")
-    add_arguments(parser)
-    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
-    try:
-        print(thresholds_text(args))
-    except (ParameterError, ConfigError) as exc:
-        for line in str(exc).splitlines():
-            print(f"{parser.prog}: error: {line}", file=sys.stderr)
-        return 2
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())

@@ -1,5 +1,4 @@
-"""The thresholds command (sloshrom.pipeline.thresholds): `python -m sloshrom.pipeline.thresholds` and
-`sloshrom thresholds`, the same options and the same output. Expected values: the paper's quoted
+"""The thresholds command `sloshrom thresholds` (sloshrom.cli.threshold_report). Expected values: the paper's quoted
 thresholds within their printed precision, and the closed forms (17), (25), (45) typed here from the paper."""
 import math
 import subprocess
@@ -8,7 +7,6 @@ import sys
 import pytest
 
 from sloshrom.cli import main as sloshrom
-from sloshrom.pipeline.thresholds import main
 
 
 def lambda_sn(eps, sigma, beta):
@@ -38,20 +36,18 @@ def rows(text):
     return out
 
 
-def run(capsys, *argv, entry=main):
-    code = entry(list(argv))
+def run(capsys, *argv):
+    code = sloshrom(["thresholds", *argv])
     out, err = capsys.readouterr()
     return code, out, err
 
 
 def test_unknown_arguments_are_refused(capsys):
     # issue 13: `--bogus` was accepted and the paper's values printed
-    with pytest.raises(SystemExit) as exc:
-        main(["--bogus"])
-    assert exc.value.code == 2
-    assert "unrecognized arguments: --bogus" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
-        main(["config.yaml"])  # the old positional config file: now --config FILE
+    code, _, err = run(capsys, "--bogus")
+    assert code == 2 and "unrecognized arguments: --bogus" in err
+    code, _, err = run(capsys, "config.yaml")  # the old positional config file: now --config FILE
+    assert code == 2 and "unrecognized arguments: config.yaml" in err
 
 
 def test_by_default_the_paper_s_thresholds_at_the_paper_s_sets(capsys):
@@ -95,21 +91,14 @@ def test_a_threshold_the_set_does_not_have_is_said_so(capsys):
 
 def test_bad_values_are_errors(capsys):
     code, _, err = run(capsys, "--eps", "0")
-    assert code == 2 and err.strip() == ("python -m sloshrom.pipeline.thresholds: error: eps = 0.0 is not allowed: "
+    assert code == 2 and err.strip() == ("sloshrom thresholds: error: eps = 0.0 is not allowed: "
                                          "need 0 < eps < 1 (eq. (6): eps = m/M is the small mass ratio of the analysis)")
     code, _, err = run(capsys, "--paper-set", "nope")
     assert code == 2 and "no parameter set 'nope'" in err
 
 
-@pytest.mark.parametrize("argv", [[], ["--paper-set", "softening", "--lam", "0.1"], ["--k", "-1", "--sigma", "2"]])
-def test_the_module_and_sloshrom_thresholds_print_the_same(capsys, argv):
-    code_m, out_m, _ = run(capsys, *argv)
-    code_s, out_s, _ = run(capsys, "thresholds", *argv, entry=sloshrom)
-    assert code_m == code_s == 0 and out_m == out_s
-
-
 def test_python_m_runs_it():
-    r = subprocess.run([sys.executable, "-m", "sloshrom.pipeline.thresholds", "--bogus"], capture_output=True,
+    r = subprocess.run([sys.executable, "-m", "sloshrom", "thresholds", "--bogus"], capture_output=True,
                        text=True, timeout=300)
     assert r.returncode == 2 and "unrecognized arguments: --bogus" in r.stderr and "Traceback" not in r.stderr
 
