@@ -39,12 +39,8 @@ COMMON_KEYS = ["steps_per_period", "horizon", "thresholds", "initial_states", "s
 
 
 def load_config() -> dict:
-    import yaml
-
-    with open(ROOT / "config.yaml") as f:
-        raw = yaml.safe_load(f)
-    return pipeline_config.resolve_config(raw, pipeline_config.load_schema(
-        str(ROOT / "workflow/schemas/config.schema.yaml")), {})
+    """config.yaml read by the workflow's loader: strictly, validated, parameter sets resolved."""
+    return pipeline_config.read_config(ROOT / "config.yaml")
 
 
 def job_call(cfg: dict, spec: str) -> tuple[str, dict, int, int]:
