@@ -55,10 +55,12 @@ def test_bad_arguments_are_usage_errors(capsys, argv, message):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["fixed-points", "--lam", "0.4", "--A", "-1"], "sloshrom fixed-points: error: A = -1.0 is not allowed: need A >= 0 (eq. (6)"),
+    (["fixed-points", "--lam", "0.4", "--A", "-1"],
+     "sloshrom fixed-points: error: A = -1.0 is not allowed: need A >= 0 (eq. (6)"),
     (["fixed-points", "--lam", "0.4", "--A", "nan"], "A = nan is not allowed: need a finite real number (eq. (6))"),
     (["fixed-points", "--eps", "1.5", "--lam", "0.4", "--A", "1"], "eps = 1.5 is not allowed: need 0 < eps < 1"),
-    (["loci", "--paper-set", "fig99", "--lam", "0.1"], "no parameter set 'fig99'; the parameter sets are: fig13, fig14d, fig6_8, softening"),
+    (["loci", "--paper-set", "fig99", "--lam", "0.1"],
+     "no parameter set 'fig99'; the parameter sets are: fig13, fig14d, fig6_8, softening"),
     (["regime", "--lam", "0.1", "--A", "1", "--periods", "10"], "periods = 10 is not allowed: need an integer >= 16"),
     (["thresholds", "--sigma", "-30"], "sigma = -30.0 is not allowed: need 1 + eps*sigma > 0"),
 ])

@@ -94,7 +94,8 @@ def _fake_checkout(tmp_path, body):
     return root
 
 
-WRITE = "from pathlib import Path\nfor e in ('png', 'pdf', 'csv'):\n    Path(output_stem + '.' + e).write_text(str(n))\n"
+WRITE = ("from pathlib import Path\nfor e in ('png', 'pdf', 'csv'):\n"
+         "    Path(output_stem + '.' + e).write_text(str(n))\n")
 
 
 def test_a_run_writes_into_out_and_names_it(tmp_path):

@@ -81,7 +81,8 @@ def test_a_threshold_the_set_does_not_have_is_said_so(capsys):
     assert code == 0
     r = rows(out)
     assert r["lambda_cr,SN"] == [None, None]
-    assert "lambda_cr,SN, closed form (17): sigma = 0.0 is not allowed: need k*(sigma/(1-sigma) + eps*beta) < 0 (eq. (19))" in out
+    assert ("lambda_cr,SN, closed form (17): sigma = 0.0 is not allowed: need k*(sigma/(1-sigma) + eps*beta) < 0 "
+            "(eq. (19))") in out
     assert r["lambda_cr,H"][0] == pytest.approx(lambda_h(0.05, 0, 1), abs=1e-6)
     assert r["A_cr,SMR"][0] == pytest.approx(0.176, abs=5e-4)
     # without lambda, A_cr,SMR (45) is not computed, and says why
@@ -91,8 +92,8 @@ def test_a_threshold_the_set_does_not_have_is_said_so(capsys):
 
 def test_bad_values_are_errors(capsys):
     code, _, err = run(capsys, "--eps", "0")
-    assert code == 2 and err.strip() == ("sloshrom thresholds: error: eps = 0.0 is not allowed: "
-                                         "need 0 < eps < 1 (eq. (6): eps = m/M is the small mass ratio of the analysis)")
+    assert code == 2 and err.strip() == ("sloshrom thresholds: error: eps = 0.0 is not allowed: need 0 < eps < 1 "
+                                         "(eq. (6): eps = m/M is the small mass ratio of the analysis)")
     code, _, err = run(capsys, "--paper-set", "nope")
     assert code == 2 and "no parameter set 'nope'" in err
 

@@ -258,7 +258,8 @@ def test_a_missing_section_is_named():
     (lambda c: c["fig04"].update(lam_min=0.7),
      "fig04.lam_min = 0.7 and fig04.lam_max = 0.7 are invalid: lam_min must be less than lam_max"),
     (lambda c: c["fig05"].update(sigma_min=4.0, sigma_max=-4.0), "fig05.sigma_min = 4.0 and fig05.sigma_max = -4.0"),
-    (lambda c: c["fig07"].update(beta_bar_max=0.0001, beta_bar_min=1.0), "fig07.beta_bar_min = 1.0 and fig07.beta_bar_max"),
+    (lambda c: c["fig07"].update(beta_bar_max=0.0001, beta_bar_min=1.0),
+     "fig07.beta_bar_min = 1.0 and fig07.beta_bar_max"),
     (lambda c: c["fig08"].update(lam_max_curves=0.5), "fig08.lams.0 = 0.6 and fig08.lam_max_curves = 0.5"),
     (lambda c: c["regimes"]["maps"]["smr_set"].update(A_min=2.0),
      "regimes.maps.smr_set.A_min = 2.0 and regimes.maps.smr_set.A_max = 1.0 are invalid"),
@@ -278,7 +279,8 @@ def test_a_missing_section_is_named():
     (lambda c: c["fig11"].update(slow_samples_per_period=3),
      "fig11.slow_samples_per_period = 3 and fig11.samples_per_period = 16 are invalid: slow_samples_per_period "
      "must divide samples_per_period"),
-    (lambda c: c["fig15c"].update(steps_per_period=100), "fig15c.samples_per_period = 16 and fig15c.steps_per_period = 100"),
+    (lambda c: c["fig15c"].update(steps_per_period=100),
+     "fig15c.samples_per_period = 16 and fig15c.steps_per_period = 100"),
 ])
 def test_ranges_and_divisibility_are_checked_naming_both_keys(edit, message):
     bad = copy.deepcopy(RAW)
@@ -294,7 +296,8 @@ def test_ranges_and_divisibility_are_checked_naming_both_keys(edit, message):
 def test_a_duplicate_key_is_refused_with_its_lines(tmp_path):
     f = tmp_path / "dup.yaml"
     f.write_text("fig02:\n  n_points: 3\n  n_points: 4\nfig09:\n  lam: 0.2\n")
-    with pytest.raises(pc.ConfigError, match=r"dup\.yaml, line 3: duplicate key 'n_points' \(first written at line 2\)"):
+    with pytest.raises(pc.ConfigError,
+                       match=r"dup\.yaml, line 3: duplicate key 'n_points' \(first written at line 2\)"):
         pc.load_config_file(f)
     f.write_text("fig09:\n  lam: 0.2\nfigure_output: {dpi: 300}\nfig09:\n  N_max: 1.0\n")  # a section twice
     with pytest.raises(pc.ConfigError, match=r"line 4: duplicate key 'fig09' \(first written at line 1\)"):

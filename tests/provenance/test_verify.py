@@ -230,8 +230,8 @@ def test_missing_output_is_reported_without_a_traceback(built):
     assert "missing            out/a.csv  (not on disk; the rebuild made it)" in text
     assert "identical          out/b.csv" in text
     assert "verify: FAILED (1 missing on disk" in text
-    assert "to do: missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run was killed), " \
-        "then snakemake -c2 --rerun-incomplete\n" in text
+    assert ("to do: missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run was "
+            "killed), then snakemake -c2 --rerun-incomplete\n") in text
 
 
 @pytest.mark.slow

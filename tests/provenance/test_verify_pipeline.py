@@ -77,12 +77,14 @@ def test_config_change_touches_exactly_its_outputs(built):
     cfg = _config(repo)
     cfg["fig08"] = {**cfg["fig08"], "N_max": cfg["fig08"]["N_max"] + 0.1}
     # Fig. 8's three files, and CLAIMS.md, whose Fig. 8 claims read the section; nothing else
-    assert config_changes(m, cfg) == {"fig08": ["CLAIMS.md"] + [f"paper_figures/fig08.{e}" for e in ("csv", "pdf", "png")]}
+    fig08 = [f"paper_figures/fig08.{e}" for e in ("csv", "pdf", "png")]
+    assert config_changes(m, cfg) == {"fig08": ["CLAIMS.md"] + fig08}
     cfg = _config(repo)
     cfg["errata"] = {**cfg["errata"], "unused_key_for_the_test": 1}
     touched = config_changes(m, cfg)
     assert set(touched) == {"errata"}
-    assert set(touched["errata"]) == {"ERRATA.md"} | {f"paper_figures/errata_comparison.{e}" for e in ("csv", "pdf", "png")}
+    assert set(touched["errata"]) == {"ERRATA.md"} | {f"paper_figures/errata_comparison.{e}"
+                                                      for e in ("csv", "pdf", "png")}
 
 
 def test_tampered_csv_value_is_detected_and_named(built, tmp_path):
@@ -94,7 +96,8 @@ def test_tampered_csv_value_is_detected_and_named(built, tmp_path):
     header = [i for i, line in enumerate(lines) if not line.startswith("#")][0]
     cols = lines[header].split(",")
     row = lines[header + 5].split(",")
-    j = next(i for i, v in enumerate(row) if v not in ("", "True", "False") and v.replace(".", "").lstrip("-").isdigit())
+    j = next(i for i, v in enumerate(row)
+             if v not in ("", "True", "False") and v.replace(".", "").lstrip("-").isdigit())
     row[j] = repr(float(row[j]) * 1.5 + 1.0)
     lines[header + 5] = ",".join(row)
     f.write_text("\n".join(lines) + "\n")
