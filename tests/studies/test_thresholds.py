@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from sloshrom.full.periodic_orbits import FullBranch
 from sloshrom.cli.threshold_report import paper_sets
+from sloshrom.full.periodic_orbits import FullBranch
 from sloshrom.studies.thresholds import report
 
 from conftest import CONFIG, FIG8, FIG13

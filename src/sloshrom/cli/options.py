@@ -20,8 +20,9 @@ from pathlib import Path
 from ..model.params import PARAMETER_NAMES, Params
 from ..pipeline.config import parameter_set, read_configs, repo_root
 
-__all__ = ["DEFAULT_SET", "CONFIG_HELP", "PARAMETER_HELP", "CLIError", "PROTECTED", "add_parameter_options", "given_values", "load_config",
-           "ParameterChoice", "params_from_args", "check_output_dir", "fmt", "fmt_complex"]
+__all__ = ["DEFAULT_SET", "CONFIG_HELP", "PARAMETER_HELP", "CLIError", "PROTECTED", "add_parameter_options",
+           "given_values", "load_config", "ParameterChoice", "params_from_args", "check_output_dir", "fmt",
+           "fmt_complex"]
 
 #: the parameter set of config.yaml's ``parameter_sets`` used when none is named (Figs. 4-8, 10-12)
 DEFAULT_SET = "fig6_8"

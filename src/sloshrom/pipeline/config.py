@@ -286,7 +286,8 @@ def _select(instance, path) -> Iterable[tuple[tuple[str, ...], object]]:
                 keys = list(node) if part == "*" else [part] if part in node else []
                 nxt += [((*p, str(k)), node[k]) for k in keys]
             elif isinstance(node, list):
-                idx = range(len(node)) if part == "*" else [int(part)] if part.isdigit() and int(part) < len(node) else []
+                here = part.isdigit() and int(part) < len(node)
+                idx = range(len(node)) if part == "*" else [int(part)] if here else []
                 nxt += [((*p, str(i)), node[i]) for i in idx]
         found = nxt
     return found

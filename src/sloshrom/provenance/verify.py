@@ -90,7 +90,8 @@ def compare_csv(a, b, rtol: float = DEFAULT_RTOL) -> tuple[bool, str]:
     hb = [line for line in Path(b).read_text().splitlines() if line.startswith("#")]
     if ha != hb:
         i = next((i for i, (x, y) in enumerate(zip(ha, hb)) if x != y), min(len(ha), len(hb)))
-        return False, f"header line {i + 1} differs: {ha[i] if i < len(ha) else None!r} vs {hb[i] if i < len(hb) else None!r}"
+        x, y = (h[i] if i < len(h) else None for h in (ha, hb))
+        return False, f"header line {i + 1} differs: {x!r} vs {y!r}"
     try:
         da, db = pd.read_csv(a, comment="#"), pd.read_csv(b, comment="#")
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
