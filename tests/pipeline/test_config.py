@@ -258,7 +258,8 @@ def test_a_missing_section_is_named():
     (lambda c: c["fig04"].update(lam_min=0.7),
      "fig04.lam_min = 0.7 and fig04.lam_max = 0.7 are invalid: lam_min must be less than lam_max"),
     (lambda c: c["fig05"].update(sigma_min=4.0, sigma_max=-4.0), "fig05.sigma_min = 4.0 and fig05.sigma_max = -4.0"),
-    (lambda c: c["fig07"].update(beta_bar_max=0.0001, beta_bar_min=1.0), "fig07.beta_bar_min = 1.0 and fig07.beta_bar_max"),
+    (lambda c: c["fig07"].update(beta_bar_max=0.0001, beta_bar_min=1.0),
+     "fig07.beta_bar_min = 1.0 and fig07.beta_bar_max"),
     (lambda c: c["fig08"].update(lam_max_curves=0.5), "fig08.lams.0 = 0.6 and fig08.lam_max_curves = 0.5"),
     (lambda c: c["regimes"]["maps"]["smr_set"].update(A_min=2.0),
      "regimes.maps.smr_set.A_min = 2.0 and regimes.maps.smr_set.A_max = 1.0 are invalid"),
@@ -278,7 +279,8 @@ def test_a_missing_section_is_named():
     (lambda c: c["fig11"].update(slow_samples_per_period=3),
      "fig11.slow_samples_per_period = 3 and fig11.samples_per_period = 16 are invalid: slow_samples_per_period "
      "must divide samples_per_period"),
-    (lambda c: c["fig15c"].update(steps_per_period=100), "fig15c.samples_per_period = 16 and fig15c.steps_per_period = 100"),
+    (lambda c: c["fig15c"].update(steps_per_period=100),
+     "fig15c.samples_per_period = 16 and fig15c.steps_per_period = 100"),
 ])
 def test_ranges_and_divisibility_are_checked_naming_both_keys(edit, message):
     bad = copy.deepcopy(RAW)
@@ -294,7 +296,8 @@ def test_ranges_and_divisibility_are_checked_naming_both_keys(edit, message):
 def test_a_duplicate_key_is_refused_with_its_lines(tmp_path):
     f = tmp_path / "dup.yaml"
     f.write_text("fig02:\n  n_points: 3\n  n_points: 4\nfig09:\n  lam: 0.2\n")
-    with pytest.raises(pc.ConfigError, match=r"dup\.yaml, line 3: duplicate key 'n_points' \(first written at line 2\)"):
+    with pytest.raises(pc.ConfigError,
+                       match=r"dup\.yaml, line 3: duplicate key 'n_points' \(first written at line 2\)"):
         pc.load_config_file(f)
     f.write_text("fig09:\n  lam: 0.2\nfigure_output: {dpi: 300}\nfig09:\n  N_max: 1.0\n")  # a section twice
     with pytest.raises(pc.ConfigError, match=r"line 4: duplicate key 'fig09' \(first written at line 1\)"):
@@ -327,6 +330,47 @@ def test_key_sources_follow_snakemakes_merge():
     assert pc.source_of(src, ("a",)) == ["config.yaml", "o.yaml", "--config"]
     assert pc.source_of(src, ("a", "unknown")) == ["config.yaml", "o.yaml", "--config"]
     assert pc.key_sources([("config.yaml", base)], merged) == {}  # not what Snakemake holds: no file named
+
+
+@pytest.mark.parametrize("base, over", [
+    ({"a": {"x": 1, "y": {"p": 1}}, "b": 2}, {"a": {"x": 5, "y": 3}, "c": {"z": 1}}),  # a scalar replaces a mapping
+    ({"a": 1, "b": None}, {"a": {"x": 1}, "b": {"y": [1]}}),  # a mapping replaces a scalar
+    ({"a": 1, "b": {"x": 1}, "n": None}, {"a": {}, "b": {}, "c": {}, "n": {}}),  # an empty mapping: only a new key
+    ({"a": [1, 2], "b": {"x": {"y": 1}}}, {"a": [3], "b": {"x": {"z": 2}}}),  # lists are replaced, not merged
+])
+def test_merge_layers_is_snakemakes_merge(base, over):
+    from snakemake.utils import update_config
+
+    expected = copy.deepcopy(base)
+    update_config(expected, copy.deepcopy(over))
+    merged, sources = pc.merge_layers([("config.yaml", base), ("o.yaml", over)])
+    assert merged == expected
+    assert pc.key_sources([("config.yaml", base), ("o.yaml", over)], expected) == sources != {}
+
+
+def test_the_workflow_the_command_and_verify_merge_an_overlay_identically(tmp_path, monkeypatch):
+    """config.yaml <- an overlay that replaces a set's value, a nested value, a list and adds nothing else:
+    Snakemake's merge (which the workflow's config is, its sources checked against it), ``sloshrom``'s
+    (read_configs) and verify's (current_config, from the manifest's record of the build) give one config."""
+    from snakemake.utils import update_config
+
+    from sloshrom.provenance.manifest import config_record
+    from sloshrom.provenance.verify import current_config
+
+    overlay = tmp_path / "over.yaml"
+    overlay.write_text("parameter_sets:\n  fig6_8: {eps: 0.1}\nfig08: {lams: [0.5, 0.3, 0.2]}\n"
+                       "regimes:\n  maps:\n    softening: {n_lam: 70}\n")
+    snakemake = copy.deepcopy(RAW)
+    update_config(snakemake, yaml.safe_load(overlay.read_text()))
+    monkeypatch.chdir(ROOT)
+    layers = pc.load_layers(["config.yaml", overlay])
+    assert pc.key_sources(layers, snakemake) != {}  # the workflow's sources: the merge Snakemake made
+    command = pc.read_configs([overlay])[0]
+    records = config_record(["config.yaml"], [str(overlay)], {}, False, ROOT)
+    verify = current_config(ROOT, records)[0]
+    assert command == verify == snakemake
+    assert snakemake["parameter_sets"]["fig6_8"]["k"] == RAW["parameter_sets"]["fig6_8"]["k"]  # merged, not replaced
+    assert snakemake["regimes"]["maps"]["softening"]["n_lam"] == 70 != RAW["regimes"]["maps"]["softening"]["n_lam"]
 
 
 def test_an_error_names_the_file_the_bad_value_came_from():
