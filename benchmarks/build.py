@@ -13,9 +13,8 @@ In a temporary copy of the repository (no outputs, no caches: what a fresh clone
    executed notebooks: imports cell, and computation + plotting + saving (all other cells).
 
 Prints wall times and ratios against the baseline. A notebook job is papermill's time outside the cells
-(kernel start and shutdown: about the baseline for a fresh kernel, less for one the kernel server forked,
-which each job's log names), the imports cell and the work. Targets on 2 cores (issue 12): paper figures
-<= 25 s, no-op <= 3 s.
+(kernel start and shutdown: about the baseline), the imports cell and the work. Targets on 2 cores
+(issue 12): paper figures <= 25 s, no-op <= 3 s.
 
 4. stage times of the clean build: every job's wall time (start to finish, from the Snakemake log, 1 s
    resolution) summed per stage (:data:`STAGES`: the regime map tiles, basins, convergence, merges, ...),
@@ -160,17 +159,6 @@ def _imports_only(source: str) -> bool:
     return bool(body) and all(isinstance(n, (ast.Import, ast.ImportFrom)) for n in body)
 
 
-def _forked_notebooks(repo: Path) -> set[str]:
-    """Stems of the executed notebooks whose job log says the kernel server forked their kernel."""
-    out = set()
-    for log in (repo / "results" / "logs").glob("*.log"):
-        text = log.read_text(errors="replace")
-        m = re.search(r"^Output Notebook:\s+\S*/([^/\s]+)\.ipynb$", text, re.M)
-        if m and re.search(r"^kernel server \d+: the kernel is its child", text, re.M):
-            out.add(m.group(1))
-    return out
-
-
 def empty_notebook(path: Path) -> None:
     nb = nbformat.v4.new_notebook(metadata={
         "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
@@ -209,7 +197,6 @@ def main() -> None:
         base = statistics.median(timed(pm, tmp)[0] for _ in range(args.repeat))
 
         rows = []
-        forked = _forked_notebooks(repo)
         # the figure rules' executed notebooks (the paper's figures and the atlas)
         for f in sorted((repo / "results" / "notebooks" / "executed").glob("*.ipynb")):
             meta = json.loads(f.read_text())
@@ -221,7 +208,7 @@ def main() -> None:
             total = meta["metadata"]["papermill"]["duration"]
             rows.append((f.stem, total, total - sum(durations),
                          sum(d for d, i in zip(durations[2:], imports[2:]) if i),
-                         sum(d for d, i in zip(durations[2:], imports[2:]) if not i), f.stem in forked))
+                         sum(d for d, i in zip(durations[2:], imports[2:]) if not i)))
 
     n = len(rows)
     jobs, fixed, imports, work = (sum(r[k] for r in rows) for k in (1, 2, 3, 4))
@@ -230,12 +217,11 @@ def main() -> None:
     print(f"{'no-op rebuild':28s} {noop:7.1f} s   ({noop / base:5.1f} x empty notebook)   target <= 3 s")
     print(f"{'empty notebook (baseline)':28s} {base:7.2f} s   papermill + a fresh kernel's start-up + shutdown")
     print()
-    print(f"{'notebook':34s} {'job s':>7s} {'fixed s':>8s} {'imports s':>10s} {'work s':>8s}  kernel"
+    print(f"{'notebook':34s} {'job s':>7s} {'fixed s':>8s} {'imports s':>10s} {'work s':>8s}"
           "   (job: papermill's duration; fixed: the part outside the cells)")
-    for name, total, fx, imp, wk, fk in rows:
-        print(f"{name:34s} {total:7.2f} {fx:8.2f} {imp:10.2f} {wk:8.2f}  {'forked' if fk else 'fresh'}")
-    print(f"{'sum':34s} {jobs:7.2f} {fixed:8.2f} {imports:10.2f} {work:8.2f}  "
-          f"{sum(r[5] for r in rows)} of {n} forked by the kernel server")
+    for name, total, fx, imp, wk in rows:
+        print(f"{name:34s} {total:7.2f} {fx:8.2f} {imp:10.2f} {wk:8.2f}")
+    print(f"{'sum':34s} {jobs:7.2f} {fixed:8.2f} {imports:10.2f} {work:8.2f}")
     print()
     print(f"notebook jobs              {jobs:6.1f} s = kernel start, shutdown and papermill + imports + work")
     print(f"  outside the cells         {fixed:6.1f} s = {fixed / jobs:5.1%}  (a fresh kernel each: about "

@@ -80,25 +80,6 @@ def test_a_cell_counts_as_imports_only_if_it_only_imports():
     assert not build._imports_only("") and not build._imports_only("x = (")
 
 
-def test_the_notebooks_whose_kernel_the_server_forked_are_read_from_their_job_logs(tmp_path):
-    """The lines sloshrom.pipeline.kernel_server and the papermill wrapper write to a job's log."""
-    from sloshrom.pipeline import kernel_server
-
-    logs = tmp_path / "results" / "logs"
-    logs.mkdir(parents=True)
-    head = "Input Notebook:  notebooks/{0}.ipynb\nOutput Notebook: results/notebooks/executed/{0}.ipynb\n"
-    (logs / "fig02.log").write_text(head.format("fig02_modal_masses")
-                                    + "kernel server 41: the kernel is its child 57\nExecuting Cell 1\n")
-    (logs / "fig04.log").write_text(head.format("fig04_sn_contour") + "no kernel server of this environment "
-                                    "answered (SLOSHROM_KERNEL_SERVER=''): the kernel is started afresh\n")
-    (logs / "claims.log").write_text("kernel server 41: the kernel is its child 58\n")  # no notebook named
-    assert _load("build")._forked_notebooks(tmp_path) == {"fig02_modal_masses"}
-    # the line the benchmark reads is the one the library writes
-    import inspect
-
-    assert "the kernel is its child" in inspect.getsource(kernel_server.request_kernel)
-
-
 def test_compare_labels_lists_changed_points_states_and_verdicts(tmp_path, capsys, monkeypatch):
     cmp = _load("compare_labels")
     _tree(tmp_path / "a", ["1P", "1P", "2P", "M"], ["periodic N=1", "smr"], "confirmed")

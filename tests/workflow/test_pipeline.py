@@ -323,32 +323,7 @@ def built(tmp_path_factory):
                            text=True)
     out, err = run.communicate()
     assert run.returncode == 0, f"snakemake {' '.join(args)} failed:\n{out}\n{err}"
-    # now: they end a minute after the run they watch has ended
-    SERVERS[repo] = {pid: (Path("/proc") / str(pid) / "cmdline").read_bytes().split(b"\0")
-                     for pid in _kernel_servers(repo)}
-    RUNS[repo] = run.pid
     return repo, env, args, _hashes(repo)
-
-
-#: checkout -> {pid: command line} of the kernel servers working there, right after the build (fixture `built`)
-SERVERS: dict = {}
-
-#: checkout -> pid of the Snakemake run of fixture `built`
-RUNS: dict = {}
-
-
-def _kernel_servers(repo: Path) -> list[int]:
-    """Pids of the sloshrom kernel servers whose working directory is ``repo`` (not their children, which
-    have the same command line)."""
-    found = {}
-    for proc in Path("/proc").iterdir():
-        try:
-            cmd = (proc / "cmdline").read_bytes().split(b"\0")
-            if b"sloshrom.pipeline.kernel_server" in cmd and Path(os.readlink(proc / "cwd")) == repo:
-                found[int(proc.name)] = int((proc / "stat").read_text().rsplit(")", 1)[1].split()[1])
-        except (OSError, ValueError):
-            continue
-    return sorted(pid for pid, ppid in found.items() if ppid not in found)
 
 
 def _csv(repo, fig):
@@ -369,21 +344,6 @@ def test_every_figure_exists_with_png_pdf_csv_and_executed_notebook(built):
         # after the ledger) and HTML copy come with `all`, so that this target needs no regime stage
         assert (repo / "results" / "notebooks" / "executed" / f"{nb}.ipynb").exists()
         assert not (repo / "results" / "notebooks" / f"{nb}.html").exists()
-
-
-@pytest.mark.slow
-def test_the_figure_jobs_kernels_come_from_the_one_kernel_server_snakemake_started(built):
-    """Snakemake's onstart starts the kernel server in the environment of a notebook job: the jobs find that
-    one (another environment would have made the first job start a second server), and every kernel is its
-    child (sloshrom.pipeline.kernel_server; each job's log names the server)."""
-    repo, *_ = built
-    ((server, cmdline),) = SERVERS[repo].items()
-    # it lives as long as the run (--watch: its pid, from onstart), whose regime stage may hold both cores for
-    # longer than the server's idle time between two notebook jobs
-    assert cmdline[cmdline.index(b"--watch") + 1] == str(RUNS[repo]).encode()
-    for fig in FIGURES:
-        log = (repo / "results" / "logs" / f"{fig}.log").read_text()
-        assert f"kernel server {server}: the kernel is its child" in log, fig
 
 
 @pytest.mark.slow

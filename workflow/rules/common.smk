@@ -13,8 +13,6 @@
 #   records, as dicts {"path", "notebook", "sections"} (provenance.smk adds the figures itself);
 # - PYTHON, PAPERMILL, job_shell(), module_shell(): the rules' commands
 #   (sloshrom.pipeline.commands); under --sdm conda they call the rule environment's python;
-# - onstart: the notebook jobs' kernel server is started before the first job, where notebook jobs
-#   run on this machine (sloshrom.pipeline.kernel_server: their kernels come forked from it);
 # - notebook_sources(), job_sources(): the library files a notebook or job uses (rule inputs, so
 #   that a library change reruns exactly the outputs that use it; sloshrom.pipeline.dependencies).
 # The rules notebook_verdicts_* (notebooks.smk) add the verdicts and turn every notebook into HTML.
@@ -22,7 +20,6 @@ import json
 import os
 
 from snakemake.exceptions import WorkflowError
-from snakemake.logging import logger
 
 from sloshrom.derivation import cache as derivation_cache
 from sloshrom.pipeline import checkout, commands, dependencies, jobs
@@ -75,36 +72,6 @@ PYTHON = commands.python_command(
 #: shell command of a notebook rule (input.notebook, output.notebook, params.parameters, log); an
 #: unknown parameter fails the job (sloshrom.pipeline.notebook)
 PAPERMILL = commands.papermill_command(PYTHON)
-
-
-def start_kernel_server(workflow):
-    """Before the first job: start the notebook jobs' kernel server (sloshrom.pipeline.kernel_server)
-    where a notebook rule will run here, so that the first jobs find it importing already. Not for
-    conda deployment (the jobs' interpreter is another) nor for jobs run elsewhere (a cluster).
-    """
-    if commands.conda_deployment(workflow) or not workflow.local_exec:
-        return
-    notebook_jobs = [
-        j for j in workflow.dag.needrun_jobs() if j.rule.shellcmd == PAPERMILL
-    ]
-    if not notebook_jobs:
-        return
-    try:
-        # in the environment Snakemake gives such a job (its threads' and tmpdir's variables): the
-        # server is found only by jobs of its own environment; it lives as long as this run (its pid:
-        # the regime stage may hold both cores for minutes between two notebook jobs)
-        shell(
-            commands.kernel_server_command(PYTHON, watch=os.getpid()),
-            threads=notebook_jobs[0].threads,
-            resources=notebook_jobs[0].resources,
-        )
-    # only speed depends on the server: without it the jobs start their own kernels
-    except Exception as exc:
-        logger.warning(f"the notebook jobs' kernel server did not start ({exc})")
-
-
-onstart:
-    start_kernel_server(workflow)
 
 
 def job_shell(job):

@@ -8,8 +8,7 @@
 # verdict notebooks and HTML are in `all`.
 # A section naming a parameter set gets the set's values (CONFIG, common.smk).
 # Rerun triggers: the section and its set (params), the notebook and the sloshrom files it imports
-# (input). Each job, and its kernel, is forked from the kernel server that Snakemake's onstart starts
-# (common.smk; sloshrom.pipeline.kernel_server): the imports are done once; its log says so.
+# (input). papermill starts each job's kernel (sloshrom.pipeline.notebook).
 
 #: figure → notebook (notebooks/<name>.ipynb); the config section and the rule are named after the figure
 FIGURES = {

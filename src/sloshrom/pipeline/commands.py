@@ -24,7 +24,7 @@ import sys
 from pathlib import Path
 
 __all__ = ["LIBRARY", "python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
-           "kernel_server_command", "module_command", "job_command"]
+           "module_command", "job_command"]
 
 #: this checkout's library as the job's shell finds it: the working directory's src/
 LIBRARY = '"$PWD"/src'
@@ -66,19 +66,9 @@ def papermill_command(python: str) -> str:
     """Execute ``{input.notebook}`` into ``{output.notebook}`` with papermill through
     :mod:`sloshrom.pipeline.notebook` (which refuses a parameter the notebook does not take), parameters
     ``{params.parameters}`` (one JSON object), stderr and the cell outputs to ``{log}``, where a failing
-    cell is named with the notebook; its kernel forked from a kernel server of this environment where one
-    answers (:mod:`sloshrom.pipeline.kernel_server`: the same kernel, its imports already done)."""
+    cell is named with the notebook; papermill starts and stops the kernel."""
     return (f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
-            "--parameters {params.parameters:q} --kernel python3 --fork-kernel > {log:q} 2>&1")
-
-
-def kernel_server_command(python: str, watch: int | None = None) -> str:
-    """Start, in the background, the kernel server of the notebook jobs' environment (the environment of
-    :func:`papermill_command`'s jobs, so that they find it: :mod:`sloshrom.pipeline.kernel_server`), unless
-    one answers; it (the one started or found) lives at least as long as process ``watch`` (the Snakemake
-    run). Returns at once and writes nothing."""
-    return (f"{notebook_env()} {python} -m sloshrom.pipeline.kernel_server --start"
-            + ("" if watch is None else f" --watch {int(watch)}"))
+            "--parameters {params.parameters:q} --kernel python3 > {log:q} 2>&1")
 
 
 def module_command(python: str, module: str, args: str) -> str:

@@ -124,17 +124,7 @@ def main(argv=None) -> int:
     parser.add_argument("output", help="the executed copy (results/notebooks/<name>.ipynb)")
     parser.add_argument("--parameters", required=True, help="the parameters: one JSON object")
     parser.add_argument("--kernel", default="python3", help="the Jupyter kernel (default python3)")
-    parser.add_argument("--fork-kernel", action="store_true",
-                        help="run in a child of a kernel server that has imported what the notebooks import, and fork "
-                             "the kernel from it, where one of this environment answers "
-                             "(sloshrom.pipeline.kernel_server); else as without")
     args = parser.parse_args(argv)
-    if args.fork_kernel:  # the whole job in a child of the kernel server (papermill already imported there)
-        from . import kernel_server
-
-        status = kernel_server.run_job("sloshrom.pipeline.notebook", sys.argv[1:] if argv is None else argv)
-        if status is not None:
-            return status
 
     try:
         parameters = parse_parameters(args.parameters)
@@ -148,22 +138,13 @@ def main(argv=None) -> int:
 
     # papermill's --log-output: the cells' outputs go to the log as they come
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    attempts = []
 
     def execute():
-        # a forked kernel first; a kernel that died while starting is started again the usual way. The kernel
-        # is stopped at once when the last cell is done (every output has arrived, and the history is in
-        # memory): a graceful shutdown only waited ~0.2 s for it
-        engine = {}
-        if args.fork_kernel and not attempts:
-            from .kernel_server import ForkingKernelManager
-
-            engine["kernel_manager_class"] = ForkingKernelManager
-        attempts.append(engine)
+        # the kernel is stopped at once when the last cell is done (every output has arrived, and the
+        # history is in memory): a graceful shutdown only waited ~0.2 s for it
         return papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
                                           log_output=True, progress_bar=False,
-                                          extra_arguments=list(KERNEL_ARGUMENTS), shutdown_kernel="immediate",
-                                          **engine)
+                                          extra_arguments=list(KERNEL_ARGUMENTS), shutdown_kernel="immediate")
 
     try:
         # a kernel that died while starting (two jobs' kernels on one port) is started again
