@@ -1,9 +1,9 @@
 # sloshrom: rebuild every figure of Farid & Gendelman from config.yaml.
 #   snakemake -c2                 every target (figures, errata, regimes, ...)
 #   snakemake -c2 paper_figures   the paper's figures only
-# Each stage lives in workflow/rules/<stage>.smk and appends its final files to ALL_TARGETS; the
-# plumbing the rule files share (config resolution, dependencies, jobs, commands) is the tested
-# Python package sloshrom.pipeline of this checkout.
+# Each stage lives in workflow/rules/<stage>.smk, the computing jobs in workflow/rules/jobs.smk; the
+# tables and plumbing the rule files share (config resolution, dependencies, jobs, commands, targets)
+# are the tested Python package sloshrom.pipeline of this checkout (the targets: .rules).
 import sys
 from pathlib import Path
 
@@ -23,15 +23,17 @@ report: "workflow/report/workflow.rst"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/figures.smk"
-include: "workflow/rules/regimes_common.smk"
+include: "workflow/rules/jobs.smk"
 include: "workflow/rules/regimes.smk"
-include: "workflow/rules/claims.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/provenance.smk"
 include: "workflow/rules/errata.smk"
 include: "workflow/rules/publish.smk"
 include: "workflow/rules/notebooks.smk"
 
+
+#: the final files of every stage (sloshrom.pipeline.rules.all_targets)
+ALL_TARGETS = pipeline_rules.all_targets(FIGURES, CONFIG)
 
 # no target may lie outside the checkout (config names are restricted by the schema; this is the last check)
 if checkout.outside(ALL_TARGETS, os.getcwd()):

@@ -106,9 +106,7 @@ def test_the_job_specs_of_the_regime_benchmark_match_the_rules():
 
 
 def test_the_regime_benchmark_passes_the_keys_the_rules_pass():
-    import re
+    from sloshrom.pipeline import jobs
 
     reg = _load("regimes")
-    text = (ROOT / "workflow/rules/regimes_common.smk").read_text()
-    block = re.search(r"REG_COMMON_KEYS = \[(.*?)\]", text, re.S).group(1)
-    assert re.findall(r'"(\w+)"', block) == reg.COMMON_KEYS
+    assert list(jobs.REGIME_COMMON_KEYS) == reg.COMMON_KEYS

@@ -32,9 +32,9 @@ def fake_jobs(tmp_path, monkeypatch):
             raise RuntimeError("the computation failed")
     '''))
     monkeypatch.syspath_prepend(str(tmp_path))
-    monkeypatch.setitem(jobs.JOBS, "three", "fake_jobs_mod:three")
-    monkeypatch.setitem(jobs.JOBS, "one", "fake_jobs_mod:one")
-    monkeypatch.setitem(jobs.JOBS, "fails", "fake_jobs_mod:fails")
+    monkeypatch.setitem(jobs.JOBS, "three", jobs.Job("fake_jobs_mod:three"))
+    monkeypatch.setitem(jobs.JOBS, "one", jobs.Job("fake_jobs_mod:one"))
+    monkeypatch.setitem(jobs.JOBS, "fails", jobs.Job("fake_jobs_mod:fails"))
     return tmp_path
 
 
@@ -96,7 +96,7 @@ def test_unknown_job_names_the_known_ones():
 
 def test_every_registered_job_resolves_to_a_library_function():
     for name, target in jobs.JOBS.items():
-        module, _, func = target.partition(":")
+        module, _, func = target.function.partition(":")
         assert module.startswith("sloshrom.") and func, name
         assert callable(jobs.job_function(name)), name
         sources = jobs.job_sources(ROOT, name)

@@ -7,22 +7,20 @@
 #   (sloshrom.pipeline.config), before any job is planned; every config file is read again strictly
 #   (a key written twice is an error), and a message names the file its bad value came from; rules
 #   read CONFIG, the manifest hashes the sections as written (`config`);
-# - ALL_TARGETS: every rule file appends its final outputs (rule `all` takes them);
-# - PAPER_FIGURE_TARGETS: the paper's figures only (rule `paper_figures`);
-# - MANIFEST_ENTRIES: outputs other than the paper's figures that paper_figures/MANIFEST.json
-#   records, as dicts {"path", "notebook", "sections"} (provenance.smk adds the figures itself);
+# - the tables of the rules (job rules, notebook parameters, targets, the manifest's entries) come from
+#   sloshrom.pipeline.rules, the jobs' config reads from their declarations (sloshrom.pipeline.jobs);
 # - PYTHON, PAPERMILL, job_shell(), module_shell(): the rules' commands
 #   (sloshrom.pipeline.commands); under --sdm conda they call the rule environment's python;
 # - notebook_sources(), job_sources(): the library files a notebook or job uses (rule inputs, so
 #   that a library change reruns exactly the outputs that use it; sloshrom.pipeline.dependencies).
 # The rules notebook_verdicts_* (notebooks.smk) add the verdicts and turn every notebook into HTML.
-import json
 import os
 
 from snakemake.exceptions import WorkflowError
 
 from sloshrom.derivation import cache as derivation_cache
 from sloshrom.pipeline import checkout, commands, dependencies, jobs
+from sloshrom.pipeline import rules as pipeline_rules
 from sloshrom.pipeline import config as pipeline_config
 
 ROOT = workflow.basedir
@@ -58,10 +56,6 @@ except pipeline_config.ConfigError as exc:
         "no job was run.\n" + "\n".join(exc.lines)
     ) from None
 
-ALL_TARGETS = []
-PAPER_FIGURE_TARGETS = []
-MANIFEST_ENTRIES = []
-
 #: the interpreter of every command: the conda environment's python under --sdm conda, else the
 #: Python running Snakemake (the project's venv); no command names the checkout's location
 #: (sloshrom.pipeline.commands), so a moved checkout is not "changed"
@@ -74,9 +68,10 @@ PYTHON = commands.python_command(
 PAPERMILL = commands.papermill_command(PYTHON)
 
 
-def job_shell(job):
-    """Shell command of library job ``job`` (sloshrom.pipeline.jobs): params.parameters, input.data."""
-    return commands.job_command(PYTHON, job)
+def job_shell(job, console=False):
+    """Shell command of library job ``job`` (sloshrom.pipeline.jobs): params.parameters, input.data;
+    with ``console``, its progress on the console as well as in its log."""
+    return commands.job_command(PYTHON, job, console)
 
 
 def module_shell(module, args):
@@ -98,39 +93,3 @@ def notebook_sources(notebook):
 def job_sources(job):
     """The library files job ``job`` uses, transitively, with the job runner (relative paths)."""
     return jobs.job_sources(ROOT, job)
-
-
-def manifest_sections(*sections):
-    """Config sections an output is made from, with parameter_sets where one of them names a set."""
-    return pipeline_config.manifest_sections(config, sections)
-
-
-def figure_parameters(fig):
-    """Papermill parameters of figure ``fig`` (JSON): its config section (parameter set filled in), the
-    output settings and the output stem paper_figures/<fig>. As a rule's params, a change reruns it.
-    """
-    return json.dumps(
-        {
-            **CONFIG[fig],
-            "dpi": CONFIG["figure_output"]["dpi"],
-            "output_stem": f"paper_figures/{fig}",
-        },
-        sort_keys=True,
-    )
-
-
-def manifest_entries(wildcards=None):
-    """What paper_figures/MANIFEST.json records (see provenance.smk) - the three files of
-    every figure of FIGURES (figures.smk), made from its own section and figure_output, plus what
-    other stages appended to MANIFEST_ENTRIES. Evaluated when the DAG is built, after all includes.
-    """
-    figures = [
-        {
-            "path": f"paper_figures/{fig}.{ext}",
-            "notebook": f"notebooks/{nb}.ipynb",
-            "sections": manifest_sections(fig, "figure_output"),
-        }
-        for fig, nb in FIGURES.items()
-        for ext in ("png", "pdf", "csv")
-    ]
-    return figures + MANIFEST_ENTRIES

@@ -20,26 +20,6 @@ ERRATA_SOURCES = dependencies.module_sources(ROOT, ["sloshrom.derivation.errata"
 #: the derivation's file, named by the key of these sources (as sloshrom.derivation.cache finds it)
 DERIVATION = f"results/.derivation_cache/{derivation_cache.cache_path().name}"
 
-#: the table's parameters: section errata without the figure grids, plus the Fig. 5 grid
-ERRATA_PARAMETERS = json.dumps(
-    {
-        **{key: val for key, val in CONFIG["errata"].items() if key != "figure"},
-        "fig05": CONFIG["fig05"],
-    },
-    sort_keys=True,
-)
-
-#: papermill parameters of the comparison figure: the grids, the parameter sets, dpi, output stem
-ERRATA_FIGURE_PARAMETERS = json.dumps(
-    {
-        **CONFIG["errata"]["figure"],
-        "parameter_sets": CONFIG["errata"]["parameter_sets"],
-        "dpi": CONFIG["figure_output"]["dpi"],
-        "output_stem": "paper_figures/errata_comparison",
-    },
-    sort_keys=True,
-)
-
 
 rule derivation:
     input:
@@ -68,7 +48,7 @@ rule errata:
     conda:
         "../envs/sloshrom.yaml"
     params:
-        parameters=ERRATA_PARAMETERS,
+        parameters=pipeline_rules.errata_parameters(CONFIG),
     shell:
         module_shell(
             "sloshrom.derivation.errata",
@@ -95,33 +75,6 @@ rule errata_comparison:
     conda:
         "../envs/sloshrom.yaml"
     params:
-        parameters=ERRATA_FIGURE_PARAMETERS,
+        parameters=pipeline_rules.errata_figure_parameters(CONFIG),
     shell:
         PAPERMILL
-
-
-ALL_TARGETS.extend(
-    [
-        "ERRATA.md",
-        "paper_figures/errata_comparison.png",
-        "paper_figures/errata_comparison.pdf",
-        "paper_figures/errata_comparison.csv",
-        "results/notebooks/errata_comparison.html",
-    ]
-)
-# provenance (paper_figures/MANIFEST.json): what made each file, from which config sections
-MANIFEST_ENTRIES.append(
-    {
-        "path": "ERRATA.md",
-        "notebook": "python -m sloshrom.derivation.errata",
-        "sections": manifest_sections("errata", "fig05"),
-    }
-)
-MANIFEST_ENTRIES.extend(
-    {
-        "path": f"paper_figures/errata_comparison.{ext}",
-        "notebook": "notebooks/errata_comparison.ipynb",
-        "sections": manifest_sections("errata", "figure_output"),
-    }
-    for ext in ("png", "pdf", "csv")
-)

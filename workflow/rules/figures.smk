@@ -56,21 +56,11 @@ for _fig, _nb in FIGURES.items():
         conda:
             "../envs/sloshrom.yaml"
         params:
-            parameters=figure_parameters(_fig),
+            parameters=pipeline_rules.figure_parameters(CONFIG, _fig),
         shell:
             PAPERMILL
 
 
-_FIGURE_FILES = [
-    f"paper_figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf", "csv")
-]
-_FIGURE_FILES += [f"results/notebooks/executed/{nb}.ipynb" for nb in FIGURES.values()]
-PAPER_FIGURE_TARGETS.extend(_FIGURE_FILES)
-ALL_TARGETS.extend(_FIGURE_FILES)
-# the notebooks with their verdict, as HTML (they need the claim table, hence the regime stage)
-ALL_TARGETS.extend(f"results/notebooks/{nb}.html" for nb in FIGURES.values())
-
-
 rule paper_figures:
     input:
-        PAPER_FIGURE_TARGETS,
+        pipeline_rules.paper_figure_targets(FIGURES),

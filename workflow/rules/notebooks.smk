@@ -13,29 +13,11 @@
 # the claim table is an input of every verdict, so all of them run again whenever it changes, and
 # one kernel and one HTML exporter per job serve its notebooks (a job per notebook cost a Python
 # start, a kernel start and nbconvert's imports twice per notebook).
-# Included after every rule file that makes an executed notebook; uses FIGURES (figures.smk),
-# REG_MAPS (regimes_common.smk), module_shell (common.smk) and the rules' declared outputs.
+# Every figure rule writes its executed notebook to results/notebooks/executed/
+# (sloshrom.pipeline.rules.notebook_names lists them); uses FIGURES (figures.smk), module_shell (common.smk).
 
 #: where the figure rules keep the executed notebooks before their verdict
-EXECUTED_NOTEBOOKS = "results/notebooks/executed"
-
-#: (rule, final notebook name, wildcards) of every rule that executes a notebook
-_NOTEBOOK_PRODUCERS = [
-    *((fig, nb, {}) for fig, nb in FIGURES.items()),
-    ("errata_comparison", "errata_comparison", {}),
-    *(("regime_map_figure", f"regime_map_{m}", {"map": m}) for m in REG_MAPS),
-    ("regime_basins_figure", "basins", {}),
-    ("regime_averaged_vs_full_figure", "averaged_vs_full", {}),
-]
-
-#: the notebooks that get their verdict: those whose rule writes the executed copy to
-#: EXECUTED_NOTEBOOKS (a rule still writing results/notebooks/<name>.ipynb itself keeps it as made)
-VERDICT_NOTEBOOKS = [
-    nb
-    for rule_name, nb, wc in _NOTEBOOK_PRODUCERS
-    if getattr(rules, rule_name).output.notebook.format(**wc)
-    == f"{EXECUTED_NOTEBOOKS}/{nb}.ipynb"
-]
+EXECUTED_NOTEBOOKS = pipeline_rules.EXECUTED_NOTEBOOKS
 
 #: the library files the verdict runner imports (rule inputs: a change reruns the verdicts)
 NOTEBOOK_VERDICT_SOURCES = dependencies.module_sources(
@@ -45,7 +27,7 @@ NOTEBOOK_VERDICT_SOURCES = dependencies.module_sources(
 
 #: the notebooks of each verdict job: two jobs, each with one kernel, so that the two cores of
 #: `snakemake -c2` share this last stage (nothing else is left to run beside it)
-VERDICT_BATCHES = [VERDICT_NOTEBOOKS[i::2] for i in range(2)]
+VERDICT_BATCHES = pipeline_rules.verdict_batches(FIGURES, CONFIG)
 
 for _part, _names in enumerate(VERDICT_BATCHES, start=1):
 

@@ -1,7 +1,7 @@
 # Stage "provenance": paper_figures/MANIFEST.json, the provenance of every output.
 #
-# For every figure file (FIGURES of figures.smk) and every file another stage lists in
-# MANIFEST_ENTRIES (defined in common.smk), the manifest records its sha256, the notebook and the
+# For every figure file, CLAIMS.md and ERRATA.md (sloshrom.pipeline.rules.manifest_entries: the
+# config sections of each are those its jobs declare they read), the manifest records its sha256, the notebook and the
 # config section(s) that made it with a hash of their (merged) values, the sloshrom version and git
 # commit (dirty flag), Python, packages and platform, and the config as Snakemake merged it: the
 # Snakefile's config.yaml, then every --configfile overlay in order (with its content), then
@@ -22,10 +22,13 @@ MANIFEST_CONFIG_FILES = config_record(
     root=os.getcwd(),
 )
 
+#: what the manifest records: {"path", "notebook", "sections"} of each output
+MANIFEST_ENTRIES = pipeline_rules.manifest_entries(FIGURES, CONFIG, config)
+
 
 rule manifest:
     input:
-        files=lambda wc: [e["path"] for e in manifest_entries()],
+        files=[e["path"] for e in MANIFEST_ENTRIES],
     output:
         "paper_figures/MANIFEST.json",
     log:
@@ -33,10 +36,7 @@ rule manifest:
     conda:
         "../envs/sloshrom.yaml"
     params:
-        entries=lambda wc: manifest_entries(),
+        entries=MANIFEST_ENTRIES,
         config_files=MANIFEST_CONFIG_FILES,
     script:
         "../scripts/manifest.py"
-
-
-ALL_TARGETS.append("paper_figures/MANIFEST.json")

@@ -11,52 +11,14 @@
 #                         config.yaml alone.
 #
 # The check: `python -m sloshrom.provenance.publish --check` (docs/ against the build, by sha256).
-# Library: sloshrom.provenance.publish. Uses FIGURES (figures.smk), REG_MAPS (regimes_common.smk),
-# module_shell, dependencies (common.smk); included last.
+# Library: sloshrom.provenance.publish. Uses FIGURES (figures.smk), module_shell, dependencies
+# (common.smk).
 
 #: the gallery's library files (rule inputs: a change rewrites the gallery)
 PUBLISH_SOURCES = dependencies.module_sources(ROOT, ["sloshrom.provenance.publish"])
 
-#: every figure of the build, in the gallery's order: name, PNG, executed notebook (results/notebooks/
-#: <notebook>.ipynb/.html), caption (the report's), its wildcards and the gallery section
-PUBLISHED_FIGURES = [
-    *(
-        {
-            "name": fig,
-            "notebook": nb,
-            "caption": f"workflow/report/{fig}.rst",
-            "category": "Paper figures" if fig != "atlas" else "Beyond the paper",
-        }
-        for fig, nb in FIGURES.items()
-    ),
-    *(
-        {
-            "name": f"regime_map_{m}",
-            "notebook": f"regime_map_{m}",
-            "caption": "workflow/report/regime_map.rst",
-            "wildcards": {"map": m},
-            "category": "Beyond the paper",
-        }
-        for m in REG_MAPS
-    ),
-    *(
-        {
-            "name": nb,
-            "notebook": nb,
-            "caption": f"workflow/report/{nb}.rst",
-            "category": "Beyond the paper",
-        }
-        for nb in ("basins", "averaged_vs_full")
-    ),
-    {
-        "name": "errata_comparison",
-        "notebook": "errata_comparison",
-        "caption": "workflow/report/errata_comparison.rst",
-        "category": "Errata",
-    },
-]
-for _f in PUBLISHED_FIGURES:
-    _f["png"] = f"paper_figures/{_f['name']}.png"
+#: every figure of the build, in the gallery's order (sloshrom.pipeline.rules.published_figures)
+PUBLISHED_FIGURES = pipeline_rules.published_figures(FIGURES, CONFIG)
 _PUBLISHED_NOTEBOOKS = list(dict.fromkeys(f["notebook"] for f in PUBLISHED_FIGURES))
 
 
@@ -86,17 +48,7 @@ rule gallery:
     conda:
         "../envs/sloshrom.yaml"
     params:
-        spec=json.dumps(
-            {
-                "figures": PUBLISHED_FIGURES,
-                "claims": "CLAIMS.md",
-                "claims_table": "results/claims.csv",
-                "errata": "ERRATA.md",
-                "manifest": "paper_figures/MANIFEST.json",
-                "config": config,
-            },
-            sort_keys=True,
-        ),
+        spec=pipeline_rules.gallery_spec(FIGURES, CONFIG, config),
     shell:
         module_shell("sloshrom.provenance.publish", "--gallery {params.spec:q}")
 
@@ -128,17 +80,7 @@ rule report_ledgers:
         )
 
 
-ALL_TARGETS.extend(
-    [
-        "results/publish/README.md",
-        "results/publish/index.json",
-        "results/report/CLAIMS.html",
-        "results/report/ERRATA.html",
-    ]
-)
-
-
-# not in ALL_TARGETS: the only rule that writes outside paper_figures/ and results/
+# not in `all`: the only rule that writes outside paper_figures/ and results/
 rule publish:
     input:
         rules.gallery.output,

@@ -10,25 +10,7 @@
 #
 # Needs gfortran and bifpy (`apt-get install gfortran`, `pip install -e ".[validation]"`); without them
 # the job stops with a message naming what is missing. Reads config section `validation` (parameter
-# sets filled in) as one JSON parameter. Uses CONFIG, job_sources, job_shell (common.smk).
-
-
-rule validation_auto07p:
-    input:
-        library=job_sources("validation_auto07p"),
-        data=[],
-    output:
-        "results/validation/auto07p.csv",
-        "results/validation/AUTO07P.md",
-    log:
-        "results/logs/validation/auto07p.log",
-    conda:
-        "../envs/sloshrom.yaml"
-    threads: 1
-    params:
-        parameters=json.dumps({"validation": CONFIG["validation"]}, sort_keys=True),
-    shell:
-        job_shell("validation_auto07p")
+# sets filled in) as one JSON parameter. The job's rule: workflow/rules/jobs.smk.
 
 
 rule validation:

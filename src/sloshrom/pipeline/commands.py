@@ -76,8 +76,11 @@ def module_command(python: str, module: str, args: str) -> str:
     return f"{notebook_env()} {python} -m {module} {args} > {{log:q}} 2>&1"
 
 
-def job_command(python: str, job: str) -> str:
+def job_command(python: str, job: str, console: bool = False) -> str:
     """Run job ``job`` of :data:`sloshrom.pipeline.jobs.JOBS`: parameters ``{params.parameters}``, inputs
-    ``{input.data}``, outputs ``{output}``, ``{threads}`` numba threads, progress to ``{log}``."""
+    ``{input.data}``, outputs ``{output}``, ``{threads}`` numba threads, progress to ``{log}``; with
+    ``console``, the progress also on the console (the long regime jobs' points done of total and ETA:
+    ``tee``, and Snakemake's bash runs with pipefail, so the job's exit status is kept)."""
+    log = " 2>&1 | tee {log:q} >&2" if console else " 2> {log:q}"
     return (f"NUMBA_NUM_THREADS={{threads}} {library_env()} {python} -m sloshrom.pipeline.jobs {job} "
-            "--params {params.parameters:q} --inputs {input.data:q} --outputs {output:q} 2> {log:q}")
+            "--params {params.parameters:q} --inputs {input.data:q} --outputs {output:q}" + log)

@@ -24,49 +24,170 @@ import os
 import sys
 import tempfile
 import time
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
+from ..studies.cases import BASIN_SECTIONS, FIGURE_CASE_SECTIONS
 from .dependencies import module_sources
 
-__all__ = ["JOBS", "job_function", "job_sources", "write_result", "run", "main"]
+__all__ = ["JOBS", "Job", "Read", "Wildcard", "ParameterSets", "DataNames", "REGIME_COMMON_KEYS",
+           "job_parameters", "job_function", "job_sources", "write_result", "run", "main"]
 
 log = logging.getLogger("sloshrom.jobs")
 
-#: job name -> "module:function" of the library function that computes it
-JOBS: dict[str, str] = {
-    # regime maps (workflow/rules/regimes.smk)
-    "regime_map_tile": "sloshrom.studies.regime_maps:tile_job",
-    "regime_map_merge": "sloshrom.studies.regime_maps:merge_job",
-    "regime_map_boundaries": "sloshrom.studies.regime_maps:boundaries_job",
-    "regime_map_full_model": "sloshrom.studies.regime_maps:full_model_job",
+#: the keys of config section ``regimes`` that every simulation job reads
+#: (sloshrom.studies.regime_maps.map_spec_from_config)
+REGIME_COMMON_KEYS = ("steps_per_period", "horizon", "thresholds", "initial_states", "state_tol", "attraction_balls")
+
+
+@dataclass(frozen=True)
+class Read:
+    """``prm[key]``: the value at ``path`` of the resolved config (a part ``{w}`` is the rule's wildcard ``w``),
+    only its ``keys`` where given (in that order)."""
+
+    key: str
+    path: tuple[str, ...]
+    keys: tuple[str, ...] | None = None
+
+
+@dataclass(frozen=True)
+class Wildcard:
+    """``prm[key]``: the rule's wildcard ``name``, converted by ``type``."""
+
+    key: str
+    name: str
+    type: type = str
+
+
+@dataclass(frozen=True)
+class ParameterSets:
+    """``prm[key]``: the parameter sets that config ``sections`` name (``parameter_set``), each as
+    ``{"name": ..., **values}``, in the order of ``sections``."""
+
+    key: str
+    sections: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class DataNames:
+    """``prm[key]``: the names of the rule's data inputs, in their order (the job finds each file by name)."""
+
+    key: str
+
+
+def _regimes(*keys: str) -> Read:
+    """The keys of ``regimes`` a simulation job reads: the common ones and ``keys``."""
+    return Read("regimes", ("regimes",), (*REGIME_COMMON_KEYS, *keys))
+
+
+#: the map of a job on one regime map (wildcard ``map``): its name and its section of ``regimes: maps:``
+_MAP = (Wildcard("name", "map"), Read("map", ("regimes", "maps", "{map}")))
+
+#: the model parameters of the figures whose parameter sets the claims name
+_FIG08 = Read("fig08", ("fig08",), ("eps", "sigma", "beta", "k", "lams", "A_max"))
+
+
+@dataclass(frozen=True)
+class Job:
+    """A job: its library function (``"module:function"``) and what it reads of the config (``reads``), from
+    which its rule's JSON parameter (:func:`job_parameters`) and the manifest's config sections
+    (:meth:`sections`) are made."""
+
+    function: str
+    reads: tuple = ()
+
+    def sections(self) -> list[str]:
+        """The top-level config sections the job reads, in order of first mention."""
+        out = []
+        for r in self.reads:
+            if isinstance(r, Read):
+                out.append(r.path[0])
+            elif isinstance(r, ParameterSets):
+                out += [*r.sections, "parameter_sets"]
+        return list(dict.fromkeys(out))
+
+
+#: job name -> its function and what it reads of the config
+JOBS: dict[str, Job] = {
+    # regime maps (workflow/rules/jobs.smk, all job rules)
+    "regime_map_tile": Job("sloshrom.studies.regime_maps:tile_job",
+                           (_regimes(), *_MAP, Wildcard("tile", "tile", int), Read("n_tiles", ("regimes", "tiles")))),
+    "regime_map_merge": Job("sloshrom.studies.regime_maps:merge_job", (_regimes(), *_MAP)),
+    "regime_map_boundaries": Job("sloshrom.studies.regime_maps:boundaries_job", (_regimes("boundaries_n_lam"), *_MAP)),
+    "regime_map_full_model": Job("sloshrom.studies.regime_maps:full_model_job", (_regimes("full_model"), *_MAP)),
     # thresholds, figure cases, basins, averaged vs full, convergence
-    "regime_thresholds": "sloshrom.studies.quoted_thresholds:thresholds_job",
-    "regime_figure_cases": "sloshrom.studies.regime_maps:figure_cases_job",
-    "regime_basins": "sloshrom.studies.basins:basins_job",
-    "regime_averaged_vs_full": "sloshrom.studies.averaged_vs_full:averaged_vs_full_job",
-    "regime_convergence": "sloshrom.studies.convergence:convergence_job",
-    # claim ledger (workflow/rules/claims.smk)
-    "claim_fig8_branches": "sloshrom.studies.claim_inputs:fig8_branches",
-    "claim_case_sensitivity": "sloshrom.studies.claim_inputs:case_sensitivity",
-    "claim_bifurcation_structure": "sloshrom.studies.claim_inputs:bifurcation_structure",
-    "claims": "sloshrom.studies.claims.render:ledger",
-    # validation (workflow/rules/validation.smk)
-    "validation_auto07p": "sloshrom.validation.compare:auto07p_job",
+    "regime_thresholds": Job("sloshrom.studies.quoted_thresholds:thresholds_job",
+                             (_regimes("maps", "full_model"), Read("fig08", ("fig08",)), Read("fig13", ("fig13",)))),
+    "regime_figure_cases": Job("sloshrom.studies.regime_maps:figure_cases_job",
+                               (_regimes(), *(Read(s, (s,)) for s in FIGURE_CASE_SECTIONS))),
+    "regime_basins": Job("sloshrom.studies.basins:basins_job",
+                         (_regimes("basins"), *(Read(s, (s,)) for s in BASIN_SECTIONS), Wildcard("case", "case"))),
+    "regime_averaged_vs_full": Job("sloshrom.studies.averaged_vs_full:averaged_vs_full_job",
+                                   (_regimes("averaged_vs_full"), *(Read(s, (s,)) for s in FIGURE_CASE_SECTIONS))),
+    "regime_convergence": Job("sloshrom.studies.convergence:convergence_job",
+                              (_regimes("maps"), Read("n", ("regimes", "convergence", "n")))),
+    # claim ledger
+    "claim_fig8_branches": Job("sloshrom.studies.claim_inputs:fig8_branches", (_FIG08,)),
+    "claim_case_sensitivity": Job("sloshrom.studies.claim_inputs:case_sensitivity",
+                                  (Read("thresholds", ("regimes", "thresholds")),)),
+    "claim_bifurcation_structure": Job("sloshrom.studies.claim_inputs:bifurcation_structure", (
+        ParameterSets("parameter_sets", ("fig08", "fig13")),
+        Read("fig06", ("fig06",), ("eps", "sigma", "k", "beta_points", "lam_points")),
+        _FIG08,
+        Read("fig12", ("fig12",), ("eps", "sigma", "beta", "k", "lam")),
+        Read("full_model", ("regimes", "full_model"), ("lam_min", "lam_max")))),
+    # the map and basin settings (maps are found by their parameter set), the thresholds and state tolerance of
+    # the regime labels, and the figure sections whose sets and values the claims name
+    "claims": Job("sloshrom.studies.claims.render:ledger", (
+        Read("regimes", ("regimes",), ("maps", "basins", "thresholds", "state_tol")),
+        Read("fig06", ("fig06",)), Read("fig08", ("fig08",)), Read("fig13", ("fig13",)), DataNames("input_names"))),
+    # validation
+    "validation_auto07p": Job("sloshrom.validation.compare:auto07p_job", (Read("validation", ("validation",)),)),
 }
+
+
+def _at(cfg: Mapping, path, wildcards: Mapping):
+    for part in path:
+        cfg = cfg[part.format(**wildcards)] if part.startswith("{") else cfg[part]
+    return cfg
+
+
+def job_parameters(name: str, resolved: Mapping, raw: Mapping, wildcards: Mapping | None = None,
+                   data_names=()) -> str:
+    """The JSON parameter of job ``name`` (sorted keys): what its declaration (:data:`JOBS`) reads of the
+    ``resolved`` config (parameter sets filled in; ``raw``: as written, for the set names), with the rule's
+    ``wildcards`` and the names of its data inputs. As a rule's params, a change reruns exactly that job."""
+    wildcards = dict(wildcards or {})
+    prm = {}
+    for r in JOBS[name].reads:
+        if isinstance(r, Read):
+            value = _at(resolved, r.path, wildcards)
+            prm[r.key] = value if r.keys is None else {k: value[k] for k in r.keys}
+        elif isinstance(r, Wildcard):
+            prm[r.key] = r.type(wildcards[r.name])
+        elif isinstance(r, ParameterSets):
+            names = [raw[s]["parameter_set"] for s in r.sections]
+            prm[r.key] = [{"name": n, **resolved["parameter_sets"][n]} for n in names]
+        elif isinstance(r, DataNames):
+            prm[r.key] = list(data_names)
+        else:
+            raise TypeError(f"job {name}: unknown declaration {r!r}")
+    return json.dumps(prm, sort_keys=True)
 
 
 def job_function(name: str):
     """The library function of job ``name``."""
     if name not in JOBS:
         raise KeyError(f"unknown job {name!r}; the jobs are {', '.join(sorted(JOBS))} (sloshrom.pipeline.jobs.JOBS)")
-    module, _, func = JOBS[name].partition(":")
+    module, _, func = JOBS[name].function.partition(":")
     return getattr(importlib.import_module(module), func)
 
 
 def job_sources(root, name: str) -> list[str]:
     """The library files (relative to ``root``) job ``name`` depends on: its module and what it imports,
     transitively, plus this runner."""
-    module = JOBS[name].partition(":")[0]
+    module = JOBS[name].function.partition(":")[0]
     return sorted(set(module_sources(root, [module, __name__])))
 
 

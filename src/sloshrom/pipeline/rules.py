@@ -1,0 +1,268 @@
+"""The workflow's tables, as tested Python that the rule files call: the job rules, the notebook rules'
+parameters, the targets of ``all`` and ``paper_figures``, and what paper_figures/MANIFEST.json records.
+
+The rule files (``workflow/rules/*.smk``) hold the rules; every value they compute comes from here, from the
+resolved config (``resolved``: :func:`sloshrom.pipeline.config.resolve_config`), the config as written
+(``raw``), the figure table ``figures`` (figure -> notebook, ``FIGURES`` of figures.smk) and the job
+declarations of :mod:`sloshrom.pipeline.jobs`. The config sections the manifest records for an output are
+those the declarations of the jobs that made it read (its own rule's and those of the jobs whose data it
+reads), so that no section list is written twice.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+
+from ..studies.cases import basin_case_names
+from .config import manifest_sections
+from .jobs import JOBS, job_parameters
+
+__all__ = ["FIGURE_EXTENSIONS", "EXECUTED_NOTEBOOKS", "regime_maps", "basin_cases", "claim_inputs", "job_rules",
+           "job_parameters_function", "figure_parameters", "map_figure_parameters", "basins_figure_parameters",
+           "averaged_vs_full_figure_parameters", "errata_parameters", "errata_figure_parameters",
+           "regime_notebooks", "notebook_names", "verdict_batches", "claim_evidence_figures", "paper_figure_targets",
+           "all_targets", "manifest_entries", "published_figures", "gallery_spec"]
+
+#: the files of every figure
+FIGURE_EXTENSIONS = ("png", "pdf", "csv")
+
+#: where the figure rules keep the executed notebooks before their verdict (rules notebook_verdicts_*)
+EXECUTED_NOTEBOOKS = "results/notebooks/executed"
+
+
+def regime_maps(resolved: Mapping) -> list[str]:
+    """The regime maps (keys of ``regimes: maps:``)."""
+    return list(resolved["regimes"]["maps"])
+
+
+def basin_cases(resolved: Mapping) -> list[str]:
+    """The basin cases (:func:`sloshrom.studies.cases.basin_case_names`: one per Fig. 6b point and more)."""
+    return basin_case_names(len(resolved["fig06"]["A_points"]))
+
+
+def claim_inputs(resolved: Mapping) -> dict[str, tuple[str, str]]:
+    """The result files CLAIMS.md reads: name (as sloshrom.studies.claims.results expects) -> (path, the job
+    that writes it). Map and basin names are keys here, never part of a claim's text."""
+    return {
+        "thresholds": ("results/regimes/thresholds.json", "regime_thresholds"),
+        "figure_cases": ("results/regimes/figure_cases.csv", "regime_figure_cases"),
+        "avf_summary": ("results/regimes/averaged_vs_full_summary.csv", "regime_averaged_vs_full"),
+        "avf_series": ("results/regimes/averaged_vs_full.csv", "regime_averaged_vs_full"),
+        "convergence": ("results/regimes/convergence.csv", "regime_convergence"),
+        "fig8_branches": ("results/regimes/claims/fig8_branches.csv", "claim_fig8_branches"),
+        "case_sensitivity": ("results/regimes/claims/case_sensitivity.csv", "claim_case_sensitivity"),
+        "bifurcation_structure": ("results/regimes/claims/bifurcation_structure.json", "claim_bifurcation_structure"),
+        "hopf_criticality": ("results/regimes/claims/hopf_criticality.csv", "claim_bifurcation_structure"),
+        **{f"points_{m}": (f"results/regimes/maps/{m}/points.csv", "regime_map_merge") for m in regime_maps(resolved)},
+        **{f"shares_{c}": (f"results/regimes/basins/{c}_shares.csv", "regime_basins") for c in basin_cases(resolved)},
+    }
+
+
+def claim_evidence_figures(resolved: Mapping) -> list[str]:
+    """The figures CLAIMS.md cites as evidence (inputs of rule claims: the ledger is not older than them)."""
+    return [*(f"paper_figures/regime_map_{m}.png" for m in regime_maps(resolved)), "paper_figures/basins.png",
+            "paper_figures/averaged_vs_full.png", "paper_figures/atlas.png"]
+
+
+def _job_rule(outputs, log, data=(), priority=1, console=False, runtime=None, figures=()) -> dict:
+    return {"outputs": list(outputs), "log": log, "data": list(data), "figures": list(figures),
+            "priority": priority, "console": console, "resources": {} if runtime is None else {"runtime": runtime}}
+
+
+def job_rules(resolved: Mapping) -> dict[str, dict]:
+    """Every job rule (named after its job of :data:`sloshrom.pipeline.jobs.JOBS`): its ``outputs``, ``log``,
+    ``data`` inputs (passed to the job), evidence ``figures`` (inputs not passed), ``priority``, ``console``
+    (its progress also on the console), ``resources``.
+
+    Priority 1 (the figure notebooks 0): the regime stage and the claim jobs are the long chain to the claim
+    ledger and the notebook verdicts after it, so Snakemake starts them first and fills the free core with
+    figure notebooks. The long jobs (map tiles, basins) declare a runtime for a cluster (minutes)."""
+    tiles = range(resolved["regimes"]["tiles"])
+    maps, cases = "results/regimes/maps/{map}", "results/regimes/basins/{case}"
+    return {
+        "regime_map_tile": _job_rule([f"{maps}/tile_{{tile}}.csv"], "results/logs/regimes/{map}_tile_{tile}.log",
+                                     console=True, runtime=30),
+        "regime_map_merge": _job_rule([f"{maps}/points.csv", f"{maps}/scores.json"],
+                                      "results/logs/regimes/{map}_merge.log",
+                                      data=[f"{maps}/tile_{t}.csv" for t in tiles]),
+        "regime_map_boundaries": _job_rule([f"{maps}/boundaries.csv"], "results/logs/regimes/{map}_boundaries.log"),
+        "regime_map_full_model": _job_rule([f"{maps}/full_model.csv"], "results/logs/regimes/{map}_full_model.log"),
+        "regime_thresholds": _job_rule(["results/regimes/thresholds.json"], "results/logs/regimes/thresholds.log"),
+        "regime_figure_cases": _job_rule(["results/regimes/figure_cases.csv"],
+                                         "results/logs/regimes/figure_cases.log"),
+        # one thread: a 2-thread job waits for both cores while 1-thread jobs keep taking the one that frees,
+        # so it ran last and alone; 6 basin jobs 2 at a time use both cores as well (the slurm profile sets 2)
+        "regime_basins": _job_rule([f"{cases}.csv", f"{cases}_shares.csv"],
+                                   "results/logs/regimes/basins_{case}.log", console=True, runtime=30),
+        "regime_averaged_vs_full": _job_rule(["results/regimes/averaged_vs_full.csv",
+                                              "results/regimes/averaged_vs_full_summary.csv"],
+                                             "results/logs/regimes/averaged_vs_full.log"),
+        "regime_convergence": _job_rule(["results/regimes/convergence.csv"], "results/logs/regimes/convergence.log",
+                                        console=True),
+        "claim_fig8_branches": _job_rule(["results/regimes/claims/fig8_branches.csv"],
+                                         "results/logs/claims/fig8_branches.log"),
+        "claim_case_sensitivity": _job_rule(["results/regimes/claims/case_sensitivity.csv"],
+                                            "results/logs/claims/case_sensitivity.log",
+                                            data=["results/regimes/figure_cases.csv"]),
+        "claim_bifurcation_structure": _job_rule(["results/regimes/claims/bifurcation_structure.json",
+                                                  "results/regimes/claims/hopf_criticality.csv"],
+                                                 "results/logs/claims/bifurcation_structure.log"),
+        "claims": _job_rule(["CLAIMS.md", "results/claims.csv"], "results/logs/regimes/claims.log",
+                            data=[p for p, _ in claim_inputs(resolved).values()], priority=0,
+                            figures=claim_evidence_figures(resolved)),
+        "validation_auto07p": _job_rule(["results/validation/auto07p.csv", "results/validation/AUTO07P.md"],
+                                        "results/logs/validation/auto07p.log", priority=0),
+    }
+
+
+def job_parameters_function(name: str, resolved: Mapping, raw: Mapping):
+    """The params function of job rule ``name``: its JSON parameter at the job's wildcards
+    (:func:`sloshrom.pipeline.jobs.job_parameters`)."""
+    names = list(claim_inputs(resolved)) if name == "claims" else []
+
+    def parameters(wildcards):
+        return job_parameters(name, resolved, raw, dict(wildcards.items()), names)
+
+    return parameters
+
+
+def _dumps(doc: Mapping) -> str:
+    return json.dumps(doc, sort_keys=True)
+
+
+def _output(resolved: Mapping, stem: str) -> dict:
+    """The output settings of a figure notebook: dpi and the output stem paper_figures/<stem>."""
+    return {"dpi": resolved["figure_output"]["dpi"], "output_stem": f"paper_figures/{stem}"}
+
+
+def figure_parameters(resolved: Mapping, fig: str) -> str:
+    """Papermill parameters of figure ``fig`` (JSON): its config section (parameter set filled in), the
+    output settings and the output stem paper_figures/<fig>. As a rule's params, a change reruns it."""
+    return _dumps({**resolved[fig], **_output(resolved, fig)})
+
+
+def map_figure_parameters(resolved: Mapping, name: str) -> str:
+    """Papermill parameters of the figure of regime map ``name``: its result files, model parameters, output."""
+    m, d = resolved["regimes"]["maps"][name], f"results/regimes/maps/{name}"
+    return _dumps({"map_name": name, "points_csv": f"{d}/points.csv", "scores_json": f"{d}/scores.json",
+                   "boundaries_csv": f"{d}/boundaries.csv", "full_model_csv": f"{d}/full_model.csv",
+                   **{k: m[k] for k in ("eps", "k", "sigma", "beta")}, **_output(resolved, f"regime_map_{name}")})
+
+
+def basins_figure_parameters(resolved: Mapping, basin_csvs, share_csvs) -> str:
+    """Papermill parameters of the basins figure: the cases, their result files, the axes, output."""
+    return _dumps({"cases": basin_cases(resolved), "basin_csvs": list(basin_csvs), "share_csvs": list(share_csvs),
+                   "axes": resolved["regimes"]["basins"]["axes"], **_output(resolved, "basins")})
+
+
+def averaged_vs_full_figure_parameters(resolved: Mapping, series_csv: str, summary_csv: str) -> str:
+    """Papermill parameters of the averaged-vs-full figure: its two result files, output."""
+    return _dumps({"series_csv": series_csv, "summary_csv": summary_csv, **_output(resolved, "averaged_vs_full")})
+
+
+def errata_parameters(resolved: Mapping) -> str:
+    """Parameters of ERRATA.md: section errata without the figure grids, plus the Fig. 5 grid (effect of (18))."""
+    return _dumps({**{k: v for k, v in resolved["errata"].items() if k != "figure"}, "fig05": resolved["fig05"]})
+
+
+def errata_figure_parameters(resolved: Mapping) -> str:
+    """Papermill parameters of the errata comparison figure: the grids, the parameter sets, output."""
+    errata = resolved["errata"]
+    return _dumps({**errata["figure"], "parameter_sets": errata["parameter_sets"],
+                   **_output(resolved, "errata_comparison")})
+
+
+def regime_notebooks(resolved: Mapping) -> list[str]:
+    """The executed notebooks of the regime stage: one per map, basins, averaged vs full."""
+    return [*(f"regime_map_{m}" for m in regime_maps(resolved)), "basins", "averaged_vs_full"]
+
+
+def notebook_names(figures: Mapping[str, str], resolved: Mapping) -> list[str]:
+    """Every executed notebook (each written to :data:`EXECUTED_NOTEBOOKS` by its figure rule, then given its
+    verdict): the figures', the errata comparison, the regime stage's."""
+    return [*figures.values(), "errata_comparison", *regime_notebooks(resolved)]
+
+
+def verdict_batches(figures: Mapping[str, str], resolved: Mapping, jobs: int = 2) -> list[list[str]]:
+    """The notebooks of each verdict job: ``jobs`` jobs, each with one kernel, so that the two cores of
+    ``snakemake -c2`` share this last stage (nothing else is left to run beside it)."""
+    names = notebook_names(figures, resolved)
+    return [names[i::jobs] for i in range(jobs)]
+
+
+def _figure_files(stem: str) -> list[str]:
+    return [f"paper_figures/{stem}.{ext}" for ext in FIGURE_EXTENSIONS]
+
+
+def paper_figure_targets(figures: Mapping[str, str]) -> list[str]:
+    """Target ``paper_figures``: the figures' files and executed notebooks (no regime stage)."""
+    return [*(f for fig in figures for f in _figure_files(fig)),
+            *(f"{EXECUTED_NOTEBOOKS}/{nb}.ipynb" for nb in figures.values())]
+
+
+def all_targets(figures: Mapping[str, str], resolved: Mapping) -> list[str]:
+    """Target ``all``: the paper's figures, every notebook with its verdict as HTML, the regime stage's and the
+    errata comparison's figures, the ledgers, the published gallery and report pages, the manifest."""
+    return [*paper_figure_targets(figures),
+            *(f for stem in [*regime_notebooks(resolved), "errata_comparison"] for f in _figure_files(stem)),
+            *(f"results/notebooks/{nb}.html" for nb in notebook_names(figures, resolved)),
+            "CLAIMS.md", "ERRATA.md", "results/publish/README.md", "results/publish/index.json",
+            "results/report/CLAIMS.html", "results/report/ERRATA.html", "paper_figures/MANIFEST.json"]
+
+
+def _job_sections(*jobs: str) -> list[str]:
+    return [s for j in jobs for s in JOBS[j].sections()]
+
+
+def manifest_entries(figures: Mapping[str, str], resolved: Mapping, raw: Mapping) -> list[dict]:
+    """What paper_figures/MANIFEST.json records: ``{"path", "notebook", "sections"}`` of every figure file, of
+    CLAIMS.md and ERRATA.md. The sections: the figure's own section and figure_output; for a regime-stage
+    figure, ``regimes`` and figure_output and the sections the jobs of its data read; for CLAIMS.md, those of
+    the claims job and of every job whose result it reads; ``parameter_sets`` where one of them names a set
+    (:func:`sloshrom.pipeline.config.manifest_sections`)."""
+    def sections_of(sections):
+        sets = ["parameter_sets"] if "parameter_sets" in sections else []
+        return manifest_sections(raw, sorted(set(sections) - {"parameter_sets"}) + sets)
+
+    def entries(stem, notebook, *sections):
+        return [{"path": p, "notebook": notebook, "sections": sections_of(sections)} for p in _figure_files(stem)]
+
+    out = [e for fig, nb in figures.items() for e in entries(fig, f"notebooks/{nb}.ipynb", fig, "figure_output")]
+    for m in regime_maps(resolved):
+        out += entries(f"regime_map_{m}", "notebooks/regime_map.ipynb", "regimes", "figure_output",
+                       *_job_sections("regime_map_tile", "regime_map_merge", "regime_map_boundaries",
+                                      "regime_map_full_model"))
+    out += entries("basins", "notebooks/basins.ipynb", "regimes", "figure_output", *_job_sections("regime_basins"))
+    out += entries("averaged_vs_full", "notebooks/averaged_vs_full.ipynb", "regimes", "figure_output",
+                   *_job_sections("regime_averaged_vs_full"))
+    claims = _job_sections("claims", *(job for _, job in claim_inputs(resolved).values()))
+    out += [{"path": "CLAIMS.md", "notebook": "python -m sloshrom.pipeline.jobs claims",
+             "sections": sections_of(claims)}]
+    out += [{"path": "ERRATA.md", "notebook": "python -m sloshrom.derivation.errata",
+             "sections": sections_of(["errata", "fig05"])}]
+    out += entries("errata_comparison", "notebooks/errata_comparison.ipynb", "errata", "figure_output")
+    return out
+
+
+def published_figures(figures: Mapping[str, str], resolved: Mapping) -> list[dict]:
+    """Every figure of the build, in the gallery's order (sloshrom.provenance.publish): name, PNG, executed
+    notebook (results/notebooks/<notebook>.ipynb/.html), caption (the report's), its wildcards and the
+    gallery section."""
+    out = [{"name": fig, "notebook": nb, "caption": f"workflow/report/{fig}.rst",
+            "category": "Paper figures" if fig != "atlas" else "Beyond the paper"} for fig, nb in figures.items()]
+    out += [{"name": f"regime_map_{m}", "notebook": f"regime_map_{m}", "caption": "workflow/report/regime_map.rst",
+             "wildcards": {"map": m}, "category": "Beyond the paper"} for m in regime_maps(resolved)]
+    out += [{"name": nb, "notebook": nb, "caption": f"workflow/report/{nb}.rst", "category": "Beyond the paper"}
+            for nb in ("basins", "averaged_vs_full")]
+    out += [{"name": "errata_comparison", "notebook": "errata_comparison",
+             "caption": "workflow/report/errata_comparison.rst", "category": "Errata"}]
+    return [{**f, "png": f"paper_figures/{f['name']}.png"} for f in out]
+
+
+def gallery_spec(figures: Mapping[str, str], resolved: Mapping, raw: Mapping) -> str:
+    """The gallery's JSON spec (``python -m sloshrom.provenance.publish --gallery``): the published figures,
+    the ledgers, the claim table, the manifest and the config as written."""
+    return _dumps({"figures": published_figures(figures, resolved), "claims": "CLAIMS.md",
+                   "claims_table": "results/claims.csv", "errata": "ERRATA.md",
+                   "manifest": "paper_figures/MANIFEST.json", "config": raw})
