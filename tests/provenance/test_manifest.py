@@ -82,6 +82,21 @@ def test_config_record_follows_snakemakes_merge_order(tmp_path):
     assert [r["replaced"] for r in replaced] == [True, False]
 
 
+def test_workflow_config_record_reads_the_runs_sources_in_snakemakes_order(tmp_path):
+    """workflow.configfiles lists the --configfile files first, then the Snakefile's configfile."""
+    from types import SimpleNamespace
+
+    from sloshrom.provenance.manifest import workflow_config_record
+
+    (tmp_path / "config.yaml").write_text("a: {x: 1}\n")
+    (tmp_path / "quick.yaml").write_text("a: {x: 2}\n")
+    workflow = SimpleNamespace(configfiles=["quick.yaml", "config.yaml"], overwrite_configfiles=["quick.yaml"],
+                               config_settings=SimpleNamespace(config={"b": 1}, replace_workflow_config=True))
+    rec = workflow_config_record(workflow, tmp_path)
+    assert [(r["path"], r["role"], r["replaced"]) for r in rec] == [
+        ("config.yaml", "configfile", True), ("quick.yaml", "--configfile", False), (None, "--config", False)]
+
+
 def test_old_or_broken_manifest_is_refused_with_the_remedy(tmp_path):
     from sloshrom.provenance.manifest import ManifestError
 

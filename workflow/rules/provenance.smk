@@ -1,34 +1,28 @@
 # Stage "provenance": paper_figures/MANIFEST.json, the provenance of every output.
 #
 # For every figure file, CLAIMS.md and ERRATA.md (sloshrom.pipeline.rules.manifest_entries: the
-# config sections of each are those its jobs declare they read), the manifest records its sha256, the notebook and the
-# config section(s) that made it with a hash of their (merged) values, the sloshrom version and git
-# commit (dirty flag), Python, packages and platform, and the config as Snakemake merged it: the
-# Snakefile's config.yaml, then every --configfile overlay in order (with its content), then
-# --config values (sloshrom.provenance.manifest.config_record). `python -m sloshrom.provenance.verify`
-# repeats that merge, rebuilds into a temporary directory and compares.
-from sloshrom.provenance.manifest import config_record
+# config sections of each are those its jobs declare they read), the manifest records its sha256,
+# the notebook and the config section(s) that made it with a hash of their (merged) values, the
+# sloshrom version and git commit (dirty flag), Python, packages and platform, and the config as
+# Snakemake merged it: the Snakefile's config.yaml, then every --configfile overlay in order (with
+# its content), then --config values (sloshrom.provenance.manifest.config_record).
+# `python -m sloshrom.provenance.verify` repeats that merge, rebuilds into a temporary directory
+# and compares.
+from sloshrom.provenance.manifest import workflow_config_record
 
-#: the config sources of this run in Snakemake's merge order (manifest.config_record), paths relative
-#: to the working directory (the checkout) as Snakemake reads them; workflow.configfiles holds the
-#: --configfile files first, then the Snakefile's configfile
-MANIFEST_CONFIG_FILES = config_record(
-    directive_files=[
-        str(f) for f in workflow.configfiles[len(workflow.overwrite_configfiles) :]
-    ],
-    cli_files=[str(f) for f in workflow.overwrite_configfiles],
-    overrides=dict(workflow.config_settings.config),
-    replace=getattr(workflow.config_settings, "replace_workflow_config", False),
-    root=os.getcwd(),
-)
+#: the config sources of this run in Snakemake's merge order (manifest.workflow_config_record)
+MANIFEST_CONFIG_FILES = workflow_config_record(workflow, os.getcwd())
 
-#: what the manifest records: {"path", "notebook", "sections"} of each output
-MANIFEST_ENTRIES = pipeline_rules.manifest_entries(FIGURES, CONFIG, config)
+
+def manifest_entries():
+    """What the manifest records: {"path", "notebook", "sections"} of each output
+    (sloshrom.pipeline.rules.manifest_entries)."""
+    return pipeline_rules.manifest_entries(FIGURES, CONFIG, config)
 
 
 rule manifest:
     input:
-        files=[e["path"] for e in MANIFEST_ENTRIES],
+        files=[e["path"] for e in manifest_entries()],
     output:
         "paper_figures/MANIFEST.json",
     log:
@@ -36,7 +30,7 @@ rule manifest:
     conda:
         "../envs/sloshrom.yaml"
     params:
-        entries=MANIFEST_ENTRIES,
+        entries=manifest_entries(),
         config_files=MANIFEST_CONFIG_FILES,
     script:
         "../scripts/manifest.py"

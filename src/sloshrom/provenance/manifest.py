@@ -29,7 +29,7 @@ import yaml
 from .._version import __version__
 
 __all__ = ["sha256_file", "section_hash", "git_state", "environment", "build_manifest", "write_manifest",
-           "load_manifest", "config_record", "MANIFEST_FORMAT", "ManifestError"]
+           "load_manifest", "config_record", "workflow_config_record", "MANIFEST_FORMAT", "ManifestError"]
 
 #: bumped when the manifest's layout changes (2: ``config_files`` records the merge, see config_record)
 MANIFEST_FORMAT = 2
@@ -154,6 +154,21 @@ def config_record(directive_files, cli_files, overrides, replace: bool, root) ->
         data = yaml.safe_dump(dict(overrides), sort_keys=True).encode()
         record.append(entry(None, "--config", data, replaced=False, content=data.decode()))
     return record
+
+
+def workflow_config_record(workflow, root) -> list[dict]:
+    """:func:`config_record` of the Snakemake run ``workflow`` (the Snakefile's ``workflow`` object).
+
+    Snakemake documents only the merged ``config``, not which files made it; the run's sources are read
+    from the attributes Snakemake (8, 9) keeps them in: ``workflow.configfiles`` (the ``--configfile`` files
+    first, then the Snakefile's ``configfile:``), ``workflow.overwrite_configfiles`` (the ``--configfile``
+    files), ``workflow.config_settings`` (``--config`` values, ``--replace-workflow-config``). Paths are
+    relative to the working directory (the checkout ``root``) as Snakemake reads them."""
+    cli_files = [str(f) for f in workflow.overwrite_configfiles]
+    settings = workflow.config_settings
+    return config_record(directive_files=[str(f) for f in workflow.configfiles[len(cli_files):]],
+                         cli_files=cli_files, overrides=dict(settings.config),
+                         replace=getattr(settings, "replace_workflow_config", False), root=root)
 
 
 def write_manifest(manifest: dict, path) -> None:
