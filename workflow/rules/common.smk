@@ -93,3 +93,9 @@ def notebook_sources(notebook):
 def job_sources(job):
     """The library files job ``job`` uses, transitively, with the job runner (relative paths)."""
     return jobs.job_sources(ROOT, job)
+
+
+def manifest_entries():
+    """What the manifest records: {"path", "notebook", "sections"} of each output
+    (sloshrom.pipeline.rules.manifest_entries; FIGURES: figures.smk)."""
+    return pipeline_rules.manifest_entries(FIGURES, CONFIG, config)

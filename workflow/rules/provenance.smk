@@ -14,12 +14,6 @@ from sloshrom.provenance.manifest import workflow_config_record
 MANIFEST_CONFIG_FILES = workflow_config_record(workflow, os.getcwd())
 
 
-def manifest_entries():
-    """What the manifest records: {"path", "notebook", "sections"} of each output
-    (sloshrom.pipeline.rules.manifest_entries)."""
-    return pipeline_rules.manifest_entries(FIGURES, CONFIG, config)
-
-
 rule manifest:
     input:
         files=[e["path"] for e in manifest_entries()],
