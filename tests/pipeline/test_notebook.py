@@ -104,6 +104,22 @@ def test_the_rule_command_executes_and_names_a_failing_cell(tmp_path):
     assert 'Exception encountered at "In [3]"' in log
 
 
+@pytest.mark.slow
+def test_the_kernel_freezes_what_each_cell_leaves_unseen_by_the_cells(tmp_path):
+    """After each cell the existing objects are frozen out of the garbage collector's reach (KERNEL_ARGUMENTS);
+    the line doing it binds no name in the notebook's namespace and counts no execution."""
+    body = ("import gc as g\nopen('done.txt', 'w').write(f'{x} {g.get_freeze_count() > 0} '\n"
+            "    f'{[n for n in (\"freeze\", \"gc\", \"result\") if n in dir()]}')")
+    nb = _notebook(tmp_path / "n.ipynb", "x: int = 1\n", body)
+    (tmp_path / "src").symlink_to(ROOT / "src")
+    rc, log = _job(tmp_path, nb, {"x": 3})
+    assert rc == 0, log
+    assert (tmp_path / "done.txt").read_text() == "3 True []"
+    # parameters cell, papermill's injected cell, this one: In [1], [2], [3]
+    out = nbformat.read(str(tmp_path / "out.ipynb"), as_version=4)
+    assert [c.execution_count for c in out.cells] == [1, 2, 3]
+
+
 def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
     # papermill's injected cell gets a random id from nbformat: two runs would write different notebooks and
     # HTML, and the published copy docs/ could never equal a fresh build

@@ -28,8 +28,15 @@ KERNEL_START_ATTEMPTS = 3
 
 #: arguments of every kernel a job starts: IPython's input history in memory, not in the user's
 #: ``~/.ipython`` database, which all kernels share (a job writes nothing outside the checkout; two kernels
-#: at once waited for its lock, about 3 s at a kernel's end)
-KERNEL_ARGUMENTS = ("--HistoryManager.hist_file=:memory:",)
+#: at once waited for its lock, about 3 s at a kernel's end); and, after each cell, the objects that exist
+#: then (the imported modules above all) moved out of the garbage collector's reach (``gc.freeze``, through
+#: IPython's documented ``exec_lines`` and ``post_run_cell`` event): a full collection in a figure's cells
+#: then walks only that cell's new objects, not the ~300 000 of numpy, matplotlib, scipy and IPython
+#: (fig04: 3 full collections took 1.2 s, 1 after freezing 0.1 s, on the loaded 2-core machine). Run with
+#: store_history=False, the line binds no name and counts no execution; cells cannot see it.
+KERNEL_ARGUMENTS = ("--HistoryManager.hist_file=:memory:",
+                    "--IPKernelApp.exec_lines=get_ipython().events.register('post_run_cell', "
+                    "lambda result, freeze=__import__('gc').freeze: freeze())")
 
 
 class NotebookError(ValueError):
