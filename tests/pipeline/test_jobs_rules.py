@@ -49,7 +49,6 @@ def test_parameter_sets_and_data_names():
 def test_every_job_has_one_rule_and_every_rule_one_job():
     table = rules.job_rules(RESOLVED)
     assert set(table) == set(jobs.JOBS)
-    assert [n for n, r in table.items() if r["console"]] == ["regime_map_tile", "regime_basins", "regime_convergence"]
     # the ledger's data are the files claim_inputs names, each made by the job it names
     for path, job in rules.claim_inputs(RESOLVED).values():
         assert path in table["claims"]["data"]
@@ -82,8 +81,25 @@ def test_targets_and_verdict_batches():
     assert len(targets) == len(set(targets))
 
 
-@pytest.mark.parametrize("console", [False, True])
-def test_a_console_job_tees_its_log(console):
-    cmd = commands.job_command("python", "claims", console)
-    assert cmd.endswith(" 2>&1 | tee {log:q} >&2" if console else " 2> {log:q}")
-    assert "--outputs {output:q}" in cmd
+@pytest.mark.parametrize("console", [commands.QUIET, commands.CONSOLE])
+def test_a_job_writes_its_log_and_shows_it_on_the_console_if_asked(tmp_path, console):
+    """The job rules' one command (params.job, params.console) run as Snakemake runs it (bash, pipefail): the
+    log gets the job's output, the console only for CONSOLE, and the job's exit status is kept."""
+    import shlex
+    import subprocess
+
+    fake = "sh -c 'echo points 3 of 9 >&2; exit 3' sh"  # stands in for the interpreter; the rest are its $1...
+    cmd = commands.job_command(fake)
+    values = {"params.job": "claims", "params.console": console, "threads": "1", "log:q": "job.log",
+              "params.parameters:q": shlex.quote("{}"), "input.data:q": "", "output:q": "out.csv"}
+    cmd = re.sub(r"\{([\w.:]+)\}", lambda m: values[m.group(1)], cmd)
+    proc = subprocess.run(["bash", "-c", "set -euo pipefail; " + cmd], cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == 3
+    assert (tmp_path / "job.log").read_text() == "points 3 of 9\n"
+    assert ("points 3 of 9" in proc.stderr) == (console == commands.CONSOLE)
+
+
+def test_the_console_jobs_are_the_long_regime_jobs():
+    table = rules.job_rules(RESOLVED)
+    assert [n for n, r in table.items() if r["console"] == commands.CONSOLE] == [
+        "regime_map_tile", "regime_basins", "regime_convergence"]

@@ -9,7 +9,7 @@
 #   read CONFIG, the manifest hashes the sections as written (`config`);
 # - the tables of the rules (job rules, notebook parameters, targets, the manifest's entries) come from
 #   sloshrom.pipeline.rules, the jobs' config reads from their declarations (sloshrom.pipeline.jobs);
-# - PYTHON, PAPERMILL, job_shell(), module_shell(): the rules' commands
+# - PYTHON, PAPERMILL, JOB_SHELL, module_shell(): the rules' commands
 #   (sloshrom.pipeline.commands); under --sdm conda they call the rule environment's python;
 # - notebook_sources(), job_sources(): the library files a notebook or job uses (rule inputs, so
 #   that a library change reruns exactly the outputs that use it; sloshrom.pipeline.dependencies).
@@ -68,10 +68,9 @@ PYTHON = commands.python_command(
 PAPERMILL = commands.papermill_command(PYTHON)
 
 
-def job_shell(job, console=False):
-    """Shell command of library job ``job`` (sloshrom.pipeline.jobs): params.parameters, input.data;
-    with ``console``, its progress on the console as well as in its log."""
-    return commands.job_command(PYTHON, job, console)
+#: shell command of every job rule (sloshrom.pipeline.jobs): the job is params.job, its parameter
+#: params.parameters, its data input.data; its log also to params.console (commands.CONSOLE or QUIET)
+JOB_SHELL = commands.job_command(PYTHON)
 
 
 def module_shell(module, args):

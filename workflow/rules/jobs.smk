@@ -43,6 +43,9 @@ for _job, _rule in pipeline_rules.job_rules(CONFIG).items():
         resources:
             **_rule["resources"],
         params:
+            job=_job,
             parameters=pipeline_rules.job_parameters_function(_job, CONFIG, config),
+            console=_rule["console"],
+        # one command for all (a shell expression is evaluated again when the job runs, after this loop)
         shell:
-            job_shell(_job, _rule["console"])
+            JOB_SHELL

@@ -24,7 +24,7 @@ import sys
 from pathlib import Path
 
 __all__ = ["LIBRARY", "python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
-           "module_command", "job_command"]
+           "module_command", "job_command", "CONSOLE", "QUIET"]
 
 #: this checkout's library as the job's shell finds it: the working directory's src/
 LIBRARY = '"$PWD"/src'
@@ -76,11 +76,18 @@ def module_command(python: str, module: str, args: str) -> str:
     return f"{notebook_env()} {python} -m {module} {args} > {{log:q}} 2>&1"
 
 
-def job_command(python: str, job: str, console: bool = False) -> str:
+#: where a job's log lines go besides its log (:func:`job_command`): the console, or nowhere
+CONSOLE, QUIET = "&2", "/dev/null"
+
+
+def job_command(python: str, job: str = "{params.job}", console: str = "{params.console}") -> str:
     """Run job ``job`` of :data:`sloshrom.pipeline.jobs.JOBS`: parameters ``{params.parameters}``, inputs
-    ``{input.data}``, outputs ``{output}``, ``{threads}`` numba threads, progress to ``{log}``; with
-    ``console``, the progress also on the console (the long regime jobs' points done of total and ETA:
-    ``tee``, and Snakemake's bash runs with pipefail, so the job's exit status is kept)."""
-    log = " 2>&1 | tee {log:q} >&2" if console else " 2> {log:q}"
+    ``{input.data}``, outputs ``{output}``, ``{threads}`` numba threads; its stdout and stderr to ``{log}``
+    and to ``console`` (:data:`CONSOLE`: the long regime jobs show their progress, points done of total and
+    ETA; :data:`QUIET`). ``tee``: Snakemake's bash runs with pipefail, so the job's exit status is kept.
+    The defaults take the job and the console from the rule's params, so that one command serves every
+    job rule (a rule's shell expression is evaluated again when its job runs, after the loop that made
+    the rules has ended)."""
     return (f"NUMBA_NUM_THREADS={{threads}} {library_env()} {python} -m sloshrom.pipeline.jobs {job} "
-            "--params {params.parameters:q} --inputs {input.data:q} --outputs {output:q}" + log)
+            f"--params {{params.parameters:q}} --inputs {{input.data:q}} --outputs {{output:q}} 2>&1 "
+            f"| tee {{log:q}} >{console}")

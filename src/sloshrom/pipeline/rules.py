@@ -15,6 +15,7 @@ import json
 from collections.abc import Mapping
 
 from ..studies.cases import basin_case_names
+from .commands import CONSOLE, QUIET
 from .config import manifest_sections
 from .jobs import JOBS, job_parameters
 
@@ -67,13 +68,15 @@ def claim_evidence_figures(resolved: Mapping) -> list[str]:
 
 def _job_rule(outputs, log, data=(), priority=1, console=False, runtime=None, figures=()) -> dict:
     return {"outputs": list(outputs), "log": log, "data": list(data), "figures": list(figures),
-            "priority": priority, "console": console, "resources": {} if runtime is None else {"runtime": runtime}}
+            "priority": priority, "console": CONSOLE if console else QUIET,
+            "resources": {} if runtime is None else {"runtime": runtime}}
 
 
 def job_rules(resolved: Mapping) -> dict[str, dict]:
     """Every job rule (named after its job of :data:`sloshrom.pipeline.jobs.JOBS`): its ``outputs``, ``log``,
     ``data`` inputs (passed to the job), evidence ``figures`` (inputs not passed), ``priority``, ``console``
-    (its progress also on the console), ``resources``.
+    (where its log lines go besides its log: :data:`sloshrom.pipeline.commands.CONSOLE` for the jobs that
+    show their progress, else ``QUIET``), ``resources``.
 
     Priority 1 (the figure notebooks 0): the regime stage and the claim jobs are the long chain to the claim
     ledger and the notebook verdicts after it, so Snakemake starts them first and fills the free core with
