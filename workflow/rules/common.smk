@@ -68,8 +68,8 @@ PYTHON = commands.python_command(
 PAPERMILL = commands.papermill_command(PYTHON)
 
 
-#: shell command of every job rule (sloshrom.pipeline.jobs): the job is params.job, its parameter
-#: params.parameters, its data input.data; its log also to params.console (commands.CONSOLE or QUIET)
+#: shell command of the job rules, for every job of sloshrom.pipeline.jobs (the job is params.job, its parameter
+#: params.parameters, its data input.data; its log also to params.console: commands.CONSOLE or QUIET)
 JOB_SHELL = commands.job_command(PYTHON)
 
 
