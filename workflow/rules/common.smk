@@ -7,25 +7,20 @@
 #   (sloshrom.pipeline.config), before any job is planned; every config file is read again strictly
 #   (a key written twice is an error), and a message names the file its bad value came from; rules
 #   read CONFIG, the manifest hashes the sections as written (`config`);
-# - ALL_TARGETS: every rule file appends its final outputs (rule `all` takes them);
-# - PAPER_FIGURE_TARGETS: the paper's figures only (rule `paper_figures`);
-# - MANIFEST_ENTRIES: outputs other than the paper's figures that paper_figures/MANIFEST.json
-#   records, as dicts {"path", "notebook", "sections"} (provenance.smk adds the figures itself);
-# - PYTHON, PAPERMILL, job_shell(), module_shell(): the rules' commands
+# - the tables of the rules (job rules, notebook parameters, targets, the manifest's entries) come from
+#   sloshrom.pipeline.rules, the jobs' config reads from their declarations (sloshrom.pipeline.jobs);
+# - PYTHON, PAPERMILL, JOB_SHELL, module_shell(): the rules' commands
 #   (sloshrom.pipeline.commands); under --sdm conda they call the rule environment's python;
-# - onstart: the notebook jobs' kernel server is started before the first job, where notebook jobs
-#   run on this machine (sloshrom.pipeline.kernel_server: their kernels come forked from it);
 # - notebook_sources(), job_sources(): the library files a notebook or job uses (rule inputs, so
 #   that a library change reruns exactly the outputs that use it; sloshrom.pipeline.dependencies).
 # The rules notebook_verdicts_* (notebooks.smk) add the verdicts and turn every notebook into HTML.
-import json
 import os
 
 from snakemake.exceptions import WorkflowError
-from snakemake.logging import logger
 
 from sloshrom.derivation import cache as derivation_cache
 from sloshrom.pipeline import checkout, commands, dependencies, jobs
+from sloshrom.pipeline import rules as pipeline_rules
 from sloshrom.pipeline import config as pipeline_config
 
 ROOT = workflow.basedir
@@ -61,10 +56,6 @@ except pipeline_config.ConfigError as exc:
         "no job was run.\n" + "\n".join(exc.lines)
     ) from None
 
-ALL_TARGETS = []
-PAPER_FIGURE_TARGETS = []
-MANIFEST_ENTRIES = []
-
 #: the interpreter of every command: the conda environment's python under --sdm conda, else the
 #: Python running Snakemake (the project's venv); no command names the checkout's location
 #: (sloshrom.pipeline.commands), so a moved checkout is not "changed"
@@ -77,39 +68,9 @@ PYTHON = commands.python_command(
 PAPERMILL = commands.papermill_command(PYTHON)
 
 
-def start_kernel_server(workflow):
-    """Before the first job: start the notebook jobs' kernel server (sloshrom.pipeline.kernel_server)
-    where a notebook rule will run here, so that the first jobs find it importing already. Not for
-    conda deployment (the jobs' interpreter is another) nor for jobs run elsewhere (a cluster).
-    """
-    if commands.conda_deployment(workflow) or not workflow.local_exec:
-        return
-    notebook_jobs = [
-        j for j in workflow.dag.needrun_jobs() if j.rule.shellcmd == PAPERMILL
-    ]
-    if not notebook_jobs:
-        return
-    try:
-        # in the environment Snakemake gives such a job (its threads' and tmpdir's variables): the
-        # server is found only by jobs of its own environment; it lives as long as this run (its pid:
-        # the regime stage may hold both cores for minutes between two notebook jobs)
-        shell(
-            commands.kernel_server_command(PYTHON, watch=os.getpid()),
-            threads=notebook_jobs[0].threads,
-            resources=notebook_jobs[0].resources,
-        )
-    # only speed depends on the server: without it the jobs start their own kernels
-    except Exception as exc:
-        logger.warning(f"the notebook jobs' kernel server did not start ({exc})")
-
-
-onstart:
-    start_kernel_server(workflow)
-
-
-def job_shell(job):
-    """Shell command of library job ``job`` (sloshrom.pipeline.jobs): params.parameters, input.data."""
-    return commands.job_command(PYTHON, job)
+#: shell command of the job rules, for every job of sloshrom.pipeline.jobs (the job is params.job, its parameter
+#: params.parameters, its data input.data; its log also to params.console: commands.CONSOLE or QUIET)
+JOB_SHELL = commands.job_command(PYTHON)
 
 
 def module_shell(module, args):
@@ -133,37 +94,7 @@ def job_sources(job):
     return jobs.job_sources(ROOT, job)
 
 
-def manifest_sections(*sections):
-    """Config sections an output is made from, with parameter_sets where one of them names a set."""
-    return pipeline_config.manifest_sections(config, sections)
-
-
-def figure_parameters(fig):
-    """Papermill parameters of figure ``fig`` (JSON): its config section (parameter set filled in), the
-    output settings and the output stem paper_figures/<fig>. As a rule's params, a change reruns it.
-    """
-    return json.dumps(
-        {
-            **CONFIG[fig],
-            "dpi": CONFIG["figure_output"]["dpi"],
-            "output_stem": f"paper_figures/{fig}",
-        },
-        sort_keys=True,
-    )
-
-
-def manifest_entries(wildcards=None):
-    """What paper_figures/MANIFEST.json records (see provenance.smk) - the three files of
-    every figure of FIGURES (figures.smk), made from its own section and figure_output, plus what
-    other stages appended to MANIFEST_ENTRIES. Evaluated when the DAG is built, after all includes.
-    """
-    figures = [
-        {
-            "path": f"paper_figures/{fig}.{ext}",
-            "notebook": f"notebooks/{nb}.ipynb",
-            "sections": manifest_sections(fig, "figure_output"),
-        }
-        for fig, nb in FIGURES.items()
-        for ext in ("png", "pdf", "csv")
-    ]
-    return figures + MANIFEST_ENTRIES
+def manifest_entries():
+    """What the manifest records: {"path", "notebook", "sections"} of each output
+    (sloshrom.pipeline.rules.manifest_entries; FIGURES: figures.smk)."""
+    return pipeline_rules.manifest_entries(FIGURES, CONFIG, config)

@@ -8,8 +8,7 @@
 # verdict notebooks and HTML are in `all`.
 # A section naming a parameter set gets the set's values (CONFIG, common.smk).
 # Rerun triggers: the section and its set (params), the notebook and the sloshrom files it imports
-# (input). Each job, and its kernel, is forked from the kernel server that Snakemake's onstart starts
-# (common.smk; sloshrom.pipeline.kernel_server): the imports are done once; its log says so.
+# (input). papermill starts each job's kernel (sloshrom.pipeline.notebook).
 
 #: figure → notebook (notebooks/<name>.ipynb); the config section and the rule are named after the figure
 FIGURES = {
@@ -57,21 +56,11 @@ for _fig, _nb in FIGURES.items():
         conda:
             "../envs/sloshrom.yaml"
         params:
-            parameters=figure_parameters(_fig),
+            parameters=pipeline_rules.figure_parameters(CONFIG, _fig),
         shell:
             PAPERMILL
 
 
-_FIGURE_FILES = [
-    f"paper_figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf", "csv")
-]
-_FIGURE_FILES += [f"results/notebooks/executed/{nb}.ipynb" for nb in FIGURES.values()]
-PAPER_FIGURE_TARGETS.extend(_FIGURE_FILES)
-ALL_TARGETS.extend(_FIGURE_FILES)
-# the notebooks with their verdict, as HTML (they need the claim table, hence the regime stage)
-ALL_TARGETS.extend(f"results/notebooks/{nb}.html" for nb in FIGURES.values())
-
-
 rule paper_figures:
     input:
-        PAPER_FIGURE_TARGETS,
+        pipeline_rules.paper_figure_targets(FIGURES),

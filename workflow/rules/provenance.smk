@@ -1,31 +1,22 @@
 # Stage "provenance": paper_figures/MANIFEST.json, the provenance of every output.
 #
-# For every figure file (FIGURES of figures.smk) and every file another stage lists in
-# MANIFEST_ENTRIES (defined in common.smk), the manifest records its sha256, the notebook and the
-# config section(s) that made it with a hash of their (merged) values, the sloshrom version and git
-# commit (dirty flag), Python, packages and platform, and the config as Snakemake merged it: the
-# Snakefile's config.yaml, then every --configfile overlay in order (with its content), then
-# --config values (sloshrom.provenance.manifest.config_record). `python -m sloshrom.provenance.verify`
-# repeats that merge, rebuilds into a temporary directory and compares.
-from sloshrom.provenance.manifest import config_record
+# For every figure file, CLAIMS.md and ERRATA.md (sloshrom.pipeline.rules.manifest_entries: the
+# config sections of each are those its jobs declare they read), the manifest records its sha256,
+# the notebook and the config section(s) that made it with a hash of their (merged) values, the
+# sloshrom version and git commit (dirty flag), Python, packages and platform, and the config as
+# Snakemake merged it: the Snakefile's config.yaml, then every --configfile overlay in order (with
+# its content), then --config values (sloshrom.provenance.manifest.config_record).
+# `python -m sloshrom.provenance.verify` repeats that merge, rebuilds into a temporary directory
+# and compares.
+from sloshrom.provenance.manifest import workflow_config_record
 
-#: the config sources of this run in Snakemake's merge order (manifest.config_record), paths relative
-#: to the working directory (the checkout) as Snakemake reads them; workflow.configfiles holds the
-#: --configfile files first, then the Snakefile's configfile
-MANIFEST_CONFIG_FILES = config_record(
-    directive_files=[
-        str(f) for f in workflow.configfiles[len(workflow.overwrite_configfiles) :]
-    ],
-    cli_files=[str(f) for f in workflow.overwrite_configfiles],
-    overrides=dict(workflow.config_settings.config),
-    replace=getattr(workflow.config_settings, "replace_workflow_config", False),
-    root=os.getcwd(),
-)
+#: the config sources of this run in Snakemake's merge order (manifest.workflow_config_record)
+MANIFEST_CONFIG_FILES = workflow_config_record(workflow, os.getcwd())
 
 
 rule manifest:
     input:
-        files=lambda wc: [e["path"] for e in manifest_entries()],
+        files=[e["path"] for e in manifest_entries()],
     output:
         "paper_figures/MANIFEST.json",
     log:
@@ -33,10 +24,7 @@ rule manifest:
     conda:
         "../envs/sloshrom.yaml"
     params:
-        entries=lambda wc: manifest_entries(),
+        entries=manifest_entries(),
         config_files=MANIFEST_CONFIG_FILES,
     script:
         "../scripts/manifest.py"
-
-
-ALL_TARGETS.append("paper_figures/MANIFEST.json")

@@ -4,7 +4,7 @@ user's, never into paper_figures/.
 The notebook is ``notebooks/FIG_*.ipynb`` (the figures of the paper, ``fig02`` ... ``fig15c``). Its
 parameters are config.yaml's section FIG resolved as the workflow resolves it
 (:mod:`sloshrom.pipeline.config`: the section's parameter set filled in) with ``figure_output: dpi``,
-exactly the parameters of the workflow's rule (workflow/rules/common.smk, ``figure_parameters``), then
+exactly the parameters of the workflow's rule (:func:`sloshrom.pipeline.rules.figure_parameters`), then
 the changes given on the command line:
 
 * ``--set key=value`` for any key of the section (and ``dpi``), the value read as YAML (``n_points=50``,

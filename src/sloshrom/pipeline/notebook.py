@@ -28,8 +28,15 @@ KERNEL_START_ATTEMPTS = 3
 
 #: arguments of every kernel a job starts: IPython's input history in memory, not in the user's
 #: ``~/.ipython`` database, which all kernels share (a job writes nothing outside the checkout; two kernels
-#: at once waited for its lock, about 3 s at a kernel's end)
-KERNEL_ARGUMENTS = ("--HistoryManager.hist_file=:memory:",)
+#: at once waited for its lock, about 3 s at a kernel's end); and, after each cell, the objects that exist
+#: then (the imported modules above all) moved out of the garbage collector's reach (``gc.freeze``, through
+#: IPython's documented ``exec_lines`` and ``post_run_cell`` event): a full collection in a figure's cells
+#: then walks only that cell's new objects, not the ~300 000 of numpy, matplotlib, scipy and IPython
+#: (fig04: 3 full collections took 1.2 s, 1 after freezing 0.1 s, on the loaded 2-core machine). Run with
+#: store_history=False, the line binds no name and counts no execution; cells cannot see it.
+KERNEL_ARGUMENTS = ("--HistoryManager.hist_file=:memory:",
+                    "--IPKernelApp.exec_lines=get_ipython().events.register('post_run_cell', "
+                    "lambda result, freeze=__import__('gc').freeze: freeze())")
 
 
 class NotebookError(ValueError):
@@ -124,17 +131,7 @@ def main(argv=None) -> int:
     parser.add_argument("output", help="the executed copy (results/notebooks/<name>.ipynb)")
     parser.add_argument("--parameters", required=True, help="the parameters: one JSON object")
     parser.add_argument("--kernel", default="python3", help="the Jupyter kernel (default python3)")
-    parser.add_argument("--fork-kernel", action="store_true",
-                        help="run in a child of a kernel server that has imported what the notebooks import, and fork "
-                             "the kernel from it, where one of this environment answers "
-                             "(sloshrom.pipeline.kernel_server); else as without")
     args = parser.parse_args(argv)
-    if args.fork_kernel:  # the whole job in a child of the kernel server (papermill already imported there)
-        from . import kernel_server
-
-        status = kernel_server.run_job("sloshrom.pipeline.notebook", sys.argv[1:] if argv is None else argv)
-        if status is not None:
-            return status
 
     try:
         parameters = parse_parameters(args.parameters)
@@ -148,22 +145,13 @@ def main(argv=None) -> int:
 
     # papermill's --log-output: the cells' outputs go to the log as they come
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    attempts = []
 
     def execute():
-        # a forked kernel first; a kernel that died while starting is started again the usual way. The kernel
-        # is stopped at once when the last cell is done (every output has arrived, and the history is in
-        # memory): a graceful shutdown only waited ~0.2 s for it
-        engine = {}
-        if args.fork_kernel and not attempts:
-            from .kernel_server import ForkingKernelManager
-
-            engine["kernel_manager_class"] = ForkingKernelManager
-        attempts.append(engine)
+        # the kernel is stopped at once when the last cell is done (every output has arrived, and the
+        # history is in memory): a graceful shutdown only waited ~0.2 s for it
         return papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
                                           log_output=True, progress_bar=False,
-                                          extra_arguments=list(KERNEL_ARGUMENTS), shutdown_kernel="immediate",
-                                          **engine)
+                                          extra_arguments=list(KERNEL_ARGUMENTS), shutdown_kernel="immediate")
 
     try:
         # a kernel that died while starting (two jobs' kernels on one port) is started again

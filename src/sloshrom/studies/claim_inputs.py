@@ -1,7 +1,7 @@
 """The computations the claim ledger (CLAIMS.md, :mod:`sloshrom.studies.claims`) reads, as job functions.
 
 The ledger only reads result files; what it needs beyond the regime stage's results is computed here,
-by jobs of :mod:`sloshrom.pipeline.jobs` (rules of ``workflow/rules/claims.smk``):
+by jobs of :mod:`sloshrom.pipeline.jobs` (rules of ``workflow/rules/jobs.smk``, from the table of :mod:`sloshrom.pipeline.rules`):
 
 * :func:`fig8_branches` — for each damping of Fig. 8 (config ``fig08.lams``), the saddle-node and Hopf
   points of (11) on its fixed-point branch, and the folds and Neimark–Sacker points of the full model's

@@ -1,6 +1,6 @@
 """The cases the regime studies run, named once: the time-history figures of sections 4-5 and the
 coexistence cases of the basin study. Used by the job functions and by the workflow's rule files
-(workflow/rules/regimes_common.smk), so that the two cannot disagree.
+(sloshrom.pipeline.jobs, sloshrom.pipeline.rules), so that the two cannot disagree.
 """
 
 from __future__ import annotations

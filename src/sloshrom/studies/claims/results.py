@@ -1,7 +1,7 @@
 """The result files the claim ledger reads, loaded once into one :class:`Results` object.
 
 The files come as a mapping name → path (the names the rule ``claims`` lists, see
-``workflow/rules/claims.smk``): ``thresholds`` (JSON), ``figure_cases``, ``avf_summary``, ``avf_series``,
+``workflow/rules/jobs.smk``): ``thresholds`` (JSON), ``figure_cases``, ``avf_summary``, ``avf_series``,
 ``convergence``, ``fig8_branches``, ``case_sensitivity`` (CSV), ``bifurcation_structure`` (JSON) and
 ``hopf_criticality`` (CSV) (:func:`sloshrom.studies.claim_inputs.bifurcation_structure`), ``points_<map>`` for
 every regime map and ``shares_<case>`` for every basin computation. Map and basin names are only keys: a claim never picks
