@@ -12,7 +12,8 @@ from sloshrom.pipeline.dependencies import (DependencyError, module_closure, mod
 #: the fake library: relative imports at one, two and three levels, an import inside a function, names
 #: re-exported by the package's __init__.py, a module nobody imports
 FILES = {
-    "__init__.py": "from .a.x import f\nfrom .b.y import g as gee\n",
+    "__init__.py": ("from .a.x import f\nfrom .b.y import g as gee\n"
+                    "_LAZY = {'late': 'sloshrom.lazy', 'skip': 'elsewhere.mod'}  # resolved on first use (PEP 562)\n"),
     "a/__init__.py": '"""package a: documents only"""\n',
     "a/x.py": "from . import z\nfrom ..b import y\n\ndef f():\n    return z.h() + y.g()\n",
     "a/z.py": "def h():\n    from ..c.w import k  # inside a function\n    return k()\n",
@@ -24,6 +25,7 @@ FILES = {
     "c/deep/v.py": "from ...model import m\none = 1\n",
     "model.py": "m = 0\n",
     "unused.py": "from .model import m\n",
+    "lazy.py": "def late():\n    return 2\n",
 }
 
 
@@ -80,6 +82,9 @@ def test_names_re_exported_by_the_package_count_as_their_module(root):
     # an absolute module import, and a module taken by from-import from its package
     assert notebook_modules(root, "import sloshrom.model\nfrom sloshrom.c import w\n") == {"sloshrom.model",
                                                                                          "sloshrom.c.w"}
+    # a name the package resolves on first use (its dict of name -> module, as sloshrom's _LAZY)
+    assert notebook_modules(root, "import sloshrom as s\ns.late()\n") == {"sloshrom.lazy"}
+    assert notebook_sources(root, notebook(root, "from sloshrom import late\n")) == [lib("lazy.py")]
 
 
 def test_a_missing_module_is_a_dependency_error(root):
@@ -99,6 +104,10 @@ def test_the_real_library():
     fig08 = notebook_sources(root, "notebooks/fig08_bifurcation_diagrams.ipynb")
     assert {"src/sloshrom/averaged/bifurcation_diagram.py", "src/sloshrom/figures/plotting.py"} <= set(fig08)
     assert "src/sloshrom/full/simulation.py" not in fig08
+    # the atlas reaches the continuation through sloshrom's lazy names (s.bifurcation_curves): editing it reruns
+    # the atlas (it did not, while only ``from .m import name`` re-exports counted)
+    atlas = notebook_sources(root, "notebooks/atlas_bifurcations.ipynb")
+    assert {"src/sloshrom/averaged/continuation.py", "src/sloshrom/numerics/continuation.py"} <= set(atlas)
 
 
 def test_each_module_is_parsed_once_and_again_when_it_changes(root, monkeypatch):

@@ -78,13 +78,20 @@ def imported_modules(root, tree: ast.AST, module: str | None = None) -> set[str]
 
 
 def package_exports(root, package: str = PACKAGE) -> dict[str, str]:
-    """Names re-exported by ``package``'s ``__init__.py`` (``from .m import name``) → defining module."""
+    """Names ``package``'s ``__init__.py`` re-exports → defining module: those it imports
+    (``from .m import name``) and those it resolves on first use (PEP 562), listed in its module-level dict
+    literal ``name: "package.module"`` (sloshrom's ``_LAZY``)."""
     f = module_file(root, package)
     out = {}
     for node in ast.parse(f.read_text()).body:
         if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
             for a in node.names:
                 out[a.asname or a.name] = f"{package}.{node.module}"
+        elif isinstance(node, (ast.Assign, ast.AnnAssign)) and isinstance(node.value, ast.Dict):
+            for k, v in zip(node.value.keys, node.value.values):
+                if isinstance(k, ast.Constant) and isinstance(v, ast.Constant) and isinstance(v.value, str) \
+                        and v.value.startswith(f"{package}."):
+                    out[k.value] = v.value
     return out
 
 
