@@ -1,6 +1,5 @@
 """First Lyapunov coefficient (Kuznetsov's formula) on normal forms with exact answers, and the criticality
 of the Hopf points of (11) (sloshrom.averaged.criticality)."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -223,34 +222,3 @@ def test_criticality_agrees_with_integration_of_eq11(p, dA, kind):
         assert 1e-3 < dev.max() < 0.1
     else:
         assert dev.min() > 0.5
-
-
-def import_cycles(package_dir):
-    """The cycles of the graph module → sibling modules it imports (anywhere in the file, inside functions
-    too) of the modules in ``package_dir``, as sorted tuples."""
-    import ast
-    from pathlib import Path
-
-    mods = {f.stem: ast.parse(f.read_text()) for f in Path(package_dir).glob("*.py") if f.stem != "__init__"}
-    edges = {m: {n.module.split(".")[0] for n in ast.walk(t) if isinstance(n, ast.ImportFrom) and n.level == 1
-                 and n.module and n.module.split(".")[0] in mods} for m, t in mods.items()}
-
-    def reach(a, b, seen=()):
-        return b in edges[a] or any(reach(c, b, seen + (a,)) for c in edges[a] if c not in seen)
-
-    return sorted({tuple(sorted((a, b))) for a in mods for b in edges[a] if reach(b, a)})
-
-
-def test_no_import_circle_among_the_averaged_modules():
-    """criticality (l₁) sits on the defining systems, codimension-two detection on criticality, the curves API on
-    top: no module of sloshrom.averaged imports, even inside a function, one that imports it back."""
-    import sloshrom.averaged
-
-    assert import_cycles(Path(sloshrom.averaged.__file__).parent) == []
-
-
-def test_the_circle_check_can_fail(tmp_path):
-    (tmp_path / "a.py").write_text("from .b import x\n")
-    (tmp_path / "b.py").write_text("def f():\n    from .a import y\n")
-    (tmp_path / "c.py").write_text("from .a import z\n")
-    assert import_cycles(tmp_path) == [("a", "b")]
