@@ -82,6 +82,17 @@ def test_config_record_follows_snakemakes_merge_order(tmp_path):
     assert [r["replaced"] for r in replaced] == [True, False]
 
 
+def test_config_record_reads_strictly_as_the_workflow_does(tmp_path):
+    """The manifest's record reads each config file with the one strict loader (sloshrom.pipeline.config): a
+    key written twice is refused, naming the file and the line, as the workflow and verify refuse it."""
+    from sloshrom.pipeline.config import ConfigError
+    from sloshrom.provenance.manifest import config_record
+
+    (tmp_path / "config.yaml").write_text("a:\n  x: 1\n  x: 2\n")
+    with pytest.raises(ConfigError, match=r"config\.yaml, line 3: duplicate key 'x'"):
+        config_record(["config.yaml"], [], {}, False, tmp_path)
+
+
 def test_workflow_config_record_reads_the_runs_sources_in_snakemakes_order(tmp_path):
     """workflow.configfiles lists the --configfile files first, then the Snakefile's configfile."""
     from types import SimpleNamespace

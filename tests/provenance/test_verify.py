@@ -1,6 +1,7 @@
 """The verify command on a miniature workflow: identical, numerically equal, differs, config changes,
 missing and stray outputs, overlay configs, a streamed rebuild, interruption; never a traceback, never a
 temporary directory left behind."""
+import hashlib
 import io
 import json
 import os
@@ -13,6 +14,7 @@ import textwrap
 import time
 
 import pytest
+import yaml
 
 from sloshrom.provenance.manifest import build_manifest, config_record, write_manifest
 from sloshrom.provenance.verify import compare_csv, config_changes, main, verify
@@ -151,10 +153,15 @@ def test_csv_description_header_is_compared_exactly(tmp_path):
 
 
 def with_overlay(repo, text):
-    """The manifest of ``built`` recording a build with ``--configfile over.yaml`` holding ``text``."""
-    (repo / "over.yaml").write_text(text)
+    """The manifest of ``built`` recording a build with ``--configfile over.yaml`` holding ``text``. The record
+    is made of an empty overlay, then given ``text`` (file, content, hash), as a manifest from someone else may
+    be: the build's own reader (config_record) refuses a duplicate key as the workflow does."""
+    (repo / "over.yaml").write_text("{}\n")
     m = json.loads((repo / "out" / "MANIFEST.json").read_text())
     m["config_files"] = config_record(["config.yaml"], ["over.yaml"], {}, False, repo)
+    (repo / "over.yaml").write_text(text)
+    m["config_files"][-1].update(content=text, sha256=hashlib.sha256(text.encode()).hexdigest(),
+                                 sections=sorted(yaml.safe_load(text)))
     write_manifest(m, repo / "out" / "MANIFEST.json")
 
 

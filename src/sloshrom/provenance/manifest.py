@@ -27,6 +27,7 @@ from pathlib import Path
 import yaml
 
 from .._version import __version__
+from ..pipeline.config import parse_config
 
 __all__ = ["sha256_file", "section_hash", "git_state", "environment", "build_manifest", "write_manifest",
            "load_manifest", "config_record", "workflow_config_record", "MANIFEST_FORMAT", "ManifestError"]
@@ -140,7 +141,8 @@ def config_record(directive_files, cli_files, overrides, replace: bool, root) ->
     record = []
 
     def entry(path, role, data: bytes, **extra):
-        values = yaml.safe_load(data) or {}
+        # the one strict reader of config text (the workflow has read these files with it already)
+        values = parse_config(data.decode(), f"config file {path or '--config'}")
         return {"path": path, "role": role, "sha256": hashlib.sha256(data).hexdigest(),
                 "sections": sorted(values) if isinstance(values, dict) else [], **extra}
 
