@@ -1,7 +1,20 @@
-"""Shared fixtures: the paper's parameter sets, as config.yaml states them (section parameter_sets)."""
+"""Shared fixtures: the paper's parameter sets, as config.yaml states them (section parameter_sets), and the
+builds of the workflow that the end-to-end tests share."""
+import fcntl
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import pytest
+from hypothesis import HealthCheck, settings
 
 from sloshrom.pipeline.config import paper_params, read_config
+
+# the tests run on every core (pytest-xdist), beside each other's builds: a slow example is no failure
+settings.register_profile("sloshrom", deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("sloshrom")
 
 CONFIG = read_config()  # config.yaml of this checkout, validated, parameter sets filled in
 
@@ -30,3 +43,129 @@ def linear_system_matrix(p):
     return np.array([[0, 0, 1, 0], [0, 0, 0, 1],
                      [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
                      [e * p.beta, -e * p.beta, p.lam, -p.lam]])
+
+
+# ------------------------------------------------------------------ builds shared by the whole test session
+#
+# The end-to-end tests read one build of the workflow with the CI overlay, made once per session however many
+# pytest-xdist workers ask for it (the test command runs on every core: pyproject.toml, addopts). A test that
+# must change a build works on a `cp -a` copy of it (copy_build), never on the shared one.
+
+#: the CI overlay (coarse regime maps), merged as `snakemake --configfile config.yaml tests/config_ci.yaml`
+CI_CONFIGS = ["config.yaml", "tests/config_ci.yaml"]
+#: the build of the paper's figures (this stage alone); the full build continues it to the manifest
+FIGURES_ARGS = ["-c2", "paper_figures", "--configfile", *CI_CONFIGS]
+FULL_ARGS = ["-c2", "--configfile", *CI_CONFIGS, "--", "paper_figures/MANIFEST.json"]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _session_folder(tmp_path_factory) -> Path:
+    """The temporary folder of this test session that all its xdist workers share (each worker's own basetemp is
+    a folder ``popen-gwN`` in it); without xdist, the session's basetemp itself."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+def made_once(tmp_path_factory, name: str, make) -> tuple[Path, dict]:
+    """Folder ``name`` of the session, made by ``make(folder) -> dict`` (JSON) in the first worker that asks
+    while the others wait for it (an exclusive ``flock``); (folder, what ``make`` returned). A failed ``make``
+    fails every test that asks, with its message, and is not tried again."""
+    base = _session_folder(tmp_path_factory)
+    folder, state = base / name, base / f"{name}.json"
+    with open(base / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        if not state.exists():
+            try:
+                info = make(folder)
+            except BaseException as exc:
+                state.write_text(json.dumps({"error": f"{type(exc).__name__}: {exc}"}))
+                raise
+            state.write_text(json.dumps({"info": info}))
+        done = json.loads(state.read_text())
+    if "error" in done:
+        pytest.fail(f"the shared build {name} failed (in the worker that made it):\n{done['error']}", pytrace=False)
+    return folder, done["info"]
+
+
+def build_env(repo: Path) -> dict:
+    """The environment of a Snakemake run in checkout ``repo``: its own sources first on the path."""
+    return {**os.environ, "PYTHONPATH": str(repo / "src")}
+
+
+def copy_build(repo: Path, dest: Path) -> tuple[Path, dict]:
+    """A ``cp -a`` copy of the build ``repo`` at ``dest`` (file times kept: Snakemake finds it up to date) and
+    the environment of a run there."""
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    subprocess.run(["cp", "-a", str(repo), str(dest)], check=True)
+    return dest, build_env(dest)
+
+
+def _git_snapshot(repo: Path) -> None:
+    """``repo`` as a fresh clone of this checkout: the files git tracks (as verify copies them), committed."""
+    from sloshrom.provenance.verify import copy_sources
+
+    repo.mkdir(parents=True)
+    copy_sources(ROOT, repo)
+    git = ["git", "-c", "user.name=ci", "-c", "user.email=ci@example.org", "-c", "commit.gpgsign=false"]
+    for cmd in (["init", "-q"], ["add", "-A"], ["commit", "-qm", "snapshot"]):
+        subprocess.run(git + cmd, cwd=repo, check=True)
+
+
+def _processes_in(repo: Path) -> dict[str, list]:
+    """pid -> [parent pid, command line] of the processes whose working directory is ``repo``."""
+    found = {}
+    for proc in Path("/proc").iterdir():
+        try:
+            if proc.name.isdigit() and Path(os.readlink(proc / "cwd")) == repo:
+                cmd = (proc / "cmdline").read_bytes().split(b"\0")
+                ppid = int((proc / "stat").read_text().rsplit(")", 1)[1].split()[1])
+                found[proc.name] = [ppid, [c.decode("utf-8", "surrogateescape") for c in cmd]]
+        except (OSError, ValueError):
+            continue
+    return found
+
+
+def _make_figures_build(repo: Path) -> dict:
+    _git_snapshot(repo)
+    assert not list((repo / "paper_figures").glob("*.png"))
+    run = subprocess.Popen(SNAKEMAKE + FIGURES_ARGS, cwd=repo, env=build_env(repo), stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True)
+    out, err = run.communicate()
+    assert run.returncode == 0, f"snakemake {' '.join(FIGURES_ARGS)} failed:\n{out[-3000:]}\n{err[-3000:]}"
+    # what still runs there right after the run (the notebook jobs' kernel server lives on for a while)
+    return {"pid": run.pid, "processes": _processes_in(repo)}
+
+
+def _make_full_build(repo: Path, figures: Path) -> dict:
+    copy_build(figures, repo)
+    proc = subprocess.run(SNAKEMAKE + FULL_ARGS, cwd=repo, env=build_env(repo), capture_output=True, text=True)
+    assert proc.returncode == 0, f"snakemake {' '.join(FULL_ARGS)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+    return {}
+
+
+@pytest.fixture(scope="session")
+def figures_build(tmp_path_factory):
+    """A fresh clone of this checkout (the tracked files, committed) built with ``snakemake FIGURES_ARGS``:
+    (checkout, {"pid": the Snakemake run's pid, "processes": what ran in the checkout right after it}).
+    Read it only; copy_build it to change anything."""
+    return made_once(tmp_path_factory, "figures_build", _make_figures_build)
+
+
+@pytest.fixture(scope="session")
+def full_build(tmp_path_factory, figures_build):
+    """A copy of figures_build built on to ``paper_figures/MANIFEST.json`` (every output of the workflow,
+    ``snakemake FULL_ARGS``): the checkout. Read it only; copy_build it to change anything."""
+    figures, _ = figures_build
+    return made_once(tmp_path_factory, "full_build", lambda repo: _make_full_build(repo, figures))[0]
+
+
+def pytest_collection_modifyitems(config, items):
+    """The test files that share a build first, then those with other slow tests, then the rest (each file's
+    tests together, in their order): the long tests start at once, the short ones fill the cores at the end
+    (the test command's workers take tests in this order, an idle one takes the rest of another's)."""
+    rank = {}
+    for item in items:
+        r = 0 if {"figures_build", "full_build"} & set(item.fixturenames) else 1 if item.get_closest_marker("slow") else 2
+        rank[item.module] = min(rank.get(item.module, 2), r)
+    items.sort(key=lambda item: rank[item.module])  # stable: each file's order is kept

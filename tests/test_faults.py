@@ -25,6 +25,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import made_once
+
 ROOT = Path(__file__).parents[1]
 MINI = "tests/configs/mini.yaml"
 TARGET = "paper_figures/MANIFEST.json"
@@ -173,11 +175,17 @@ def make_miniature(repo):
     return files
 
 
+def _make(repo):
+    make_miniature(repo)
+    return {}
+
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    """The miniature checkout, built once without interruption: (path, its outputs' bytes)."""
-    repo = tmp_path_factory.mktemp("faults") / "sloshrom"
-    return repo, make_miniature(repo)
+    """The miniature checkout, built once without interruption (once per session, for every xdist worker:
+    conftest.py, made_once; read it only): (path, its outputs' bytes)."""
+    repo, _ = made_once(tmp_path_factory, "faults", _make)
+    return repo, snapshot(repo)
 
 
 @pytest.fixture

@@ -1,41 +1,27 @@
 """The provenance manifest and the verify command on the real workflow (CI overlay: coarse regime maps).
 
-Builds `paper_figures/MANIFEST.json` in a copy of the tracked sources, then: a clean rebuild by
-`python -m sloshrom.provenance.verify` reports every output identical; a config change is reported as exactly
-the outputs of the sections that changed; one tampered CSV value is detected and named.
+Reads `paper_figures/MANIFEST.json` built in a copy of the tracked sources (conftest.py: full_build), then: a
+clean rebuild by `python -m sloshrom.provenance.verify` reports every output identical; a config change is
+reported as exactly the outputs of the sections that changed; one tampered CSV value is detected and named.
 """
 import io
 import json
-import os
 import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
 from sloshrom.provenance.manifest import section_hash
-from sloshrom.provenance.verify import copy_sources, config_changes, load_config, verify
+from sloshrom.provenance.verify import config_changes, load_config, verify
 
-ROOT = Path(__file__).parents[2]
-CONFIGS = ["config.yaml", "tests/config_ci.yaml"]
+from conftest import CI_CONFIGS as CONFIGS
 pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    repo = tmp_path_factory.mktemp("verify") / "sloshrom"
-    repo.mkdir()
-    copy_sources(ROOT, repo)  # the tracked files, as verify itself copies them
-    git = ["git", "-c", "user.name=ci", "-c", "user.email=ci@example.org"]
-    subprocess.run(git + ["init", "-q"], cwd=repo, check=True)
-    subprocess.run(git + ["add", "-A"], cwd=repo, check=True)
-    subprocess.run(git + ["commit", "-qm", "snapshot"], cwd=repo, check=True)
-    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-c2", "--configfile", *CONFIGS, "--",
-                           "paper_figures/MANIFEST.json"], cwd=repo, env=env, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    return repo, json.loads((repo / "paper_figures" / "MANIFEST.json").read_text())
+def built(full_build):
+    """The workflow built to `paper_figures/MANIFEST.json` in a fresh clone (conftest.py: full_build, shared by
+    the session; read it only)."""
+    return full_build, json.loads((full_build / "paper_figures" / "MANIFEST.json").read_text())
 
 
 def _config(repo):

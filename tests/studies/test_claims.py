@@ -4,11 +4,7 @@ import ast
 import copy
 import json
 import math
-import os
 import re
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -517,18 +513,10 @@ def test_bifurcation_structure_job():
 
 
 @pytest.mark.slow
-def test_claims_md_from_the_ci_workflow(tmp_path):
-    """Build CLAIMS.md in a fresh copy with the CI overlay; every claim has one of the four verdicts,
-    and the quoted thresholds are confirmed against the closed forms (17), (25), (45) computed here."""
-    repo = tmp_path / "repo"
-    shutil.copytree(ROOT, repo, ignore=shutil.ignore_patterns(".git", ".venv", ".snakemake", "results", "__pycache__",
-                                                              "*.egg-info", "*.png", "*.pdf", "CLAIMS.md"))
-    for f in (repo / "paper_figures").glob("*.csv"):
-        f.unlink()
-    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-c2", "CLAIMS.md", "--configfile", "config.yaml",
-                           "tests/config_ci.yaml"], cwd=repo, env=env, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+def test_claims_md_from_the_ci_workflow(full_build):
+    """CLAIMS.md built in a fresh copy with the CI overlay (conftest.py: full_build); every claim has one of the
+    four verdicts, and the quoted thresholds are confirmed against the closed forms (17), (25), (45) computed here."""
+    repo = full_build
     text = (repo / "CLAIMS.md").read_text()
     rows = [line for line in text.splitlines() if re.match(r"\| [A-Z]", line) and not line.startswith("| #")]
     assert len(rows) >= 30

@@ -18,6 +18,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import CI_CONFIGS, copy_build
+
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "__pycache__", "*.egg-info",
@@ -89,18 +91,13 @@ def _copy(dst: Path) -> Path:
 
 
 @pytest.mark.slow
-def test_a_moved_checkout_is_not_out_of_date(tmp_path):
-    """Build fig02 (one notebook job), move the checkout with `cp -a`: nothing to do there."""
-    first = _copy(tmp_path / "first")
-    env = {**os.environ, "PYTHONPATH": str(first / "src")}
-    proc = _run(["-c1", "fig02"], first, env)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+def test_a_moved_checkout_is_not_out_of_date(figures_build, tmp_path):
+    """The built paper figures (fig02 among them: conftest.py, figures_build), the checkout moved with `cp -a`:
+    nothing to do there for fig02."""
+    first, _ = figures_build
     assert (first / "paper_figures" / "fig02.png").exists()
-    moved = tmp_path / "elsewhere" / "moved"
-    moved.parent.mkdir()
-    subprocess.run(["cp", "-a", str(first), str(moved)], check=True)
-    env = {**os.environ, "PYTHONPATH": str(moved / "src")}
-    proc = _run(["-n", "fig02"], moved, env)
+    moved, env = copy_build(first, tmp_path / "elsewhere" / "moved")
+    proc = _run(["-n", "fig02", "--configfile", *CI_CONFIGS], moved, env)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "Nothing to be done" in proc.stdout + proc.stderr, proc.stdout + proc.stderr
     assert "code has changed" not in proc.stdout + proc.stderr

@@ -36,6 +36,8 @@ from sloshrom.pipeline import config as pipeline_config
 from sloshrom.pipeline.dependencies import module_sources, notebook_sources
 from sloshrom.pipeline.jobs import job_sources
 
+from conftest import FIGURES_ARGS, build_env, copy_build
+
 ROOT = Path(__file__).resolve().parents[2]
 #: config.yaml as written (the schema validates this) and as the rules read it (parameter sets filled in)
 RAW_CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())
@@ -300,10 +302,6 @@ def test_an_unknown_parameter_set_or_section_is_refused_naming_it(tmp_path):
 
 # ------------------------------------------------------------------ end to end (slow)
 
-IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "__pycache__", "*.egg-info",
-                                ".pytest_cache", ".hypothesis", "*.png", "*.pdf", "*.csv", "report.html",
-                                "MANIFEST.json")
-
 
 def _hashes(repo: Path) -> dict[str, str]:
     return {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
@@ -311,23 +309,17 @@ def _hashes(repo: Path) -> dict[str, str]:
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    """A fresh copy of the repository (no outputs, no caches) built with `snakemake -c2 paper_figures` + the CI overlay."""
-    repo = tmp_path_factory.mktemp("clone") / "sloshrom"
-    shutil.copytree(ROOT, repo, ignore=IGNORE)
-    assert not list((repo / "paper_figures").glob("*.png"))
-    env = {**os.environ, "PYTHONPATH": str(repo / "src")}
+def built(figures_build):
+    """A fresh copy of the repository (no outputs, no caches) built with `snakemake -c2 paper_figures` + the CI
+    overlay (conftest.py: figures_build, shared by the session; read it only, copy_build it to change it)."""
+    repo, info = figures_build
     # the paper's figures (this stage); other stages (regimes, errata, ...) have their own end-to-end tests
-    args = ["-c2", "paper_figures", "--configfile", "config.yaml", "tests/config_ci.yaml"]
-    run = subprocess.Popen(SNAKEMAKE + args, cwd=repo, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           text=True)
-    out, err = run.communicate()
-    assert run.returncode == 0, f"snakemake {' '.join(args)} failed:\n{out}\n{err}"
-    # now: they end a minute after the run they watch has ended
-    SERVERS[repo] = {pid: (Path("/proc") / str(pid) / "cmdline").read_bytes().split(b"\0")
-                     for pid in _kernel_servers(repo)}
-    RUNS[repo] = run.pid
-    return repo, env, args, _hashes(repo)
+    args = FIGURES_ARGS
+    # right after the build; they end a minute after the run they watch has ended
+    SERVERS[repo] = {pid: [a.encode("utf-8", "surrogateescape") for a in info["processes"][str(pid)][1]]
+                     for pid in _kernel_servers(info["processes"])}
+    RUNS[repo] = info["pid"]
+    return repo, build_env(repo), args, _hashes(repo)
 
 
 #: checkout -> {pid: command line} of the kernel servers working there, right after the build (fixture `built`)
@@ -337,17 +329,10 @@ SERVERS: dict = {}
 RUNS: dict = {}
 
 
-def _kernel_servers(repo: Path) -> list[int]:
-    """Pids of the sloshrom kernel servers whose working directory is ``repo`` (not their children, which
-    have the same command line)."""
-    found = {}
-    for proc in Path("/proc").iterdir():
-        try:
-            cmd = (proc / "cmdline").read_bytes().split(b"\0")
-            if b"sloshrom.pipeline.kernel_server" in cmd and Path(os.readlink(proc / "cwd")) == repo:
-                found[int(proc.name)] = int((proc / "stat").read_text().rsplit(")", 1)[1].split()[1])
-        except (OSError, ValueError):
-            continue
+def _kernel_servers(processes: dict) -> list[int]:
+    """Pids of the sloshrom kernel servers among ``processes`` (conftest.py: pid -> [parent pid, command line] of
+    what ran in the checkout right after the build), not their children, which have the same command line."""
+    found = {int(pid): ppid for pid, (ppid, cmd) in processes.items() if "sloshrom.pipeline.kernel_server" in cmd}
     return sorted(pid for pid, ppid in found.items() if ppid not in found)
 
 
@@ -470,7 +455,8 @@ def test_static_figures_against_the_library(built):
 
 @pytest.mark.slow
 def test_report_holds_every_figure_with_its_caption(built, tmp_path):
-    repo, env, args, _ = built
+    _, _, args, _ = built
+    repo, env = copy_build(built[0], tmp_path / "sloshrom")  # the report locks the checkout it reads
     _run(["--report", str(tmp_path / "report.html")] + args[1:], repo, env)  # report of the paper_figures target
     html = (tmp_path / "report.html").read_text(encoding="utf-8")
     for fig in FIGURES:
@@ -480,7 +466,8 @@ def test_report_holds_every_figure_with_its_caption(built, tmp_path):
 
 @pytest.mark.slow
 def test_rebuild_behaviour(built, tmp_path):
-    repo, env, args, first = built
+    _, _, args, first = built
+    repo, env = copy_build(built[0], tmp_path / "sloshrom")
     figure_jobs = lambda out: {j for j in _jobs(out) if j in FIGURES}  # noqa: E731
 
     # a second run has nothing to do
