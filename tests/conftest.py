@@ -169,3 +169,22 @@ def pytest_collection_modifyitems(config, items):
         r = 0 if {"figures_build", "full_build"} & set(item.fixturenames) else 1 if item.get_closest_marker("slow") else 2
         rank[item.module] = min(rank.get(item.module, 2), r)
     items.sort(key=lambda item: rank[item.module])  # stable: each file's order is kept
+
+
+_DERIVED = []
+
+
+def pytest_collectstart(collector):
+    """Before the first test file of tests/derivation is imported: the sympy derivation in its on-disk cache
+    (sloshrom.derivation.cache). test_derivation_library.py derives at import, and the test command's workers
+    import it at the same time: the first computes it under an exclusive lock, the others wait and read it."""
+    if _DERIVED or not (isinstance(collector, pytest.Module) and collector.path.parent.name == "derivation"):
+        return
+    from sloshrom.derivation.cache import cache_path, cached_derivation
+
+    lock = cache_path().with_suffix(".lock")
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    with open(lock, "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        cached_derivation()
+    _DERIVED.append(True)
