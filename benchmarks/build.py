@@ -23,6 +23,7 @@ Prints wall times and ratios against the baseline. A notebook job is papermill's
    ``snakemake -c2`` on a quiet 2-core machine). Job times are wall times: on a loaded machine compare the
    ratios of two builds run side by side, not the seconds.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,9 +42,22 @@ from pathlib import Path
 import nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
-IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "__pycache__", "*.egg-info",
-                                ".pytest_cache", ".hypothesis", "*.png", "*.pdf", "*.csv", "report.html",
-                                "MANIFEST.json")
+IGNORE = shutil.ignore_patterns(
+    ".git",
+    ".venv",
+    "venv",
+    ".snakemake",
+    "results",
+    "__pycache__",
+    "*.egg-info",
+    ".pytest_cache",
+    ".hypothesis",
+    "*.png",
+    "*.pdf",
+    "*.csv",
+    "report.html",
+    "MANIFEST.json",
+)
 
 
 #: stage of a job, by rule name (a name ending in * matches as a prefix; the rest is "other")
@@ -67,9 +81,18 @@ def _stage(rule: str) -> str:
             return name
     return "other"
 
+
 #: issue 12's measurement of the build at 9457d06 (s; a clean `snakemake -c2` of everything, quiet 2 cores)
-ISSUE12 = {"map tiles": 435, "basins": 200, "convergence": 83, "merges": 59, "boundaries": 25, "full model": 23,
-           "regime figures": 21, "total (wall)": 695}
+ISSUE12 = {
+    "map tiles": 435,
+    "basins": 200,
+    "convergence": 83,
+    "merges": 59,
+    "boundaries": 25,
+    "full model": 23,
+    "regime figures": 21,
+    "total (wall)": 695,
+}
 
 _STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
 _START = re.compile(r"^(?:local)?rule (\w+):$")
@@ -160,9 +183,12 @@ def _imports_only(source: str) -> bool:
 
 
 def empty_notebook(path: Path) -> None:
-    nb = nbformat.v4.new_notebook(metadata={
-        "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
-        "language_info": {"name": "python"}})
+    nb = nbformat.v4.new_notebook(
+        metadata={
+            "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
+            "language_info": {"name": "python"},
+        }
+    )
     nb.cells.append(nbformat.v4.new_code_cell("pass"))
     nbformat.write(nb, path)
 
@@ -206,26 +232,38 @@ def main() -> None:
             # imports, any other as work (a cell that imports and computes, as fig10-15's, is work)
             imports = [_imports_only("".join(c["source"])) for c in code]
             total = meta["metadata"]["papermill"]["duration"]
-            rows.append((f.stem, total, total - sum(durations),
-                         sum(d for d, i in zip(durations[2:], imports[2:]) if i),
-                         sum(d for d, i in zip(durations[2:], imports[2:]) if not i)))
+            rows.append(
+                (
+                    f.stem,
+                    total,
+                    total - sum(durations),
+                    sum(d for d, i in zip(durations[2:], imports[2:]) if i),
+                    sum(d for d, i in zip(durations[2:], imports[2:]) if not i),
+                )
+            )
 
     n = len(rows)
     jobs, fixed, imports, work = (sum(r[k] for r in rows) for k in (1, 2, 3, 4))
     print(f"target {args.target!r} on {args.cores} cores, {n} notebooks")
-    print(f"{'clean build':28s} {clean:7.1f} s   ({clean / base:5.1f} x empty notebook)   target <= 25 s (paper_figures)")
+    print(
+        f"{'clean build':28s} {clean:7.1f} s   ({clean / base:5.1f} x empty notebook)   target <= 25 s (paper_figures)"
+    )
     print(f"{'no-op rebuild':28s} {noop:7.1f} s   ({noop / base:5.1f} x empty notebook)   target <= 3 s")
     print(f"{'empty notebook (baseline)':28s} {base:7.2f} s   papermill + a fresh kernel's start-up + shutdown")
     print()
-    print(f"{'notebook':34s} {'job s':>7s} {'fixed s':>8s} {'imports s':>10s} {'work s':>8s}"
-          "   (job: papermill's duration; fixed: the part outside the cells)")
+    print(
+        f"{'notebook':34s} {'job s':>7s} {'fixed s':>8s} {'imports s':>10s} {'work s':>8s}"
+        "   (job: papermill's duration; fixed: the part outside the cells)"
+    )
     for name, total, fx, imp, wk in rows:
         print(f"{name:34s} {total:7.2f} {fx:8.2f} {imp:10.2f} {wk:8.2f}")
     print(f"{'sum':34s} {jobs:7.2f} {fixed:8.2f} {imports:10.2f} {work:8.2f}")
     print()
     print(f"notebook jobs              {jobs:6.1f} s = kernel start, shutdown and papermill + imports + work")
-    print(f"  outside the cells         {fixed:6.1f} s = {fixed / jobs:5.1%}  (a fresh kernel each: about "
-          f"{n * base:.0f} s)")
+    print(
+        f"  outside the cells         {fixed:6.1f} s = {fixed / jobs:5.1%}  (a fresh kernel each: about "
+        f"{n * base:.0f} s)"
+    )
     print(f"  imports in the notebooks  {imports:6.1f} s = {imports / jobs:5.1%}")
     print(f"  computation + plot + save {work:6.1f} s = {work / jobs:5.1%}")
     print(f"(the rest of the clean build: HTML rendering and Snakemake itself; {args.cores} jobs in parallel)")

@@ -17,6 +17,7 @@ A baseline from before issue 13 labelled an escaped (unbounded) trajectory "irre
 trajectories are read as "escape" here (they were never counted as a modulated response of a map), and
 their number is printed.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -43,19 +44,24 @@ def compare_map(old: Path, new: Path, name: str, n_list: int) -> dict:
     assert a.index.equals(b.index), f"{name}: the two maps have different grids"
     changed = (a[list(MAP_LABELS)] != b[list(MAP_LABELS)]).any(axis=1)
     share = 1.0 - changed.mean()
-    print(f"map {name}: {len(a)} points, labels (found, modulated_found) agree at {share:.2%}; "
-          f"{int(changed.sum())} changed")
+    print(
+        f"map {name}: {len(a)} points, labels (found, modulated_found) agree at {share:.2%}; "
+        f"{int(changed.sum())} changed"
+    )
     if changed.any():
         ta, tb = _tiles(old, name), _tiles(new, name)
-        for (i, j) in list(a.index[changed])[:n_list]:
+        for i, j in list(a.index[changed])[:n_list]:
             ra, rb = a.loc[(i, j)], b.loc[(i, j)]
             ga = ta[(ta.i == i) & (ta.j == j)]
             gb = tb[(tb.i == i) & (tb.j == j)]
-            traj = ", ".join(f"{k}:{x}->{y}" if x != y else f"{k}:{x}"
-                             for k, x, y in zip(ga["kind"], ga["regime"], gb["regime"]))
-            print(f"  ({i},{j}) lam={ra['lam']:.4f} A={ra['A']:.4f}: found {ra['found']}->{rb['found']}, "
-                  f"modulated {ra['modulated_found']}->{rb['modulated_found']}, predicted {ra['predicted']}, "
-                  f"max periods {ra['max_periods']}->{rb['max_periods']}; trajectories {traj}")
+            traj = ", ".join(
+                f"{k}:{x}->{y}" if x != y else f"{k}:{x}" for k, x, y in zip(ga["kind"], ga["regime"], gb["regime"])
+            )
+            print(
+                f"  ({i},{j}) lam={ra['lam']:.4f} A={ra['A']:.4f}: found {ra['found']}->{rb['found']}, "
+                f"modulated {ra['modulated_found']}->{rb['modulated_found']}, predicted {ra['predicted']}, "
+                f"max periods {ra['max_periods']}->{rb['max_periods']}; trajectories {traj}"
+            )
     return {"points": len(a), "changed": int(changed.sum()), "share": share}
 
 
@@ -65,12 +71,16 @@ def compare_basin(old: Path, new: Path, case: str, n_list: int) -> dict:
     changed = (a["attractor"] != b["attractor"]).to_numpy()
     share = 1.0 - changed.mean()
     names_a, names_b = sorted(set(a["attractor"])), sorted(set(b["attractor"]))
-    print(f"basins {case}: {len(a)} initial states, attractor agrees at {share:.2%}; {int(changed.sum())} changed"
-          + ("" if names_a == names_b else f"; attractor names {names_a} -> {names_b}"))
+    print(
+        f"basins {case}: {len(a)} initial states, attractor agrees at {share:.2%}; {int(changed.sum())} changed"
+        + ("" if names_a == names_b else f"; attractor names {names_a} -> {names_b}")
+    )
     cols = [c for c in a.columns[:2]]
     for k in list(changed.nonzero()[0])[:n_list]:
-        print(f"  {cols[0]}={a[cols[0]][k]:.4f} {cols[1]}={a[cols[1]][k]:.4f}: {a['attractor'][k]} -> "
-              f"{b['attractor'][k]} (periods {a['periods_total'][k]} -> {b['periods_total'][k]})")
+        print(
+            f"  {cols[0]}={a[cols[0]][k]:.4f} {cols[1]}={a[cols[1]][k]:.4f}: {a['attractor'][k]} -> "
+            f"{b['attractor'][k]} (periods {a['periods_total'][k]} -> {b['periods_total'][k]})"
+        )
     return {"states": len(a), "changed": int(changed.sum()), "share": share}
 
 
@@ -105,14 +115,29 @@ def main() -> None:
     for root in (args.old, args.new):
         print(f"\nconvergence.csv of {root}:")
         c = pd.read_csv(root / "results/regimes/convergence.csv")
-        print(c[["map", "variant", "trajectories", "labels_changed", "share_changed", "points_class_changed",
-                 "regular_modulated", "regular_violations", "p99_rel_change_depth_regular",
-                 "p99_rel_change_period_regular"]].to_string(index=False))
+        print(
+            c[
+                [
+                    "map",
+                    "variant",
+                    "trajectories",
+                    "labels_changed",
+                    "share_changed",
+                    "points_class_changed",
+                    "regular_modulated",
+                    "regular_violations",
+                    "p99_rel_change_depth_regular",
+                    "p99_rel_change_period_regular",
+                ]
+            ].to_string(index=False)
+        )
     va, vb = claim_verdicts(args.old / "CLAIMS.md"), claim_verdicts(args.new / "CLAIMS.md")
     changed = [k for k in va if va[k][0] != vb.get(k, ("missing", ""))[0]]
     evidence = [k for k in va if k in vb and va[k][1] != vb[k][1]]
-    print(f"\nCLAIMS.md: {len(va)} claims; verdict changed: {changed or 'none'}; "
-          f"claims only in one file: {sorted(set(va) ^ set(vb)) or 'none'}; evidence text changed: {evidence or 'none'}")
+    print(
+        f"\nCLAIMS.md: {len(va)} claims; verdict changed: {changed or 'none'}; "
+        f"claims only in one file: {sorted(set(va) ^ set(vb)) or 'none'}; evidence text changed: {evidence or 'none'}"
+    )
     for k in evidence:
         print(f"  {k}:\n    old: {va[k][1]}\n    new: {vb[k][1]}")
 

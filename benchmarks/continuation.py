@@ -45,14 +45,18 @@ def main():
 
     t_cont, (curves, pts, turn) = best_of(continuation, args.repeat)
     t_base, _ = best_of(baseline, 1)
-    print(f"continuation (bifurcation_curves + codim2_points + hopf_lambda_max), Fig. 6/8 set: {t_cont:.3f} s "
-          f"({sum(len(c) for c in curves.fold)} fold and {sum(len(c) for c in curves.hopf)} Hopf curve points)")
+    print(
+        f"continuation (bifurcation_curves + codim2_points + hopf_lambda_max), Fig. 6/8 set: {t_cont:.3f} s "
+        f"({sum(len(c) for c in curves.fold)} fold and {sum(len(c) for c in curves.hopf)} Hopf curve points)"
+    )
     for q in pts:
         print(f"  {q.kind:16s} lambda = {q.lam:.10f}  A = {q.A:.10f}  N = {q.N:.10f}")
     print(f"  Hopf lambda-max  lambda = {turn.lam:.10f}  A = {turn.A:.10f}")
     print(f"baseline sn_locus + hopf_locus on {args.lambdas} lambda values: {t_base:.3f} s")
-    print(f"ratio baseline / continuation: {t_base / t_cont:.1f}x; target continuation < 2 s: "
-          f"{'met' if t_cont < 2.0 else 'NOT met'}")
+    print(
+        f"ratio baseline / continuation: {t_base / t_cont:.1f}x; target continuation < 2 s: "
+        f"{'met' if t_cont < 2.0 else 'NOT met'}"
+    )
 
 
 if __name__ == "__main__":

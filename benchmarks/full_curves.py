@@ -40,16 +40,19 @@ from sloshrom.full.periodic_orbits import period_map  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 MODULE = "src/sloshrom/full/bifurcation_curves.py"
 #: the atlas notebook's two panels (its ``panels`` parameter) with its full_lam_min and full_ds_max
-PANELS = {"a (Fig. 6/8 set)": (dict(eps=0.05, k=4.0 / 3.0, sigma=5.0, beta=5.0), (0.05, 0.7), 2.5),
-          "b (Fig. 13 set)": (dict(eps=0.05, k=4.0 / 3.0, sigma=0.0, beta=1.0), (0.05, 0.6), 1.0)}
+PANELS = {
+    "a (Fig. 6/8 set)": (dict(eps=0.05, k=4.0 / 3.0, sigma=5.0, beta=5.0), (0.05, 0.7), 2.5),
+    "b (Fig. 13 set)": (dict(eps=0.05, k=4.0 / 3.0, sigma=0.0, beta=1.0), (0.05, 0.6), 1.0),
+}
 DS_MAX = 0.005
 
 
 def load_baseline(rev: str):
     """The module ``MODULE`` as it is at git revision ``rev``, imported inside the package sloshrom.full (its
     relative imports resolve to today's kernels, parameters and branch continuation)."""
-    src = subprocess.run(["git", "show", f"{rev}:{MODULE}"], cwd=ROOT, check=True, capture_output=True,
-                         text=True).stdout
+    src = subprocess.run(
+        ["git", "show", f"{rev}:{MODULE}"], cwd=ROOT, check=True, capture_output=True, text=True
+    ).stdout
     path = Path(tempfile.mkdtemp()) / "bifurcation_curves_baseline.py"
     path.write_text(src)
     name = "sloshrom.full._bifurcation_curves_baseline"
@@ -103,12 +106,16 @@ def main():
                 best[key] = min(best[key], t)
         same, rel = difference(out["new"], out["baseline"])
         total = {k: total[k] + best[k] for k in total}
-        print(f"panel {panel}: {len(out['new'].fold)} fold and {len(out['new'].ns)} NS points; "
-              f"new {best['new']:.3f} s, baseline ({args.baseline}) {best['baseline']:.3f} s, "
-              f"ratio {best['baseline'] / best['new']:.2f}x; results identical: {same}"
-              + ("" if same else f" (largest relative difference {rel:.1e})"))
-    print(f"both panels: new {total['new']:.3f} s, baseline {total['baseline']:.3f} s, "
-          f"ratio {total['baseline'] / total['new']:.2f}x (target >= 2x)")
+        print(
+            f"panel {panel}: {len(out['new'].fold)} fold and {len(out['new'].ns)} NS points; "
+            f"new {best['new']:.3f} s, baseline ({args.baseline}) {best['baseline']:.3f} s, "
+            f"ratio {best['baseline'] / best['new']:.2f}x; results identical: {same}"
+            + ("" if same else f" (largest relative difference {rel:.1e})")
+        )
+    print(
+        f"both panels: new {total['new']:.3f} s, baseline {total['baseline']:.3f} s, "
+        f"ratio {total['baseline'] / total['new']:.2f}x (target >= 2x)"
+    )
 
 
 if __name__ == "__main__":

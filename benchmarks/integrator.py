@@ -50,7 +50,9 @@ def main():
     T = 2 * np.pi * a.periods
     t_eval = 2 * np.pi * np.arange(0, a.periods + 1, 10)
 
-    print(f"Fig. 13 run: {a.periods} forcing periods, RK4 at {spp} steps/period; numba threads {numba.get_num_threads()}")
+    print(
+        f"Fig. 13 run: {a.periods} forcing periods, RK4 at {spp} steps/period; numba threads {numba.get_num_threads()}"
+    )
     simulate(p, y0, 10, SolverOptions(spp, 1))  # compile
     t_rk4, r = best_of(lambda: simulate(p, y0, a.periods, SolverOptions(spp, 1)))
     Y_rk4 = np.column_stack([r.u, r.v, r.du, r.dv])[::10]
@@ -75,11 +77,15 @@ def main():
         print("  no DOP853 tolerance down to 1e-11 reached the RK4 error: ratio against rtol=1e-11 (a lower bound)")
         match = (tol, dt, err, s.nfev)
     tol, dt, err, nfev = match
-    print(f"RATIO time-to-solution solve_ivp DOP853 (rtol={tol:.0e}, error {err:.1e}) / numba RK4 (error "
-          f"{err_rk4:.1e}): {dt / t_rk4:.0f}x   (target >= 100x)")
+    print(
+        f"RATIO time-to-solution solve_ivp DOP853 (rtol={tol:.0e}, error {err:.1e}) / numba RK4 (error "
+        f"{err_rk4:.1e}): {dt / t_rk4:.0f}x   (target >= 100x)"
+    )
     rk4_evals = 4 * spp * a.periods
-    print(f"RATIO RHS evaluations per second: RK4 {rk4_evals / t_rk4:.2e}/s, DOP853 {nfev / dt:.2e}/s "
-          f"-> {rk4_evals / t_rk4 / (nfev / dt):.0f}x")
+    print(
+        f"RATIO RHS evaluations per second: RK4 {rk4_evals / t_rk4:.2e}/s, DOP853 {nfev / dt:.2e}/s "
+        f"-> {rk4_evals / t_rk4 / (nfev / dt):.0f}x"
+    )
 
     total = 0.0
     for name in a.maps:
@@ -98,11 +104,15 @@ def main():
             n_cols = len(range(0, spec.n_lam, n_tiles))
         dt = (time.perf_counter() - t0) * spec.n_lam / n_cols
         total += dt
-        print(f"map {name}: {spec.n_lam} x {spec.n_A} points, {n_cols} columns run ({n_traj} trajectories), "
-              f"{'estimated ' if a.map_fraction < 1 else ''}{dt:.0f} s for the whole map")
+        print(
+            f"map {name}: {spec.n_lam} x {spec.n_A} points, {n_cols} columns run ({n_traj} trajectories), "
+            f"{'estimated ' if a.map_fraction < 1 else ''}{dt:.0f} s for the whole map"
+        )
     if a.maps:
-        print(f"RATIO regime maps build time / 10 min target: {total:.0f} s / 600 s = {total / 600:.2f} "
-              f"(numba threads {numba.get_num_threads()}; the workflow adds boundaries, full-model curves and figures)")
+        print(
+            f"RATIO regime maps build time / 10 min target: {total:.0f} s / 600 s = {total / 600:.2f} "
+            f"(numba threads {numba.get_num_threads()}; the workflow adds boundaries, full-model curves and figures)"
+        )
 
 
 if __name__ == "__main__":

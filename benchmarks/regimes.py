@@ -14,6 +14,7 @@ labels of the two outputs are compared (tile: the regime of every trajectory; ba
 initial state; convergence: the table). Then a map of n x n points is estimated at
 (work time of the tile / its points) x n² + tiles x job start-up, per map on 2 cores.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -34,7 +35,8 @@ sys.path.insert(0, str(ROOT / "src"))
 from sloshrom.pipeline import config as pipeline_config  # noqa: E402
 from sloshrom.studies import regime_cases  # noqa: E402
 
-#: the keys of `regimes:` every simulation job reads (sloshrom.pipeline.jobs.REGIME_COMMON_KEYS; a test keeps them equal)
+#: the keys of `regimes:` every simulation job reads
+#: (sloshrom.pipeline.jobs.REGIME_COMMON_KEYS; a test keeps them equal)
 COMMON_KEYS = ["steps_per_period", "horizon", "thresholds", "initial_states", "state_tol", "attraction_balls"]
 
 
@@ -55,8 +57,11 @@ def job_call(cfg: dict, spec: str) -> tuple[str, dict, int, int]:
         cols = len(range(tile, m["n_lam"], reg["tiles"]))
         return "regime_map_tile", prm, 1, cols * m["n_A"]
     if kind == "basins":
-        prm = {"regimes": {**common, "basins": reg["basins"]},
-               **{s: cfg[s] for s in regime_cases.BASIN_SECTIONS}, "case": rest[0]}
+        prm = {
+            "regimes": {**common, "basins": reg["basins"]},
+            **{s: cfg[s] for s in regime_cases.BASIN_SECTIONS},
+            "case": rest[0],
+        }
         return "regime_basins", prm, 1, reg["basins"]["n"] ** 2
     if kind == "convergence":
         prm = {"regimes": {**common, "maps": reg["maps"]}, "n": reg["convergence"]["n"]}
@@ -67,8 +72,17 @@ def job_call(cfg: dict, spec: str) -> tuple[str, dict, int, int]:
 def run(src: Path, job: str, prm: dict, threads: int, outputs: list[Path]) -> tuple[float, float]:
     """(wall time of the job's process, its own "done in" time: the work without Python and import start-up)."""
     env = dict(os.environ, PYTHONPATH=str(src), NUMBA_NUM_THREADS=str(threads))
-    cmd = [sys.executable, "-m", "sloshrom.pipeline.jobs", job, "--params", json.dumps(prm, sort_keys=True),
-           "--inputs", "--outputs", *map(str, outputs)]
+    cmd = [
+        sys.executable,
+        "-m",
+        "sloshrom.pipeline.jobs",
+        job,
+        "--params",
+        json.dumps(prm, sort_keys=True),
+        "--inputs",
+        "--outputs",
+        *map(str, outputs),
+    ]
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
     dt = time.perf_counter() - t0
@@ -90,22 +104,27 @@ def compare(job: str, a: list[Path], b: list[Path]) -> str:
             x.loc[relabel, "regime"] = "escape"
             note = f"; {int(relabel.sum())} escaped runs irregular -> escape (issue 13)"
         same = (x["regime"] == y["regime"]).mean()
-        return (f"trajectory labels agree {same:.2%} ({int((x['regime'] != y['regime']).sum())} of {len(x)} differ)"
-                + note)
+        return (
+            f"trajectory labels agree {same:.2%} ({int((x['regime'] != y['regime']).sum())} of {len(x)} differ)" + note
+        )
     if job == "regime_basins":
         same = (x["attractor"] == y["attractor"]).mean()
         return f"attractors agree {same:.2%} ({int((x['attractor'] != y['attractor']).sum())} of {len(x)} differ)"
     cols = ["map", "variant", "labels_changed", "points_class_changed", "regular_violations"]
-    return "convergence tables: " + ("same labels columns" if x[cols].equals(y[cols]) else
-                                     f"differ:\n{x[cols]}\n{y[cols]}")
+    return "convergence tables: " + (
+        "same labels columns" if x[cols].equals(y[cols]) else f"differ:\n{x[cols]}\n{y[cols]}"
+    )
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--baseline-src", type=Path, help="src/ of the baseline code (default: a clone of git HEAD)")
     ap.add_argument("--repeat", type=int, default=2)
-    ap.add_argument("--jobs", nargs="+", default=["tile:smr_set:3", "tile:fig8_set:3", "tile:softening:3",
-                                                  "basins:fig12", "convergence"])
+    ap.add_argument(
+        "--jobs",
+        nargs="+",
+        default=["tile:smr_set:3", "tile:fig8_set:3", "tile:softening:3", "basins:fig12", "convergence"],
+    )
     ap.add_argument("--n-estimate", type=int, default=400, help="grid size of the map whose time is estimated")
     args = ap.parse_args()
     cfg = load_config()
@@ -117,13 +136,17 @@ def main() -> None:
             base = tmp / "head" / "src"
         versions = {"baseline": base, "this": ROOT / "src"}
         print(f"baseline code: {base}\nthis code:     {ROOT / 'src'}\n")
-        print(f"{'job':22s} {'points':>7s} {'baseline s':>11s} {'this s':>8s} {'ratio':>6s} "
-              f"{'work: baseline s':>16s} {'this s':>7s} {'ratio':>6s}   labels")
+        print(
+            f"{'job':22s} {'points':>7s} {'baseline s':>11s} {'this s':>8s} {'ratio':>6s} "
+            f"{'work: baseline s':>16s} {'this s':>7s} {'ratio':>6s}   labels"
+        )
         per_point = {}
         for spec in args.jobs:
             job, prm, threads, points = job_call(cfg, spec)
-            outs = {v: [tmp / f"{v}_{spec.replace(':', '_')}_{k}.csv" for k in range(2 if job == "regime_basins" else 1)]
-                    for v in versions}
+            outs = {
+                v: [tmp / f"{v}_{spec.replace(':', '_')}_{k}.csv" for k in range(2 if job == "regime_basins" else 1)]
+                for v in versions
+            }
             best = {v: (float("inf"), float("inf")) for v in versions}
             for v, src in versions.items():  # compile (numba caches), not timed
                 run(src, job, prm, threads, outs[v])
@@ -131,8 +154,10 @@ def main() -> None:
                 for v, src in versions.items():
                     best[v] = min(best[v], run(src, job, prm, threads, outs[v]))
             (bw, bd), (tw, td) = best["baseline"], best["this"]
-            print(f"{spec:22s} {points:7d} {bw:11.1f} {tw:8.1f} {bw / tw:6.2f} {bd:16.1f} {td:7.1f} {bd / td:6.2f}   "
-                  f"{compare(job, outs['baseline'], outs['this'])}")
+            print(
+                f"{spec:22s} {points:7d} {bw:11.1f} {tw:8.1f} {bw / tw:6.2f} {bd:16.1f} {td:7.1f} {bd / td:6.2f}   "
+                f"{compare(job, outs['baseline'], outs['this'])}"
+            )
             if job == "regime_map_tile":
                 per_point[spec.split(":")[1]] = {v: (best[v][1] / points, best[v][0] - best[v][1]) for v in versions}
         if per_point:

@@ -1,5 +1,6 @@
 """Shared fixtures: the paper's parameter sets, as config.yaml states them (section parameter_sets), and the
 builds of the workflow that the end-to-end tests share."""
+
 import fcntl
 import json
 import os
@@ -40,9 +41,14 @@ def linear_system_matrix(p):
     import numpy as np
 
     e = p.eps
-    return np.array([[0, 0, 1, 0], [0, 0, 0, 1],
-                     [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
-                     [e * p.beta, -e * p.beta, p.lam, -p.lam]])
+    return np.array(
+        [
+            [0, 0, 1, 0],
+            [0, 0, 0, 1],
+            [-(1 + e * p.sigma) - e * e * p.beta, e * e * p.beta, -e * p.lam, e * p.lam],
+            [e * p.beta, -e * p.beta, p.lam, -p.lam],
+        ]
+    )
 
 
 # ------------------------------------------------------------------ builds shared by the whole test session
@@ -115,8 +121,14 @@ def _git_snapshot(repo: Path) -> None:
 def _make_figures_build(repo: Path) -> dict:
     _git_snapshot(repo)
     assert not list((repo / "paper_figures").glob("*.png"))
-    run = subprocess.Popen(SNAKEMAKE + FIGURES_ARGS, cwd=repo, env=build_env(repo), stdout=subprocess.PIPE,
-                           stderr=subprocess.PIPE, text=True)
+    run = subprocess.Popen(
+        SNAKEMAKE + FIGURES_ARGS,
+        cwd=repo,
+        env=build_env(repo),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     out, err = run.communicate()
     assert run.returncode == 0, f"snakemake {' '.join(FIGURES_ARGS)} failed:\n{out[-3000:]}\n{err[-3000:]}"
     return {"pid": run.pid}
@@ -125,7 +137,9 @@ def _make_figures_build(repo: Path) -> dict:
 def _make_full_build(repo: Path, figures: Path) -> dict:
     copy_build(figures, repo)
     proc = subprocess.run(SNAKEMAKE + FULL_ARGS, cwd=repo, env=build_env(repo), capture_output=True, text=True)
-    assert proc.returncode == 0, f"snakemake {' '.join(FULL_ARGS)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+    assert proc.returncode == 0, (
+        f"snakemake {' '.join(FULL_ARGS)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}"
+    )
     return {}
 
 
@@ -151,7 +165,13 @@ def pytest_collection_modifyitems(config, items):
     (the test command's workers take tests in this order, an idle one takes the rest of another's)."""
     rank = {}
     for item in items:
-        r = 0 if {"figures_build", "full_build"} & set(item.fixturenames) else 1 if item.get_closest_marker("slow") else 2
+        r = (
+            0
+            if {"figures_build", "full_build"} & set(item.fixturenames)
+            else 1
+            if item.get_closest_marker("slow")
+            else 2
+        )
         rank[item.module] = min(rank.get(item.module, 2), r)
     items.sort(key=lambda item: rank[item.module])  # stable: each file's order is kept
 

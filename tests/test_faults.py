@@ -13,6 +13,7 @@ Scenarios: kill -9 mid-job (of Snakemake with its jobs, and of Snakemake alone),
 an interrupted rerun (Ctrl-C) followed by verify; two concurrent runs; a relocated checkout;
 a tampered, a missing and a stray output; an overlay config outside the checkout.
 """
+
 import json
 import os
 import shutil
@@ -37,7 +38,7 @@ VICTIM = "fig02"
 VICTIM_NOTEBOOK = "fig02_modal_masses.ipynb"
 
 #: narrows the manifest (and so verify's rebuild) to Figs. 2 and 5; added to the copy only
-MINI_RULES = f'''# tests/test_faults.py: the manifest of Figs. 2 and 5 only (the miniature workflow)
+MINI_RULES = f"""# tests/test_faults.py: the manifest of Figs. 2 and 5 only (the miniature workflow)
 MINI = {tuple(f"paper_figures/{f}." for f in FIGS)!r}
 
 
@@ -49,15 +50,16 @@ use rule manifest as mini_manifest with:
         files=[e["path"] for e in manifest_entries() if e["path"].startswith(MINI)],
     params:
         entries=[e for e in manifest_entries() if e["path"].startswith(MINI)],
-'''
+"""
 
 pytestmark = pytest.mark.slow
 TIMEOUT = 600  # seconds for any one command: a hang fails the test instead of the whole run
 
 
 def snakemake(repo, *args):
-    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=repo, capture_output=True, text=True,
-                          timeout=TIMEOUT)
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", *args], cwd=repo, capture_output=True, text=True, timeout=TIMEOUT
+    )
 
 
 def build_args(*extra, overlays=(MINI,)):
@@ -67,8 +69,13 @@ def build_args(*extra, overlays=(MINI,)):
 def verify_cli(repo, *args, tmpdir):
     """``python -m sloshrom.provenance.verify`` on ``repo`` with TMPDIR=``tmpdir``: (status, stdout, stderr)."""
     env = {**os.environ, "TMPDIR": str(tmpdir)}
-    r = subprocess.run([sys.executable, "-m", "sloshrom.provenance.verify", "--repo", str(repo), *args],
-                       capture_output=True, text=True, env=env, timeout=TIMEOUT)
+    r = subprocess.run(
+        [sys.executable, "-m", "sloshrom.provenance.verify", "--repo", str(repo), *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=TIMEOUT,
+    )
     return r.returncode, r.stdout, r.stderr
 
 
@@ -85,8 +92,14 @@ class Run:
     """A background ``snakemake`` in its own process group; its output collected line by line."""
 
     def __init__(self, repo, *args):
-        self.proc = subprocess.Popen([sys.executable, "-m", "snakemake", *args], cwd=repo, stdout=subprocess.PIPE,
-                                     stderr=subprocess.STDOUT, text=True, start_new_session=True)
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "snakemake", *args],
+            cwd=repo,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            start_new_session=True,
+        )
         self.lines: list[str] = []
         self.reader = threading.Thread(target=lambda: self.lines.extend(self.proc.stdout), daemon=True)
         self.reader.start()
@@ -128,6 +141,7 @@ def victim_executing(run, repo, since):
     """The victim's job is running and has begun executing its notebook: its runner is alive and has written
     the executed copy (papermill writes it at the start and after every cell), newer than ``since`` (the
     run's start; ``cp -a`` kept the old copy's time and Snakemake deleted it when the job began)."""
+
     def written():
         for p in (repo / "results").rglob(VICTIM_NOTEBOOK):
             try:
@@ -136,6 +150,7 @@ def victim_executing(run, repo, since):
             except FileNotFoundError:
                 pass
         return False
+
     return victim_running(run) and written()
 
 
@@ -156,8 +171,13 @@ def victim_running(run):
 
 def make_miniature(repo):
     """Make the miniature checkout at ``repo`` and build it without interruption: its outputs' bytes."""
-    files = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z", "-co", "--exclude-standard"],
-                           capture_output=True, check=True).stdout.decode().split("\0")
+    files = (
+        subprocess.run(
+            ["git", "-C", str(ROOT), "ls-files", "-z", "-co", "--exclude-standard"], capture_output=True, check=True
+        )
+        .stdout.decode()
+        .split("\0")
+    )
     for f in filter(None, files):
         if (ROOT / f).is_file():
             (repo / f).parent.mkdir(parents=True, exist_ok=True)
@@ -266,8 +286,11 @@ def test_interrupted_rerun_then_verify_reports_precisely(built, work, tmp_path):
     for p in gone:
         assert f"missing on disk      {p}\n" in out
         assert f"missing            {p}  (not on disk; the rebuild made it)" in out
-    findings = [line for line in out.splitlines()
-                if line.startswith(("missing on disk", "changed since", "differs", "stray   ", "config section"))]
+    findings = [
+        line
+        for line in out.splitlines()
+        if line.startswith(("missing on disk", "changed since", "differs", "stray   ", "config section"))
+    ]
     assert sorted(findings) == sorted(f"missing on disk      {p}" for p in gone), out
     assert "verify: FAILED (3 missing on disk" in out.splitlines()[-1]
     assert f"then snakemake -c2 --configfile {MINI} --rerun-incomplete\n" in out  # the remedy, with the overlay
@@ -325,22 +348,27 @@ def _tamper(repo):
     row[-1] = repr(float(row[-1]) * 1.5 + 1.0)
     lines[header + 3] = ",".join(row)
     f.write_text("\n".join(lines) + "\n")
-    return ["changed since build  paper_figures/fig02.csv  (sha256 differs from the manifest)"], \
-        ["differs            paper_figures/fig02.csv  (", ", row 2:"]
+    return ["changed since build  paper_figures/fig02.csv  (sha256 differs from the manifest)"], [
+        "differs            paper_figures/fig02.csv  (",
+        ", row 2:",
+    ]
 
 
 def _remove(repo):
     (repo / "paper_figures/fig05.pdf").unlink()
-    return ["missing on disk      paper_figures/fig05.pdf"], \
-        ["missing            paper_figures/fig05.pdf  (not on disk; the rebuild made it)"]
+    return ["missing on disk      paper_figures/fig05.pdf"], [
+        "missing            paper_figures/fig05.pdf  (not on disk; the rebuild made it)"
+    ]
 
 
 def _stray(repo):
     (repo / "paper_figures/fig99.png").write_bytes(b"an output of a figure that is gone")
     (repo / "results/regimes/old_map").mkdir(parents=True)
     (repo / "results/regimes/old_map/boundaries.csv").write_text("lam,A\n")
-    return [], ["stray                paper_figures/fig99.png  (not in the manifest",
-                "stray                results/regimes/old_map/boundaries.csv  (not in the manifest"]
+    return [], [
+        "stray                paper_figures/fig99.png  (not in the manifest",
+        "stray                results/regimes/old_map/boundaries.csv  (not in the manifest",
+    ]
 
 
 @pytest.mark.parametrize("fault", [_tamper, _remove, _stray], ids=["tampered", "missing", "stray"])
@@ -353,8 +381,11 @@ def test_tampered_missing_or_stray_output_is_reported(built, work, tmp_path, fau
     rc, out, err = verify_cli(work, "--rebuilt", str(repo), tmpdir=tmpdir)
     no_traceback(out, err)
     assert rc == 1, out + err
-    findings = [line for line in out.splitlines()
-                if line.startswith(("missing on disk", "changed since", "config section", "stray   "))]
+    findings = [
+        line
+        for line in out.splitlines()
+        if line.startswith(("missing on disk", "changed since", "config section", "stray   "))
+    ]
     assert [line for line in findings if not line.startswith("stray")] == expected_lines, out
     for text in expected_text:
         assert text in out, out

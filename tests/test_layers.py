@@ -21,9 +21,19 @@ PKG = ROOT / "src" / "sloshrom"
 
 #: rank of each subpackage; a module may import only ranks <= its own (the tools may import anything,
 #: nothing below them may import a tool)
-LAYERS = {"numerics": 0, "model": 0, "averaged": 1, "full": 2, "studies": 3, "figures": 4,
-          "derivation": 5, "provenance": 5, "pipeline": 5, "validation": 5,
-          "cli": 6}  # the `sloshrom` command, on top of everything
+LAYERS = {
+    "numerics": 0,
+    "model": 0,
+    "averaged": 1,
+    "full": 2,
+    "studies": 3,
+    "figures": 4,
+    "derivation": 5,
+    "provenance": 5,
+    "pipeline": 5,
+    "validation": 5,
+    "cli": 6,
+}  # the `sloshrom` command, on top of everything
 
 
 def _module_name(f: Path) -> str:
@@ -68,7 +78,10 @@ def _private_uses(tree, module=None, is_package=False):
     for mod, name, line in _imports(tree, module, is_package):
         if mod.split(".")[0] != "sloshrom" or mod == module:
             continue
-        if any(part.startswith("_") and part not in ("__init__",) for part in mod.split(".")[1:]) and mod != "sloshrom._version":
+        if (
+            any(part.startswith("_") and part not in ("__init__",) for part in mod.split(".")[1:])
+            and mod != "sloshrom._version"
+        ):
             bad.append(f"line {line}: import of private module {mod}")
         if name and name.startswith("_") and name != "__version__" and f"{mod}.{name}" not in mods:
             bad.append(f"line {line}: from {mod} import {name}")
@@ -84,8 +97,11 @@ def test_layers_are_the_subpackages():
 def test_no_import_from_a_higher_layer(module):
     f = _library_modules()[module]
     rank = _layer(module)
-    up = [f"line {line}: {mod}" for mod, _, line in _imports(ast.parse(f.read_text()), module, f.name == "__init__.py")
-          if mod.split(".")[0] == "sloshrom" and _layer(mod) is not None and _layer(mod) > rank]
+    up = [
+        f"line {line}: {mod}"
+        for mod, _, line in _imports(ast.parse(f.read_text()), module, f.name == "__init__.py")
+        if mod.split(".")[0] == "sloshrom" and _layer(mod) is not None and _layer(mod) > rank
+    ]
     assert not up, f"{module} (layer {rank}) imports from a higher layer: {up}"
 
 

@@ -1,5 +1,6 @@
 """``import sloshrom`` is lazy (PEP 562): the public names resolve on first use, and a user of the parameter
 object alone does not import numba or scipy (issue 12: their import was ~29 % of a figure notebook's time)."""
+
 import subprocess
 import sys
 
@@ -9,8 +10,12 @@ HEAVY = ("numba", "scipy")
 
 
 def _modules_after(code: str) -> set[str]:
-    out = subprocess.run([sys.executable, "-c", code + "\nimport sys\nprint(' '.join(sorted(sys.modules)))"],
-                         capture_output=True, text=True, check=True).stdout.split()
+    out = subprocess.run(
+        [sys.executable, "-c", code + "\nimport sys\nprint(' '.join(sorted(sys.modules)))"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
     return set(out)
 
 
@@ -28,6 +33,7 @@ def test_every_public_name_resolves():
         assert getattr(sloshrom, name) is not None, name
     assert set(sloshrom.__all__) <= set(dir(sloshrom))
     from sloshrom import Params, classify_regime, simulate  # noqa: F401  (from-imports go through __getattr__)
+
     assert sloshrom.full.simulation.simulate is simulate  # a layer is reachable as an attribute
 
 
@@ -41,12 +47,15 @@ def test_unknown_name_is_an_attribute_error():
 def test_averaged_modules_import_scipy_optimize_only_when_a_root_is_searched():
     """The closed forms and the plotting layer do not pay for scipy.optimize (~0.4 s, issue 12): Figs. 5, 7 and 9
     use only closed forms. Finding the fixed points of (11) (Brent's method) imports it, on first use."""
-    mods = _modules_after("import sloshrom.averaged.fixed_points, sloshrom.averaged.saddle_node, "
-                          "sloshrom.averaged.hopf, sloshrom.averaged.slow_invariant_manifold, "
-                          "sloshrom.averaged.branch_scan, sloshrom.studies.parameter_maps, sloshrom.figures.plotting")
+    mods = _modules_after(
+        "import sloshrom.averaged.fixed_points, sloshrom.averaged.saddle_node, "
+        "sloshrom.averaged.hopf, sloshrom.averaged.slow_invariant_manifold, "
+        "sloshrom.averaged.branch_scan, sloshrom.studies.parameter_maps, sloshrom.figures.plotting"
+    )
     assert "scipy.optimize" not in mods
     assert "scipy.optimize" in _modules_after(
-        "import sloshrom\nsloshrom.fixed_points(sloshrom.Params(eps=0.05, sigma=5.0, beta=5.0, k=1.0, lam=0.1, A=1.0))")
+        "import sloshrom\nsloshrom.fixed_points(sloshrom.Params(eps=0.05, sigma=5.0, beta=5.0, k=1.0, lam=0.1, A=1.0))"
+    )
 
 
 def test_plotting_does_not_import_pyplot():

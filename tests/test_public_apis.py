@@ -161,8 +161,11 @@ def _private_overrides(cls: ast.ClassDef, foreign: dict[str, str]) -> list[str]:
         except (ImportError, AttributeError):
             continue
         for item in cls.body:
-            if isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef)) and _is_private(item.name) \
-                    and hasattr(base, item.name):
+            if (
+                isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef))
+                and _is_private(item.name)
+                and hasattr(base, item.name)
+            ):
                 out.append(f"line {item.lineno}: {cls.name}.{item.name} overrides {target}.{item.name}")
     return out
 

@@ -53,8 +53,18 @@ _LAZY = {
 }
 
 #: the layers (subpackages), imported on first attribute access too
-_SUBPACKAGES = ("numerics", "model", "averaged", "full", "studies", "figures", "provenance", "derivation",
-                "pipeline", "validation")
+_SUBPACKAGES = (
+    "numerics",
+    "model",
+    "averaged",
+    "full",
+    "studies",
+    "figures",
+    "provenance",
+    "derivation",
+    "pipeline",
+    "validation",
+)
 
 
 def __getattr__(name: str):

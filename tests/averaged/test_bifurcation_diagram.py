@@ -1,4 +1,5 @@
 """N0 versus A diagram of the periodic solutions (Fig. 8): branch, stability, SN and Hopf markers."""
+
 import numpy as np
 import pytest
 

@@ -1,15 +1,28 @@
 """Continuation of the fold and Hopf curves in (λ, A) and their codimension-two points
 (sloshrom.averaged.continuation): normal forms with exact answers, then (11) against the closed forms
 (17), (18), (24), (25) and the numerical sn_points."""
+
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
 from sloshrom import ParameterError, a_sn_critical, lambda_hopf_critical, lambda_sn_critical
-from sloshrom.averaged.continuation import (VectorField, bifurcation_curves, codim2_points,
-                                            continue_fold, continue_hopf, cusp_point, fold_residual, hopf_lambda_max,
-                                            hopf_residual, hopf_start, hopf_turning_points, locate_codim2,
-                                            refine_fold, refine_hopf)
+from sloshrom.averaged.continuation import (
+    VectorField,
+    bifurcation_curves,
+    codim2_points,
+    continue_fold,
+    continue_hopf,
+    cusp_point,
+    fold_residual,
+    hopf_lambda_max,
+    hopf_residual,
+    hopf_start,
+    hopf_turning_points,
+    locate_codim2,
+    refine_fold,
+    refine_hopf,
+)
 from sloshrom.averaged.criticality import hopf_criticality
 from sloshrom.averaged.hopf import hopf_condition, hopf_frequency, hopf_points_closed
 from sloshrom.averaged.saddle_node import sn_condition, sn_points
@@ -26,12 +39,15 @@ def _kinds(points):
 
 # --- normal forms ------------------------------------------------------------------------------------
 
+
 def _cusp_nf():
     """x' = β1 + β2 x − x³, y' = −y: fold where β2 = 3x², β1 = −2x³; cusp at (0, 0)."""
     return VectorField(
-        2, lambda y, a: np.array([a[0] + a[1] * y[0] - y[0] ** 3, -y[1]]),
+        2,
+        lambda y, a: np.array([a[0] + a[1] * y[0] - y[0] ** 3, -y[1]]),
         lambda y, a: np.array([[a[1] - 3 * y[0] ** 2, 0.0], [0.0, -1.0]]),
-        lambda y, a: np.array([[1.0, y[0]], [0.0, 0.0]]))
+        lambda y, a: np.array([[1.0, y[0]], [0.0, 0.0]]),
+    )
 
 
 def test_cusp_normal_form():
@@ -42,7 +58,9 @@ def test_cusp_normal_form():
     c = continue_fold(vf, u0, BOX)
     # the fold curve passes through the cusp (both branches x > 0 and x < 0 are traced)
     assert c.u[:, 0].min() < -0.3 and c.u[:, 0].max() > 0.3
-    assert np.allclose(c.u[:, 2], -2 * c.u[:, 0] ** 3, atol=1e-12) and np.allclose(c.u[:, 3], 3 * c.u[:, 0] ** 2, atol=1e-12)
+    assert np.allclose(c.u[:, 2], -2 * c.u[:, 0] ** 3, atol=1e-12) and np.allclose(
+        c.u[:, 3], 3 * c.u[:, 0] ** 2, atol=1e-12
+    )
     pts = locate_codim2([c], [])
     assert _kinds(pts) == ["cusp"]
     assert abs(pts[0].lam) < 1e-12 and abs(pts[0].A) < 1e-12
@@ -55,16 +73,24 @@ def test_cusp_normal_form_in_sheared_coordinates():
     T = np.array([[1.0, 0.7], [-0.4, 1.3]])
     Ti = np.linalg.inv(T)
     base = VectorField(
-        2, lambda y, a: np.array([a[0] + a[1] * y[0] - y[0] ** 3 + 0.8 * y[0] * y[1], -y[1]]),
+        2,
+        lambda y, a: np.array([a[0] + a[1] * y[0] - y[0] ** 3 + 0.8 * y[0] * y[1], -y[1]]),
         lambda y, a: np.array([[a[1] - 3 * y[0] ** 2 + 0.8 * y[1], 0.8 * y[0]], [0.0, -1.0]]),
-        lambda y, a: np.array([[1.0, y[0]], [0.0, 0.0]]))
-    vf = VectorField(2, lambda x, a: T @ base.f(Ti @ x, a), lambda x, a: T @ base.jac(Ti @ x, a) @ Ti,
-                     lambda x, a: T @ base.jac_par(Ti @ x, a))
+        lambda y, a: np.array([[1.0, y[0]], [0.0, 0.0]]),
+    )
+    vf = VectorField(
+        2,
+        lambda x, a: T @ base.f(Ti @ x, a),
+        lambda x, a: T @ base.jac(Ti @ x, a) @ Ti,
+        lambda x, a: T @ base.jac_par(Ti @ x, a),
+    )
     x = -0.3
     u0 = refine_fold(vf, T @ [x, 0.0], (-2 * x**3, 3 * x**2), fix_index=0)
     c = continue_fold(vf, u0, BOX)
     xi = c.u[:, :2] @ Ti.T
-    assert np.allclose(c.u[:, 2], -2 * xi[:, 0] ** 3, atol=1e-12) and np.allclose(c.u[:, 3], 3 * xi[:, 0] ** 2, atol=1e-12)
+    assert np.allclose(c.u[:, 2], -2 * xi[:, 0] ** 3, atol=1e-12) and np.allclose(
+        c.u[:, 3], 3 * xi[:, 0] ** 2, atol=1e-12
+    )
     pts = locate_codim2([c], [])
     assert _kinds(pts) == ["cusp"]
     assert abs(pts[0].lam) < 1e-12 and abs(pts[0].A) < 1e-12 and np.allclose(pts[0].state, 0.0, atol=1e-10)
@@ -73,6 +99,7 @@ def test_cusp_normal_form_in_sheared_coordinates():
 def test_turning_points_of_a_hopf_curve():
     """z' = (β1 − g(β2) + i)z − z|z|², g(β2) = β2³ − 0.75β2: Hopf curve β1 = g(β2), turning in β1 where
     g' = 0, i.e. at β2 = ∓0.5 (β1 = ±0.25)."""
+
     def f(y, a):
         z = complex(y[0], y[1])
         r = (a[0] - a[1] ** 3 + 0.75 * a[1] + 1j) * z - z * abs(z) ** 2
@@ -88,7 +115,7 @@ def test_turning_points_of_a_hopf_curve():
         d = -3 * a[1] ** 2 + 0.75
         return np.array([[y[0], d * y[0]], [y[1], d * y[1]]])
 
-    def djac_par(y, a, v):     # (∂J/∂β1) v, (∂J/∂β2) v; the default central difference is O(h²) off for g cubic
+    def djac_par(y, a, v):  # (∂J/∂β1) v, (∂J/∂β2) v; the default central difference is O(h²) off for g cubic
         return np.stack([v, (-3 * a[1] ** 2 + 0.75) * v], axis=1)
 
     vf = VectorField(2, f, jac, jac_par, djac_par=djac_par)
@@ -104,9 +131,11 @@ def test_turning_points_of_a_hopf_curve():
 def _bt_nf(s=1.0):
     """x' = y, y' = β1 + β2 x + x² + s x y: fold β2² = 4β1 at x = −β2/2; BT at (0, 0)."""
     return VectorField(
-        2, lambda y, a: np.array([y[1], a[0] + a[1] * y[0] + y[0] ** 2 + s * y[0] * y[1]]),
+        2,
+        lambda y, a: np.array([y[1], a[0] + a[1] * y[0] + y[0] ** 2 + s * y[0] * y[1]]),
         lambda y, a: np.array([[0.0, 1.0], [a[1] + 2 * y[0] + s * y[1], s * y[0]]]),
-        lambda y, a: np.array([[0.0, 0.0], [1.0, y[0]]]))
+        lambda y, a: np.array([[0.0, 0.0], [1.0, y[0]]]),
+    )
 
 
 @pytest.mark.parametrize("s", [1.0, -1.0])
@@ -117,13 +146,14 @@ def test_bogdanov_takens_normal_form(s):
     c = continue_fold(vf, u0, BOX)
     assert np.allclose(c.u[:, 3] ** 2, 4 * c.u[:, 2], atol=1e-12)
     pts = locate_codim2([c], [])
-    assert _kinds(pts) == ["bogdanov-takens"]         # a = <w, B(v,v)> = 2 != 0 all along: no cusp
+    assert _kinds(pts) == ["bogdanov-takens"]  # a = <w, B(v,v)> = 2 != 0 all along: no cusp
     assert abs(pts[0].lam) < 1e-12 and abs(pts[0].A) < 1e-12
 
 
 def _fold_hopf_nf():
     """x' = β1 − x², (y, z) a Hopf oscillator with parameter β2 (l1 = −1): fold β1 = 0, Hopf β2 = 0
     (x = ±√β1); fold–Hopf at (0, 0), where the Hopf curve also turns back in β1."""
+
     def f(u, a):
         x, y, z = u
         r = y * y + z * z
@@ -131,9 +161,13 @@ def _fold_hopf_nf():
 
     def jac(u, a):
         x, y, z = u
-        return np.array([[-2 * x, 0, 0],
-                         [0, a[1] - 3 * y * y - z * z, -1 - 2 * y * z],
-                         [0, 1 - 2 * y * z, a[1] - y * y - 3 * z * z]])
+        return np.array(
+            [
+                [-2 * x, 0, 0],
+                [0, a[1] - 3 * y * y - z * z, -1 - 2 * y * z],
+                [0, 1 - 2 * y * z, a[1] - y * y - 3 * z * z],
+            ]
+        )
 
     return VectorField(3, f, jac, lambda u, a: np.array([[1.0, 0.0], [0.0, u[1]], [0.0, u[2]]]))
 
@@ -153,6 +187,7 @@ def test_fold_hopf_normal_form():
 
 def _bautin_nf(s=-1.0):
     """z' = (β1 + i)z + β2 z|z|² + s z|z|⁴: Hopf curve β1 = 0 with l1 = β2; Bautin at (0, 0)."""
+
     def f(y, a):
         z = complex(y[0], y[1])
         r = (a[0] + 1j) * z + a[1] * z * abs(z) ** 2 + s * z * abs(z) ** 4
@@ -179,13 +214,14 @@ def test_bautin_normal_form(s, tol):
     u0 = refine_hopf(vf, hopf_start(vf, [0.0, 0.0], (0.01, -0.5)), fix_index=1)
     c = continue_hopf(vf, u0, BOX)
     assert np.allclose(c.data[:, 0], 0.0, atol=1e-12)
-    assert np.allclose(c.data[:, 4], c.data[:, 1], atol=10 * tol)        # l1 = β2 along the curve
+    assert np.allclose(c.data[:, 4], c.data[:, 1], atol=10 * tol)  # l1 = β2 along the curve
     pts = locate_codim2([], [c])
     assert _kinds(pts) == ["bautin"]
     assert abs(pts[0].lam) < 1e-12 and abs(pts[0].A) < tol
 
 
 # --- the averaged system (11) ------------------------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def fig8_curves():
@@ -261,10 +297,10 @@ def test_fig8_fold_hopf_and_bautin(fig8_codim2):
     ba = next(q for q in fig8_codim2 if q.kind == "bautin")
     p = FIG8.replace(lam=zh.lam)
     ev = eigenvalues(p, complex(zh.state[2], zh.state[3]))
-    assert np.min(np.abs(ev)) < 1e-10                                   # a zero eigenvalue
-    assert np.min(np.abs(ev - 1j * hopf_frequency(p))) < 1e-10          # and ±iΩ_H
-    assert np.min(np.abs(sn_points(p)[0] - zh.A)) < 1e-8                # on the fold curve (sn_points)
-    assert np.min(np.abs(hopf_points_closed(p) - zh.A)) < 1e-8          # and on the Hopf set (24)
+    assert np.min(np.abs(ev)) < 1e-10  # a zero eigenvalue
+    assert np.min(np.abs(ev - 1j * hopf_frequency(p))) < 1e-10  # and ±iΩ_H
+    assert np.min(np.abs(sn_points(p)[0] - zh.A)) < 1e-8  # on the fold curve (sn_points)
+    assert np.min(np.abs(hopf_points_closed(p) - zh.A)) < 1e-8  # and on the Hopf set (24)
     assert np.min(np.abs(hopf_points_closed(FIG8.replace(lam=ba.lam)) - ba.A)) < 1e-8
     # Bautin: the Hopf point next to it changes criticality across ba.lam (l1 changes sign there)
     kinds = []
@@ -282,10 +318,11 @@ def test_fig13_has_no_fold_and_a_bautin_point(fig13_curves):
     pts = codim2_points(FIG13, fig13_curves)
     assert _kinds(pts) == ["bautin"]
     b = pts[0]
-    assert np.min(np.abs(hopf_points_closed(FIG13.replace(lam=b.lam)) - b.A)) < 1e-8      # on the Hopf set (24)
-    kinds = [min(hopf_criticality(FIG13.replace(lam=b.lam + dl)), key=lambda h: abs(h.A - b.A)).kind
-             for dl in (-2e-3, 2e-3)]
-    assert sorted(kinds) == ["subcritical", "supercritical"]                                  # l1 changes sign
+    assert np.min(np.abs(hopf_points_closed(FIG13.replace(lam=b.lam)) - b.A)) < 1e-8  # on the Hopf set (24)
+    kinds = [
+        min(hopf_criticality(FIG13.replace(lam=b.lam + dl)), key=lambda h: abs(h.A - b.A)).kind for dl in (-2e-3, 2e-3)
+    ]
+    assert sorted(kinds) == ["subcritical", "supercritical"]  # l1 changes sign
     assert hopf_lambda_max(FIG13, fig13_curves).lam == pytest.approx(lambda_hopf_critical(FIG13), abs=1e-10)
 
 
@@ -338,11 +375,13 @@ def test_meaningless_parameters_raise():
     with pytest.raises(ParameterError, match=r"lam_max.*\(24\)-\(25\)"):
         hopf_lambda_max(FIG8, lam_max=0.2)
     with pytest.raises(ParameterError, match=r"sigma = 0.0.*\(19\)"):
-        cusp_point(FIG13)                                  # Fig. 13 set: no fold at all
+        cusp_point(FIG13)  # Fig. 13 set: no fold at all
     with pytest.raises(ParameterError, match=r"lam_max, A_max.*\(17\)-\(18\)"):
         cusp_point(FIG8, lam_max=0.5)
     c = cusp_point(FIG8)
-    assert c.lam == pytest.approx(lambda_sn_critical(FIG8), abs=1e-8) and c.A == pytest.approx(a_sn_critical(FIG8), abs=1e-8)
+    assert c.lam == pytest.approx(lambda_sn_critical(FIG8), abs=1e-8) and c.A == pytest.approx(
+        a_sn_critical(FIG8), abs=1e-8
+    )
 
 
 def test_a_set_without_hopf_points_has_no_hopf_curve():
@@ -362,11 +401,13 @@ def test_a_set_without_hopf_points_has_no_hopf_curve():
 
 # --- the path the engine takes for (11) ---------------------------------------------------------------
 
+
 def reference_trace(sys, u0, t0, box, h0=0.01, hmin=1e-9, hmax=0.05):
     """The pseudo-arclength rules of the curves of (11), written out: Euler predictor, Newton until the step is
     below 1e-11 (1 + |v|) (8 iterations), a step kept if the correction is < h/2 and the tangent (bordered
     solve) turns by less than arccos 0.9, else halved; the box boundary landed on with that coordinate fixed;
     the border renewed at every kept point; h grown by 1.5 up to hmax after at most 3 iterations."""
+
     def tangent(D, t):
         s = np.linalg.solve(np.vstack([D, t]), np.r_[np.zeros(len(D)), 1.0])
         return s / np.linalg.norm(s)
@@ -382,19 +423,25 @@ def reference_trace(sys, u0, t0, box, h0=0.01, hmin=1e-9, hmax=0.05):
     us, u, t, h = [u0], u0, t0, h0
     while True:
         up = u + h * t
-        v, ok, it = newton(lambda x: np.append(sys.G(x), t @ (x - up)), lambda x: np.vstack([sys.DG(x), t]),
-                           up, 1e-11, 8)
+        v, ok, it = newton(
+            lambda x: np.append(sys.G(x), t @ (x - up)), lambda x: np.vstack([sys.DG(x), t]), up, 1e-11, 8
+        )
         if not (ok and np.linalg.norm(v - up) < 0.5 * h + 1e-12 and tangent(sys.DG(v), t) @ t > 0.9):
             h *= 0.5
             assert h >= hmin
             continue
-        out = [((b - u[i]) / (v[i] - u[i]), i, b) for i, lo, hi in box for b in (lo, hi)
-               if (v[i] < lo if b == lo else v[i] > hi)]
+        out = [
+            ((b - u[i]) / (v[i] - u[i]), i, b)
+            for i, lo, hi in box
+            for b in (lo, hi)
+            if (v[i] < lo if b == lo else v[i] > hi)
+        ]
         if out:
             s, i, b = min(out)
             e = np.eye(len(u))[i]
-            w, ok, _ = newton(lambda x: np.append(sys.G(x), x[i] - b), lambda x: np.vstack([sys.DG(x), e]),
-                              u + s * (v - u), 1e-13, 20)
+            w, ok, _ = newton(
+                lambda x: np.append(sys.G(x), x[i] - b), lambda x: np.vstack([sys.DG(x), e]), u + s * (v - u), 1e-13, 20
+            )
             return us + [w] * ok
         us.append(v)
         sys.refresh(v)

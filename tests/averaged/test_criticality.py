@@ -7,8 +7,13 @@ from hypothesis import given, settings, strategies as st
 
 from sloshrom import ParameterError
 from sloshrom.averaged.defining_systems import SlowFlowField, VectorField
-from sloshrom.averaged.criticality import (complexify2, complexify3, critical_eigenvectors,
-                                           first_lyapunov_coefficient, hopf_criticality)
+from sloshrom.averaged.criticality import (
+    complexify2,
+    complexify3,
+    critical_eigenvectors,
+    first_lyapunov_coefficient,
+    hopf_criticality,
+)
 from sloshrom.averaged.hopf import hopf_frequency, hopf_points_closed
 from sloshrom.averaged.slow_flow import averaged_rhs_real
 from sloshrom.averaged.stability import characteristic_coefficients, jacobian_real
@@ -20,10 +25,12 @@ finite = dict(allow_nan=False, allow_infinity=False)
 
 def _cubic_z_form(c1):
     """Real trilinear form of z ↦ c1 z² z̄ on (Re z, Im z): D³ = 2c1(z_u z_v z̄_w + z_u z̄_v z_w + z̄_u z_v z_w)."""
+
     def c(u, v, w):
         zu, zv, zw = (complex(x[0], x[1]) for x in (u, v, w))
         h = 2 * c1 * (zu * zv * np.conj(zw) + zu * np.conj(zv) * zw + np.conj(zu) * zv * zw)
         return np.array([h.real, h.imag])
+
     return c
 
 
@@ -51,7 +58,7 @@ def test_embedded_rotated_normal_form_in_4d(seed):
     J0[2, 2], J0[3, 3] = -1.0, -2.0
     cz = _cubic_z_form(c1)
 
-    def b0(u, v):   # D² of (0, 0, x1², x1 x2)
+    def b0(u, v):  # D² of (0, 0, x1², x1 x2)
         return np.array([0.0, 0.0, 2 * u[0] * v[0], u[0] * v[1] + u[1] * v[0]])
 
     def c0(u, v, w):
@@ -82,12 +89,16 @@ def test_planar_quadratic_cubic_system_matches_guckenheimer_holmes(seed):
     def c(u, v, w):
         def t(d3):
             xxx, xxy, xyy, yyy = d3
-            return (xxx * u[0] * v[0] * w[0] + xxy * (u[0] * v[0] * w[1] + u[0] * v[1] * w[0] + u[1] * v[0] * w[0])
-                    + xyy * (u[0] * v[1] * w[1] + u[1] * v[0] * w[1] + u[1] * v[1] * w[0]) + yyy * u[1] * v[1] * w[1])
+            return (
+                xxx * u[0] * v[0] * w[0]
+                + xxy * (u[0] * v[0] * w[1] + u[0] * v[1] * w[0] + u[1] * v[0] * w[0])
+                + xyy * (u[0] * v[1] * w[1] + u[1] * v[0] * w[1] + u[1] * v[1] * w[0])
+                + yyy * u[1] * v[1] * w[1]
+            )
+
         return np.array([t((fxxx, fxxy, fxyy, fyyy)), t((gxxx, gxxy, gxyy, gyyy))])
 
-    a = ((fxxx + fxyy + gxxy + gyyy) / 16
-         + (fxy * (fxx + fyy) - gxy * (gxx + gyy) - fxx * gxx + fyy * gyy) / (16 * om))
+    a = (fxxx + fxyy + gxxy + gyyy) / 16 + (fxy * (fxx + fyy) - gxy * (gxx + gyy) - fxx * gxx + fyy * gyy) / (16 * om)
     J = np.array([[0.0, -om], [om, 0.0]])
     assert first_lyapunov_coefficient(J, complexify2(b), complexify3(c), om) == pytest.approx(a / om, rel=1e-10)
 
@@ -132,6 +143,7 @@ def test_critical_eigenvectors_normalisation():
 
 # --- the averaged system (11) ----------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("p", [FIG8, FIG13])
 def test_slow_flow_field_is_eq11_with_exact_derivatives(p):
     """f, J of SlowFlowField are (11) and (22); B, C agree with central differences of the library's (22)."""
@@ -149,7 +161,9 @@ def test_slow_flow_field_is_eq11_with_exact_derivatives(p):
         assert np.allclose(vf.hess(y, (lam, A), u, v), fd_b, rtol=1e-7, atol=1e-9)
         fd_c = (vf.hess(y + h * w, (lam, A), u, v) - vf.hess(y - h * w, (lam, A), u, v)) / (2 * h)
         assert np.allclose(vf.third(y, (lam, A), u, v, w), fd_c, rtol=1e-7, atol=1e-9)
-        fd_l = (averaged_rhs_real(0, y, q.replace(lam=lam + h)) - averaged_rhs_real(0, y, q.replace(lam=lam - h))) / (2 * h)
+        fd_l = (averaged_rhs_real(0, y, q.replace(lam=lam + h)) - averaged_rhs_real(0, y, q.replace(lam=lam - h))) / (
+            2 * h
+        )
         fd_a = (averaged_rhs_real(0, y, q.replace(A=A + h)) - averaged_rhs_real(0, y, q.replace(A=A - h))) / (2 * h)
         assert np.allclose(vf.jac_par(y, (lam, A)), np.stack([fd_l, fd_a], 1), rtol=1e-7, atol=1e-9)
 
@@ -170,9 +184,12 @@ def test_hopf_criticality_fig8_lambda_01():
         assert (g4 < 0) == h.saddle and np.prod(h.other_eigenvalues).real * h.omega**2 == pytest.approx(g4, rel=1e-8)
     assert all(h.l1 > 0 for h in pts)
     # independent derivatives: default (finite-difference) B, C of a VectorField built on the library's (11)
-    fdf = VectorField(4, lambda y, a: averaged_rhs_real(0, y, p.replace(lam=a[0], A=a[1])),
-                      lambda y, a: jacobian_real(p.replace(lam=a[0], A=a[1]), complex(y[2], y[3])),
-                      lambda y, a: np.zeros((4, 2)))
+    fdf = VectorField(
+        4,
+        lambda y, a: averaged_rhs_real(0, y, p.replace(lam=a[0], A=a[1])),
+        lambda y, a: jacobian_real(p.replace(lam=a[0], A=a[1]), complex(y[2], y[3])),
+        lambda y, a: np.zeros((4, 2)),
+    )
     for h in pts:
         a = (p.lam, h.A)
         l1_fd = first_lyapunov_coefficient(fdf.jac(h.state, a), fdf.B_at(h.state, a), fdf.C_at(h.state, a), h.omega)
@@ -193,11 +210,12 @@ def test_hopf_criticality_rejects_meaningless_parameters():
         hopf_criticality(FIG8.replace(lam=0.0))
     with pytest.raises(ParameterError, match="omega"):
         first_lyapunov_coefficient(np.zeros((2, 2)), None, None, 0.0)
-    assert hopf_criticality(FIG8.replace(lam=0.3)) == []     # above λ_H,cr (25) = 0.268: none
+    assert hopf_criticality(FIG8.replace(lam=0.3)) == []  # above λ_H,cr (25) = 0.268: none
 
 
-@pytest.mark.parametrize("p, dA, kind", [(FIG13.replace(lam=0.1), 0.002, "supercritical"),
-                                         (FIG8.replace(lam=0.1), 0.005, "subcritical")])
+@pytest.mark.parametrize(
+    "p, dA, kind", [(FIG13.replace(lam=0.1), 0.002, "supercritical"), (FIG8.replace(lam=0.1), 0.005, "subcritical")]
+)
 def test_criticality_agrees_with_integration_of_eq11(p, dA, kind):
     """Independent of l1: integrate (11) just past the lower Hopf point (A = A_H + dA, where the fixed point
     is unstable). Supercritical: the orbit settles on a small cycle (amplitude O(√dA), here < 0.1, and it does
@@ -212,7 +230,7 @@ def test_criticality_agrees_with_integration_of_eq11(p, dA, kind):
     q = p.replace(A=h.A + dA)
     fp = min(fixed_points(q), key=lambda f: abs(f.N - h.N))
     growth = fp.eigenvalues.real.max()
-    assert growth > 0                                  # the fixed point is unstable on this side
+    assert growth > 0  # the fixed point is unstable on this side
     y0 = to_real((fp.phi1, fp.phi2)) + 1e-4 * np.array([1.0, 0.0, 1.0, 0.0])
     T = 30.0 / growth
     sol = solve_ivp(averaged_rhs_real, (0, T), y0, args=(q,), rtol=1e-8, atol=1e-11, dense_output=True)

@@ -1,4 +1,5 @@
 """Fixed points of (11): residual of (12), the cubic (14) with Appendix A, and counts (property-based)."""
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -38,8 +39,9 @@ def test_fixed_points_found_by_newton_from_random_starts_are_listed():
     rng = np.random.default_rng(1)
     found = set()
     for _ in range(200):
-        y, info, ier, _ = fsolve(lambda y: averaged_rhs_real(0.0, y, p), rng.normal(scale=1.0, size=4), full_output=True,
-                                 xtol=1e-13)
+        y, info, ier, _ = fsolve(
+            lambda y: averaged_rhs_real(0.0, y, p), rng.normal(scale=1.0, size=4), full_output=True, xtol=1e-13
+        )
         if ier == 1 and np.max(np.abs(averaged_rhs_real(0.0, y, p))) < 1e-11:
             found.add(round(float(np.hypot(y[2], y[3])), 8))
     found = np.array(sorted(found))
@@ -84,6 +86,7 @@ def test_unforced_undamped_circle_is_refused():
 
 
 # --- property-based: counts inside and outside the saddle-node region ----------------------------------
+
 
 @st.composite
 def sn_params(draw):
@@ -146,6 +149,7 @@ def test_undamped_unforced_linear_resonance_is_refused():
         fixed_points(p)
     # independently: (12) holds on a whole plane of (phi1, phi2) = (phi1(phi2), phi2)
     from sloshrom.averaged.fixed_points import branch_phi1
+
     for phi2 in [0.3, 0.7 - 0.2j, 1.5j]:
         assert fixed_point_residual(p, complex(branch_phi1(p, phi2)), phi2) < 1e-15
     # with damping the only steady state of the unforced system is the rest state

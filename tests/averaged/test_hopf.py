@@ -1,12 +1,18 @@
 """Hopf condition (24), frequency, closed form (25), and the eigenvalue route."""
+
 import numpy as np
 import pytest
 from hypothesis import assume, event, given, settings
 from hypothesis import strategies as st
 
 from sloshrom import ParameterError, Params, fixed_points, hopf_locus, lambda_hopf_critical
-from sloshrom.averaged.hopf import (hopf_frequency, hopf_linear_coefficient, hopf_points, hopf_points_closed,
-                                    paper_hopf_frequency)
+from sloshrom.averaged.hopf import (
+    hopf_frequency,
+    hopf_linear_coefficient,
+    hopf_points,
+    hopf_points_closed,
+    paper_hopf_frequency,
+)
 from sloshrom.averaged.fixed_points import branch_phi2
 from sloshrom.averaged.stability import eigenvalues
 from sloshrom.studies.thresholds import lambda_hopf_critical_numeric
@@ -66,9 +72,11 @@ def test_bad_input_errors():
 def test_stability_flag_flips_across_a_hopf_point_on_the_lower_branch():
     p = FIG8.replace(lam=0.1)
     A, N = hopf_points(p)
+
     # the first Hopf point (A = 1.369 here) lies on the lower branch, which is stable below it
     def nearest(a):
         return min(fixed_points(p.replace(A=a)), key=lambda f: abs(f.N - N[0]))
+
     assert nearest(A[0] * (1 - 1e-4)).stable and not nearest(A[0] * (1 + 1e-4)).stable
 
 
@@ -77,15 +85,14 @@ def test_stability_flag_flips_across_a_hopf_point_on_the_lower_branch():
 # u = eps*beta*(1+eps) + eps*sigma - 1: roots of one sign (product > 0), sum -16u/9, so Z > 0 needs k*u < 0.
 
 
-
 #: dampings scanned by the numerical checks: every lambda_H,cr of the sets below is < 3
 LAM_GRID = np.concatenate([np.geomspace(1e-3, 0.05, 8), np.linspace(0.06, 3.0, 40)])
 
 NO_HOPF = {
-    "k>0, u>0": Params(eps=0.2, sigma=3.0, beta=5.0, k=1.0, lam=0.1, A=0.0),           # u = 0.8
+    "k>0, u>0": Params(eps=0.2, sigma=3.0, beta=5.0, k=1.0, lam=0.1, A=0.0),  # u = 0.8
     "k<0, u<0 (softening set)": Params(eps=0.05, sigma=0.0, beta=1.0, k=-4 / 3, lam=0.1, A=0.0),  # u = -0.9475
-    "u = 0": Params(eps=0.5, sigma=2.0, beta=0.0, k=1.0, lam=0.1, A=0.0),             # eps*sigma = 1 exactly
-    "Fig. 6/8 set, beta_bar = 1": FIG8.replace(beta=20.0),                             # u = 0.3025
+    "u = 0": Params(eps=0.5, sigma=2.0, beta=0.0, k=1.0, lam=0.1, A=0.0),  # eps*sigma = 1 exactly
+    "Fig. 6/8 set, beta_bar = 1": FIG8.replace(beta=20.0),  # u = 0.3025
 }
 
 
@@ -98,9 +105,12 @@ def _hopf_lambdas(p, grid=LAM_GRID):
 def test_lambda_hopf_critical_refuses_where_the_hopf_set_is_empty_for_every_lambda(name):
     p = NO_HOPF[name]
     assert p.k * hopf_linear_coefficient(p) >= 0.0
-    with pytest.raises(ParameterError, match=rf"k = {p.k!r}".replace(".", r"\.") +
-                       r".*k\*\(eps\*beta\*\(1 \+ eps\) \+ eps\*sigma - 1\) < 0 \(eqs\. \(24\), \(25\)\)"
-                       rf".*sigma = {p.sigma:g}.*no Hopf point"):
+    with pytest.raises(
+        ParameterError,
+        match=rf"k = {p.k!r}".replace(".", r"\.")
+        + r".*k\*\(eps\*beta\*\(1 \+ eps\) \+ eps\*sigma - 1\) < 0 \(eqs\. \(24\), \(25\)\)"
+        rf".*sigma = {p.sigma:g}.*no Hopf point",
+    ):
         lambda_hopf_critical(p)
     # independently: no eigenvalue pair of (22) on the imaginary axis anywhere on the branch, at any lambda
     assert _hopf_lambdas(p) == []
@@ -144,8 +154,13 @@ def _numerical_lambda_critical(p):
 
 
 @settings(max_examples=25, deadline=None, derandomize=True)
-@given(eps=st.floats(0.02, 0.3), sigma=st.floats(-3.0, 8.0), beta=st.floats(0.0, 10.0),
-       k=st.floats(0.2, 3.0), k_sign=st.sampled_from([-1.0, 1.0]))
+@given(
+    eps=st.floats(0.02, 0.3),
+    sigma=st.floats(-3.0, 8.0),
+    beta=st.floats(0.0, 10.0),
+    k=st.floats(0.2, 3.0),
+    k_sign=st.sampled_from([-1.0, 1.0]),
+)
 def test_lambda_hopf_critical_raises_exactly_where_the_numerical_hopf_set_is_empty(eps, sigma, beta, k, k_sign):
     """Over random sets: (25) raises iff the eigenvalue route finds no Hopf point at any lambda of LAM_GRID,
     and otherwise equals the largest such lambda (bisection, 1e-7) to 1e-5.

@@ -1,10 +1,17 @@
 """Saddle-node set (16), thresholds (17)-(18), existence (19)-(20); numerical locus vs closed forms."""
+
 import numpy as np
 import pytest
 
 from sloshrom import ParameterError, a_sn_critical, fixed_points, lambda_sn_critical, sn_locus
-from sloshrom.averaged.saddle_node import (cubic_discriminant, paper_a_sn_critical, sn_condition, sn_exists,
-                                  sn_existence_polynomial, sn_existence_sigma_roots)
+from sloshrom.averaged.saddle_node import (
+    cubic_discriminant,
+    paper_a_sn_critical,
+    sn_condition,
+    sn_exists,
+    sn_existence_polynomial,
+    sn_existence_sigma_roots,
+)
 from sloshrom.studies.thresholds import lambda_sn_critical_numeric
 
 from conftest import FIG8
@@ -74,7 +81,9 @@ def test_existence_polynomial_19_and_roots_20():
             assert abs(sn_existence_polynomial(p)) < 1e-12
     rng = np.random.default_rng(9)
     for _ in range(200):
-        p = FIG8.replace(sigma=rng.uniform(-5, 10), beta=rng.uniform(0, 40), k=rng.choice([-1, 1]) * rng.uniform(0.1, 3))
+        p = FIG8.replace(
+            sigma=rng.uniform(-5, 10), beta=rng.uniform(0, 40), k=rng.choice([-1, 1]) * rng.uniform(0.1, 3)
+        )
         if p.sigma == 1.0:
             continue
         s = p.sigma / (1 - p.sigma) + p.beta_bar
@@ -84,8 +93,12 @@ def test_existence_polynomial_19_and_roots_20():
 def test_existence_matches_numerical_locus():
     rng = np.random.default_rng(11)
     for _ in range(40):
-        p = FIG8.replace(sigma=rng.uniform(-3, 8), beta=rng.uniform(0, 10), lam=rng.uniform(0.01, 0.8),
-                         k=rng.choice([-1, 1]) * rng.uniform(0.3, 3))
+        p = FIG8.replace(
+            sigma=rng.uniform(-3, 8),
+            beta=rng.uniform(0, 10),
+            lam=rng.uniform(0.01, 0.8),
+            k=rng.choice([-1, 1]) * rng.uniform(0.3, 3),
+        )
         if abs(p.sigma - 1) < 1e-3:
             continue
         s = p.sigma / (1 - p.sigma) + p.beta_bar

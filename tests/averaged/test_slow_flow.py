@@ -1,12 +1,19 @@
 """Complex amplitudes (9), the exact slow flow (10) and the averaged system (11)."""
+
 import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
 
 from sloshrom import Params
 from sloshrom.model.equations_of_motion import rhs_Xw
-from sloshrom.averaged.slow_flow import (averaged_rhs_complex, averaged_rhs_real, complex_amplitudes, exact_slow_flow_rhs,
-                                to_complex, to_real)
+from sloshrom.averaged.slow_flow import (
+    averaged_rhs_complex,
+    averaged_rhs_real,
+    complex_amplitudes,
+    exact_slow_flow_rhs,
+    to_complex,
+    to_real,
+)
 
 rng = np.random.default_rng(7)
 P = Params(eps=0.05, sigma=5, beta=5, k=4 / 3, lam=0.4, A=1.62)
@@ -55,8 +62,13 @@ def test_printed_eq11_term_by_term():
     for _ in range(5):
         p1, p2 = rng.normal(size=2) + 1j * rng.normal(size=2)
         d1 = e * A / 2 - 1j * e * (1 - s) / (2 * (1 + e)) * p1 + 1j * e * (1 + e * s) / (2 * (1 + e)) * p2
-        d2 = (e * A / 2 - 0.5j * (1 - e * eta) * p2 - lam * (1 + e) / 2 * p2 + 1j * (1 + e * s) / (2 * (1 + e)) * p1
-              + 3j * k * (1 + e) / 8 * abs(p2) ** 2 * p2)
+        d2 = (
+            e * A / 2
+            - 0.5j * (1 - e * eta) * p2
+            - lam * (1 + e) / 2 * p2
+            + 1j * (1 + e * s) / (2 * (1 + e)) * p1
+            + 3j * k * (1 + e) / 8 * abs(p2) ** 2 * p2
+        )
         assert np.allclose(averaged_rhs_complex(0.0, (p1, p2), P), [d1, d2], atol=1e-14)
 
 
@@ -76,4 +88,4 @@ def test_period_average_removes_the_fast_harmonics_of_10():
     t2, m2 = period_average(tau, 0.01 * tau, S, stride=4)
     assert np.allclose(m2, 0.01 * t2, atol=1e-14) and np.allclose(np.diff(t2), 4 * 2 * np.pi / S)
     with pytest.raises(ValueError, match="uniform spacing"):
-        period_average(tau ** 1.01, z, S)
+        period_average(tau**1.01, z, S)

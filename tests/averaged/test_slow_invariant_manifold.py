@@ -1,4 +1,5 @@
 """SIM (31)-(32), slow flow (33)-(37), regular fixed points (38)-(39), folded singularities and A_SMR (40)-(45)."""
+
 import math
 
 import numpy as np
@@ -6,9 +7,20 @@ import pytest
 from scipy.optimize import minimize_scalar
 
 from sloshrom import ParameterError, a_smr_critical, fixed_points
-from sloshrom.averaged.slow_invariant_manifold import (a_smr, a_smr_critical_numeric, folded_singularities, paper_rho,
-                                              regular_fixed_points, rho, sim_curve, sim_folds,
-                                              slow_flow_denominator, slow_flow_numerators, slow_flow_rhs, xi_matrix)
+from sloshrom.averaged.slow_invariant_manifold import (
+    a_smr,
+    a_smr_critical_numeric,
+    folded_singularities,
+    paper_rho,
+    regular_fixed_points,
+    rho,
+    sim_curve,
+    sim_folds,
+    slow_flow_denominator,
+    slow_flow_numerators,
+    slow_flow_rhs,
+    xi_matrix,
+)
 
 from conftest import FIG13
 
@@ -40,8 +52,9 @@ def test_folds_are_extrema_of_the_sim_and_roots_of_g():
     Ns = np.linspace(N1, N2, 50)[1:-1]
     assert np.all(np.diff(sim_curve(Ns, lam, k)) < 0)
     # numerically located extrema agree with (32)
-    r = minimize_scalar(lambda N: sim_curve(N, lam, k), bounds=(N1 + 0.05, 2.0), method="bounded",
-                        options={"xatol": 1e-12})
+    r = minimize_scalar(
+        lambda N: sim_curve(N, lam, k), bounds=(N1 + 0.05, 2.0), method="bounded", options={"xatol": 1e-12}
+    )
     assert r.x == pytest.approx(N2, abs=1e-6)
 
 
@@ -53,7 +66,7 @@ def test_slow_flow_36_solves_the_linear_system_34():
     for _ in range(10):
         N, th = rng.uniform(0.1, 1.5), rng.uniform(0, 2 * np.pi)
         Phi = N * np.exp(1j * th)
-        G = (-(1 + 1j * (1 - s) * (lam + 1j)) * Phi / 4 - 3 * k * (1 - s) / 16 * abs(Phi) ** 2 * Phi + 1j * A / 4)
+        G = -(1 + 1j * (1 - s) * (lam + 1j)) * Phi / 4 - 3 * k * (1 - s) / 16 * abs(Phi) ** 2 * Phi + 1j * A / 4
         # (lam + i)/2 D - (3ki/4)|Phi|^2 D - (3ki/8) Phi^2 conj(D) = G, as a real 2x2 system in D
         a = (lam + 1j) / 2 - 0.75j * k * abs(Phi) ** 2
         b = -0.375j * k * Phi**2
@@ -70,7 +83,7 @@ def test_det_xi_is_minus_A2_g():
     for _ in range(10):
         N = rng.uniform(0.1, 2)
         p = FIG13.replace(A=rng.uniform(0.1, 1))
-        assert np.linalg.det(xi_matrix(N, p)) == pytest.approx(-p.A**2 * slow_flow_denominator(N, p), rel=1e-12)
+        assert np.linalg.det(xi_matrix(N, p)) == pytest.approx(-(p.A**2) * slow_flow_denominator(N, p), rel=1e-12)
 
 
 def test_rho_from_f2_and_printed_appendix_e():

@@ -1,4 +1,5 @@
 """Jacobian (22), characteristic polynomial (23) with Appendix C, and where stability changes."""
+
 import numpy as np
 import pytest
 
@@ -7,8 +8,13 @@ from sloshrom.averaged.hopf import hopf_points
 from sloshrom.averaged.saddle_node import sn_points
 from sloshrom.averaged.fixed_points import branch_phi2
 from sloshrom.averaged.slow_flow import averaged_rhs_real, to_real
-from sloshrom.averaged.stability import (characteristic_coefficients, eigenvalues, jacobian_complex, jacobian_real,
-                                paper_characteristic_coefficients)
+from sloshrom.averaged.stability import (
+    characteristic_coefficients,
+    eigenvalues,
+    jacobian_complex,
+    jacobian_real,
+    paper_characteristic_coefficients,
+)
 
 from conftest import FIG8, FIG13
 
@@ -22,8 +28,9 @@ def test_analytic_jacobian_equals_finite_differences(p):
         y = rng.normal(size=4)
         J = jacobian_real(p, y[2] + 1j * y[3])
         h = 1e-6
-        fd = np.column_stack([(averaged_rhs_real(0, y + h * e, p) - averaged_rhs_real(0, y - h * e, p)) / (2 * h)
-                              for e in np.eye(4)])
+        fd = np.column_stack(
+            [(averaged_rhs_real(0, y + h * e, p) - averaged_rhs_real(0, y - h * e, p)) / (2 * h) for e in np.eye(4)]
+        )
         # central differences: error O(h^2 * f''') ~ 1e-12, plus round-off 1e-16/h ~ 1e-10
         assert np.max(np.abs(J - fd)) < 1e-8
 

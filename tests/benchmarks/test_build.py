@@ -1,5 +1,6 @@
 """benchmarks/build.py: the stage table read from a Snakemake log; benchmarks/compare_labels.py on two small
 result trees."""
+
 import importlib.util
 from pathlib import Path
 
@@ -54,23 +55,53 @@ def test_stage_times_sum_the_job_wall_times_per_stage():
 def _tree(root: Path, found, attractors, verdict):
     d = root / "results/regimes/maps/m"
     d.mkdir(parents=True)
-    pts = pd.DataFrame({"i": [0, 0, 1, 1], "j": [0, 1, 0, 1], "lam": [0.1] * 4, "A": [0.2] * 4, "found": found,
-                        "modulated_found": ["none"] * 4, "predicted": ["1P"] * 4, "max_periods": [10] * 4})
+    pts = pd.DataFrame(
+        {
+            "i": [0, 0, 1, 1],
+            "j": [0, 1, 0, 1],
+            "lam": [0.1] * 4,
+            "A": [0.2] * 4,
+            "found": found,
+            "modulated_found": ["none"] * 4,
+            "predicted": ["1P"] * 4,
+            "max_periods": [10] * 4,
+        }
+    )
     pts.to_csv(d / "points.csv", index=False)
-    tile = pd.DataFrame({"i": [0, 0, 1, 1], "j": [0, 1, 0, 1], "ic": [0] * 4, "kind": ["rest"] * 4,
-                         "regime": ["periodic"] * 4, "escaped": [False] * 4})
+    tile = pd.DataFrame(
+        {
+            "i": [0, 0, 1, 1],
+            "j": [0, 1, 0, 1],
+            "ic": [0] * 4,
+            "kind": ["rest"] * 4,
+            "regime": ["periodic"] * 4,
+            "escaped": [False] * 4,
+        }
+    )
     tile.to_csv(d / "tile_0.csv", index=False)
     b = root / "results/regimes/basins"
     b.mkdir(parents=True)
     pd.DataFrame({"u0": [0.0, 1.0], "du0": [0.0, 0.0], "attractor": attractors, "periods_total": [5, 6]}).to_csv(
-        b / "c.csv", index=False)
-    pd.DataFrame({"map": ["m"], "variant": ["step_halved"], "trajectories": [4], "labels_changed": [0],
-                  "share_changed": [0.0], "points_class_changed": [0], "regular_modulated": [0],
-                  "regular_violations": [0], "p99_rel_change_depth_regular": [float("nan")],
-                  "p99_rel_change_period_regular": [float("nan")]}).to_csv(
-        root / "results/regimes/convergence.csv", index=False)
-    (root / "CLAIMS.md").write_text("| # | where | says | check | verdict | evidence | figure |\n|---|---|---|---|---|---|---|\n"
-                                    f"| M1 | s | x | y | **{verdict}** | 9/10 | f.png |\n")
+        b / "c.csv", index=False
+    )
+    pd.DataFrame(
+        {
+            "map": ["m"],
+            "variant": ["step_halved"],
+            "trajectories": [4],
+            "labels_changed": [0],
+            "share_changed": [0.0],
+            "points_class_changed": [0],
+            "regular_modulated": [0],
+            "regular_violations": [0],
+            "p99_rel_change_depth_regular": [float("nan")],
+            "p99_rel_change_period_regular": [float("nan")],
+        }
+    ).to_csv(root / "results/regimes/convergence.csv", index=False)
+    (root / "CLAIMS.md").write_text(
+        "| # | where | says | check | verdict | evidence | figure |\n|---|---|---|---|---|---|---|\n"
+        f"| M1 | s | x | y | **{verdict}** | 9/10 | f.png |\n"
+    )
 
 
 def test_a_cell_counts_as_imports_only_if_it_only_imports():

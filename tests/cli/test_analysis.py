@@ -2,6 +2,7 @@
 (coexistence at Fig. 11, a single response at Fig. 10, the thresholds 0.577, 0.268 that bound the loci, SMR at
 Fig. 13), from properties of (22) (the trace), and from routes other than the printed one (the full model's
 envelope for N0; the closed forms (16), (24) for the numerical loci)."""
+
 import re
 
 import numpy as np
@@ -40,8 +41,10 @@ def test_fig11_has_two_stable_fixed_points_and_a_saddle(capsys):
     # Fig. 11 (lambda = 0.4, A = 1.62): two coexisting stable periodic responses
     code, out, _ = run(capsys, "fixed-points", "--lam", "0.4", "--A", "1.62")
     assert code == 0
-    assert out.startswith("at eps = 0.05, sigma = 5, beta = 5, k = 1.333333333, lam = 0.4, A = 1.62 "
-                          "(parameter set fig6_8 with lam, A given)")
+    assert out.startswith(
+        "at eps = 0.05, sigma = 5, beta = 5, k = 1.333333333, lam = 0.4, A = 1.62 "
+        "(parameter set fig6_8 with lam, A given)"
+    )
     rows = fixed_point_rows(out)
     assert [r[2] for r in rows] == [True, False, True]
     assert "unstable (1 with Re > 0)" in out
@@ -72,8 +75,9 @@ def test_fig10_one_fixed_point_matching_the_full_model(capsys):
 def test_fixed_points_need_lam_and_a(capsys):
     code, _, err = run(capsys, "fixed-points", "--lam", "0.4")
     assert code == 2
-    assert err.strip() == ("sloshrom fixed-points: error: A not given: parameter set fig6_8 states eps, sigma, beta, k "
-                           "only; give --A X")
+    assert err.strip() == (
+        "sloshrom fixed-points: error: A not given: parameter set fig6_8 states eps, sigma, beta, k only; give --A X"
+    )
 
 
 def test_loci_numerical_against_closed_forms_and_the_thresholds(capsys):
@@ -108,8 +112,9 @@ def test_loci_refuse_a_and_report_what_lambda_0_does_not_allow(capsys):
 
 
 def test_regime_fig13_is_an_smr_with_its_statistics(capsys):
-    code, out, _ = run(capsys, "regime", "--paper-set", "fig13", "--lam", "0.2", "--A", "0.3",
-                       "--y0", "0.29", "-0.5", "0.9", "-0.15")
+    code, out, _ = run(
+        capsys, "regime", "--paper-set", "fig13", "--lam", "0.2", "--A", "0.3", "--y0", "0.29", "-0.5", "0.9", "-0.15"
+    )
     assert code == 0
     assert "regime of the full model (5): smr" in out
     assert "from y0 = (u0, v0, du0, dv0) = (0.29, -0.5, 0.9, -0.15)" in out
@@ -127,13 +132,28 @@ def test_regime_periods_runs_like_classify_regime(capsys):
     assert "transient 100 + window 100 forcing periods, up to 0 extensions (--periods 200)" in out
     label = re.search(r"regime of the full model \(5\): (\S+)", out).group(1)
     assert label == "periodic"  # Fig. 10: the single periodic response
-    assert label == s.classify_regime(s.Params(eps=0.05, sigma=5, beta=5, k=4 / 3, lam=0.6, A=1.62), (0, 0, 0, 0),
-                                      periods=200)
+    assert label == s.classify_regime(
+        s.Params(eps=0.05, sigma=5, beta=5, k=4 / 3, lam=0.6, A=1.62), (0, 0, 0, 0), periods=200
+    )
 
 
 def test_regime_plot_writes_png_pdf_csv_reproducibly(capsys, tmp_path):
-    argv = ["regime", "--paper-set", "fig13", "--lam", "0.2", "--A", "0.3", "--y0", "0.29", "-0.5", "0.9", "-0.15",
-            "--periods", "400"]
+    argv = [
+        "regime",
+        "--paper-set",
+        "fig13",
+        "--lam",
+        "0.2",
+        "--A",
+        "0.3",
+        "--y0",
+        "0.29",
+        "-0.5",
+        "0.9",
+        "-0.15",
+        "--periods",
+        "400",
+    ]
     code, out, _ = run(capsys, *argv, "--plot", str(tmp_path / "a" / "smr.png"))
     assert code == 0
     files = [tmp_path / "a" / f"smr.{e}" for e in ("png", "pdf", "csv")]

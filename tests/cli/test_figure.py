@@ -1,5 +1,6 @@
 """`sloshrom figure FIG --out DIR` (sloshrom.cli.figure): the figure's parameters as the workflow resolves
 them plus the changes given, clear errors for an unknown figure or key, and a run that writes only into DIR."""
+
 import hashlib
 import json
 import re
@@ -32,9 +33,20 @@ def test_the_figures_are_the_workflow_s_paper_figures():
 def test_parameters_are_the_section_resolved_with_the_changes():
     prm = figure_parameters(RAW, "fig10", {"A": 1.5, "y0": [0, 0, 0.5, 0]})
     # config.yaml fig10 (parameter set fig6_8: eps 0.05, k 4/3, sigma 5, beta 5), dpi from figure_output
-    assert prm == {"eps": 0.05, "k": 4 / 3, "sigma": 5.0, "beta": 5.0, "lam": 0.6, "A": 1.5, "y0": [0, 0, 0.5, 0],
-                   "periods": 1000, "steps_per_period": 128, "samples_per_period": 16,
-                   "slow_samples_per_period": 4, "dpi": 300}
+    assert prm == {
+        "eps": 0.05,
+        "k": 4 / 3,
+        "sigma": 5.0,
+        "beta": 5.0,
+        "lam": 0.6,
+        "A": 1.5,
+        "y0": [0, 0, 0.5, 0],
+        "periods": 1000,
+        "steps_per_period": 128,
+        "samples_per_period": 16,
+        "slow_samples_per_period": 4,
+        "dpi": 300,
+    }
     # another parameter set: its values, the section's own (lam, A) kept
     prm = figure_parameters(RAW, "fig10", {}, paper_set="fig13", values={"lam": 0.2})
     assert (prm["sigma"], prm["beta"], prm["lam"], prm["A"]) == (0.0, 1.0, 0.2, 1.62)
@@ -42,8 +54,11 @@ def test_parameters_are_the_section_resolved_with_the_changes():
 
 
 def test_unknown_keys_and_bad_values_are_named():
-    with pytest.raises(ValueError, match=r"^figure fig02 has no parameter foo; its parameters are: dpi, h_over_R_max, "
-                                         r"h_over_R_min, n_modes_sum, n_points$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^figure fig02 has no parameter foo; its parameters are: dpi, h_over_R_max, "
+        r"h_over_R_min, n_modes_sum, n_points$",
+    ):
         figure_parameters(RAW, "fig02", {"foo": 1})
     with pytest.raises(ConfigError, match=r"fig02.n_points = \"abc\" is invalid.*\(from the command line\)"):
         figure_parameters(RAW, "fig02", {"n_points": "abc"})
@@ -54,23 +69,33 @@ def test_unknown_keys_and_bad_values_are_named():
 
 
 def test_settings_are_read_as_yaml():
-    assert parse_settings(["n=50", "y0=[0, 0, 0.5, 0]", "x=1e-3", "s=abc"]) == {"n": 50, "y0": [0, 0, 0.5, 0],
-                                                                                 "x": "1e-3", "s": "abc"}
+    assert parse_settings(["n=50", "y0=[0, 0, 0.5, 0]", "x=1e-3", "s=abc"]) == {
+        "n": 50,
+        "y0": [0, 0, 0.5, 0],
+        "x": "1e-3",
+        "s": "abc",
+    }
     with pytest.raises(ValueError, match="expected key=value"):
         parse_settings(["n_points"])
     with pytest.raises(ValueError, match="not valid YAML"):
         parse_settings(["y0=[0, 0"])
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["figure", "fig03", "--out", "x"], "unknown figure 'fig03'; the figures are: fig02, fig04, fig05, fig06, fig07, "
-                                        "fig08, fig09, fig10, fig11, fig12, fig13, fig14d, fig15c"),
-    (["figure", "fig02", "--set", "foo=1", "--out", "x"], "figure fig02 has no parameter foo; its parameters are:"),
-    (["figure", "fig02", "--eps", "0.1", "--out", "x"], "figure fig02 has no parameter eps"),
-    (["figure", "fig02", "--out", "CHECKOUT/paper_figures"], "the command never writes into paper_figures/"),
-    (["figure", "fig02", "--out", "CHECKOUT/results/mine"], "is inside"),
-    (["figure", "fig02", "--out", "CHECKOUT/notebooks"], "is inside"),  # the executed copy would replace the source
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (
+            ["figure", "fig03", "--out", "x"],
+            "unknown figure 'fig03'; the figures are: fig02, fig04, fig05, fig06, fig07, "
+            "fig08, fig09, fig10, fig11, fig12, fig13, fig14d, fig15c",
+        ),
+        (["figure", "fig02", "--set", "foo=1", "--out", "x"], "figure fig02 has no parameter foo; its parameters are:"),
+        (["figure", "fig02", "--eps", "0.1", "--out", "x"], "figure fig02 has no parameter eps"),
+        (["figure", "fig02", "--out", "CHECKOUT/paper_figures"], "the command never writes into paper_figures/"),
+        (["figure", "fig02", "--out", "CHECKOUT/results/mine"], "is inside"),
+        (["figure", "fig02", "--out", "CHECKOUT/notebooks"], "is inside"),  # the executed copy would replace the source
+    ],
+)
 def test_command_errors(capsys, tmp_path, monkeypatch, argv, message):
     from sloshrom.cli import options
 
@@ -85,17 +110,29 @@ def test_command_errors(capsys, tmp_path, monkeypatch, argv, message):
 def _fake_checkout(tmp_path, body):
     root = tmp_path / "checkout"
     (root / "notebooks").mkdir(parents=True)
-    cells = [{"cell_type": "code", "metadata": {"tags": ["parameters"]}, "execution_count": None, "outputs": [],
-              "source": 'output_stem: str = "paper_figures/fig99"\nn: int = 1\n'},
-             {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [], "source": body}]
-    nb = {"cells": cells, "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
-                                                      "language": "python"}}, "nbformat": 4, "nbformat_minor": 5}
+    cells = [
+        {
+            "cell_type": "code",
+            "metadata": {"tags": ["parameters"]},
+            "execution_count": None,
+            "outputs": [],
+            "source": 'output_stem: str = "paper_figures/fig99"\nn: int = 1\n',
+        },
+        {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [], "source": body},
+    ]
+    nb = {
+        "cells": cells,
+        "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}},
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
     (root / "notebooks" / "fig99_test.ipynb").write_text(json.dumps(nb))
     return root
 
 
-WRITE = ("from pathlib import Path\nfor e in ('png', 'pdf', 'csv'):\n"
-         "    Path(output_stem + '.' + e).write_text(str(n))\n")
+WRITE = (
+    "from pathlib import Path\nfor e in ('png', 'pdf', 'csv'):\n    Path(output_stem + '.' + e).write_text(str(n))\n"
+)
 
 
 def test_a_run_writes_into_out_and_names_it(tmp_path):
@@ -122,8 +159,11 @@ def test_a_failed_run_leaves_only_its_log_and_keeps_what_was_there(tmp_path):
 
 
 def _tree_digest(folder: Path) -> dict:
-    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(folder.rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
 
 
 @pytest.mark.slow
@@ -132,8 +172,13 @@ def test_fig02_runs_into_out_and_leaves_paper_figures_alone(capsys, tmp_path):
     out = tmp_path / "explore"
     code, stdout, err = run(capsys, "figure", "fig02", "--set", "n_points=50", "--out", str(out))
     assert code == 0, err
-    assert sorted(p.name for p in out.iterdir()) == ["fig02.csv", "fig02.log", "fig02.pdf", "fig02.png",
-                                                     "fig02_modal_masses.ipynb"]
+    assert sorted(p.name for p in out.iterdir()) == [
+        "fig02.csv",
+        "fig02.log",
+        "fig02.pdf",
+        "fig02.png",
+        "fig02_modal_masses.ipynb",
+    ]
     df = __import__("pandas").read_csv(out / "fig02.csv", comment="#")
     assert df.groupby("series").size().tolist() == [50] * 4  # the override reached the notebook
     executed = json.loads((out / "fig02_modal_masses.ipynb").read_text())

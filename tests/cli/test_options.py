@@ -1,12 +1,20 @@
 """The parameter options every subcommand shares, the output-folder guard and plain number printing
 (sloshrom.cli.options)."""
+
 import argparse
 
 import numpy as np
 import pytest
 
-from sloshrom.cli.options import (PROTECTED, CLIError, add_parameter_options, check_output_dir, fmt, fmt_complex,
-                                  params_from_args)
+from sloshrom.cli.options import (
+    PROTECTED,
+    CLIError,
+    add_parameter_options,
+    check_output_dir,
+    fmt,
+    fmt_complex,
+    params_from_args,
+)
 from sloshrom.model.params import ParameterError
 from sloshrom.pipeline.config import repo_root
 
@@ -31,13 +39,17 @@ def test_a_named_set_and_a_value_replacing_its_own():
     c = params_from_args(CONFIG, parse("--paper-set", "fig14d", "--sigma", "0.5", "--lam", "0.4", "--A", "0.3"))
     # fig14d: eps = 0.1, k = 5, sigma = -0.2 (replaced here), beta = 0
     assert (c.params.eps, c.params.k, c.params.sigma, c.params.beta) == (0.1, 5.0, 0.5, 0.0)
-    assert c.describe() == ("eps = 0.1, sigma = 0.5, beta = 0, k = 5, lam = 0.4, A = 0.3 "
-                            "(parameter set fig14d with sigma, lam, A given)")
+    assert c.describe() == (
+        "eps = 0.1, sigma = 0.5, beta = 0, k = 5, lam = 0.4, A = 0.3 (parameter set fig14d with sigma, lam, A given)"
+    )
 
 
 def test_missing_values_name_the_option_and_unused_ones_are_placeholders():
-    with pytest.raises(CLIError, match=r"^lam and A not given: parameter set fig13 states eps, sigma, beta, k only; "
-                                       r"give --lam X --A X$"):
+    with pytest.raises(
+        CLIError,
+        match=r"^lam and A not given: parameter set fig13 states eps, sigma, beta, k only; "
+        r"give --lam X --A X$",
+    ):
         params_from_args(CONFIG, parse("--paper-set", "fig13"))
     c = params_from_args(CONFIG, parse("--lam", "0.1"), needed=("eps", "sigma", "beta", "k", "lam"))
     assert c.placeholders == ("A",) and "A =" not in c.describe()
@@ -99,11 +111,14 @@ def test_a_duplicate_key_or_a_bad_value_is_one_line_naming_its_file(tmp_path, ca
     assert main(["thresholds", "--config", str(dup)]) == 2
     assert capsys.readouterr().err.splitlines() == [
         f"sloshrom thresholds: error: config file {dup}, line 3: duplicate key 'lam' (first written at line 2); "
-        "YAML would silently keep only the last one - write each key once"]
+        "YAML would silently keep only the last one - write each key once"
+    ]
     bad = tmp_path / "bad.yaml"
     bad.write_text("fig09:\n  lam: -1.0\n")
     assert main(["fixed-points", "--config", str(bad)]) == 2
     err = capsys.readouterr().err.splitlines()
-    assert len(err) == 1 and err[0].startswith("sloshrom fixed-points: error: config key fig09.lam = -1.0 is "
-                                               "invalid: -1.0 is less than the minimum of 0 (schema: ")
+    assert len(err) == 1 and err[0].startswith(
+        "sloshrom fixed-points: error: config key fig09.lam = -1.0 is "
+        "invalid: -1.0 is less than the minimum of 0 (schema: "
+    )
     assert err[0].endswith(f"; set in {bad})")

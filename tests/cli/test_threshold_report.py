@@ -1,5 +1,6 @@
 """The thresholds command `sloshrom thresholds` (sloshrom.cli.threshold_report). Expected values: the paper's quoted
 thresholds within their printed precision, and the closed forms (17), (25), (45) typed here from the paper."""
+
 import math
 import subprocess
 import sys
@@ -31,8 +32,9 @@ def rows(text):
     for line in text.splitlines():
         parts = line.split()
         if parts and parts[0] in ("lambda_cr,SN", "lambda_cr,H", "A_cr,SMR"):
-            out[parts[0]] = [float(x) if x != "none" else None for x in parts[2:5]
-                             if x == "none" or x.replace(".", "", 1).isdigit()]
+            out[parts[0]] = [
+                float(x) if x != "none" else None for x in parts[2:5] if x == "none" or x.replace(".", "", 1).isdigit()
+            ]
     return out
 
 
@@ -66,11 +68,15 @@ def test_by_default_the_paper_s_thresholds_at_the_paper_s_sets(capsys):
 def test_at_another_set_all_three_against_their_closed_forms(capsys):
     code, out, _ = run(capsys, "--eps", "0.1", "--sigma", "3", "--beta", "2", "--k", "1", "--lam", "0.3")
     assert code == 0
-    assert out.startswith("at eps = 0.1, sigma = 3, beta = 2, k = 1, lam = 0.3 (parameter set fig6_8 with eps, "
-                          "sigma, beta, k, lam given)")
+    assert out.startswith(
+        "at eps = 0.1, sigma = 3, beta = 2, k = 1, lam = 0.3 (parameter set fig6_8 with eps, sigma, beta, k, lam given)"
+    )
     r = rows(out)
-    for name, expected in (("lambda_cr,SN", lambda_sn(0.1, 3, 2)), ("lambda_cr,H", lambda_h(0.1, 3, 2)),
-                           ("A_cr,SMR", a_smr(0.3, 1))):
+    for name, expected in (
+        ("lambda_cr,SN", lambda_sn(0.1, 3, 2)),
+        ("lambda_cr,H", lambda_h(0.1, 3, 2)),
+        ("A_cr,SMR", a_smr(0.3, 1)),
+    ):
         closed, numerical = r[name]
         assert closed == pytest.approx(expected, abs=1e-6) and numerical == pytest.approx(expected, abs=1e-6)
 
@@ -81,8 +87,9 @@ def test_a_threshold_the_set_does_not_have_is_said_so(capsys):
     assert code == 0
     r = rows(out)
     assert r["lambda_cr,SN"] == [None, None]
-    assert ("lambda_cr,SN, closed form (17): sigma = 0.0 is not allowed: need k*(sigma/(1-sigma) + eps*beta) < 0 "
-            "(eq. (19))") in out
+    assert (
+        "lambda_cr,SN, closed form (17): sigma = 0.0 is not allowed: need k*(sigma/(1-sigma) + eps*beta) < 0 (eq. (19))"
+    ) in out
     assert r["lambda_cr,H"][0] == pytest.approx(lambda_h(0.05, 0, 1), abs=1e-6)
     assert r["A_cr,SMR"][0] == pytest.approx(0.176, abs=5e-4)
     # without lambda, A_cr,SMR (45) is not computed, and says why
@@ -92,15 +99,18 @@ def test_a_threshold_the_set_does_not_have_is_said_so(capsys):
 
 def test_bad_values_are_errors(capsys):
     code, _, err = run(capsys, "--eps", "0")
-    assert code == 2 and err.strip() == ("sloshrom thresholds: error: eps = 0.0 is not allowed: need 0 < eps < 1 "
-                                         "(eq. (6): eps = m/M is the small mass ratio of the analysis)")
+    assert code == 2 and err.strip() == (
+        "sloshrom thresholds: error: eps = 0.0 is not allowed: need 0 < eps < 1 "
+        "(eq. (6): eps = m/M is the small mass ratio of the analysis)"
+    )
     code, _, err = run(capsys, "--paper-set", "nope")
     assert code == 2 and "no parameter set 'nope'" in err
 
 
 def test_python_m_runs_it():
-    r = subprocess.run([sys.executable, "-m", "sloshrom", "thresholds", "--bogus"], capture_output=True,
-                       text=True, timeout=300)
+    r = subprocess.run(
+        [sys.executable, "-m", "sloshrom", "thresholds", "--bogus"], capture_output=True, text=True, timeout=300
+    )
     assert r.returncode == 2 and "unrecognized arguments: --bogus" in r.stderr and "Traceback" not in r.stderr
 
 

@@ -5,6 +5,7 @@ checks); here: that every printed equation is covered, that the table's test ref
 that the comparison can fail, and the main findings by routes independent of the algebra
 (quadrature, the eigenvalue route, the numeric fixed points of the library).
 """
+
 import ast
 import math
 from pathlib import Path
@@ -56,7 +57,7 @@ def test_every_equation_has_a_consistent_verdict(recs):
     assert len(names) == len(set(names))
     # every printed equation (or prose claim) is judged by a record of the same number
     for key in PR.PRINTED:
-        parts = {key, key[:-1] + "a)", key[:-1] + "b)"}    # (24) is judged as (24a) and (24b)
+        parts = {key, key[:-1] + "a)", key[:-1] + "b)"}  # (24) is judged as (24a) and (24b)
         assert any(n in parts or n.startswith(key + " ") for n in names), key
     # the 14 entries of the hand-started table are all folded in
     assert {r.hand_entry for r in recs if r.hand_entry} == set(range(1, 15))
@@ -71,9 +72,9 @@ def test_a_verdict_that_does_not_follow_from_its_checks_is_inconsistent():
 def test_compare_can_fail():
     x = S.lam
     assert compare((x + 1) ** 2, x**2 + 2 * x + 1).equal
-    assert not compare((x + 1) ** 2, x**2 + 2 * x + 1 + S.eps**7).equal                # exact route
+    assert not compare((x + 1) ** 2, x**2 + 2 * x + 1 + S.eps**7).equal  # exact route
     assert not compare(sp.sqrt(x**2 + 1), sp.sqrt(x**2 + 1) + sp.Rational(1, 10**20)).equal  # random points
-    assert not compare(sp.Abs(S.k), S.k).equal                                         # k < 0 is sampled
+    assert not compare(sp.Abs(S.k), S.k).equal  # k < 0 is sampled
 
 
 def test_table_test_references_exist(recs):
@@ -89,8 +90,9 @@ def test_table_test_references_exist(recs):
 
 def test_printed_eq10_averaged_over_a_period_is_eq11_with_k_reversed(D):
     """Quadrature of the printed (10) over τ at frozen φ (independent of the E⁰ extraction)."""
-    f = sp.lambdify(S.PARAMS + (S.phi1, S.phi1c, S.phi2, S.phi2c, S.E),
-                    PR.PRINTED["(10)"].forms["phi2_value"], modules="numpy")
+    f = sp.lambdify(
+        S.PARAMS + (S.phi1, S.phi1c, S.phi2, S.phi2c, S.E), PR.PRINTED["(10)"].forms["phi2_value"], modules="numpy"
+    )
     p = FIG8
     rng = np.random.default_rng(11)
     for _ in range(3):
@@ -115,7 +117,7 @@ def test_uniform_sim_folds_are_the_hopf_points(D, lam):
 @pytest.mark.parametrize("p", [FIG8, FIG8.replace(lam=0.1, A=1.4), FIG13])
 def test_uniform_slow_flow_fixed_points_are_those_of_eq11(D, p):
     """Without the truncation of (28) the slow-flow fixed points are the periodic solutions of (11)."""
-    H = D["generic.fixed_points"].subs(D["uniform.values"])   # e^{−iθ}H(Φ) = 0
+    H = D["generic.fixed_points"].subs(D["uniform.values"])  # e^{−iθ}H(Φ) = 0
     th = sp.Symbol("th", real=True)
     Hn = sp.lambdify(S.PARAMS + (S.N, th), H.subs(sp.Symbol("e_theta"), sp.exp(sp.I * th)), modules="numpy")
     for fp in fixed_points(p):
@@ -124,15 +126,30 @@ def test_uniform_slow_flow_fixed_points_are_those_of_eq11(D, p):
     # the paper's (truncated) slow flow misses them by O(eps*beta): not a fixed point there
     Hp = D["generic.fixed_points"].subs({**D["uniform.values"], S.beta: 0, S.eps: 0})
     if p.beta > 0:
-        worst = max(abs(complex(Hp.subs({S.N: fp.N, S.k: p.k, S.lam: p.lam, S.A: p.A, S.sigma: p.sigma,
-                                         sp.Symbol("e_theta"): sp.exp(sp.I * fp.theta)}).evalf()))
-                    for fp in fixed_points(p))
+        worst = max(
+            abs(
+                complex(
+                    Hp.subs(
+                        {
+                            S.N: fp.N,
+                            S.k: p.k,
+                            S.lam: p.lam,
+                            S.A: p.A,
+                            S.sigma: p.sigma,
+                            sp.Symbol("e_theta"): sp.exp(sp.I * fp.theta),
+                        }
+                    ).evalf()
+                )
+            )
+            for fp in fixed_points(p)
+        )
         assert worst > 1e-4
 
 
 def test_paper_order_thresholds_are_the_library_ones(D):
     """(32) and (45) as derived equal the library's sim_folds / a_smr_critical at the Fig. 13 set."""
     from sloshrom.averaged.slow_invariant_manifold import a_smr_critical, sim_folds
+
     folds, As = sim_thresholds(D, FIG13, "paper")
     assert np.allclose(folds, sim_folds(FIG13.lam, FIG13.k), rtol=1e-12)
     assert math.isclose(min(As), a_smr_critical(FIG13), rel_tol=1e-12)
@@ -143,7 +160,7 @@ def test_cache_key_depends_on_the_derivation_and_is_stable(monkeypatch):
 
     k1 = cache_key()
     assert k1 == cache_key() and len(k1) == 20
-    assert cache.sympy_version() == sp.__version__      # read from the metadata, without importing sympy
+    assert cache.sympy_version() == sp.__version__  # read from the metadata, without importing sympy
     monkeypatch.setattr(cache, "sympy_version", lambda: sp.__version__ + "-other")
     assert cache_key() != k1 and cache.cache_path().name == f"derivation-{cache_key()}.pickle"
 
@@ -151,7 +168,7 @@ def test_cache_key_depends_on_the_derivation_and_is_stable(monkeypatch):
 def test_the_command_refuses_another_key_and_stores_the_derivation_where_asked(tmp_path, capsys, monkeypatch):
     from sloshrom.derivation import cache
 
-    assert cache.main(["--output", str(tmp_path / "derivation-0123.pickle")]) == 2    # a key of other sources
+    assert cache.main(["--output", str(tmp_path / "derivation-0123.pickle")]) == 2  # a key of other sources
     assert "not derivation-0123.pickle" in capsys.readouterr().err and not list(tmp_path.iterdir())
     # $SLOSHROM_DERIVATION_CACHE elsewhere: the rule's file is written as well (from the cache, not derived again)
     monkeypatch.setattr(cache, "cached_derivation", lambda verbose=False: {"eq": "derived once"})

@@ -10,6 +10,7 @@ Tolerance: both sides are double-precision evaluations of the same rational expr
 different arrangement; 1e-9 relative (to the largest term) leaves room for the cancellation in
 the few O(1/(1−σ)) and O(N⁶) terms and is still 10⁵ times below any misprint found here.
 """
+
 import cmath
 import math
 
@@ -67,7 +68,7 @@ beta_ = st.floats(0.0, 8.0, **finite)
 k_ = st.floats(-3.0, 3.0, **finite).filter(lambda x: abs(x) > 0.05)
 kpos_ = st.floats(0.1, 3.0, **finite)
 lam_ = st.floats(0.01, 1.0, **finite)
-lamsim_ = st.floats(0.01, 0.56, **finite)        # λ < 1/√3: the SIM (32) folds
+lamsim_ = st.floats(0.01, 0.56, **finite)  # λ < 1/√3: the SIM (32) folds
 A_ = st.floats(0.01, 3.0, **finite)
 N_ = st.floats(0.02, 2.0, **finite)
 angle_ = st.floats(0.0, 2 * math.pi, **finite)
@@ -135,7 +136,9 @@ def test_branch_phi2_and_phi1_solve_eq12_derived(p, N):
     phi1 = complex(periodic.branch_phi1(q, phi2))
     assert abs(abs(phi2) - N) <= 1e-9 * max(1.0, N)
     # the library's fixed point solves both derived equations (12) ...
-    res = lam("eq12", D["eq12"], S.phi1, S.phi1c, S.phi2, S.phi2c)(*at(q), phi1, phi1.conjugate(), phi2, phi2.conjugate())
+    res = lam("eq12", D["eq12"], S.phi1, S.phi1c, S.phi2, S.phi2c)(
+        *at(q), phi1, phi1.conjugate(), phi2, phi2.conjugate()
+    )
     scale = max(1.0, abs(phi1), abs(phi2)) * max(1.0, abs(p.k)) * (1 + N * N)
     assert max(abs(complex(r)) for r in res) <= 1e-9 * scale
     # ... and equals the derived φ₂₀ = −r/W(N²) and φ₁₀(φ₂₀) of the first of (12)
@@ -189,7 +192,7 @@ def test_sn_forcing_closed_solves_eq16_derived(p):
 @SETTINGS
 @given(p=params())
 def test_lambda_sn_critical_is_eq17_derived(p):
-    exists = lam("Zc", D["eq17.Z_cusp"])(*at(p)) > 0      # cusp at positive Z, (19) corrected
+    exists = lam("Zc", D["eq17.Z_cusp"])(*at(p)) > 0  # cusp at positive Z, (19) corrected
     if exists:
         assert close(saddle_node.lambda_sn_critical(p), lam("eq17", D["eq17"])(*at(p)))
     else:
@@ -207,7 +210,7 @@ def test_a_sn_critical_is_eq18_derived(p):
     assert close(saddle_node.a_sn_critical(p), complex(lam("eq18", D["eq18"])(*at(p))).real)
     printed = complex(lam("pr18", PR.PRINTED["(18)"].forms["value"])(*map(complex, at(p))))
     if abs(printed.imag) > 1e-12 * abs(printed):
-        with pytest.raises(ParameterError):         # the printed power is not real here
+        with pytest.raises(ParameterError):  # the printed power is not real here
             saddle_node.paper_a_sn_critical(p)
     else:
         assert close(saddle_node.paper_a_sn_critical(p), printed.real)
@@ -276,7 +279,7 @@ def test_paper_characteristic_coefficients_are_appendix_c_printed(p, N):
 def test_hopf_condition_is_eq24_derived(p, N):
     assert close(hopf.hopf_condition(p, N), lam("eq24", D["eq24"], S.Z)(*at(p), N * N), rtol=1e-8)
     g = PR.PRINTED["App. C"].forms
-    pr = (g["gamma3"] ** 2 - g["gamma1"] * g["gamma2"] * g["gamma3"] + g["gamma4"] * g["gamma1"] ** 2)
+    pr = g["gamma3"] ** 2 - g["gamma1"] * g["gamma2"] * g["gamma3"] + g["gamma4"] * g["gamma1"] ** 2
     assert close(hopf.hopf_condition(p, N, printed=True), lam("pr24", pr, S.N)(*at(p), N), rtol=1e-8)
 
 
@@ -292,8 +295,11 @@ def test_hopf_points_closed_are_the_positive_roots_of_eq24_derived(p):
     assert got.shape == ref.shape and np.allclose(got, ref, rtol=1e-7)
     # printed=True: the same with Appendix C as printed
     g = PR.PRINTED["App. C"].forms
-    pr = sp.expand((g["gamma3"] ** 2 - g["gamma1"] * g["gamma2"] * g["gamma3"] + g["gamma4"] * g["gamma1"] ** 2)
-                   .subs(S.N, sp.sqrt(S.Z)))
+    pr = sp.expand(
+        (g["gamma3"] ** 2 - g["gamma1"] * g["gamma2"] * g["gamma3"] + g["gamma4"] * g["gamma1"] ** 2).subs(
+            S.N, sp.sqrt(S.Z)
+        )
+    )
     qp = sp.Poly(sp.numer(sp.together(pr)), S.Z)
     cp = [lam(f"pr24q.{i}", c)(*at(p)) for i, c in enumerate(qp.all_coeffs())]
     Zp = [z.real for z in np.roots(cp) if abs(z.imag) < 1e-9 * max(1, abs(z)) and z.real > 0]
@@ -356,8 +362,10 @@ def test_slow_flow_numerators_are_eq36_derived(p, N, th):
     assert close(sim.slow_flow_denominator(N, p), lam("eq40", D["eq40"], S.N)(*at(p), N))
     g = lam("eq40", D["eq40"], S.N)(*at(p), N)
     assume(abs(g) > 1e-6)
-    ref = [complex(lam("Nd", D["eq36.N"], S.N, ETH)(*at(p), N, e)).real,
-           complex(lam("thd", D["eq36.theta"], S.N, ETH)(*at(p), N, e)).real]
+    ref = [
+        complex(lam("Nd", D["eq36.N"], S.N, ETH)(*at(p), N, e)).real,
+        complex(lam("thd", D["eq36.theta"], S.N, ETH)(*at(p), N, e)).real,
+    ]
     assert close(sim.slow_flow_rhs(0.0, (N, th), p), ref, rtol=1e-8)
 
 

@@ -1,5 +1,6 @@
 """Series of the continued bifurcation curves (sloshrom.figures.atlas): the split of a Hopf curve by the sign
 of l1, the joins, the A_cr,SMR curve (45) and the distance to the closed forms."""
+
 import math
 from types import SimpleNamespace
 
@@ -21,7 +22,7 @@ def _points(x, y):
 def _curve(l1):
     n = len(l1)
     lam = np.linspace(0.1, 0.1 * n, n)
-    A = 1.0 + lam ** 2
+    A = 1.0 + lam**2
     return np.column_stack([lam, A, np.ones(n), np.ones(n), l1])
 
 
@@ -49,7 +50,7 @@ def test_split_of_the_continued_hopf_curve_follows_l1():
     p = s.Params(eps=0.05, k=4.0 / 3.0, sigma=5.0, beta=5.0, lam=0.1, A=0.0)
     curves = s.bifurcation_curves(p, lam_max=1.0, A_max=5.0)
     H = np.concatenate(curves.hopf)
-    assert (H[:, 4] > 0).any() and (H[:, 4] < 0).any()       # both kinds on this curve (Bautin point)
+    assert (H[:, 4] > 0).any() and (H[:, 4] < 0).any()  # both kinds on this curve (Bautin point)
     (xs, ys), (xp, yp) = atlas.split_by_l1(curves.hopf)
     sub, sup = _points(xs, ys), _points(xp, yp)
     for lam, A, l1 in H[:, [0, 1, 4]]:
@@ -75,7 +76,7 @@ def test_smr_threshold_curve_is_45_where_defined_and_nan_elsewhere():
     for l, xi, yi in zip(lam[:3], x[:3], y[:3]):
         assert xi == l and yi == s.a_smr_critical(p.replace(lam=float(l)))
     assert np.isnan(x[3:]).all() and np.isnan(y[3:]).all()
-    x, y = atlas.smr_threshold_curve(p.replace(k=-4.0 / 3.0), lam)      # softening: (45) nowhere defined
+    x, y = atlas.smr_threshold_curve(p.replace(k=-4.0 / 3.0), lam)  # softening: (45) nowhere defined
     assert np.isnan(y).all()
 
 
@@ -105,7 +106,7 @@ def test_sampled_deviation_compares_both_ways_and_flags_a_missing_fold():
     assert atlas.sampled_deviation(p, curves, lam, "fold") < 1e-9
     assert atlas.sampled_deviation(p, curves, lam, "hopf") < 1e-9
     no_folds = SimpleNamespace(fold_at=lambda lam: np.empty((0, 2)), hopf_at=curves.hopf_at)
-    assert atlas.sampled_deviation(p, no_folds, [0.1], "fold") == np.inf      # (16) has two folds at 0.1
+    assert atlas.sampled_deviation(p, no_folds, [0.1], "fold") == np.inf  # (16) has two folds at 0.1
     shifted = SimpleNamespace(fold_at=lambda lam: curves.fold_at(lam) + [1e-3, 0.0], hopf_at=curves.hopf_at)
     assert atlas.sampled_deviation(p, shifted, [0.1], "fold") == pytest.approx(1e-3, rel=1e-6)
     with pytest.raises(s.ParameterError):
@@ -118,8 +119,17 @@ def test_atlas_series_draws_the_split_hopf_curve_and_the_points():
     turn = s.hopf_lambda_max(p, curves)
     smr = atlas.smr_threshold_curve(p, np.linspace(0.01, 0.7, 50))
     series = {x.name: x for x in atlas.atlas_series("a", curves, points, turn, 0.268, smr, 2.5)}
-    assert {"fold", "Hopf subcritical", "Hopf supercritical", "A_cr,SMR (45)", "lambda_cr,H (25)", "Hopf lambda max",
-            "cusp", "bautin", "fold-hopf"} == set(series)
+    assert {
+        "fold",
+        "Hopf subcritical",
+        "Hopf supercritical",
+        "A_cr,SMR (45)",
+        "lambda_cr,H (25)",
+        "Hopf lambda max",
+        "cusp",
+        "bautin",
+        "fold-hopf",
+    } == set(series)
     H = np.concatenate(curves.hopf)
     sub = _points(series["Hopf subcritical"].x, series["Hopf subcritical"].y)
     sup = _points(series["Hopf supercritical"].x, series["Hopf supercritical"].y)

@@ -1,4 +1,5 @@
 """Shared figure style and deterministic save: the CSV is the plotted data; rebuilds are byte-identical."""
+
 import hashlib
 
 import numpy as np
@@ -29,8 +30,9 @@ def _build(stem, dpi=200):
     for ax, panel in zip(axes, "ab"):
         pl.draw(ax, frame, panel, series)
         ax.set_xlabel(pl.LABELS["A"])
-    paths = pl.save_figure(fig, frame, stem, dpi, title="test figure",
-                           axes_meaning={"a": ("x", "y"), "b": ("x", "y")}, notes=["a note"])
+    paths = pl.save_figure(
+        fig, frame, stem, dpi, title="test figure", axes_meaning={"a": ("x", "y"), "b": ("x", "y")}, notes=["a note"]
+    )
     return frame, paths
 
 

@@ -1,4 +1,5 @@
 """Time histories of (5)/(8) and their slow evolution on the SIM plane (Figs. 10-13, 14d, 15c)."""
+
 import numpy as np
 import pytest
 
@@ -17,7 +18,7 @@ def test_single_periodic_solution_is_reached_fig10():
     """lambda = 0.6 > lambda_SN,cr: from rest the envelope settles on the one fixed point of (11)."""
     th = time_history(FIG8.replace(lam=0.6), [0, 0, 0, 0], 600, 128, 16, 4)
     (N0,) = _stable_N(th)
-    tail = th.N[-len(th.N) // 5:]
+    tail = th.N[-len(th.N) // 5 :]
     assert np.ptp(tail) < 1e-4  # steady: no modulation left
     # averaging (11) is accurate to O(eps) = 5 %; measured 0.05 %
     assert tail[-1] == pytest.approx(N0, rel=0.01)
@@ -36,7 +37,7 @@ def test_two_initial_conditions_end_on_the_two_stable_states_fig11():
 def test_strongly_modulated_response_fig13():
     assert FIG13.A > a_smr_critical(FIG13)
     th = time_history(FIG13, [0.29, -0.5, 0.9, -0.15], 400, 128, 16, 4)
-    late = th.N[len(th.N) // 2:]
+    late = th.N[len(th.N) // 2 :]
     assert late.max() > 1.0 and late.min() < 0.2  # relaxation between the two stable branches of the SIM
     assert not any(f.stable for f in th.fixed)
 
@@ -79,8 +80,15 @@ _RUNS = {"a_": [0.29, -0.5, 0.9, -0.15], "b_": [0.0, 0.0, 0.5, 0.0]}
 @pytest.fixture(scope="module")
 def two_runs(tmp_path_factory):
     stem = tmp_path_factory.mktemp("fig") / "two_runs"
-    return stem, time_history_figure(FIG13, _RUNS, title="test figure", output_stem=stem, dpi=200,
-                                     labels={"a_": "(a) first", "b_": "(b) second"}, **_SHORT)
+    return stem, time_history_figure(
+        FIG13,
+        _RUNS,
+        title="test figure",
+        output_stem=stem,
+        dpi=200,
+        labels={"a_": "(a) first", "b_": "(b) second"},
+        **_SHORT,
+    )
 
 
 def test_figure_writes_png_pdf_and_csv(two_runs):
@@ -88,8 +96,9 @@ def test_figure_writes_png_pdf_and_csv(two_runs):
     assert [p.name for p in res.paths] == ["two_runs.png", "two_runs.pdf", "two_runs.csv"]
     png, pdf, csv = res.paths
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and pdf.read_bytes()[:5] == b"%PDF-"
-    assert csv.read_text().startswith("# test figure; eps = 0.05, k = 1.3333333333333333, sigma = 0.0, "
-                                      "beta = 1.0, lambda = 0.2, A = 0.3\n")
+    assert csv.read_text().startswith(
+        "# test figure; eps = 0.05, k = 1.3333333333333333, sigma = 0.0, beta = 1.0, lambda = 0.2, A = 0.3\n"
+    )
 
 
 def test_csv_holds_exactly_the_plotted_series(two_runs):
@@ -131,22 +140,32 @@ def test_summary_names_every_run_and_its_steady_states(two_runs):
 
 def test_rebuild_is_byte_identical(two_runs, tmp_path):
     _, first = two_runs
-    again = time_history_figure(FIG13, _RUNS, title="test figure", output_stem=tmp_path / "two_runs", dpi=200,
-                                labels={"a_": "(a) first", "b_": "(b) second"}, **_SHORT)
+    again = time_history_figure(
+        FIG13,
+        _RUNS,
+        title="test figure",
+        output_stem=tmp_path / "two_runs",
+        dpi=200,
+        labels={"a_": "(a) first", "b_": "(b) second"},
+        **_SHORT,
+    )
     for a, b in zip(first.paths, again.paths):
         assert a.read_bytes() == b.read_bytes(), a.name
 
 
-@pytest.mark.parametrize("change, message", [
-    (dict(runs={"": [0.0, 0.0, 0.5]}), r"y0 of run '' = \[0.0, 0.0, 0.5\] is not allowed"),
-    (dict(runs={"": [0.0, float("nan"), 0.5, 0.0]}), r"y0 of run '' = \[0.0, nan, 0.5, 0.0\]"),
-    (dict(runs={}), r"runs = \{\} is not allowed"),
-    (dict(labels={"c_": "(c)"}), r"labels = \{'c_': '\(c\)'\} is not allowed.*unknown: \['c_'\]"),
-    (dict(dpi=100), r"dpi = 100 is not allowed: need an integer >= 200"),
-    (dict(title=""), r"title = '' is not allowed"),
-    (dict(p={"eps": 0.05}), r"p = \{'eps': 0.05\} is not allowed"),
-    (dict(slow_samples_per_period=3), r"slow_samples_per_period = 3 is not allowed"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (dict(runs={"": [0.0, 0.0, 0.5]}), r"y0 of run '' = \[0.0, 0.0, 0.5\] is not allowed"),
+        (dict(runs={"": [0.0, float("nan"), 0.5, 0.0]}), r"y0 of run '' = \[0.0, nan, 0.5, 0.0\]"),
+        (dict(runs={}), r"runs = \{\} is not allowed"),
+        (dict(labels={"c_": "(c)"}), r"labels = \{'c_': '\(c\)'\} is not allowed.*unknown: \['c_'\]"),
+        (dict(dpi=100), r"dpi = 100 is not allowed: need an integer >= 200"),
+        (dict(title=""), r"title = '' is not allowed"),
+        (dict(p={"eps": 0.05}), r"p = \{'eps': 0.05\} is not allowed"),
+        (dict(slow_samples_per_period=3), r"slow_samples_per_period = 3 is not allowed"),
+    ],
+)
 def test_bad_parameters_name_the_value_and_write_nothing(tmp_path, change, message):
     kw = dict(p=FIG13, runs={"": [0.0, 0.0, 0.5, 0.0]}, title="t", output_stem=tmp_path / "f", dpi=200, **_SHORT)
     kw.update(change)

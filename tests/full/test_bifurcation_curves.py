@@ -1,13 +1,24 @@
 """Fold and Neimark-Sacker points and curves of the full model (5), from their defining systems."""
+
 import numpy as np
 import pytest
 from scipy.linalg import expm
 
 from sloshrom import Params
-from sloshrom.full.bifurcation_curves import (BifurcationPoint, bialternate, continue_curve, fold_points,
-                                              fold_system, full_bifurcation_curves, lyapunov_from_jacobian,
-                                              neimark_sacker_points, ns_criticality_by_simulation, ns_system,
-                                              refine_point, strong_resonances)
+from sloshrom.full.bifurcation_curves import (
+    BifurcationPoint,
+    bialternate,
+    continue_curve,
+    fold_points,
+    fold_system,
+    full_bifurcation_curves,
+    lyapunov_from_jacobian,
+    neimark_sacker_points,
+    ns_criticality_by_simulation,
+    ns_system,
+    refine_point,
+    strong_resonances,
+)
 from sloshrom.model.params import ParameterError
 from sloshrom.full.periodic_orbits import full_branch, period_map
 from sloshrom.full.simulation import SolverOptions
@@ -56,8 +67,15 @@ def test_refined_ns_point_lies_in_the_bracket_of_the_branch(ns01):
     """The first NS point of the lower branch at lam = 0.1 lies between the two continuation points of
     full_branch across which max|mu| of the complex pair crosses 1."""
     b = full_branch(P01, 2.5)
-    c = np.array([np.max(np.abs(m[np.abs(m.imag) > 1e-12])) if np.any(np.abs(m.imag) > 1e-12) else np.nan
-                  for m in b.multipliers]) - 1
+    c = (
+        np.array(
+            [
+                np.max(np.abs(m[np.abs(m.imag) > 1e-12])) if np.any(np.abs(m.imag) > 1e-12) else np.nan
+                for m in b.multipliers
+            ]
+        )
+        - 1
+    )
     j = next(i for i in range(len(c) - 1) if c[i] * c[i + 1] < 0)
     assert b.A[j] < ns01[0].A < b.A[j + 1]
     assert b.A[j + 1] - b.A[j] < 0.05  # a bracket, not the whole branch
@@ -150,6 +168,7 @@ def test_continuation_turning_points_do_not_depend_on_the_step():
 # ------------------------------------------------------------------------------------------------
 # the batched evaluation of the defining systems gives the numbers of the one-point-at-a-time route
 # ------------------------------------------------------------------------------------------------
+
 
 def minors(M):
     """Reference ∧²M: each entry M_ik M_jl − M_il M_jk by a loop over the pairs i < j, k < l."""

@@ -1,4 +1,5 @@
 """Periodic orbits of the full model (5) and their Floquet multipliers."""
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -61,8 +62,9 @@ def test_fig12_lower_orbit_is_stable_in_the_full_model_although_11_calls_it_unst
     orb = orbits_from_averaged(p)[0][1]
     assert orb.stable and orb.exponents[0].real < 0
     y0 = orb.y * 1.01
-    s = solve_ivp(rhs_uv, (0, 2 * np.pi * 1500), y0, args=(p,), method="DOP853", rtol=1e-10, atol=1e-12,
-                  t_eval=[2 * np.pi * 1500])
+    s = solve_ivp(
+        rhs_uv, (0, 2 * np.pi * 1500), y0, args=(p,), method="DOP853", rtol=1e-10, atol=1e-12, t_eval=[2 * np.pi * 1500]
+    )
     assert np.max(np.abs(s.y[:, -1] - orb.y)) < 1e-3
 
 
@@ -94,14 +96,14 @@ def test_continued_branch_is_made_of_periodic_orbits():
     p = FIG8.replace(lam=0.4)
     b = full_branch(p, 2.5)
     assert b.A[0] == 0 and np.sum(np.diff(b.A) < 0) > 0  # it turns back
-    assert b.A[-1] >= 2.5 and np.all(b.A[:-1] < 2.5)      # it ends at its first orbit with A >= A_max
+    assert b.A[-1] >= 2.5 and np.all(b.A[:-1] < 2.5)  # it ends at its first orbit with A >= A_max
     for i in (len(b.A) // 4, len(b.A) // 2, 3 * len(b.A) // 4):
         q = p.replace(A=float(b.A[i]))
         s = solve_ivp(rhs_uv, (0, 2 * np.pi), b.y[i], args=(q,), method="DOP853", rtol=1e-12, atol=1e-13)
         assert np.max(np.abs(s.y[:, -1] - b.y[i])) < 1e-6
-        mu = np.linalg.eigvals(period_map(q, b.y[i])[1])   # the multipliers are those of this orbit
+        mu = np.linalg.eigvals(period_map(q, b.y[i])[1])  # the multipliers are those of this orbit
         assert np.allclose(b.multipliers[i], mu[np.argsort(-np.abs(mu))], rtol=0, atol=1e-8)
-    assert len(full_branch(p, 0.0).A) == 1                # the rest state is already at A_max = 0
+    assert len(full_branch(p, 0.0).A) == 1  # the rest state is already at A_max = 0
 
 
 def test_full_model_critical_damping_brackets_and_is_near_eq25():

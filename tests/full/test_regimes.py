@@ -1,5 +1,6 @@
 """Envelope statistics and the regime classifier: constructed signals with known answers, then the
 figure cases of sections 4-5 against an independent integrator (DOP853) or the Floquet route."""
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -7,8 +8,16 @@ from scipy.integrate import solve_ivp
 from sloshrom import ParameterError, SolverOptions, classify_regime
 from sloshrom.model.equations_of_motion import rhs_uv
 from sloshrom.full.periodic_orbits import periodic_orbit
-from sloshrom.full.regimes import (REGIMES, RegimeHorizon, RegimeThresholds, classify_statistics, envelope_statistics,
-                              is_settled, regime_statistics, regime_statistics_many)
+from sloshrom.full.regimes import (
+    REGIMES,
+    RegimeHorizon,
+    RegimeThresholds,
+    classify_statistics,
+    envelope_statistics,
+    is_settled,
+    regime_statistics,
+    regime_statistics_many,
+)
 
 from conftest import FIG8, FIG13
 
@@ -21,6 +30,7 @@ def label(x, lle=np.nan):
 
 
 # ---- constructed signals ---------------------------------------------------------------------
+
 
 def test_constant_envelope_is_periodic():
     x = 0.8 + 1e-6 * np.random.default_rng(0).standard_normal(t.size)
@@ -71,7 +81,7 @@ def test_irregular_modulation_is_irregular():
     while sum(map(len, parts)) < t.size:
         n = int(SPP * rng.uniform(6, 14))
         parts.append(0.6 + rng.uniform(0.02, 0.12) * np.sin(np.pi * np.arange(n) / n) ** 2)
-    x = np.concatenate(parts)[:t.size]
+    x = np.concatenate(parts)[: t.size]
     s = envelope_statistics(x)
     assert s["period_cv"] > 0.1 and label(x) == "irregular"
 
@@ -112,8 +122,16 @@ FIG_CASES = {
 
 def dop853_strobe(p, y0, periods):
     """Stroboscopic states y(2 pi n) by DOP853 at rtol 1e-10 (independent of the RK4 kernel)."""
-    s = solve_ivp(rhs_uv, (0, 2 * np.pi * periods), y0, args=(p,), method="DOP853", rtol=1e-10, atol=1e-12,
-                  t_eval=2 * np.pi * np.arange(periods + 1))
+    s = solve_ivp(
+        rhs_uv,
+        (0, 2 * np.pi * periods),
+        y0,
+        args=(p,),
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        t_eval=2 * np.pi * np.arange(periods + 1),
+    )
     return s.y.T
 
 
@@ -200,8 +218,11 @@ def test_escape_over_a_softening_barrier_is_flagged():
     assert d["escaped"] and d["regime"] == "escape" and d["periods_total"] < 100
     # its own label, not "irregular" (issue 13): the single and the ensemble routes agree
     assert classify_regime(p, (3.0, 0.0, 0.0, 0.0), periods=100) == "escape"
-    df = regime_statistics_many([[p.eps, p.sigma, p.beta, p.k, p.lam, p.A]] * 2, [(3.0, 0, 0, 0), (0, 0, 0, 0)],
-                                RegimeHorizon(200, 200, 1e-9, 0))
+    df = regime_statistics_many(
+        [[p.eps, p.sigma, p.beta, p.k, p.lam, p.A]] * 2,
+        [(3.0, 0, 0, 0), (0, 0, 0, 0)],
+        RegimeHorizon(200, 200, 1e-9, 0),
+    )
     assert list(df["regime"]) == ["escape", "periodic"] and list(df["escaped"]) == [True, False]
     d, _ = regime_statistics(p, (0.0, 0.0, 0.0, 0.0), RegimeHorizon(200, 200, 1e-9, 0))
     assert not d["escaped"] and d["regime"] == "periodic" and d["mean"] < barrier
@@ -299,5 +320,5 @@ def test_envelope_run_is_one_lane_of_the_ensemble_bit_for_bit():
         row0, rec0 = envelope_run(q, y, transient + window, 0, -1.0, o)
         assert rec.tobytes() == rec0.tobytes()
         assert [row[k] for k in INFO_FIELDS[3:]] == [row0[k] for k in INFO_FIELDS[3:]]
-        stats = envelope_statistics(rec[2 * transient:])
+        stats = envelope_statistics(rec[2 * transient :])
         assert all(stats[k] == row[k] or (np.isnan(stats[k]) and np.isnan(row[k])) for k in stats)

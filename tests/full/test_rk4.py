@@ -1,5 +1,6 @@
 """The compiled RK4 step of (5): one source with rhs_uv, the variational equation as the Jacobian of (5),
 the RK4 step and its tangent step, the integrators built on them, and the kernel cache of full.jit."""
+
 import numpy as np
 import pytest
 
@@ -11,8 +12,12 @@ from sloshrom.model.equations_of_motion import rhs_uv
 from conftest import FIG8, FIG13
 
 rng = np.random.default_rng(20261215)
-P = [FIG8, FIG13, Params(eps=0.1, sigma=-0.2, beta=0.0, k=5.0, lam=0.4, A=0.3),
-     Params(eps=0.3, sigma=1.0, beta=2.0, k=-1.0, lam=0.0, A=0.7)]
+P = [
+    FIG8,
+    FIG13,
+    Params(eps=0.1, sigma=-0.2, beta=0.0, k=5.0, lam=0.4, A=0.3),
+    Params(eps=0.3, sigma=1.0, beta=2.0, k=-1.0, lam=0.0, A=0.7),
+]
 
 
 def _args(p):
@@ -41,8 +46,9 @@ def test_tangent_acceleration_is_the_jacobian_of_eq5(p):
     for _ in range(50):
         y, d = rng.normal(size=(2, 4))
         f = rng.normal()
-        fd = (np.array(acceleration(f, *(y + dh * d), *_args(p)))
-              - np.array(acceleration(f, *(y - dh * d), *_args(p)))) / (2 * dh)
+        fd = (
+            np.array(acceleration(f, *(y + dh * d), *_args(p))) - np.array(acceleration(f, *(y - dh * d), *_args(p)))
+        ) / (2 * dh)
         ta = np.array(tangent_acceleration(y[0] - y[1], *d, *_args(p)))
         assert np.allclose(ta, fd, rtol=1e-8, atol=1e-8 * (1 + abs(p.k)))
 
@@ -107,8 +113,12 @@ def test_every_kernel_is_cached_under_the_hash_of_the_kernel_sources():
 
     from sloshrom.full import jit, periodic_orbits, regimes, simulation
 
-    dispatchers = [obj for mod in (simulation, regimes, periodic_orbits) for obj in vars(mod).values()
-                   if isinstance(obj, numba.core.registry.CPUDispatcher) and obj.__module__ == mod.__name__]
+    dispatchers = [
+        obj
+        for mod in (simulation, regimes, periodic_orbits)
+        for obj in vars(mod).values()
+        if isinstance(obj, numba.core.registry.CPUDispatcher) and obj.__module__ == mod.__name__
+    ]
     assert len(dispatchers) >= 6
     for d in dispatchers:
         assert d._cache is not None and jit.KERNEL_SOURCES_KEY in d._cache._cache_path, d.__name__

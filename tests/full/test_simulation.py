@@ -1,4 +1,5 @@
 """Integrator of (5): exact linear solution, DOP853 cross-check, fourth-order convergence, envelope."""
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -32,8 +33,9 @@ def test_linear_case_against_exact_solution():
 
 def test_against_dop853_on_fig13_run():
     r = simulate(FIG13, Y13, periods=1000)
-    ref = solve_ivp(rhs_uv, (0, r.tau[-1]), Y13, args=(FIG13,), method="DOP853", rtol=1e-12, atol=1e-12,
-                    t_eval=r.tau[::8])
+    ref = solve_ivp(
+        rhs_uv, (0, r.tau[-1]), Y13, args=(FIG13,), method="DOP853", rtol=1e-12, atol=1e-12, t_eval=r.tau[::8]
+    )
     err = np.max(np.abs(ref.y.T - np.column_stack([r.u, r.v, r.du, r.dv])[::8]))
     assert err < 1e-4  # SolverOptions docstring: measured 2e-5
 
@@ -99,8 +101,9 @@ def test_envelope_kernel_same_trajectory_as_simulate():
     rec, info = _run(FIG13, Y13, 200)
     r = simulate(FIG13, Y13, 200, SolverOptions(128, 128))
     assert info["periods_run"] == 200 and not info["converged"]
-    assert np.allclose([info[k] for k in ("u", "v", "du", "dv")], [r.u[-1], r.v[-1], r.du[-1], r.dv[-1]],
-                       atol=1e-9, rtol=0)
+    assert np.allclose(
+        [info[k] for k in ("u", "v", "du", "dv")], [r.u[-1], r.v[-1], r.du[-1], r.dv[-1]], atol=1e-9, rtol=0
+    )
     # rec = means of N = |phi_2| over the 64 step nodes of each half period (left end points)
     N = r.envelope()[:-1].reshape(-1, 2, 64).mean(axis=2).ravel()
     assert np.allclose(rec, N, atol=1e-9, rtol=0)

@@ -1,16 +1,27 @@
 """Equations of motion (5), the change of variables (7) and the transformed system (8)."""
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
 from sloshrom import Params
-from sloshrom.model.equations_of_motion import (Xw_to_uv, acceleration_uv, rhs_uv, rhs_Xw, state_uv_to_Xw,
-                                                state_Xw_to_uv, tangent_acceleration_uv, uv_to_Xw)
+from sloshrom.model.equations_of_motion import (
+    Xw_to_uv,
+    acceleration_uv,
+    rhs_uv,
+    rhs_Xw,
+    state_uv_to_Xw,
+    state_Xw_to_uv,
+    tangent_acceleration_uv,
+    uv_to_Xw,
+)
 
 rng = np.random.default_rng(20261212)
-P = [Params(eps=0.05, sigma=5, beta=5, k=4 / 3, lam=0.4, A=1.62),
-     Params(eps=0.1, sigma=-0.2, beta=0.0, k=5.0, lam=0.4, A=0.3),
-     Params(eps=0.3, sigma=1.0, beta=2.0, k=-1.0, lam=0.0, A=0.7)]
+P = [
+    Params(eps=0.05, sigma=5, beta=5, k=4 / 3, lam=0.4, A=1.62),
+    Params(eps=0.1, sigma=-0.2, beta=0.0, k=5.0, lam=0.4, A=0.3),
+    Params(eps=0.3, sigma=1.0, beta=2.0, k=-1.0, lam=0.0, A=0.7),
+]
 
 
 def test_change_of_variables_round_trip():
@@ -48,8 +59,13 @@ def test_energy_balance_of_unforced_undamped_system():
     def energy(y):
         u, v, du, dv = y
         e = p.eps
-        return (0.5 * du**2 + 0.5 * e * dv**2 + 0.5 * (1 + e * p.sigma) * u**2
-                + 0.5 * e**2 * p.beta * (u - v) ** 2 + 0.25 * e * p.k * (u - v) ** 4)
+        return (
+            0.5 * du**2
+            + 0.5 * e * dv**2
+            + 0.5 * (1 + e * p.sigma) * u**2
+            + 0.5 * e**2 * p.beta * (u - v) ** 2
+            + 0.25 * e * p.k * (u - v) ** 4
+        )
 
     sol = solve_ivp(rhs_uv, (0, 200), [0.3, -0.4, 0.1, 0.8], args=(p,), method="DOP853", rtol=1e-12, atol=1e-12)
     E = np.array([energy(y) for y in sol.y.T])
@@ -71,6 +87,7 @@ def test_variational_equation_is_the_jacobian_of_eq5(p):
     dh, args = 1e-6, (p.eps, p.sigma, p.beta, p.k, p.lam)
     for _ in range(20):
         y, d = rng.normal(size=(2, 4))
-        fd = (np.array(acceleration_uv(0.3, *(y + dh * d), *args))
-              - np.array(acceleration_uv(0.3, *(y - dh * d), *args))) / (2 * dh)
+        fd = (
+            np.array(acceleration_uv(0.3, *(y + dh * d), *args)) - np.array(acceleration_uv(0.3, *(y - dh * d), *args))
+        ) / (2 * dh)
         assert np.allclose(tangent_acceleration_uv(y[0] - y[1], *d, *args), fd, rtol=1e-8, atol=1e-8)

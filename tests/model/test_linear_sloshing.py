@@ -1,4 +1,5 @@
 """Dodge's modal masses of a cylindrical tank (Fig. 2): zeros of J1', limits, convergence of m0."""
+
 import numpy as np
 import pytest
 from scipy.special import jvp

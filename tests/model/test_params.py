@@ -1,4 +1,5 @@
 """Validation of the parameter object (eq. 6) and its error messages."""
+
 import math
 
 import pytest
@@ -28,18 +29,21 @@ def test_is_a_value_error():
     assert issubclass(ParameterError, ValueError)
 
 
-@pytest.mark.parametrize("name,value,fragments", [
-    ("eps", 0.0, ["eps = 0.0", "0 < eps < 1", "eq. (6)"]),
-    ("eps", 1.0, ["eps = 1.0", "0 < eps < 1"]),
-    ("lam", -0.1, ["lam = -0.1", "lam >= 0", "eq. (6)"]),
-    ("A", -1.0, ["A = -1.0", "A >= 0"]),
-    ("beta", -2.0, ["beta = -2.0", "beta >= 0"]),
-    ("sigma", -30.0, ["sigma = -30.0", "1 + eps*sigma > 0", "sigma > -20"]),
-    ("k", math.nan, ["k = nan", "finite real"]),
-    ("A", math.inf, ["A = inf", "finite real"]),
-    ("lam", "0.2", ["lam = '0.2'", "finite real", "str"]),
-    ("k", True, ["k = True", "finite real"]),
-])
+@pytest.mark.parametrize(
+    "name,value,fragments",
+    [
+        ("eps", 0.0, ["eps = 0.0", "0 < eps < 1", "eq. (6)"]),
+        ("eps", 1.0, ["eps = 1.0", "0 < eps < 1"]),
+        ("lam", -0.1, ["lam = -0.1", "lam >= 0", "eq. (6)"]),
+        ("A", -1.0, ["A = -1.0", "A >= 0"]),
+        ("beta", -2.0, ["beta = -2.0", "beta >= 0"]),
+        ("sigma", -30.0, ["sigma = -30.0", "1 + eps*sigma > 0", "sigma > -20"]),
+        ("k", math.nan, ["k = nan", "finite real"]),
+        ("A", math.inf, ["A = inf", "finite real"]),
+        ("lam", "0.2", ["lam = '0.2'", "finite real", "str"]),
+        ("k", True, ["k = True", "finite real"]),
+    ],
+)
 def test_bad_values_name_parameter_range_and_equation(name, value, fragments):
     with pytest.raises(ParameterError) as e:
         Params(**{**GOOD, name: value})

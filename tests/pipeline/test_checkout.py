@@ -1,6 +1,7 @@
 """sloshrom.pipeline.checkout: a checkout that cannot be written is found before any job, with what to do
 instead; no target may lie outside the checkout. (The read-only checkout end to end:
 tests/workflow/test_guarantees.py.)"""
+
 from __future__ import annotations
 
 import os

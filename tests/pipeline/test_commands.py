@@ -1,5 +1,6 @@
 """sloshrom.pipeline.commands: which Python the rules' commands call, and that no command names the checkout's
 location."""
+
 from __future__ import annotations
 
 import shlex
@@ -37,14 +38,20 @@ def test_python_is_the_environments_under_conda_else_the_interpreter():
 
 def test_every_command_runs_the_chosen_python_on_this_checkouts_library():
     for py in ("python", "/v/bin/python3"):
-        cmds = [commands.papermill_command(py), commands.job_command(py, "regime_map_tile"),
-                commands.module_command(py, "sloshrom.derivation.errata", "--output {output:q}")]
+        cmds = [
+            commands.papermill_command(py),
+            commands.job_command(py, "regime_map_tile"),
+            commands.module_command(py, "sloshrom.derivation.errata", "--output {output:q}"),
+        ]
         for c in cmds:
             assert f" {py} -m " in c and 'PYTHONPATH="$PWD"/src ' in c, c
     assert "-m sloshrom.pipeline.jobs regime_map_tile --params {params.parameters:q}" in commands.job_command(
-        "python", "regime_map_tile")
-    assert "-m sloshrom.pipeline.notebook {input.notebook:q} {output.notebook:q} --parameters " \
-           "{params.parameters:q}" in commands.papermill_command("python")
+        "python", "regime_map_tile"
+    )
+    assert (
+        "-m sloshrom.pipeline.notebook {input.notebook:q} {output.notebook:q} --parameters "
+        "{params.parameters:q}" in commands.papermill_command("python")
+    )
 
 
 def test_no_command_names_the_checkouts_location(tmp_path):
@@ -53,8 +60,11 @@ def test_no_command_names_the_checkouts_location(tmp_path):
     texts = {}
     for root in (tmp_path / "a", tmp_path / "b" / "moved"):
         py = commands.python_command(False, str(root / ".venv" / "bin" / "python"), root)
-        texts[root] = [commands.papermill_command(py), commands.job_command(py, "claims"),
-                       commands.module_command(py, "m", "x")]
+        texts[root] = [
+            commands.papermill_command(py),
+            commands.job_command(py, "claims"),
+            commands.module_command(py, "m", "x"),
+        ]
         assert not any(str(tmp_path) in t for t in texts[root])
     assert len({tuple(t) for t in texts.values()}) == 1
     # the expansion at run time: PYTHONPATH is the working directory's src/

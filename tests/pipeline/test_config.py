@@ -1,5 +1,6 @@
 """sloshrom.pipeline.config: parameter sets written once, resolved into the flat sections the notebooks and
 jobs receive; the schema's strictness; the manifest's sections."""
+
 from __future__ import annotations
 
 import copy
@@ -20,8 +21,12 @@ SCHEMA = pc.load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 #: a small schema: section `fig` takes eps and k (not sigma, beta), `maps.<name>` takes every value
 TINY_SCHEMA = {
-    "$defs": {"entry": {"type": "object", "properties": {"parameter_set": {}, "eps": {}, "k": {}, "sigma": {},
-                                                         "beta": {}, "lam": {}}}},
+    "$defs": {
+        "entry": {
+            "type": "object",
+            "properties": {"parameter_set": {}, "eps": {}, "k": {}, "sigma": {}, "beta": {}, "lam": {}},
+        }
+    },
     "type": "object",
     "properties": {
         "fig": {"type": "object", "properties": {"parameter_set": {}, "eps": {}, "k": {}, "n": {}}},
@@ -59,8 +64,17 @@ def test_an_unknown_set_is_an_error_naming_it_and_the_known_sets():
 
 
 def test_section_keys_follow_refs_and_nested_mappings():
-    assert pc.section_keys(SCHEMA, ["fig05"]) == {"k", "eps", "levels_A", "levels_lambda", "sigma_min", "sigma_max",
-                                                  "beta_bar_min", "beta_bar_max", "n_grid"}
+    assert pc.section_keys(SCHEMA, ["fig05"]) == {
+        "k",
+        "eps",
+        "levels_A",
+        "levels_lambda",
+        "sigma_min",
+        "sigma_max",
+        "beta_bar_min",
+        "beta_bar_max",
+        "n_grid",
+    }
     assert {"eps", "k", "sigma", "beta", "lam", "A", "y0"} <= pc.section_keys(SCHEMA, ["fig13"])  # via $ref
     assert {"eps", "lam_min", "n_A"} <= pc.section_keys(SCHEMA, ["regimes", "maps", "any_name"])
     assert pc.section_keys(SCHEMA, ["errata", "parameter_sets", "fig13"]) == {"eps", "k", "sigma", "beta", "lam", "A"}
@@ -76,8 +90,13 @@ def test_the_config_resolves_to_the_written_out_sections():
     assert {n: r["fig08"][n] for n in fig8} == fig8
     for fig in ("fig10", "fig11", "fig12"):
         assert {n: r[fig][n] for n in fig8} == fig8, fig
-    for sec in (r["fig13"], r["fig15c"], r["regimes"]["maps"]["smr_set"], r["regimes"]["basins"]["smr_coexistence"],
-                r["errata"]["parameter_sets"]["fig13"]):
+    for sec in (
+        r["fig13"],
+        r["fig15c"],
+        r["regimes"]["maps"]["smr_set"],
+        r["regimes"]["basins"]["smr_coexistence"],
+        r["errata"]["parameter_sets"]["fig13"],
+    ):
         assert {n: sec[n] for n in fig13} == fig13
     assert {n: r["fig14d"][n] for n in fig8} == {"eps": 0.1, "k": 5.0, "sigma": -0.2, "beta": 0.0}
     assert r["regimes"]["maps"]["softening"]["k"] == -k
@@ -92,8 +111,14 @@ def test_the_fig13_set_is_written_once():
     assert sum(1 for line in text.splitlines() if line.split("#")[0].strip() == "beta: 1.0") == 2  # fig13, softening
     refs = pc.references(RAW)
     assert {p for p, name in refs.items() if name == "fig13"} == {
-        ("fig09",), ("fig13",), ("fig15c",), ("regimes", "maps", "smr_set"), ("regimes", "basins", "smr_coexistence"),
-        ("errata", "parameter_sets", "fig13"), ("atlas", "panels", "b")}
+        ("fig09",),
+        ("fig13",),
+        ("fig15c",),
+        ("regimes", "maps", "smr_set"),
+        ("regimes", "basins", "smr_coexistence"),
+        ("errata", "parameter_sets", "fig13"),
+        ("atlas", "panels", "b"),
+    }
 
 
 def test_schema_rejects_unknown_sections_and_keys_naming_them():
@@ -149,6 +174,7 @@ def test_regime_defaults_are_the_config_values():
 
 # ------------------------------------------------------------------ names, non-finite values, integers, ranges
 
+
 def _errors(bad, sources=None):
     return "\n".join(pc.schema_errors(bad, SCHEMA, {"regimes": "the rules of workflow/rules/regimes.smk"}, sources))
 
@@ -159,7 +185,7 @@ def test_a_name_that_becomes_a_path_must_be_a_plain_word(name):
     bad = copy.deepcopy(RAW)
     bad["regimes"]["maps"][name] = bad["regimes"]["maps"].pop("softening")
     text = _errors(bad)
-    assert f'config key regimes.maps holds the name {json.dumps(name)}, which is not allowed' in text, text
+    assert f"config key regimes.maps holds the name {json.dumps(name)}, which is not allowed" in text, text
     assert "^[A-Za-z][A-Za-z0-9_]*$" in text and "read by the rules of workflow/rules/regimes.smk" in text
     with pytest.raises(pc.ConfigError):
         pc.resolve_config(bad, SCHEMA)
@@ -168,6 +194,7 @@ def test_a_name_that_becomes_a_path_must_be_a_plain_word(name):
 def test_every_name_or_string_the_config_chooses_is_restricted():
     """No config string can become a path outside the checkout: every mapping whose keys the config chooses
     restricts them (propertyNames), every string value has a pattern or an enum."""
+
     def walk(node, where):
         while isinstance(node, dict) and "$ref" in node:  # local references only (#/$defs/...)
             target = SCHEMA
@@ -176,8 +203,9 @@ def test_every_name_or_string_the_config_chooses_is_restricted():
             node = target
         if not isinstance(node, dict):
             return
-        if node.get("type") == "object" and (node.get("patternProperties") or isinstance(
-                node.get("additionalProperties"), dict)):
+        if node.get("type") == "object" and (
+            node.get("patternProperties") or isinstance(node.get("additionalProperties"), dict)
+        ):
             assert "propertyNames" in node, where
         if node.get("type") == "string":
             assert "pattern" in node or "enum" in node, where
@@ -189,8 +217,16 @@ def test_every_name_or_string_the_config_chooses_is_restricted():
                 walk(node[key], f"{where}/{key}")
 
     walk(SCHEMA, "")
-    named = [p for p in ("parameter_sets", "atlas/panels", "regimes/maps", "errata/parameter_sets",
-                         "validation/parameter_sets")]
+    named = [
+        p
+        for p in (
+            "parameter_sets",
+            "atlas/panels",
+            "regimes/maps",
+            "errata/parameter_sets",
+            "validation/parameter_sets",
+        )
+    ]
     for p in named:
         node = SCHEMA
         for part in p.split("/"):
@@ -223,15 +259,24 @@ def test_nan_and_infinities_are_refused_naming_key_and_value(tmp_path, text, sho
     assert "config key fig08.lams.1 = nan is invalid" in text and "regimes.basins.x_range.0 = -inf is invalid" in text
 
 
-@pytest.mark.parametrize("path, value", [(("figure_output", "dpi"), 300.0), (("regimes", "tiles"), 8.0),
-                                         (("fig10", "periods"), 1000.0), (("fig04", "tol_digits"), True)])
+@pytest.mark.parametrize(
+    "path, value",
+    [
+        (("figure_output", "dpi"), 300.0),
+        (("regimes", "tiles"), 8.0),
+        (("fig10", "periods"), 1000.0),
+        (("fig04", "tol_digits"), True),
+    ],
+)
 def test_an_integer_is_an_int_not_a_float_or_bool(path, value):
     bad = copy.deepcopy(RAW)
     bad[path[0]][path[1]] = value
     text = _errors(bad)
     key = ".".join(path)
-    assert f"config key {key} = {json.dumps(value)} is invalid: {json.dumps(value).replace('true', 'True')} " \
-           f"is not of type 'integer'" in text, text
+    assert (
+        f"config key {key} = {json.dumps(value)} is invalid: {json.dumps(value).replace('true', 'True')} "
+        f"is not of type 'integer'" in text
+    ), text
     if isinstance(value, float):
         assert f"written without a decimal point: {int(value)}, not {value}" in text
 
@@ -251,37 +296,62 @@ def test_a_missing_section_is_named():
     assert "config key regimes.maps.fig8_set.n_A is missing" in _errors(bad)
 
 
-@pytest.mark.parametrize("edit, message", [
-    (lambda c: c["fig02"].update(h_over_R_min=5.0),
-     "config keys fig02.h_over_R_min = 5.0 and fig02.h_over_R_max = 4.0 are invalid: h_over_R_min must be less "
-     "than h_over_R_max (the h/R axis drawn) (schema: properties/fig02/x-compare; read by rule fig02"),
-    (lambda c: c["fig04"].update(lam_min=0.7),
-     "fig04.lam_min = 0.7 and fig04.lam_max = 0.7 are invalid: lam_min must be less than lam_max"),
-    (lambda c: c["fig05"].update(sigma_min=4.0, sigma_max=-4.0), "fig05.sigma_min = 4.0 and fig05.sigma_max = -4.0"),
-    (lambda c: c["fig07"].update(beta_bar_max=0.0001, beta_bar_min=1.0),
-     "fig07.beta_bar_min = 1.0 and fig07.beta_bar_max"),
-    (lambda c: c["fig08"].update(lam_max_curves=0.5), "fig08.lams.0 = 0.6 and fig08.lam_max_curves = 0.5"),
-    (lambda c: c["regimes"]["maps"]["smr_set"].update(A_min=2.0),
-     "regimes.maps.smr_set.A_min = 2.0 and regimes.maps.smr_set.A_max = 1.0 are invalid"),
-    (lambda c: c["regimes"]["basins"].update(x_range=[1.5, -1.5]),
-     "regimes.basins.x_range.0 = 1.5 and regimes.basins.x_range.1 = -1.5 are invalid: x_range[0] must be less "
-     "than x_range[1]"),
-    (lambda c: c["regimes"]["full_model"].update(lam_max=0.01), "regimes.full_model.lam_min = 0.05 and"),
-    (lambda c: c["regimes"].update(tiles=40), "regimes.tiles = 40 and regimes.maps.softening.n_lam = 30 are "
-     "invalid: tiles must be at most maps.softening.n_lam"),
-    (lambda c: c["atlas"]["panels"]["a"].update(zoom=[0.3, 0.235, 1.58, 1.7]), "atlas.panels.a.zoom.0 = 0.3 and"),
-    (lambda c: c["atlas"].update(lam_min=0.65), "atlas.lam_min = 0.65 and atlas.panels.b.lam_max = 0.6"),
-    (lambda c: c["errata"]["figure"].update(A_min=3.0), "errata.figure.A_min = 3.0 and errata.figure.A_max = 2.5"),
-    (lambda c: c["validation"]["averaged"].update(lam_max=0.001), "validation.averaged.lam_min = 0.005 and"),
-    (lambda c: c["fig10"].update(samples_per_period=12),
-     "config keys fig10.samples_per_period = 12 and fig10.steps_per_period = 128 are invalid: samples_per_period "
-     "must divide steps_per_period (every kept sample is an RK4 step"),
-    (lambda c: c["fig11"].update(slow_samples_per_period=3),
-     "fig11.slow_samples_per_period = 3 and fig11.samples_per_period = 16 are invalid: slow_samples_per_period "
-     "must divide samples_per_period"),
-    (lambda c: c["fig15c"].update(steps_per_period=100),
-     "fig15c.samples_per_period = 16 and fig15c.steps_per_period = 100"),
-])
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (
+            lambda c: c["fig02"].update(h_over_R_min=5.0),
+            "config keys fig02.h_over_R_min = 5.0 and fig02.h_over_R_max = 4.0 are invalid: h_over_R_min must be less "
+            "than h_over_R_max (the h/R axis drawn) (schema: properties/fig02/x-compare; read by rule fig02",
+        ),
+        (
+            lambda c: c["fig04"].update(lam_min=0.7),
+            "fig04.lam_min = 0.7 and fig04.lam_max = 0.7 are invalid: lam_min must be less than lam_max",
+        ),
+        (
+            lambda c: c["fig05"].update(sigma_min=4.0, sigma_max=-4.0),
+            "fig05.sigma_min = 4.0 and fig05.sigma_max = -4.0",
+        ),
+        (
+            lambda c: c["fig07"].update(beta_bar_max=0.0001, beta_bar_min=1.0),
+            "fig07.beta_bar_min = 1.0 and fig07.beta_bar_max",
+        ),
+        (lambda c: c["fig08"].update(lam_max_curves=0.5), "fig08.lams.0 = 0.6 and fig08.lam_max_curves = 0.5"),
+        (
+            lambda c: c["regimes"]["maps"]["smr_set"].update(A_min=2.0),
+            "regimes.maps.smr_set.A_min = 2.0 and regimes.maps.smr_set.A_max = 1.0 are invalid",
+        ),
+        (
+            lambda c: c["regimes"]["basins"].update(x_range=[1.5, -1.5]),
+            "regimes.basins.x_range.0 = 1.5 and regimes.basins.x_range.1 = -1.5 are invalid: x_range[0] must be less "
+            "than x_range[1]",
+        ),
+        (lambda c: c["regimes"]["full_model"].update(lam_max=0.01), "regimes.full_model.lam_min = 0.05 and"),
+        (
+            lambda c: c["regimes"].update(tiles=40),
+            "regimes.tiles = 40 and regimes.maps.softening.n_lam = 30 are "
+            "invalid: tiles must be at most maps.softening.n_lam",
+        ),
+        (lambda c: c["atlas"]["panels"]["a"].update(zoom=[0.3, 0.235, 1.58, 1.7]), "atlas.panels.a.zoom.0 = 0.3 and"),
+        (lambda c: c["atlas"].update(lam_min=0.65), "atlas.lam_min = 0.65 and atlas.panels.b.lam_max = 0.6"),
+        (lambda c: c["errata"]["figure"].update(A_min=3.0), "errata.figure.A_min = 3.0 and errata.figure.A_max = 2.5"),
+        (lambda c: c["validation"]["averaged"].update(lam_max=0.001), "validation.averaged.lam_min = 0.005 and"),
+        (
+            lambda c: c["fig10"].update(samples_per_period=12),
+            "config keys fig10.samples_per_period = 12 and fig10.steps_per_period = 128 are invalid: "
+            "samples_per_period must divide steps_per_period (every kept sample is an RK4 step",
+        ),
+        (
+            lambda c: c["fig11"].update(slow_samples_per_period=3),
+            "fig11.slow_samples_per_period = 3 and fig11.samples_per_period = 16 are invalid: slow_samples_per_period "
+            "must divide samples_per_period",
+        ),
+        (
+            lambda c: c["fig15c"].update(steps_per_period=100),
+            "fig15c.samples_per_period = 16 and fig15c.steps_per_period = 100",
+        ),
+    ],
+)
 def test_ranges_and_divisibility_are_checked_naming_both_keys(edit, message):
     bad = copy.deepcopy(RAW)
     edit(bad)
@@ -293,11 +363,13 @@ def test_ranges_and_divisibility_are_checked_naming_both_keys(edit, message):
 
 # ------------------------------------------------------------------ strict files, overlays and their sources
 
+
 def test_a_duplicate_key_is_refused_with_its_lines(tmp_path):
     f = tmp_path / "dup.yaml"
     f.write_text("fig02:\n  n_points: 3\n  n_points: 4\nfig09:\n  lam: 0.2\n")
-    with pytest.raises(pc.ConfigError,
-                       match=r"dup\.yaml, line 3: duplicate key 'n_points' \(first written at line 2\)"):
+    with pytest.raises(
+        pc.ConfigError, match=r"dup\.yaml, line 3: duplicate key 'n_points' \(first written at line 2\)"
+    ):
         pc.load_config_file(f)
     f.write_text("fig09:\n  lam: 0.2\nfigure_output: {dpi: 300}\nfig09:\n  N_max: 1.0\n")  # a section twice
     with pytest.raises(pc.ConfigError, match=r"line 4: duplicate key 'fig09' \(first written at line 1\)"):
@@ -332,12 +404,15 @@ def test_key_sources_follow_snakemakes_merge():
     assert pc.key_sources([("config.yaml", base)], merged) == {}  # not what Snakemake holds: no file named
 
 
-@pytest.mark.parametrize("base, over", [
-    ({"a": {"x": 1, "y": {"p": 1}}, "b": 2}, {"a": {"x": 5, "y": 3}, "c": {"z": 1}}),  # a scalar replaces a mapping
-    ({"a": 1, "b": None}, {"a": {"x": 1}, "b": {"y": [1]}}),  # a mapping replaces a scalar
-    ({"a": 1, "b": {"x": 1}, "n": None}, {"a": {}, "b": {}, "c": {}, "n": {}}),  # an empty mapping: only a new key
-    ({"a": [1, 2], "b": {"x": {"y": 1}}}, {"a": [3], "b": {"x": {"z": 2}}}),  # lists are replaced, not merged
-])
+@pytest.mark.parametrize(
+    "base, over",
+    [
+        ({"a": {"x": 1, "y": {"p": 1}}, "b": 2}, {"a": {"x": 5, "y": 3}, "c": {"z": 1}}),  # a scalar replaces a mapping
+        ({"a": 1, "b": None}, {"a": {"x": 1}, "b": {"y": [1]}}),  # a mapping replaces a scalar
+        ({"a": 1, "b": {"x": 1}, "n": None}, {"a": {}, "b": {}, "c": {}, "n": {}}),  # an empty mapping: only a new key
+        ({"a": [1, 2], "b": {"x": {"y": 1}}}, {"a": [3], "b": {"x": {"z": 2}}}),  # lists are replaced, not merged
+    ],
+)
 def test_merge_layers_is_snakemakes_merge(base, over):
     from snakemake.utils import update_config
 
@@ -358,8 +433,10 @@ def test_the_workflow_the_command_and_verify_merge_an_overlay_identically(tmp_pa
     from sloshrom.provenance.verify import current_config
 
     overlay = tmp_path / "over.yaml"
-    overlay.write_text("parameter_sets:\n  fig6_8: {eps: 0.1}\nfig08: {lams: [0.5, 0.3, 0.2]}\n"
-                       "regimes:\n  maps:\n    softening: {n_lam: 70}\n")
+    overlay.write_text(
+        "parameter_sets:\n  fig6_8: {eps: 0.1}\nfig08: {lams: [0.5, 0.3, 0.2]}\n"
+        "regimes:\n  maps:\n    softening: {n_lam: 70}\n"
+    )
     snakemake = copy.deepcopy(RAW)
     update_config(snakemake, yaml.safe_load(overlay.read_text()))
     monkeypatch.chdir(ROOT)

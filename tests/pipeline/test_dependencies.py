@@ -1,4 +1,5 @@
 """sloshrom.pipeline.dependencies on a tiny fake checkout built in tmp_path (src/sloshrom/...)."""
+
 from __future__ import annotations
 
 import json
@@ -6,14 +7,22 @@ from pathlib import Path
 
 import pytest
 
-from sloshrom.pipeline.dependencies import (DependencyError, module_closure, module_file, module_sources,
-                                            notebook_modules, notebook_sources)
+from sloshrom.pipeline.dependencies import (
+    DependencyError,
+    module_closure,
+    module_file,
+    module_sources,
+    notebook_modules,
+    notebook_sources,
+)
 
 #: the fake library: relative imports at one, two and three levels, an import inside a function, names
 #: re-exported by the package's __init__.py, a module nobody imports
 FILES = {
-    "__init__.py": ("from .a.x import f\nfrom .b.y import g as gee\n"
-                    "_LAZY = {'late': 'sloshrom.lazy', 'skip': 'elsewhere.mod'}  # resolved on first use (PEP 562)\n"),
+    "__init__.py": (
+        "from .a.x import f\nfrom .b.y import g as gee\n"
+        "_LAZY = {'late': 'sloshrom.lazy', 'skip': 'elsewhere.mod'}  # resolved on first use (PEP 562)\n"
+    ),
     "a/__init__.py": '"""package a: documents only"""\n',
     "a/x.py": "from . import z\nfrom ..b import y\n\ndef f():\n    return z.h() + y.g()\n",
     "a/z.py": "def h():\n    from ..c.w import k  # inside a function\n    return k()\n",
@@ -43,10 +52,22 @@ def root(tmp_path):
 
 
 def notebook(root, *cells):
-    nb = {"cells": [{"cell_type": "code", "source": c.splitlines(keepends=True), "metadata": {}, "outputs": [],
-                     "execution_count": None} for c in cells]
-                   + [{"cell_type": "markdown", "source": ["import sloshrom.unused\n"], "metadata": {}}],
-          "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    nb = {
+        "cells": [
+            {
+                "cell_type": "code",
+                "source": c.splitlines(keepends=True),
+                "metadata": {},
+                "outputs": [],
+                "execution_count": None,
+            }
+            for c in cells
+        ]
+        + [{"cell_type": "markdown", "source": ["import sloshrom.unused\n"], "metadata": {}}],
+        "metadata": {},
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
     path = root / "notebooks" / "nb.ipynb"
     path.parent.mkdir(exist_ok=True)
     path.write_text(json.dumps(nb))
@@ -62,11 +83,24 @@ def test_module_file_finds_modules_and_packages(root):
 def test_relative_imports_at_every_level_and_inside_functions(root):
     # x: `from . import z` (level 1, a module named by from-import), `from ..b import y` (level 2);
     # z: `from ..c.w import k` inside a function; w: `from .deep.v` ; v: `from ...model` (level 3)
-    assert module_closure(root, ["sloshrom.a.x"]) == {"sloshrom.a.x", "sloshrom.a.z", "sloshrom.b.y", "sloshrom.c.w",
-                                                      "sloshrom.c.deep.v", "sloshrom.model"}
+    assert module_closure(root, ["sloshrom.a.x"]) == {
+        "sloshrom.a.x",
+        "sloshrom.a.z",
+        "sloshrom.b.y",
+        "sloshrom.c.w",
+        "sloshrom.c.deep.v",
+        "sloshrom.model",
+    }
     assert module_sources(root, ["sloshrom.a.x"]) == sorted(
-        [lib("a", "x.py"), lib("a", "z.py"), lib("b", "y.py"), lib("c", "w.py"), lib("c", "deep", "v.py"),
-         lib("model.py")])
+        [
+            lib("a", "x.py"),
+            lib("a", "z.py"),
+            lib("b", "y.py"),
+            lib("c", "w.py"),
+            lib("c", "deep", "v.py"),
+            lib("model.py"),
+        ]
+    )
     assert module_sources(root, ["sloshrom.c.deep.v"]) == [lib("c", "deep", "v.py"), lib("model.py")]
 
 
@@ -80,8 +114,10 @@ def test_names_re_exported_by_the_package_count_as_their_module(root):
     assert notebook_modules(root, "from sloshrom import gee\n") == {"sloshrom.b.y"}
     assert notebook_sources(root, notebook(root, "from sloshrom import gee\n")) == [lib("b", "y.py")]
     # an absolute module import, and a module taken by from-import from its package
-    assert notebook_modules(root, "import sloshrom.model\nfrom sloshrom.c import w\n") == {"sloshrom.model",
-                                                                                         "sloshrom.c.w"}
+    assert notebook_modules(root, "import sloshrom.model\nfrom sloshrom.c import w\n") == {
+        "sloshrom.model",
+        "sloshrom.c.w",
+    }
     # a name the package resolves on first use (its dict of name -> module, as sloshrom's _LAZY)
     assert notebook_modules(root, "import sloshrom as s\ns.late()\n") == {"sloshrom.lazy"}
     assert notebook_sources(root, notebook(root, "from sloshrom import late\n")) == [lib("lazy.py")]
@@ -117,10 +153,13 @@ def test_each_module_is_parsed_once_and_again_when_it_changes(root, monkeypatch)
 
     parsed = []
     real = dependencies.imported_modules
-    monkeypatch.setattr(dependencies, "imported_modules", lambda r, tree, module=None: parsed.append(module)
-                        or real(r, tree, module=module))
+    monkeypatch.setattr(
+        dependencies,
+        "imported_modules",
+        lambda r, tree, module=None: parsed.append(module) or real(r, tree, module=module),
+    )
     assert module_closure(root, {"sloshrom.a.x"}) == module_closure(root, {"sloshrom.a.x"})
-    assert sorted(parsed) == sorted(set(parsed)) and "sloshrom.a.x" in parsed   # the second call parsed nothing
+    assert sorted(parsed) == sorted(set(parsed)) and "sloshrom.a.x" in parsed  # the second call parsed nothing
     (root / lib("a", "x.py")).write_text("from ..unused import m  # now another import\n")
     assert module_closure(root, {"sloshrom.a.x"}) == {"sloshrom.a.x", "sloshrom.unused", "sloshrom.model"}
     assert parsed.count("sloshrom.a.x") == 2

@@ -1,4 +1,5 @@
 """sloshrom.pipeline.jobs: the registry, the runner (one result per output, atomic writes) and the CLI."""
+
 from __future__ import annotations
 
 import json
@@ -17,7 +18,8 @@ ROOT = Path(__file__).resolve().parents[2]
 @pytest.fixture
 def fake_jobs(tmp_path, monkeypatch):
     """Jobs of a throw-away module: three results (DataFrame, dict, str), one result, a failing job."""
-    (tmp_path / "fake_jobs_mod.py").write_text(textwrap.dedent('''
+    (tmp_path / "fake_jobs_mod.py").write_text(
+        textwrap.dedent("""
         import numpy as np
         import pandas as pd
 
@@ -30,7 +32,8 @@ def fake_jobs(tmp_path, monkeypatch):
 
         def fails(prm, inputs):
             raise RuntimeError("the computation failed")
-    '''))
+    """)
+    )
     monkeypatch.syspath_prepend(str(tmp_path))
     monkeypatch.setitem(jobs.JOBS, "three", jobs.Job("fake_jobs_mod:three"))
     monkeypatch.setitem(jobs.JOBS, "one", jobs.Job("fake_jobs_mod:one"))
@@ -106,7 +109,10 @@ def test_every_registered_job_resolves_to_a_library_function():
 
 def test_job_sources_follow_the_job_module():
     conv = jobs.job_sources(ROOT, "regime_convergence")
-    assert {"src/sloshrom/studies/convergence.py", "src/sloshrom/studies/regime_maps.py",
-            "src/sloshrom/full/regimes.py"} <= set(conv)
+    assert {
+        "src/sloshrom/studies/convergence.py",
+        "src/sloshrom/studies/regime_maps.py",
+        "src/sloshrom/full/regimes.py",
+    } <= set(conv)
     avf = jobs.job_sources(ROOT, "regime_averaged_vs_full")
     assert "src/sloshrom/studies/regime_maps.py" not in avf and "src/sloshrom/studies/regime_cases.py" in avf

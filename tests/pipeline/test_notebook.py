@@ -1,5 +1,6 @@
 """sloshrom.pipeline.notebook: every notebook's parameters cell parses for papermill, and a parameter the
 notebook does not take fails the job, naming it, before anything is executed."""
+
 from __future__ import annotations
 
 import ast
@@ -38,8 +39,7 @@ def test_papermill_reads_every_parameter_of_every_notebook(path):
 
 def _notebook(path: Path, params: str, body: str = "open('done.txt', 'w').write(str(x))") -> Path:
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(params, metadata={"tags": ["parameters"]}),
-                nbformat.v4.new_code_cell(body)]
+    nb.cells = [nbformat.v4.new_code_cell(params, metadata={"tags": ["parameters"]}), nbformat.v4.new_code_cell(body)]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, str(path))
     return path
@@ -47,7 +47,9 @@ def _notebook(path: Path, params: str, body: str = "open('done.txt', 'w').write(
 
 def test_a_line_papermill_cannot_parse_is_an_error(tmp_path):
     nb = _notebook(tmp_path / "n.ipynb", "x: int = 1  # the count\nk: float = 1.5  # k = 3/2\n")
-    with pytest.raises(pn.NotebookError, match=r"cannot parse the parameters cell's line\(s\) for k .*must not hold `=`"):
+    with pytest.raises(
+        pn.NotebookError, match=r"cannot parse the parameters cell's line\(s\) for k .*must not hold `=`"
+    ):
         pn.notebook_parameters(nb)
 
 
@@ -70,9 +72,15 @@ def _format(template: str, **values) -> str:
 
 
 def _job(tmp_path, nb, parameters):
-    cmd = _format(commands.papermill_command(shlex.quote(sys.executable)), **{
-        "input.notebook": str(nb), "output.notebook": "out.ipynb", "params.parameters": json.dumps(parameters),
-        "log": "job.log"})
+    cmd = _format(
+        commands.papermill_command(shlex.quote(sys.executable)),
+        **{
+            "input.notebook": str(nb),
+            "output.notebook": "out.ipynb",
+            "params.parameters": json.dumps(parameters),
+            "log": "job.log",
+        },
+    )
     proc = subprocess.run(["bash", "-c", cmd], cwd=tmp_path, capture_output=True, text=True)
     return proc.returncode, (tmp_path / "job.log").read_text()
 
@@ -99,8 +107,10 @@ def test_the_rule_command_executes_and_names_a_failing_cell(tmp_path):
     bad = _notebook(tmp_path / "bad.ipynb", "x: int = 1\n", "raise ValueError(f'x = {x} is not allowed')")
     rc, log = _job(tmp_path, bad, {"x": 3})
     assert rc == 1
-    assert f"error: {bad} failed in cell In [3] (counting papermill's injected cell): ValueError: x = 3 is not " \
-           "allowed" in log
+    assert (
+        f"error: {bad} failed in cell In [3] (counting papermill's injected cell): ValueError: x = 3 is not "
+        "allowed" in log
+    )
     assert 'Exception encountered at "In [3]"' in log
 
 
@@ -108,8 +118,10 @@ def test_the_rule_command_executes_and_names_a_failing_cell(tmp_path):
 def test_the_kernel_freezes_what_each_cell_leaves_unseen_by_the_cells(tmp_path):
     """After each cell the existing objects are frozen out of the garbage collector's reach (KERNEL_ARGUMENTS);
     the line doing it binds no name in the notebook's namespace and counts no execution."""
-    body = ("import gc as g\nopen('done.txt', 'w').write(f'{x} {g.get_freeze_count() > 0} '\n"
-            "    f'{[n for n in (\"freeze\", \"gc\", \"result\") if n in dir()]}')")
+    body = (
+        "import gc as g\nopen('done.txt', 'w').write(f'{x} {g.get_freeze_count() > 0} '\n"
+        '    f\'{[n for n in ("freeze", "gc", "result") if n in dir()]}\')'
+    )
     nb = _notebook(tmp_path / "n.ipynb", "x: int = 1\n", body)
     (tmp_path / "src").symlink_to(ROOT / "src")
     rc, log = _job(tmp_path, nb, {"x": 3})
@@ -128,9 +140,11 @@ def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
     from sloshrom.pipeline.notebook import reproducible_notebook
 
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell("x = 1", metadata={"tags": ["parameters"]}),
-                nbformat.v4.new_code_cell("x = 2", metadata={"tags": ["injected-parameters"]}),
-                nbformat.v4.new_code_cell("print(x)")]
+    nb.cells = [
+        nbformat.v4.new_code_cell("x = 1", metadata={"tags": ["parameters"]}),
+        nbformat.v4.new_code_cell("x = 2", metadata={"tags": ["injected-parameters"]}),
+        nbformat.v4.new_code_cell("print(x)"),
+    ]
     keep = nb.cells[2]["id"]
     path = tmp_path / "out.ipynb"
     nbformat.write(nb, path)
@@ -144,16 +158,20 @@ def test_the_injected_parameters_cell_gets_a_fixed_id(tmp_path):
 def test_printed_text_split_by_timing_is_joined():
     from sloshrom.pipeline.notebook import merged_streams
 
-    a = [{"output_type": "stream", "name": "stdout", "text": "x = 1\n"},
-         {"output_type": "stream", "name": "stdout", "text": ["y = 2\n", "z = 3\n"]},
-         {"output_type": "stream", "name": "stderr", "text": "warn\n"},
-         {"output_type": "display_data", "data": {}, "metadata": {}},
-         {"output_type": "stream", "name": "stdout", "text": "w\n"}]
-    b = [{"output_type": "stream", "name": "stdout", "text": "x = 1\ny = 2\n"},
-         {"output_type": "stream", "name": "stdout", "text": "z = 3\n"},
-         {"output_type": "stream", "name": "stderr", "text": "warn\n"},
-         {"output_type": "display_data", "data": {}, "metadata": {}},
-         {"output_type": "stream", "name": "stdout", "text": "w\n"}]
+    a = [
+        {"output_type": "stream", "name": "stdout", "text": "x = 1\n"},
+        {"output_type": "stream", "name": "stdout", "text": ["y = 2\n", "z = 3\n"]},
+        {"output_type": "stream", "name": "stderr", "text": "warn\n"},
+        {"output_type": "display_data", "data": {}, "metadata": {}},
+        {"output_type": "stream", "name": "stdout", "text": "w\n"},
+    ]
+    b = [
+        {"output_type": "stream", "name": "stdout", "text": "x = 1\ny = 2\n"},
+        {"output_type": "stream", "name": "stdout", "text": "z = 3\n"},
+        {"output_type": "stream", "name": "stderr", "text": "warn\n"},
+        {"output_type": "display_data", "data": {}, "metadata": {}},
+        {"output_type": "stream", "name": "stdout", "text": "w\n"},
+    ]
     assert merged_streams(a) == merged_streams(b)
     assert [o.get("name") for o in merged_streams(a)] == ["stdout", "stderr", None, "stdout"]
     assert merged_streams(a)[0]["text"] == "x = 1\ny = 2\nz = 3\n"
@@ -175,7 +193,7 @@ def test_a_kernel_that_died_while_starting_is_started_again():
     assert pn.with_kernel_retry(flaky, attempts=3, log=log) == "ran" and len(calls) == 3
     assert log.getvalue().count("starting it again") == 2
     calls.clear()
-    with pytest.raises(RuntimeError, match="kernel_info"):      # the last attempt's error is raised
+    with pytest.raises(RuntimeError, match="kernel_info"):  # the last attempt's error is raised
         pn.with_kernel_retry(flaky, attempts=2)
     calls.clear()
 
@@ -183,6 +201,6 @@ def test_a_kernel_that_died_while_starting_is_started_again():
         calls.append(1)
         raise RuntimeError("a cell failed")
 
-    with pytest.raises(RuntimeError, match="a cell failed"):    # any other error: no second start
+    with pytest.raises(RuntimeError, match="a cell failed"):  # any other error: no second start
         pn.with_kernel_retry(broken, attempts=3)
     assert len(calls) == 1

@@ -1,4 +1,5 @@
 """Provenance manifest: hashes, config section hashes, git state."""
+
 import hashlib
 import json
 
@@ -26,8 +27,11 @@ def test_section_hash_ignores_key_order_and_sees_values():
 def test_manifest_records_files_sections_and_software(tmp_path):
     (tmp_path / "fig.csv").write_text("x,y\n1,2\n")
     config = {"fig01": {"a": 1}, "figure_output": {"dpi": 300}}
-    m = build_manifest([{"path": "fig.csv", "notebook": "notebooks/fig01.ipynb", "sections": ["fig01", "figure_output"]}],
-                       config, tmp_path)
+    m = build_manifest(
+        [{"path": "fig.csv", "notebook": "notebooks/fig01.ipynb", "sections": ["fig01", "figure_output"]}],
+        config,
+        tmp_path,
+    )
     rec = m["files"]["fig.csv"]
     assert rec["sha256"] == sha256_file(tmp_path / "fig.csv")
     assert rec["config_sections"] == {"fig01": section_hash({"a": 1}), "figure_output": section_hash({"dpi": 300})}
@@ -65,15 +69,17 @@ def test_config_record_follows_snakemakes_merge_order(tmp_path):
     outside = tmp_path.parent / f"{tmp_path.name}-explore.yaml"
     outside.write_text("c: {z: 4}\n")
     try:
-        rec = config_record(["config.yaml"], [str(tmp_path / "tests" / "quick.yaml"), str(outside)],
-                            {"d": 5}, False, tmp_path)
+        rec = config_record(
+            ["config.yaml"], [str(tmp_path / "tests" / "quick.yaml"), str(outside)], {"d": 5}, False, tmp_path
+        )
     finally:
         outside.unlink()
     assert [(r["path"], r["role"], r["sections"]) for r in rec] == [
         ("config.yaml", "configfile", ["a", "b"]),
         ("tests/quick.yaml", "--configfile", ["b"]),  # inside the checkout: relative, so it moves with it
         (str(outside), "--configfile", ["c"]),  # outside: absolute
-        (None, "--config", ["d"])]
+        (None, "--config", ["d"]),
+    ]
     assert rec[0]["sha256"] == sha256_file(tmp_path / "config.yaml") and "content" not in rec[0]
     assert rec[1]["content"] == "b: {y: 3}\n" and rec[2]["content"] == "c: {z: 4}\n"
     assert rec[3]["content"] == "d: 5\n"
@@ -101,11 +107,17 @@ def test_workflow_config_record_reads_the_runs_sources_in_snakemakes_order(tmp_p
 
     (tmp_path / "config.yaml").write_text("a: {x: 1}\n")
     (tmp_path / "quick.yaml").write_text("a: {x: 2}\n")
-    workflow = SimpleNamespace(configfiles=["quick.yaml", "config.yaml"], overwrite_configfiles=["quick.yaml"],
-                               config_settings=SimpleNamespace(config={"b": 1}, replace_workflow_config=True))
+    workflow = SimpleNamespace(
+        configfiles=["quick.yaml", "config.yaml"],
+        overwrite_configfiles=["quick.yaml"],
+        config_settings=SimpleNamespace(config={"b": 1}, replace_workflow_config=True),
+    )
     rec = workflow_config_record(workflow, tmp_path)
     assert [(r["path"], r["role"], r["replaced"]) for r in rec] == [
-        ("config.yaml", "configfile", True), ("quick.yaml", "--configfile", False), (None, "--config", False)]
+        ("config.yaml", "configfile", True),
+        ("quick.yaml", "--configfile", False),
+        (None, "--config", False),
+    ]
 
 
 def test_old_or_broken_manifest_is_refused_with_the_remedy(tmp_path):

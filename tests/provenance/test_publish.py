@@ -4,6 +4,7 @@ The miniature build in tmp_path has what the workflow's gallery rule reads (two 
 notebooks, captions, the claim table results/claims.csv, CLAIMS.md, ERRATA.md, MANIFEST.json); every
 expected value below is typed from that tree, not from the code's output.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -27,15 +28,25 @@ CONFIG = {"alpha": {"n": 7}, "maps": {"m1": {"lam_max": 0.6}}}
 def _notebook(stamp: str, version: str, output: str = "N = 1.25") -> dict:
     """An executed notebook as papermill leaves it: stamps in the notebook's and the cells' metadata."""
     return {
-        "nbformat": 4, "nbformat_minor": 5,
-        "metadata": {"language_info": {"name": "python", "version": version},
-                     "papermill": {"start_time": stamp, "end_time": stamp, "duration": 1.5,
-                                   "parameters": {"n": 7}}},
-        "cells": [{"cell_type": "code", "execution_count": 1, "id": "c1", "source": "print(N)",
-                   "metadata": {"execution": {"iopub.status.busy": stamp},
-                                "papermill": {"start_time": stamp, "end_time": stamp, "duration": 0.1,
-                                              "status": "completed"}},
-                   "outputs": [{"output_type": "stream", "name": "stdout", "text": output + "\n"}]}],
+        "nbformat": 4,
+        "nbformat_minor": 5,
+        "metadata": {
+            "language_info": {"name": "python", "version": version},
+            "papermill": {"start_time": stamp, "end_time": stamp, "duration": 1.5, "parameters": {"n": 7}},
+        },
+        "cells": [
+            {
+                "cell_type": "code",
+                "execution_count": 1,
+                "id": "c1",
+                "source": "print(N)",
+                "metadata": {
+                    "execution": {"iopub.status.busy": stamp},
+                    "papermill": {"start_time": stamp, "end_time": stamp, "duration": 0.1, "status": "completed"},
+                },
+                "outputs": [{"output_type": "stream", "name": "stdout", "text": output + "\n"}],
+            }
+        ],
     }
 
 
@@ -44,42 +55,82 @@ def _claims_table(rows) -> pd.DataFrame:
 
 
 CLAIMS = [
-    {"id": "T1", "figures": "alpha", "statement": "λ_cr,H = 0.268", "paper": "0.268", "computed": "0.268055",
-     "tolerance": "3 decimals", "verdict": "confirmed"},
-    {"id": "M3-m1", "figures": "map_m1 alpha", "statement": "a weak | modulation", "paper": "weak-qp",
-     "computed": "2.1%", "tolerance": "≥ 90%", "verdict": "refuted"},
+    {
+        "id": "T1",
+        "figures": "alpha",
+        "statement": "λ_cr,H = 0.268",
+        "paper": "0.268",
+        "computed": "0.268055",
+        "tolerance": "3 decimals",
+        "verdict": "confirmed",
+    },
+    {
+        "id": "M3-m1",
+        "figures": "map_m1 alpha",
+        "statement": "a weak | modulation",
+        "paper": "weak-qp",
+        "computed": "2.1%",
+        "tolerance": "≥ 90%",
+        "verdict": "refuted",
+    },
     {"id": "X9", "figures": "", "statement": "on no figure", "verdict": "not checkable"},
 ]
 
 SPEC = {
     "figures": [
-        {"name": "alpha", "png": "paper_figures/alpha.png", "notebook": "alpha_nb",
-         "caption": "workflow/report/alpha.rst", "category": "Paper figures"},
-        {"name": "map_m1", "png": "paper_figures/map_m1.png", "notebook": "map_m1",
-         "caption": "workflow/report/map.rst", "wildcards": {"map": "m1"}, "category": "Beyond the paper"},
+        {
+            "name": "alpha",
+            "png": "paper_figures/alpha.png",
+            "notebook": "alpha_nb",
+            "caption": "workflow/report/alpha.rst",
+            "category": "Paper figures",
+        },
+        {
+            "name": "map_m1",
+            "png": "paper_figures/map_m1.png",
+            "notebook": "map_m1",
+            "caption": "workflow/report/map.rst",
+            "wildcards": {"map": "m1"},
+            "category": "Beyond the paper",
+        },
     ],
-    "claims": "CLAIMS.md", "claims_table": "results/claims.csv", "errata": "ERRATA.md",
-    "manifest": "paper_figures/MANIFEST.json", "config": CONFIG,
+    "claims": "CLAIMS.md",
+    "claims_table": "results/claims.csv",
+    "errata": "ERRATA.md",
+    "manifest": "paper_figures/MANIFEST.json",
+    "config": CONFIG,
 }
 
 
 def _manifest(commit="abc", dirty=False, png_sha="11", config_files=None) -> dict:
-    return {"format": 2, "software": {"name": "sloshrom", "version": "0.1.0", "commit": commit, "dirty": dirty},
-            "environment": {"python": "3.11.7", "packages": {"numpy": "2.0"}},
-            "config_files": config_files if config_files is not None else
-            [{"path": "config.yaml", "role": "configfile", "sha256": "cf", "sections": ["alpha"], "replaced": False}],
-            "files": {"paper_figures/alpha.png": {"sha256": png_sha, "bytes": 3, "notebook": "notebooks/alpha_nb.ipynb",
-                                                  "config_sections": {"alpha": "aa"}}}}
+    return {
+        "format": 2,
+        "software": {"name": "sloshrom", "version": "0.1.0", "commit": commit, "dirty": dirty},
+        "environment": {"python": "3.11.7", "packages": {"numpy": "2.0"}},
+        "config_files": config_files
+        if config_files is not None
+        else [{"path": "config.yaml", "role": "configfile", "sha256": "cf", "sections": ["alpha"], "replaced": False}],
+        "files": {
+            "paper_figures/alpha.png": {
+                "sha256": png_sha,
+                "bytes": 3,
+                "notebook": "notebooks/alpha_nb.ipynb",
+                "config_sections": {"alpha": "aa"},
+            }
+        },
+    }
 
 
 def _build(root: Path, stamp="2026-01-01T00:00:00", version="3.11.7") -> Path:
     """A miniature completed build in ``root`` (what `snakemake -c2` leaves for the gallery rule)."""
     (root / "workflow" / "report").mkdir(parents=True)
     (root / "workflow" / "report" / "alpha.rst").write_text(
-        '**Fig. A — the alpha figure.** Drawn with n = {{ snakemake.config["alpha"]["n"] }} points, ``code``.\n')
+        '**Fig. A — the alpha figure.** Drawn with n = {{ snakemake.config["alpha"]["n"] }} points, ``code``.\n'
+    )
     (root / "workflow" / "report" / "map.rst").write_text(
         '{% set m = snakemake.config["maps"][snakemake.wildcards.map] %}\n'
-        "**Map {{ snakemake.wildcards.map }} (not in the paper).** λ up to {{ m['lam_max'] }}.\n")
+        "**Map {{ snakemake.wildcards.map }} (not in the paper).** λ up to {{ m['lam_max'] }}.\n"
+    )
     (root / "paper_figures").mkdir()
     (root / "paper_figures" / "alpha.png").write_bytes(b"PNG-alpha")
     (root / "paper_figures" / "map_m1.png").write_bytes(b"PNG-map")
@@ -107,10 +158,11 @@ def _sha(p: Path) -> str:
 
 # ------------------------------------------------------------------ the gallery
 
+
 def test_gallery_shows_each_figure_with_caption_verdicts_and_links(build):
     text = (build / pub.GALLERY).read_text()
-    alpha = text[text.index('<a id="alpha"></a>'):text.index('<a id="map_m1"></a>')]
-    map_m1 = text[text.index('<a id="map_m1"></a>'):]
+    alpha = text[text.index('<a id="alpha"></a>') : text.index('<a id="map_m1"></a>')]
+    map_m1 = text[text.index('<a id="map_m1"></a>') :]
     # image, caption (its Jinja fields filled in from the config and the wildcards), notebook links
     assert "### Fig. A — the alpha figure\n" in alpha and "![Fig. A — the alpha figure](figures/alpha.png)" in alpha
     assert "Drawn with n = 7 points, ``code``." in alpha
@@ -133,13 +185,14 @@ def test_a_figure_without_claims_says_so(tmp_path):
     _claims_table(CLAIMS[:1]).to_csv(root / "results" / "claims.csv", index=False)
     pub.write_gallery(SPEC, root)
     text = (root / pub.GALLERY).read_text()
-    assert "no claim of CLAIMS.md is on this figure" in text[text.index('<a id="map_m1"></a>'):]
+    assert "no claim of CLAIMS.md is on this figure" in text[text.index('<a id="map_m1"></a>') :]
     assert "| [Map m1 (not in the paper)](#map_m1) | — |" in text
 
 
 def test_a_claim_on_a_figure_the_gallery_lacks_is_an_error(build):
     _claims_table(CLAIMS + [{"id": "Z", "figures": "fig99", "verdict": "confirmed"}]).to_csv(
-        build / "results" / "claims.csv", index=False)
+        build / "results" / "claims.csv", index=False
+    )
     with pytest.raises(ValueError, match=r"\['fig99'\]"):
         pub.write_gallery(SPEC, build)
 
@@ -173,6 +226,7 @@ def test_index_lists_every_published_file_once(build):
 
 # ------------------------------------------------------------------ publish and check
 
+
 def test_publish_copies_the_build_and_the_check_passes(build):
     docs = build / "docs"
     (docs / "figures").mkdir(parents=True)
@@ -181,9 +235,13 @@ def test_publish_copies_the_build_and_the_check_passes(build):
     assert not (docs / "figures" / "old.png").exists()
     assert sorted(p.relative_to(docs).as_posix() for p in docs.rglob("*") if p.is_file()) == written
     assert len(written) == 10
-    for rel, src in [("figures/alpha.png", "paper_figures/alpha.png"), ("README.md", pub.GALLERY),
-                     ("MANIFEST.json", "paper_figures/MANIFEST.json"), ("CLAIMS.md", "CLAIMS.md"),
-                     ("notebooks/map_m1.html", "results/notebooks/map_m1.html")]:
+    for rel, src in [
+        ("figures/alpha.png", "paper_figures/alpha.png"),
+        ("README.md", pub.GALLERY),
+        ("MANIFEST.json", "paper_figures/MANIFEST.json"),
+        ("CLAIMS.md", "CLAIMS.md"),
+        ("notebooks/map_m1.html", "results/notebooks/map_m1.html"),
+    ]:
         assert _sha(docs / rel) == _sha(build / src), rel
     # the notebook copy has no execution stamps, and everything else of the notebook
     nb = json.loads((docs / "notebooks" / "alpha_nb.ipynb").read_text())
@@ -249,12 +307,15 @@ def test_check_names_a_build_output_that_is_gone(build):
 _CANONICAL = {"path": "config.yaml", "role": "configfile", "replaced": False}
 
 
-@pytest.mark.parametrize("config_files", [
-    [_CANONICAL, {"path": "quick.yaml", "role": "--configfile", "replaced": False}],  # an overlay
-    [_CANONICAL, {"path": None, "role": "--config", "replaced": False}],              # --config values
-    [{**_CANONICAL, "replaced": True}, {"path": "x.yaml", "role": "--configfile", "replaced": False}],
-    ["config.yaml", "tests/config_ci.yaml"],                                           # format 1: paths
-])
+@pytest.mark.parametrize(
+    "config_files",
+    [
+        [_CANONICAL, {"path": "quick.yaml", "role": "--configfile", "replaced": False}],  # an overlay
+        [_CANONICAL, {"path": None, "role": "--config", "replaced": False}],  # --config values
+        [{**_CANONICAL, "replaced": True}, {"path": "x.yaml", "role": "--configfile", "replaced": False}],
+        ["config.yaml", "tests/config_ci.yaml"],  # format 1: paths
+    ],
+)
 def test_publish_refuses_a_build_with_another_config(build, config_files):
     (build / "paper_figures" / "MANIFEST.json").write_text(json.dumps(_manifest(config_files=config_files)))
     with pytest.raises(ValueError, match="canonical build only"):
@@ -282,14 +343,20 @@ def test_ledger_as_html_keeps_its_tables(tmp_path):
 
 # ------------------------------------------------------------------ the workflow's rules
 
+
 def test_publish_is_not_part_of_the_default_target():
     """`snakemake -c2` builds the gallery (in results/) but never writes docs/: rule publish runs only when
     asked for (`snakemake -c2 publish`)."""
+
     def jobs(*args):
-        proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--nolock", "--forceall", *args],
-                              cwd=ROOT, capture_output=True, text=True)
+        proc = subprocess.run(
+            [sys.executable, "-m", "snakemake", "-n", "--nolock", "--forceall", *args],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+        )
         assert proc.returncode == 0, proc.stdout + proc.stderr
-        stats = proc.stdout[proc.stdout.index("Job stats"):]
+        stats = proc.stdout[proc.stdout.index("Job stats") :]
         return set(re.findall(r"^(\w+)\s+\d+$", stats, re.M))
 
     default = jobs()

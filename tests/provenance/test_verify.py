@@ -1,6 +1,7 @@
 """The verify command on a miniature workflow: identical, numerically equal, differs, config changes,
 missing and stray outputs, overlay configs, a streamed rebuild, interruption; never a traceback, never a
 temporary directory left behind."""
+
 import hashlib
 import io
 import json
@@ -19,7 +20,7 @@ import yaml
 from sloshrom.provenance.manifest import build_manifest, config_record, write_manifest
 from sloshrom.provenance.verify import compare_csv, config_changes, main, verify
 
-SNAKEFILE = textwrap.dedent('''
+SNAKEFILE = textwrap.dedent("""
     configfile: "config.yaml"
     rule all:
         input: "out/a.csv", "out/b.csv"
@@ -37,7 +38,7 @@ SNAKEFILE = textwrap.dedent('''
         run:
             with open(output[0], "w") as f:
                 f.write("name,z\\nfoo," + repr(params.w) + "\\n")
-''')
+""")
 
 
 @pytest.fixture
@@ -49,18 +50,26 @@ def built(tmp_path):
     (repo / "config.yaml").write_text("secA:\n  v: 1.5\nsecB:\n  w: 2.0\n")
     subprocess.run([sys.executable, "-m", "snakemake", "-c1", "--quiet"], cwd=repo, check=True, capture_output=True)
     config = {"secA": {"v": 1.5}, "secB": {"w": 2.0}}
-    m = build_manifest([{"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
-                        {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]}], config, repo)
+    m = build_manifest(
+        [
+            {"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
+            {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]},
+        ],
+        config,
+        repo,
+    )
     m["config_files"] = config_record(["config.yaml"], [], {}, False, repo)
     write_manifest(m, repo / "out" / "MANIFEST.json")
     # verify rebuilds "out/MANIFEST.json"; in the miniature workflow give it a rule that copies the original
     with open(repo / "Snakefile", "a") as f:
-        f.write(textwrap.dedent('''
+        f.write(
+            textwrap.dedent("""
             rule manifest:
                 input: "out/a.csv", "out/b.csv"
                 output: "out/MANIFEST.json"
                 shell: "echo '{{}}' > {output}"
-        '''))
+        """)
+        )
     # like the real repository: sources tracked in git, outputs untracked (verify copies tracked files only)
     git = ["git", "-c", "user.name=t", "-c", "user.email=t@example.org"]
     subprocess.run(git + ["init", "-q"], cwd=repo, check=True)
@@ -160,8 +169,9 @@ def with_overlay(repo, text):
     m = json.loads((repo / "out" / "MANIFEST.json").read_text())
     m["config_files"] = config_record(["config.yaml"], ["over.yaml"], {}, False, repo)
     (repo / "over.yaml").write_text(text)
-    m["config_files"][-1].update(content=text, sha256=hashlib.sha256(text.encode()).hexdigest(),
-                                 sections=sorted(yaml.safe_load(text)))
+    m["config_files"][-1].update(
+        content=text, sha256=hashlib.sha256(text.encode()).hexdigest(), sections=sorted(yaml.safe_load(text))
+    )
     write_manifest(m, repo / "out" / "MANIFEST.json")
 
 
@@ -171,8 +181,10 @@ def test_a_duplicate_key_is_refused_naming_file_line_and_key(built, capsys):
     with_overlay(repo, "secB:\n  w: 2.0\n  w: 3.0\n")
     assert main(["--repo", str(repo), "--manifest", "out/MANIFEST.json"]) == 2
     err = capsys.readouterr().err
-    assert err.splitlines() == ["verify: cannot verify: config file over.yaml, line 3: duplicate key 'w' (first "
-                                "written at line 2); YAML would silently keep only the last one - write each key once"]
+    assert err.splitlines() == [
+        "verify: cannot verify: config file over.yaml, line 3: duplicate key 'w' (first "
+        "written at line 2); YAML would silently keep only the last one - write each key once"
+    ]
 
 
 def test_a_bad_value_is_refused_naming_the_file_it_came_from(built, capsys):
@@ -181,13 +193,16 @@ def test_a_bad_value_is_refused_naming_the_file_it_came_from(built, capsys):
     repo, _ = built
     (repo / "workflow" / "schemas").mkdir(parents=True)
     (repo / "workflow" / "schemas" / "config.schema.yaml").write_text(
-        "type: object\nproperties:\n  secB:\n    type: object\n    properties:\n      w: {type: number, minimum: 0}\n")
+        "type: object\nproperties:\n  secB:\n    type: object\n    properties:\n      w: {type: number, minimum: 0}\n"
+    )
     with_overlay(repo, "secB:\n  w: -1.0\n")
     assert main(["--repo", str(repo), "--manifest", "out/MANIFEST.json"]) == 2
     err = capsys.readouterr().err
-    assert err.splitlines() == ["verify: cannot verify: config key secB.w = -1.0 is invalid: -1.0 is less than the "
-                                "minimum of 0 (schema: properties/secB/properties/w/minimum; read by rule secB; "
-                                "set in over.yaml)"]
+    assert err.splitlines() == [
+        "verify: cannot verify: config key secB.w = -1.0 is invalid: -1.0 is less than the "
+        "minimum of 0 (schema: properties/secB/properties/w/minimum; read by rule secB; "
+        "set in over.yaml)"
+    ]
 
 
 def test_exported_tree_without_git_copies_sources_but_not_outputs(tmp_path):
@@ -210,8 +225,12 @@ def slow_rule_b(repo, seconds):
     snakefile = repo / "Snakefile"
     text = snakefile.read_text()
     assert text.count('f.write("name,z') == 1
-    snakefile.write_text(text.replace('f.write("name,z', 'print("marker: rule b is running", flush=True); '
-                                      f'__import__("time").sleep({seconds}); f.write("name,z'))
+    snakefile.write_text(
+        text.replace(
+            'f.write("name,z',
+            f'print("marker: rule b is running", flush=True); __import__("time").sleep({seconds}); f.write("name,z',
+        )
+    )
 
 
 @pytest.mark.slow
@@ -237,8 +256,10 @@ def test_missing_output_is_reported_without_a_traceback(built):
     assert "missing            out/a.csv  (not on disk; the rebuild made it)" in text
     assert "identical          out/b.csv" in text
     assert "verify: FAILED (1 missing on disk" in text
-    assert ("to do: missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run was "
-            "killed), then snakemake -c2 --rerun-incomplete\n") in text
+    assert (
+        "to do: missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run was "
+        "killed), then snakemake -c2 --rerun-incomplete\n"
+    ) in text
 
 
 @pytest.mark.slow
@@ -248,11 +269,13 @@ def test_stray_output_is_reported(built, tmp_path):
     rc, text = run(repo, rebuilt=reference(repo, tmp_path))
     assert rc == 1, text
     strays = [line for line in text.splitlines() if line.startswith("stray ")]
-    assert strays == ["stray                out/old.csv  (not in the manifest, not tracked, made by no rule "
-                      "of the workflow)"]
+    assert strays == [
+        "stray                out/old.csv  (not in the manifest, not tracked, made by no rule of the workflow)"
+    ]
     assert text.splitlines()[-2:] == [
         "to do: stray files: remove them (no rule of the workflow makes them, so nothing rebuilds them)",
-        "verify: FAILED (1 stray file(s) under out/, paper_figures/, results/)"]
+        "verify: FAILED (1 stray file(s) under out/, paper_figures/, results/)",
+    ]
 
 
 @pytest.mark.slow
@@ -270,15 +293,38 @@ def test_overlay_outside_the_checkout_is_merged_as_snakemake_merges_it(built, tm
     repo, _ = built
     overlay = tmp_path / "explore.yaml"
     overlay.write_text("secB:\n  w: 7.0\n")
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-c1", "--forcerun", "b", "--configfile", str(overlay),
-                           "--", "out/a.csv", "out/b.csv"], cwd=repo, capture_output=True, text=True)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "-c1",
+            "--forcerun",
+            "b",
+            "--configfile",
+            str(overlay),
+            "--",
+            "out/a.csv",
+            "out/b.csv",
+        ],
+        cwd=repo,
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 0, proc.stderr
     records = config_record(["config.yaml"], [str(overlay)], {}, False, repo)
     assert [(r["path"], r["role"], r["sections"]) for r in records] == [
-        ("config.yaml", "configfile", ["secA", "secB"]), (str(overlay), "--configfile", ["secB"])]
-    m = build_manifest([{"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
-                        {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]}],
-                       {"secA": {"v": 1.5}, "secB": {"w": 7.0}}, repo)
+        ("config.yaml", "configfile", ["secA", "secB"]),
+        (str(overlay), "--configfile", ["secB"]),
+    ]
+    m = build_manifest(
+        [
+            {"path": "out/a.csv", "notebook": "rule a", "sections": ["secA"]},
+            {"path": "out/b.csv", "notebook": "rule b", "sections": ["secB"]},
+        ],
+        {"secA": {"v": 1.5}, "secB": {"w": 7.0}},
+        repo,
+    )
     m["config_files"] = records
     write_manifest(m, repo / "out" / "MANIFEST.json")
     overlay.unlink()
@@ -328,14 +374,29 @@ def test_interrupted_verify_removes_its_temporary_directory(built, tmp_path):
     slow_rule_b(repo, 8)
     tmpdir = tmp_path / "cli-tmp"
     tmpdir.mkdir()
-    proc = subprocess.Popen([sys.executable, "-u", "-m", "sloshrom.provenance.verify", "--repo", str(repo),
-                             "--manifest", "out/MANIFEST.json", "--cores", "1"], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env={**os.environ, "TMPDIR": str(tmpdir)},
-                            start_new_session=True,
-                            # as in a terminal: a test run started in the background (`cmd &` of a
-                            # non-interactive shell, as CI may be) inherits SIGINT ignored, and Python
-                            # then keeps it ignored, so Ctrl-C would never reach verify
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-u",
+            "-m",
+            "sloshrom.provenance.verify",
+            "--repo",
+            str(repo),
+            "--manifest",
+            "out/MANIFEST.json",
+            "--cores",
+            "1",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "TMPDIR": str(tmpdir)},
+        start_new_session=True,
+        # as in a terminal: a test run started in the background (`cmd &` of a
+        # non-interactive shell, as CI may be) inherits SIGINT ignored, and Python
+        # then keeps it ignored, so Ctrl-C would never reach verify
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     try:
         for line in proc.stdout:
             if "marker: rule b is running" in line:

@@ -4,6 +4,7 @@ Reads `paper_figures/MANIFEST.json` built in a copy of the tracked sources (conf
 clean rebuild by `python -m sloshrom.provenance.verify` reports every output identical; a config change is
 reported as exactly the outputs of the sections that changed; one tampered CSV value is detected and named.
 """
+
 import io
 import json
 import shutil
@@ -15,6 +16,7 @@ from sloshrom.provenance.manifest import section_hash
 from sloshrom.provenance.verify import config_changes, verify
 
 from conftest import CI_CONFIGS as CONFIGS
+
 pytestmark = pytest.mark.slow
 
 
@@ -40,12 +42,16 @@ def test_manifest_covers_every_output_with_its_sections(built):
     assert files["paper_figures/fig08.csv"]["notebook"] == "notebooks/fig08_bifurcation_diagrams.ipynb"
     # fig08 names a parameter set, so the set's section is recorded too (a change of the set is a change of Fig. 8)
     assert files["paper_figures/fig08.csv"]["config_sections"] == {
-        "fig08": section_hash(cfg["fig08"]), "figure_output": section_hash(cfg["figure_output"]),
-        "parameter_sets": section_hash(cfg["parameter_sets"])}
+        "fig08": section_hash(cfg["fig08"]),
+        "figure_output": section_hash(cfg["figure_output"]),
+        "parameter_sets": section_hash(cfg["parameter_sets"]),
+    }
     assert m["software"]["commit"] and m["software"]["dirty"] is False
     # Snakemake's merge: the Snakefile's config.yaml, then each --configfile in order
     assert [(r["path"], r["role"]) for r in m["config_files"]] == [
-        ("config.yaml", "configfile"), *((f, "--configfile") for f in CONFIGS)]
+        ("config.yaml", "configfile"),
+        *((f, "--configfile") for f in CONFIGS),
+    ]
     assert m["environment"]["packages"]["numpy"]
 
 
@@ -69,8 +75,9 @@ def test_config_change_touches_exactly_its_outputs(built):
     cfg["errata"] = {**cfg["errata"], "unused_key_for_the_test": 1}
     touched = config_changes(m, cfg)
     assert set(touched) == {"errata"}
-    assert set(touched["errata"]) == {"ERRATA.md"} | {f"paper_figures/errata_comparison.{e}"
-                                                      for e in ("csv", "pdf", "png")}
+    assert set(touched["errata"]) == {"ERRATA.md"} | {
+        f"paper_figures/errata_comparison.{e}" for e in ("csv", "pdf", "png")
+    }
 
 
 def test_tampered_csv_value_is_detected_and_named(built, tmp_path):
@@ -82,8 +89,9 @@ def test_tampered_csv_value_is_detected_and_named(built, tmp_path):
     header = [i for i, line in enumerate(lines) if not line.startswith("#")][0]
     cols = lines[header].split(",")
     row = lines[header + 5].split(",")
-    j = next(i for i, v in enumerate(row)
-             if v not in ("", "True", "False") and v.replace(".", "").lstrip("-").isdigit())
+    j = next(
+        i for i, v in enumerate(row) if v not in ("", "True", "False") and v.replace(".", "").lstrip("-").isdigit()
+    )
     row[j] = repr(float(row[j]) * 1.5 + 1.0)
     lines[header + 5] = ",".join(row)
     f.write_text("\n".join(lines) + "\n")
@@ -94,4 +102,5 @@ def test_tampered_csv_value_is_detected_and_named(built, tmp_path):
     assert "changed since build  paper_figures/fig08.csv" in text
     assert "differs            paper_figures/fig08.csv" in text and f"column {cols[j]!r}, row 4" in text
     assert [line for line in text.splitlines() if line.startswith("differs")] == [
-        line for line in text.splitlines() if line.startswith("differs            paper_figures/fig08.csv")]
+        line for line in text.splitlines() if line.startswith("differs            paper_figures/fig08.csv")
+    ]

@@ -1,4 +1,5 @@
 """Averaged system (11) vs full model (8) from the same initial state."""
+
 import numpy as np
 import pytest
 

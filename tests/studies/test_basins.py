@@ -1,4 +1,5 @@
 """Basins of attraction on a plane of initial states."""
+
 import numpy as np
 import pytest
 
@@ -22,8 +23,15 @@ def test_plane_layout():
 def test_fig11_has_two_periodic_attractors_with_the_paper_initial_states_in_different_basins():
     """Fig. 11: (0, 0, 0, 0) and (0, 0, 0.5, 0) reach different periodic responses; both basins are
     substantial. The grid (u0, du0) in {-0.5, 0, 0.5}^2 contains both initial states."""
-    s = BasinSpec("fig11", FIG8.replace(lam=0.4, A=1.62), ("u0", "du0"), (-0.5, 0.5), (-0.5, 0.5), 3,
-                  horizon=RegimeHorizon(300, 300, 1e-9, 1))
+    s = BasinSpec(
+        "fig11",
+        FIG8.replace(lam=0.4, A=1.62),
+        ("u0", "du0"),
+        (-0.5, 0.5),
+        (-0.5, 0.5),
+        3,
+        horizon=RegimeHorizon(300, 300, 1e-9, 1),
+    )
     df = compute_basins(s)
     shares = basin_shares(df)
     assert len(shares) == 2 and all(a.startswith("periodic N=") for a in shares.attractor)
@@ -42,8 +50,14 @@ def test_basin_cases_are_named_once_and_read_from_the_config():
     names = basin_case_names(len(CONFIG["fig06"]["A_points"]))
     assert list(cases) == names == ["fig11", "fig12", "fig6b_point1", "fig6b_point2", "fig6b_point3", "smr_coexistence"]
     f6 = CONFIG["fig06"]
-    assert cases["fig6b_point2"] == {"eps": f6["eps"], "k": f6["k"], "sigma": f6["sigma"], "beta": f6["beta_points"],
-                                     "lam": f6["lam_points"], "A": f6["A_points"][1]}
+    assert cases["fig6b_point2"] == {
+        "eps": f6["eps"],
+        "k": f6["k"],
+        "sigma": f6["sigma"],
+        "beta": f6["beta_points"],
+        "lam": f6["lam_points"],
+        "A": f6["A_points"][1],
+    }
     assert cases["smr_coexistence"] == CONFIG["regimes"]["basins"]["smr_coexistence"]
     assert cases["fig11"] == {k: CONFIG["fig11"][k] for k in ("eps", "k", "sigma", "beta", "lam", "A")}
 

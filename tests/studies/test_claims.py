@@ -1,5 +1,6 @@
 """The claim ledger: the registry (ids, order, files only), verdicts that follow their result files, texts that
 do not depend on map names or config positions, the claim-input jobs, and CLAIMS.md built by the workflow."""
+
 import ast
 import copy
 import json
@@ -24,46 +25,131 @@ ROOT = Path(__file__).resolve().parents[2]
 CLAIMS_PACKAGE = ROOT / "src" / "sloshrom" / "studies" / "claims"
 
 #: the registered claims in the order of the ledger (the order of CLAIMS.md)
-LEDGER_ORDER = ["T1", "T2", "T3", "T1f", "T2f", "B1", "B1f", "B2", "B3", "M1", "M2", "M3", "S1", "S2", "S3", "P1", "P2",
-                "P3", "F8", "F10", "F11", "F12", "F13", "F15c", "F14d", "AV", "H1", "X1", "X2"]
+LEDGER_ORDER = [
+    "T1",
+    "T2",
+    "T3",
+    "T1f",
+    "T2f",
+    "B1",
+    "B1f",
+    "B2",
+    "B3",
+    "M1",
+    "M2",
+    "M3",
+    "S1",
+    "S2",
+    "S3",
+    "P1",
+    "P2",
+    "P3",
+    "F8",
+    "F10",
+    "F11",
+    "F12",
+    "F13",
+    "F15c",
+    "F14d",
+    "AV",
+    "H1",
+    "X1",
+    "X2",
+]
 
 
 # ----------------------------------------------------------------------------- a small fake results set
 def _grid(lams, As, **columns):
-    rows = [{"lam": lam, "A": A, "n_stable": 1, "n_periodic_found": 1, "predicted": "1P", "found": "1P",
-             "floquet_predicted": "1P", "modulated_found": "none", "smr_possible": False, "smr_found": False,
-             "a_smr": math.nan, "n_escaped": 0} for lam in lams for A in As]
+    rows = [
+        {
+            "lam": lam,
+            "A": A,
+            "n_stable": 1,
+            "n_periodic_found": 1,
+            "predicted": "1P",
+            "found": "1P",
+            "floquet_predicted": "1P",
+            "modulated_found": "none",
+            "smr_possible": False,
+            "smr_found": False,
+            "a_smr": math.nan,
+            "n_escaped": 0,
+        }
+        for lam in lams
+        for A in As
+    ]
     return pd.DataFrame(rows).assign(**columns)
 
 
 def _set(name):
-    return {"fig6_8": dict(eps=0.05, k=4 / 3, sigma=5.0, beta=5.0), "fig13": dict(eps=0.05, k=4 / 3, sigma=0.0, beta=1.0),
-            "softening": dict(eps=0.05, k=-4 / 3, sigma=0.0, beta=1.0)}[name]
+    return {
+        "fig6_8": dict(eps=0.05, k=4 / 3, sigma=5.0, beta=5.0),
+        "fig13": dict(eps=0.05, k=4 / 3, sigma=0.0, beta=1.0),
+        "softening": dict(eps=0.05, k=-4 / 3, sigma=0.0, beta=1.0),
+    }[name]
 
 
 def _shares(lam, A, attractors, params="fig6_8"):
     n = len(attractors)
-    return pd.DataFrame({"case": "x", "attractor": attractors, "count": [1] * n, "share": [1 / n] * n,
-                         **_set(params), "lam": lam, "A": A})
+    return pd.DataFrame(
+        {
+            "case": "x",
+            "attractor": attractors,
+            "count": [1] * n,
+            "share": [1 / n] * n,
+            **_set(params),
+            "lam": lam,
+            "A": A,
+        }
+    )
 
 
 def _segment(lo, hi, A_lo=1.3, A_hi=1.65, start="end", end="end"):
-    return {"lam_lo": lo, "lam_hi": hi, "A_lo": A_lo, "A_hi": A_hi, "start": start, "end": end, "lam_start": lo,
-            "A_start": A_lo, "lam_end": hi, "A_end": A_hi}
+    return {
+        "lam_lo": lo,
+        "lam_hi": hi,
+        "A_lo": A_lo,
+        "A_hi": A_hi,
+        "start": start,
+        "end": end,
+        "lam_start": lo,
+        "A_start": A_lo,
+        "lam_end": hi,
+        "A_end": A_hi,
+    }
 
 
 def _structure_set(name, lam_h, A_h):
     """A set of bifurcation_structure.json for which B1, B1f, B2, B3 are confirmed: the Hopf curve of (11) and the
     NS curve of (8) supercritical off the saddle branch over their whole λ-range, no Bautin or fold–Hopf point,
     the Hopf set ending at (25)."""
-    return {"name": name, **_set(name), "lambda_hopf_closed": lam_h,
-            "averaged": {"lam_range": [0.001, 1.0], "A_max": 5.0, "hopf_curves": 1, "fold_curves": 1,
-                         "hopf_lam_min": 0.001, "hopf_lambda_max": {"lam": lam_h, "A": A_h, "N": 0.6, "residual": 1e-15},
-                         "codim2": [{"kind": "cusp", "lam": 0.5774, "A": 2.18, "N": 0.82, "residual": 1e-16}],
-                         "supercritical_segments": [_segment(0.001, lam_h)]},
-            "full": {"lam_range": [0.05, 0.7], "A_max": 2.5, "error": None, "lam_max_ns": lam_h + 0.02,
-                     "lam_max_fold": 0.576, "ns_points": 30, "ns_lam_min": 0.05, "max_step_lam": 0.02,
-                     "ends": {}, "supercritical_segments": [_segment(0.05, lam_h + 0.02)]}}
+    return {
+        "name": name,
+        **_set(name),
+        "lambda_hopf_closed": lam_h,
+        "averaged": {
+            "lam_range": [0.001, 1.0],
+            "A_max": 5.0,
+            "hopf_curves": 1,
+            "fold_curves": 1,
+            "hopf_lam_min": 0.001,
+            "hopf_lambda_max": {"lam": lam_h, "A": A_h, "N": 0.6, "residual": 1e-15},
+            "codim2": [{"kind": "cusp", "lam": 0.5774, "A": 2.18, "N": 0.82, "residual": 1e-16}],
+            "supercritical_segments": [_segment(0.001, lam_h)],
+        },
+        "full": {
+            "lam_range": [0.05, 0.7],
+            "A_max": 2.5,
+            "error": None,
+            "lam_max_ns": lam_h + 0.02,
+            "lam_max_fold": 0.576,
+            "ns_points": 30,
+            "ns_lam_min": 0.05,
+            "max_step_lam": 0.02,
+            "ends": {},
+            "supercritical_segments": [_segment(0.05, lam_h + 0.02)],
+        },
+    }
 
 
 def _hopf_rows(kind="supercritical", l1=-1.5, d=-2.5):
@@ -71,11 +157,27 @@ def _hopf_rows(kind="supercritical", l1=-1.5, d=-2.5):
     of (11) and one NS point of (8) off the saddle branch, and one of each on it."""
     rows = []
     for section in ("fig06", "fig08", "fig12"):
-        for model, A, coef, saddle in (("averaged", 1.37, l1, False), ("averaged", 1.50, 0.58, True),
-                                       ("full", 1.40, d, False), ("full", 1.48, 1.09, True)):
-            rows.append({"model": model, "section": section, **_set("fig6_8"), "lam": 0.1, "A": A, "N": 0.4,
-                         "omega": 0.12, "l1": coef, "kind": kind if not saddle else "subcritical", "saddle": saddle,
-                         "note": ""})
+        for model, A, coef, saddle in (
+            ("averaged", 1.37, l1, False),
+            ("averaged", 1.50, 0.58, True),
+            ("full", 1.40, d, False),
+            ("full", 1.48, 1.09, True),
+        ):
+            rows.append(
+                {
+                    "model": model,
+                    "section": section,
+                    **_set("fig6_8"),
+                    "lam": 0.1,
+                    "A": A,
+                    "N": 0.4,
+                    "omega": 0.12,
+                    "l1": coef,
+                    "kind": kind if not saddle else "subcritical",
+                    "saddle": saddle,
+                    "note": "",
+                }
+            )
     return pd.DataFrame(rows)
 
 
@@ -83,55 +185,128 @@ def fake_data():
     """Result tables for which every claim but X1, X2 is confirmed, and the config values of the job."""
     fig8 = _grid([0.1, 0.2, 0.4, 0.6], [0.1, 0.5, 1.0, 1.4])
     bist = (fig8["lam"] == 0.4) & (fig8["A"] == 1.4)
-    fig8.loc[bist, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted"]] = [2, 2, "2P", "2P", "2P"]
+    fig8.loc[bist, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted"]] = [
+        2,
+        2,
+        "2P",
+        "2P",
+        "2P",
+    ]
     hopf = (fig8["lam"] == 0.1) & (fig8["A"] >= 1.0)
-    fig8.loc[hopf, ["predicted", "found", "floquet_predicted", "modulated_found"]] = ["1P+M", "1P+M", "1P+M", "smr+weak-qp"]
+    fig8.loc[hopf, ["predicted", "found", "floquet_predicted", "modulated_found"]] = [
+        "1P+M",
+        "1P+M",
+        "1P+M",
+        "smr+weak-qp",
+    ]
     smr = _grid([0.1, 0.2, 0.4, 0.6], [0.1, 0.3, 0.6, 1.0], a_smr=0.17)
     smr.loc[smr["lam"] == 0.6, "a_smr"] = math.nan
     smr["smr_possible"] = smr["A"] > smr["a_smr"]
     on = smr["smr_possible"] & (smr["A"] >= 0.3) & (smr["lam"] < 0.5)
-    smr.loc[on, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted", "modulated_found",
-                 "smr_found"]] = [0, 0, "M", "M", "M", "smr", True]
+    smr.loc[
+        on, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted", "modulated_found", "smr_found"]
+    ] = [0, 0, "M", "M", "M", "smr", True]
     soft = _grid([0.1, 0.4], [0.1, 0.5], found="E", n_escaped=1, n_periodic_found=0, n_stable=0)
-    cases = pd.DataFrame([
-        {"case": c, **_set(s), "lam": lam, "A": A, "regime": reg, "depth": d, "mean": mean, "lle": lle,
-         "n_stable_orbits": n, "converged": conv}
-        for c, s, lam, A, reg, d, mean, lle, n, conv in (
-            ("fig10", "fig6_8", 0.6, 1.62, "periodic", 0.0, 0.39, math.nan, 1, True),
-            ("fig11a", "fig6_8", 0.4, 1.62, "periodic", 0.0, 0.458, math.nan, 2, True),
-            ("fig11b", "fig6_8", 0.4, 1.62, "periodic", 0.0, 0.990, math.nan, 2, True),
-            ("fig12", "fig6_8", 0.1, 1.4, "weak-qp", 0.1, 1.1, -0.001, 0, False),
-            ("fig13", "fig13", 0.2, 0.3, "smr", 0.77, 0.555, -0.0157, 0, False),
-            ("fig14d", "fig6_8", 0.4, 0.3, "weak-qp", 0.47, 0.377, -0.0004, 0, False),
-            ("fig15c", "fig13", 0.2, 0.3, "smr", 0.77, 0.555, -0.0157, 0, False))])
+    cases = pd.DataFrame(
+        [
+            {
+                "case": c,
+                **_set(s),
+                "lam": lam,
+                "A": A,
+                "regime": reg,
+                "depth": d,
+                "mean": mean,
+                "lle": lle,
+                "n_stable_orbits": n,
+                "converged": conv,
+            }
+            for c, s, lam, A, reg, d, mean, lle, n, conv in (
+                ("fig10", "fig6_8", 0.6, 1.62, "periodic", 0.0, 0.39, math.nan, 1, True),
+                ("fig11a", "fig6_8", 0.4, 1.62, "periodic", 0.0, 0.458, math.nan, 2, True),
+                ("fig11b", "fig6_8", 0.4, 1.62, "periodic", 0.0, 0.990, math.nan, 2, True),
+                ("fig12", "fig6_8", 0.1, 1.4, "weak-qp", 0.1, 1.1, -0.001, 0, False),
+                ("fig13", "fig13", 0.2, 0.3, "smr", 0.77, 0.555, -0.0157, 0, False),
+                ("fig14d", "fig6_8", 0.4, 0.3, "weak-qp", 0.47, 0.377, -0.0004, 0, False),
+                ("fig15c", "fig13", 0.2, 0.3, "smr", 0.77, 0.555, -0.0157, 0, False),
+            )
+        ]
+    )
     data = {
-        "thresholds": {"lambda_hopf": {"closed": 0.268055, "numerical_11": 0.268055, "full_model": 0.27},
-                       "lambda_sn": {"closed": 0.577350, "numerical_11": 0.577350, "full_model": 0.5759},
-                       "a_smr": {"closed": 0.175950, "numerical": 0.175950, "lam": 0.2},
-                       "hopf_frequency": {"lam": 0.1, "A_ns_full": 1.3858, "derived": 0.1637, "printed": 0.1220,
-                                          "full_model_floquet": 0.125},
-                       "xtol_full_model": 1e-4},
+        "thresholds": {
+            "lambda_hopf": {"closed": 0.268055, "numerical_11": 0.268055, "full_model": 0.27},
+            "lambda_sn": {"closed": 0.577350, "numerical_11": 0.577350, "full_model": 0.5759},
+            "a_smr": {"closed": 0.175950, "numerical": 0.175950, "lam": 0.2},
+            "hopf_frequency": {
+                "lam": 0.1,
+                "A_ns_full": 1.3858,
+                "derived": 0.1637,
+                "printed": 0.1220,
+                "full_model_floquet": 0.125,
+            },
+            "xtol_full_model": 1e-4,
+        },
         "figure_cases": cases,
-        "avf_summary": pd.DataFrame({"case": cases["case"], "part_period": math.nan, "max_error_before_part": 0.05,
-                                     "final_error": 0.01, "median_ripple": 0.02, "part_tol": 0.1, "persist": 20}),
+        "avf_summary": pd.DataFrame(
+            {
+                "case": cases["case"],
+                "part_period": math.nan,
+                "max_error_before_part": 0.05,
+                "final_error": 0.01,
+                "median_ripple": 0.02,
+                "part_tol": 0.1,
+                "persist": 20,
+            }
+        ),
         "avf_series": pd.DataFrame({"case": "fig12", "period": range(300), "N_avg": 1.0}),
-        "convergence": pd.DataFrame([{"map": "fig8_set", "variant": "step_halved", "trajectories": 10, "labels_changed": 0,
-                                      "share_changed": 0.0, "points_class_changed": 0, "points": 4,
-                                      "regular_modulated": 1, "regular_violations": 0,
-                                      "p99_rel_change_depth_regular": 1e-4, "p99_rel_change_period_regular": 1e-5,
-                                      "max_rel_change_depth_regular": 1e-4, "max_rel_change_period_regular": 1e-5,
-                                      "chaotic_modulated": 0, "max_rel_change_depth_chaotic": math.nan,
-                                      "changed_lam_max": math.nan}]),
-        "fig8_branches": pd.DataFrame([(0.4, "SN", 1.56), (0.4, "SN", 1.83), (0.4, "fold_full", 1.55),
-                                       (0.4, "fold_full", 1.81), (0.1, "SN", 0.40), (0.1, "SN", 1.56),
-                                       (0.1, "Hopf", 1.0), (0.1, "Hopf", 1.5), (0.1, "ns_full", 1.1),
-                                       (0.1, "ns_full", 1.45)], columns=["lam", "curve", "A"]),
-        "case_sensitivity": pd.DataFrame([(c, f, r) for c, r in zip(cases["case"], cases["regime"]) for f in (0.8, 1.2)],
-                                         columns=["case", "factor", "regime"]),
-        "bifurcation_structure": {"sets": [_structure_set("fig6_8", 0.268055, 1.648),
-                                           _structure_set("fig13", 0.520990, 0.647)]},
+        "convergence": pd.DataFrame(
+            [
+                {
+                    "map": "fig8_set",
+                    "variant": "step_halved",
+                    "trajectories": 10,
+                    "labels_changed": 0,
+                    "share_changed": 0.0,
+                    "points_class_changed": 0,
+                    "points": 4,
+                    "regular_modulated": 1,
+                    "regular_violations": 0,
+                    "p99_rel_change_depth_regular": 1e-4,
+                    "p99_rel_change_period_regular": 1e-5,
+                    "max_rel_change_depth_regular": 1e-4,
+                    "max_rel_change_period_regular": 1e-5,
+                    "chaotic_modulated": 0,
+                    "max_rel_change_depth_chaotic": math.nan,
+                    "changed_lam_max": math.nan,
+                }
+            ]
+        ),
+        "fig8_branches": pd.DataFrame(
+            [
+                (0.4, "SN", 1.56),
+                (0.4, "SN", 1.83),
+                (0.4, "fold_full", 1.55),
+                (0.4, "fold_full", 1.81),
+                (0.1, "SN", 0.40),
+                (0.1, "SN", 1.56),
+                (0.1, "Hopf", 1.0),
+                (0.1, "Hopf", 1.5),
+                (0.1, "ns_full", 1.1),
+                (0.1, "ns_full", 1.45),
+            ],
+            columns=["lam", "curve", "A"],
+        ),
+        "case_sensitivity": pd.DataFrame(
+            [(c, f, r) for c, r in zip(cases["case"], cases["regime"]) for f in (0.8, 1.2)],
+            columns=["case", "factor", "regime"],
+        ),
+        "bifurcation_structure": {
+            "sets": [_structure_set("fig6_8", 0.268055, 1.648), _structure_set("fig13", 0.520990, 0.647)]
+        },
         "hopf_criticality": _hopf_rows(),
-        "points_fig8_set": fig8, "points_smr_set": smr, "points_softening": soft,
+        "points_fig8_set": fig8,
+        "points_smr_set": smr,
+        "points_softening": soft,
         "shares_fig11": _shares(0.4, 1.62, ["periodic N=0.458", "periodic N=0.990"]),
         "shares_fig6b_point1": _shares(0.1, 0.1, ["periodic N=0.025"]),
         "shares_fig6b_point2": _shares(0.1, 1.0, ["weak-qp", "smr"]),
@@ -139,11 +314,17 @@ def fake_data():
         "shares_smr_coexistence": _shares(0.1, 0.15, ["periodic N=0.2", "smr"], "fig13"),
     }
     maps = {"fig8_set": _set("fig6_8"), "smr_set": _set("fig13"), "softening": _set("softening")}
-    prm = {"regimes": {"maps": maps, "basins": {"n": 6, "axes": ["u0", "du0"]}, "thresholds": {"periodic_depth": 1e-3},
-                       "state_tol": 0.05},
-           "fig06": {**_set("fig6_8"), "beta_points": 5.0, "lam_points": 0.1, "A_points": [0.1, 1.0, 1.4]},
-           "fig08": {**_set("fig6_8"), "lams": [0.6, 0.4, 0.1], "A_max": 2.5},
-           "fig13": {**_set("fig13"), "lam": 0.2, "A": 0.3}}
+    prm = {
+        "regimes": {
+            "maps": maps,
+            "basins": {"n": 6, "axes": ["u0", "du0"]},
+            "thresholds": {"periodic_depth": 1e-3},
+            "state_tol": 0.05,
+        },
+        "fig06": {**_set("fig6_8"), "beta_points": 5.0, "lam_points": 0.1, "A_points": [0.1, 1.0, 1.4]},
+        "fig08": {**_set("fig6_8"), "lams": [0.6, 0.4, 0.1], "A_max": 2.5},
+        "fig13": {**_set("fig13"), "lam": 0.2, "A": 0.3},
+    }
     return data, prm
 
 
@@ -181,8 +362,10 @@ def test_registered_claims_have_unique_ids_in_ledger_order(tmp_path, fake):
     R = Results(files, fake[1])
     rows = [(entry.id, c.id) for entry in CLAIMS for c in entry(R)]
     assert [cid for _, cid in rows] == got
-    assert all(cid == rid or (cid.startswith(rid) and entry.family)
-               for (rid, cid), entry in zip(rows, (e for e in CLAIMS for _ in e(R))))
+    assert all(
+        cid == rid or (cid.startswith(rid) and entry.family)
+        for (rid, cid), entry in zip(rows, (e for e in CLAIMS for _ in e(R)))
+    )
 
 
 def test_every_claim_function_is_documented():
@@ -196,7 +379,9 @@ def test_claims_read_only_files():
     for f in CLAIMS_PACKAGE.glob("*.py"):
         for node in ast.walk(ast.parse(f.read_text())):
             if isinstance(node, ast.ImportFrom):
-                assert node.level == 1 or not (node.module or "").startswith("sloshrom"), f"{f.name}: {ast.unparse(node)}"
+                assert node.level == 1 or not (node.module or "").startswith("sloshrom"), (
+                    f"{f.name}: {ast.unparse(node)}"
+                )
                 assert node.level <= 1, f"{f.name} imports from outside the ledger package: {ast.unparse(node)}"
             elif isinstance(node, ast.Import):
                 assert not any(a.name.startswith("sloshrom") for a in node.names), f"{f.name}: {ast.unparse(node)}"
@@ -275,8 +460,7 @@ def _structure(d, name="fig6_8"):
 
 def _flip_b1(d, p):
     # the Hopf curve of (11) supercritical off the saddle branch only between a fold–Hopf and a Bautin point
-    _structure(d)["averaged"]["supercritical_segments"] = [_segment(0.2495, 0.268055, start="fold-hopf",
-                                                                    end="bautin")]
+    _structure(d)["averaged"]["supercritical_segments"] = [_segment(0.2495, 0.268055, start="fold-hopf", end="bautin")]
 
 
 def _flip_b1f(d, p):
@@ -284,22 +468,37 @@ def _flip_b1f(d, p):
 
 
 def _flip_b2(d, p):
-    _structure(d, "fig13")["averaged"]["codim2"].append({"kind": "bautin", "lam": 0.187, "A": 0.893, "N": 0.94,
-                                                         "residual": 1e-14})
+    _structure(d, "fig13")["averaged"]["codim2"].append(
+        {"kind": "bautin", "lam": 0.187, "A": 0.893, "N": 0.94, "residual": 1e-14}
+    )
 
 
 def _flip_b3(d, p):
     _structure(d)["averaged"]["hopf_lambda_max"]["lam"] = 0.2712
 
 
-@pytest.mark.parametrize("cid, flip, verdict", [
-    ("T1", _flip_threshold, "refuted"), ("T1f", _flip_full_model, "refuted"),
-    ("B1-fig6_8", _flip_b1, "refuted"), ("B1f-fig6_8", _flip_b1f, "refuted"), ("B2-fig13", _flip_b2, "refuted"),
-    ("B3-fig6_8", _flip_b3, "refuted"), ("M1-fig8_set", _flip_m1, "refuted"),
-    ("M3-smr_set", _flip_m3, "refuted"), ("S1", _flip_s1, "refuted"), ("S3", _flip_s3, "refuted"),
-    ("P1", _flip_p1, "refuted"), ("P2", _flip_p2, "refuted"),
-    ("F8c", _flip_f8c, "refuted"), ("F10", _flip_f10, "refuted"), ("F12", _flip_f12, "depends on initial conditions"),
-    ("AV-fig13", _flip_av, "refuted"), ("H1", _flip_h1, "refuted")])
+@pytest.mark.parametrize(
+    "cid, flip, verdict",
+    [
+        ("T1", _flip_threshold, "refuted"),
+        ("T1f", _flip_full_model, "refuted"),
+        ("B1-fig6_8", _flip_b1, "refuted"),
+        ("B1f-fig6_8", _flip_b1f, "refuted"),
+        ("B2-fig13", _flip_b2, "refuted"),
+        ("B3-fig6_8", _flip_b3, "refuted"),
+        ("M1-fig8_set", _flip_m1, "refuted"),
+        ("M3-smr_set", _flip_m3, "refuted"),
+        ("S1", _flip_s1, "refuted"),
+        ("S3", _flip_s3, "refuted"),
+        ("P1", _flip_p1, "refuted"),
+        ("P2", _flip_p2, "refuted"),
+        ("F8c", _flip_f8c, "refuted"),
+        ("F10", _flip_f10, "refuted"),
+        ("F12", _flip_f12, "depends on initial conditions"),
+        ("AV-fig13", _flip_av, "refuted"),
+        ("H1", _flip_h1, "refuted"),
+    ],
+)
 def test_a_claim_follows_its_result_file(tmp_path, fake, cid, flip, verdict):
     data, prm = fake
     assert verdicts(tmp_path / "a", data, prm)[cid] == "confirmed"
@@ -348,7 +547,7 @@ def test_hopf_rows_state_the_criticality_from_the_file(tmp_path, fake):
 def test_f12_is_refuted_when_no_state_reaches_weak_qp(tmp_path, fake):
     data, prm = fake
     _flip_f12(data, prm)
-    data["shares_fig6b_point3"] = _shares(0.1, 1.4, ["periodic N=1.104"])   # the basins at the Fig. 12 point
+    data["shares_fig6b_point3"] = _shares(0.1, 1.4, ["periodic N=1.104"])  # the basins at the Fig. 12 point
     assert verdicts(tmp_path / "a", data, prm)["F12"] == "refuted"
 
 
@@ -425,8 +624,19 @@ def test_share_counts():
 
 def test_case_sensitivity_job(tmp_path):
     """Depth 0.22 with a slope ratio of 2.1 is weak-qp at the nominal SMR depth 0.25, SMR at 0.8 × 0.25."""
-    row = {"case": "c", "converged": False, "lle": -1e-4, "depth": 0.22, "depth_first": 0.22, "depth_second": 0.22,
-           "cycles": 10.0, "period": 7.0, "period_cv": 0.01, "peak_cv": 0.01, "slope_ratio": 2.1}
+    row = {
+        "case": "c",
+        "converged": False,
+        "lle": -1e-4,
+        "depth": 0.22,
+        "depth_first": 0.22,
+        "depth_second": 0.22,
+        "cycles": 10.0,
+        "period": 7.0,
+        "period_cv": 0.01,
+        "peak_cv": 0.01,
+        "slope_ratio": 2.1,
+    }
     pd.DataFrame([row]).to_csv(tmp_path / "cases.csv", index=False)
     out = claim_inputs.case_sensitivity({"thresholds": {}}, [str(tmp_path / "cases.csv")])
     assert list(out["factor"]) == [0.8, 1.2] and list(out["regime"]) == ["smr", "weak-qp"]
@@ -450,8 +660,9 @@ def test_fig8_branches_job():
     p = FIG8.replace(lam=0.1)
     assert at(0.1, "SN") == pytest.approx(sorted(sn_forcing_closed(p)), rel=1e-9)
     assert at(0.1, "Hopf") == pytest.approx(sorted(hopf_points_closed(p)), rel=1e-9)
-    assert at(0.1, "ns_full") == pytest.approx([q.A for q in neimark_sacker_points(p, 2.5, criticality=False)],
-                                               rel=1e-12)
+    assert at(0.1, "ns_full") == pytest.approx(
+        [q.A for q in neimark_sacker_points(p, 2.5, criticality=False)], rel=1e-12
+    )
 
 
 def test_supercritical_segments():
@@ -462,13 +673,14 @@ def test_supercritical_segments():
     A = np.array([1.0, 1.1, 1.2, 1.3, 1.4, 1.5])
     l1 = np.array([1.0, -1.0, -1.0, -1.0, -1.0, -1.0])
     sad = np.array([-1.0, -1.0, -1.0, -1.0, 1.0, 1.0])
-    segs = claim_inputs.supercritical_segments(lam, A, l1, sad, ("bautin", "fold-hopf"),
-                                               exact=[("fold-hopf", 0.33, 1.36)], turns=[(0.42, 1.31)])
+    segs = claim_inputs.supercritical_segments(
+        lam, A, l1, sad, ("bautin", "fold-hopf"), exact=[("fold-hopf", 0.33, 1.36)], turns=[(0.42, 1.31)]
+    )
     assert len(segs) == 1
     g = segs[0]
     assert (g["start"], g["end"]) == ("bautin", "fold-hopf")
-    assert math.isclose(g["lam_start"], 0.15) and math.isclose(g["A_start"], 1.05)    # l₁ interpolated to 0
-    assert (g["lam_end"], g["A_end"]) == (0.33, 1.36)                                    # the exact point
+    assert math.isclose(g["lam_start"], 0.15) and math.isclose(g["A_start"], 1.05)  # l₁ interpolated to 0
+    assert (g["lam_end"], g["A_end"]) == (0.33, 1.36)  # the exact point
     assert math.isclose(g["lam_lo"], 0.15) and math.isclose(g["lam_hi"], 0.42)
     # on the saddle branch a supercritical Hopf point starts no segment
     sad2 = np.array([-1.0, -1.0, 1.0, 1.0, -1.0, -1.0])
@@ -485,9 +697,13 @@ def test_bifurcation_structure_job():
     from sloshrom.averaged.criticality import hopf_criticality
 
     s8 = {key: getattr(FIG8, key) for key in ("eps", "sigma", "beta", "k")}
-    prm = {"parameter_sets": [{"name": "fig6_8", **s8}], "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
-           "fig08": {**s8, "lams": [0.4, 0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1},
-           "full_model": {"lam_min": 0.05, "lam_max": 0.7}}
+    prm = {
+        "parameter_sets": [{"name": "fig6_8", **s8}],
+        "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
+        "fig08": {**s8, "lams": [0.4, 0.1], "A_max": 2.5},
+        "fig12": {**s8, "lam": 0.1},
+        "full_model": {"lam_min": 0.05, "lam_max": 0.7},
+    }
     structure, points = claim_inputs.bifurcation_structure(prm, [])
     lib = hopf_criticality(FIG8.replace(lam=0.1))
     assert len(lib) == 2 and {h.kind for h in lib} == {"subcritical"}
@@ -497,7 +713,7 @@ def test_bifurcation_structure_job():
         assert np.allclose(got["A"], [h.A for h in lib], rtol=1e-10)
         assert np.allclose(got["l1"], [h.l1 for h in lib], rtol=1e-8)
         assert list(got["saddle"]) == [h.saddle for h in lib]
-    assert points[(points["model"] == "averaged") & (points["lam"] == 0.4)].empty   # λ_cr,H < 0.4: no Hopf point
+    assert points[(points["model"] == "averaged") & (points["lam"] == 0.4)].empty  # λ_cr,H < 0.4: no Hopf point
     full = points[(points["model"] == "full") & (points["section"] == "fig08") & (points["lam"] == 0.1)]
     assert len(full) == 2 and set(full["kind"]) <= {"subcritical", "supercritical"}
     s = structure["sets"][0]
@@ -527,8 +743,11 @@ def test_claims_md_from_the_ci_workflow(full_build):
     assert f"{lambda_hopf_critical(FIG8):.6f}" in row["T1"] and "**confirmed**" in row["T1"]
     assert f"{lambda_sn_critical(FIG8):.6f}" in row["T2"] and "**confirmed**" in row["T2"]
     assert f"{a_smr_critical(FIG13):.6f}" in row["T3"] and "**confirmed**" in row["T3"]
-    summary = re.search(r"Summary: (\d+) confirmed, (\d+) refuted, (\d+) depends on initial conditions, "
-                        r"(\d+) not checkable \((\d+) claims\)", text)
+    summary = re.search(
+        r"Summary: (\d+) confirmed, (\d+) refuted, (\d+) depends on initial conditions, "
+        r"(\d+) not checkable \((\d+) claims\)",
+        text,
+    )
     assert summary and sum(map(int, summary.groups()[:4])) == int(summary.group(5)) == len(rows)
     n_bad = int(summary.group(2)) + int(summary.group(3))
     assert text.count("\n- **") == n_bad  # each claim that did not hold is explained
@@ -543,9 +762,13 @@ def test_bifurcation_structure_job_tabulates_the_full_model_against_11():
     from sloshrom.full.bifurcation_curves import fold_points
 
     s8 = {key: getattr(FIG8, key) for key in ("eps", "sigma", "beta", "k")}
-    prm = {"parameter_sets": [{"name": "fig6_8", **s8}], "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
-           "fig08": {**s8, "lams": [0.1], "A_max": 2.5}, "fig12": {**s8, "lam": 0.1},
-           "full_model": {"lam_min": 0.05, "lam_max": 0.7}}
+    prm = {
+        "parameter_sets": [{"name": "fig6_8", **s8}],
+        "fig06": {**s8, "beta_points": FIG8.beta, "lam_points": 0.1},
+        "fig08": {**s8, "lams": [0.1], "A_max": 2.5},
+        "fig12": {**s8, "lam": 0.1},
+        "full_model": {"lam_min": 0.05, "lam_max": 0.7},
+    }
     s = claim_inputs.bifurcation_structure(prm, [])[0]["sets"][0]
     rows = s["distance"]
     p = FIG8.replace(lam=0.1)
@@ -561,13 +784,21 @@ def test_bifurcation_structure_job_tabulates_the_full_model_against_11():
 def test_the_distance_section_renders_the_table_and_the_resonances(tmp_path, fake):
     d, prm = fake
     st = _structure(d)
-    st["distance"] = [{"lam": 0.1, "kind": "fold", "index": 0, "A_full": 0.3977, "A_averaged": 0.3995,
-                       "dA": -0.0018, "dA_rel": -0.0045},
-                      {"lam": 0.1, "kind": "ns", "index": 1, "A_full": 1.5, "A_averaged": None, "dA": None,
-                       "dA_rel": None}]
+    st["distance"] = [
+        {
+            "lam": 0.1,
+            "kind": "fold",
+            "index": 0,
+            "A_full": 0.3977,
+            "A_averaged": 0.3995,
+            "dA": -0.0018,
+            "dA_rel": -0.0045,
+        },
+        {"lam": 0.1, "kind": "ns", "index": 1, "A_full": 1.5, "A_averaged": None, "dA": None, "dA_rel": None},
+    ]
     st["full"]["resonances"] = [{"q": 3, "lam": 0.2, "A": 1.6, "theta": 2.0943951}]
     text = render(write(tmp_path, d), prm)
-    sec = text[text.index("## The full model's bifurcation points"):]
+    sec = text[text.index("## The full model's bifurcation points") :]
     assert "| fig6_8 | 0.1 | fold / SN | 0.39770 | 0.39950 | -0.00180 | -0.45% |" in sec
     assert "| fig6_8 | 0.1 | NS / Hopf | 1.50000 | — | — | — |" in sec
     assert "1:3 at (λ, A) = (0.2000, 1.6000)" in sec

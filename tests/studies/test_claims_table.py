@@ -1,5 +1,6 @@
 """The claim table results/claims.csv and the notebooks' verdict tables (sloshrom.studies.claims.table), and that a
 notebook's verdict rows are CLAIMS.md's rows (the verdict runner: tests/pipeline/test_verdicts.py)."""
+
 import re
 from pathlib import Path
 
@@ -9,8 +10,16 @@ import pytest
 from sloshrom.studies.claims import CLAIMS, Claim
 from sloshrom.studies.claims.registry import ClaimFunction
 from sloshrom.studies.claims.render import ledger
-from sloshrom.studies.claims.table import (COLUMNS, TABLE_COLUMNS, MissingClaimsTable, claims_frame, figure_key,
-                                           read_claims, verdict, verdict_rows)
+from sloshrom.studies.claims.table import (
+    COLUMNS,
+    TABLE_COLUMNS,
+    MissingClaimsTable,
+    claims_frame,
+    figure_key,
+    read_claims,
+    verdict,
+    verdict_rows,
+)
 
 from test_claims import fake_data, write
 
@@ -18,8 +27,17 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def _claim(cid, figure, figures=(), **kw):
-    return Claim(cid, "Fig. 8", f"statement {cid}", "check", kw.pop("verdict", "confirmed"), f"evidence {cid}", figure,
-                 figures=figures, **kw)
+    return Claim(
+        cid,
+        "Fig. 8",
+        f"statement {cid}",
+        "check",
+        kw.pop("verdict", "confirmed"),
+        f"evidence {cid}",
+        figure,
+        figures=figures,
+        **kw,
+    )
 
 
 def _table(tmp_path, claims):
@@ -29,14 +47,23 @@ def _table(tmp_path, claims):
 
 
 def test_verdict_rows_are_the_claims_on_the_figure_in_ledger_order(tmp_path):
-    path = _table(tmp_path, [
-        _claim("T1", "paper_figures/regime_map_fig8_set.png", ("fig07", "fig08"), paper="0.268", computed="0.268055",
-               tolerance="3 decimals"),
-        _claim("F10", "paper_figures/fig10.png"),
-        _claim("X1", "—", ("fig14d",), verdict="not checkable"),
-        _claim("F8a", "paper_figures/regime_map_fig8_set.png", ("fig08",), verdict="refuted"),
-    ])
-    rows = verdict_rows("paper_figures/fig08", path)    # an output stem, as the notebooks pass it
+    path = _table(
+        tmp_path,
+        [
+            _claim(
+                "T1",
+                "paper_figures/regime_map_fig8_set.png",
+                ("fig07", "fig08"),
+                paper="0.268",
+                computed="0.268055",
+                tolerance="3 decimals",
+            ),
+            _claim("F10", "paper_figures/fig10.png"),
+            _claim("X1", "—", ("fig14d",), verdict="not checkable"),
+            _claim("F8a", "paper_figures/regime_map_fig8_set.png", ("fig08",), verdict="refuted"),
+        ],
+    )
+    rows = verdict_rows("paper_figures/fig08", path)  # an output stem, as the notebooks pass it
     assert list(rows.columns) == list(TABLE_COLUMNS)
     assert list(rows["claim"]) == ["T1", "F8a"]
     assert rows.iloc[0].tolist() == ["T1", "statement T1", "0.268", "0.268055", "3 decimals", "confirmed"]
@@ -45,18 +72,37 @@ def test_verdict_rows_are_the_claims_on_the_figure_in_ledger_order(tmp_path):
     assert list(verdict_rows("regime_map_fig8_set", path)["claim"]) == ["T1", "F8a"]  # by the evidence figure
     assert list(verdict_rows("paper_figures/fig10.png", path)["claim"]) == ["F10"]
     assert list(verdict_rows("fig14d", path)["claim"]) == ["X1"]
-    assert verdict_rows("fig1", path).empty        # a key, not a prefix: fig1 is not fig10 nor fig14d
+    assert verdict_rows("fig1", path).empty  # a key, not a prefix: fig1 is not fig10 nor fig14d
     assert figure_key("paper_figures/fig15c.pdf") == figure_key("fig15c") == "fig15c"
 
 
 def test_registration_figures_follow_those_a_claim_names_itself():
-    entry = ClaimFunction("AV", lambda R: [_claim("AV-fig11a", "paper_figures/averaged_vs_full.png", ("fig11",))],
-                          family=True, figures=("fig06", "fig11"))
+    entry = ClaimFunction(
+        "AV",
+        lambda R: [_claim("AV-fig11a", "paper_figures/averaged_vs_full.png", ("fig11",))],
+        family=True,
+        figures=("fig06", "fig11"),
+    )
     (c,) = entry(None)
     assert c.figures == ("fig11", "fig06")
     # every registered claim that the notebooks show: the figure keys exist as figures or stage notebooks
-    keys = {"fig02", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "fig13", "fig14d",
-            "fig15c", "atlas", "errata_comparison"}
+    keys = {
+        "fig02",
+        "fig04",
+        "fig05",
+        "fig06",
+        "fig07",
+        "fig08",
+        "fig09",
+        "fig10",
+        "fig11",
+        "fig12",
+        "fig13",
+        "fig14d",
+        "fig15c",
+        "atlas",
+        "errata_comparison",
+    }
     assert {f for e in CLAIMS for f in e.figures} <= keys
 
 
@@ -66,7 +112,7 @@ def test_a_missing_claim_table_is_an_error_naming_it(tmp_path):
         verdict_rows("fig08", missing)
     with pytest.raises(FileNotFoundError, match="claims.csv"):
         verdict("fig08", missing, required=True)
-    pending = verdict("paper_figures/fig08", missing)   # the figure rule's run: it says where the verdict comes from
+    pending = verdict("paper_figures/fig08", missing)  # the figure rule's run: it says where the verdict comes from
     assert pending.status == "pending" and str(missing) in str(pending) and "notebook_verdicts" in str(pending)
     data, meta = pending._repr_mimebundle_()
     assert meta == {"sloshrom": {"verdict": "pending", "figure": "fig08"}}
@@ -110,12 +156,12 @@ def _claims_md_rows(text: str) -> dict:
 def _assert_same_rows(claims_md: Path, table: Path):
     md = _claims_md_rows(claims_md.read_text())
     csv = read_claims(table)
-    assert list(csv["id"]) == list(md)                              # the same claims, in the same order
+    assert list(csv["id"]) == list(md)  # the same claims, in the same order
     for _, r in csv.iterrows():
         assert (r["statement"], r["verdict"], r["evidence"], r["evidence_figure"]) == md[r["id"]], r["id"]
     keys = {k for f in csv["figures"] for k in f.split()}
     assert {"fig08", "fig10", "atlas", "basins", "averaged_vs_full"} <= keys
-    for key in keys:                                                # every notebook's rows, against CLAIMS.md
+    for key in keys:  # every notebook's rows, against CLAIMS.md
         for _, row in verdict_rows(key, table).iterrows():
             statement, v, _, _ = md[row["claim"]]
             assert (row["the paper says"], row["verdict"]) == (statement, v), (key, row["claim"])
@@ -132,7 +178,7 @@ def test_every_cell_of_the_claim_table_is_plain_text(ledger_files):
     text = table.read_text()
     assert not re.search(r"np\.|float64|int64|nan\b", text), re.search(r".{40}(np\.|float64|int64|nan\b).{20}", text)
     t1 = verdict_rows("fig08", table).set_index("claim").loc["T1"]
-    assert t1["paper value"] == "0.268"                              # the paper's number (Figs. 7, 8 captions)
+    assert t1["paper value"] == "0.268"  # the paper's number (Figs. 7, 8 captions)
     assert t1["computed"].startswith("0.268055 (closed form (25))")  # fake thresholds.json: 0.268055
     assert "3 decimals" in t1["tolerance"]
     v = verdict("fig08", table)
@@ -140,7 +186,9 @@ def test_every_cell_of_the_claim_table_is_plain_text(ledger_files):
         assert "0.268055" in shown and "np.float64" not in shown
 
 
-@pytest.mark.skipif(not (ROOT / "results" / "claims.csv").is_file() or not (ROOT / "CLAIMS.md").is_file(),
-                    reason="no built CLAIMS.md and results/claims.csv in this checkout (snakemake -c2 results/claims.csv)")
+@pytest.mark.skipif(
+    not (ROOT / "results" / "claims.csv").is_file() or not (ROOT / "CLAIMS.md").is_file(),
+    reason="no built CLAIMS.md and results/claims.csv in this checkout (snakemake -c2 results/claims.csv)",
+)
 def test_the_built_claim_table_has_the_rows_of_the_built_claims_md():
     _assert_same_rows(ROOT / "CLAIMS.md", ROOT / "results" / "claims.csv")

@@ -1,14 +1,13 @@
 """Bifurcation sets in parameter planes (Figs. 4-7): closed-form SN zone, numerical loci, threshold maps."""
+
 import math
 
 import numpy as np
 import pytest
 
-from sloshrom import (a_sn_critical, fixed_points, hopf_locus, lambda_hopf_critical, lambda_sn_critical,
-                      sn_locus)
+from sloshrom import a_sn_critical, fixed_points, hopf_locus, lambda_hopf_critical, lambda_sn_critical, sn_locus
 from sloshrom.averaged.hopf import hopf_points_closed
-from sloshrom.studies.parameter_maps import (critical_map, cusp_grid, horn, isolines, loci_over_lambda,
-                                     sn_zone_closed)
+from sloshrom.studies.parameter_maps import critical_map, cusp_grid, horn, isolines, loci_over_lambda, sn_zone_closed
 
 from conftest import FIG8
 
@@ -41,7 +40,9 @@ def test_zone_counts_periodic_solutions():
 def test_zone_closes_at_the_cusp_17_18():
     lam_cr = lambda_sn_critical(FIG8)
     lo, hi = sn_zone_closed(FIG8, [lam_cr * (1 - 1e-9), lam_cr * (1 + 1e-6)])
-    assert lo[0] == pytest.approx(a_sn_critical(FIG8), rel=1e-3) and hi[0] == pytest.approx(a_sn_critical(FIG8), rel=1e-3)
+    assert lo[0] == pytest.approx(a_sn_critical(FIG8), rel=1e-3) and hi[0] == pytest.approx(
+        a_sn_critical(FIG8), rel=1e-3
+    )
     assert np.isnan(lo[1]) and np.isnan(hi[1])
 
 
@@ -83,7 +84,7 @@ def test_isolines_of_a_plane_and_masking():
     x = np.linspace(0.0, 1.0, 21)
     y = np.linspace(0.0, 1.0, 11)
     z = x[None, :] + y[:, None]
-    (lx, ly), = isolines(x, y, z, 1.0)
+    ((lx, ly),) = isolines(x, y, z, 1.0)
     assert np.allclose(lx + ly, 1.0, atol=1e-12) and len(lx) > 5
     z[:, x > 0.5] = np.nan
     for lx, ly in isolines(x, y, z, 1.0):

@@ -1,4 +1,5 @@
 """Regime maps: grid, tiling, initial states, the analytic prediction and the agreement scores."""
+
 import math
 
 import numpy as np
@@ -6,17 +7,34 @@ import pandas as pd
 import pytest
 
 from sloshrom import ParameterError, a_smr_critical, fixed_points, sn_locus
-from sloshrom.studies.regime_maps import (LAMBDA_SMR_MAX, MapSpec, agreement_scores, analytic_boundaries,
-                                  analytic_prediction, compute_tile, initial_conditions, summarize_points,
-                                  tile_columns)
+from sloshrom.studies.regime_maps import (
+    LAMBDA_SMR_MAX,
+    MapSpec,
+    agreement_scores,
+    analytic_boundaries,
+    analytic_prediction,
+    compute_tile,
+    initial_conditions,
+    summarize_points,
+    tile_columns,
+)
 from sloshrom.full.regimes import RegimeHorizon
 
 from conftest import FIG8, FIG13
 
 
 def small_spec(**kw):
-    base = dict(name="t", base=FIG13, lam_min=0.1, lam_max=0.5, n_lam=3, A_min=0.1, A_max=0.6, n_A=3,
-                horizon=RegimeHorizon(150, 150, 1e-9, 0))
+    base = dict(
+        name="t",
+        base=FIG13,
+        lam_min=0.1,
+        lam_max=0.5,
+        n_lam=3,
+        A_min=0.1,
+        A_max=0.6,
+        n_A=3,
+        horizon=RegimeHorizon(150, 150, 1e-9, 0),
+    )
     base.update(kw)
     return MapSpec(**base)
 
@@ -45,12 +63,15 @@ def test_initial_states_are_seeded_per_point_and_include_fixed_points():
     assert np.all(np.abs(a[1][1]) <= 1.0)
 
 
-@pytest.mark.parametrize("p, expected", [
-    (FIG8.replace(lam=0.4, A=1.62), "2P"),    # Fig. 11: between the saddle-nodes
-    (FIG8.replace(lam=0.6, A=1.0), "1P"),     # Fig. 10
-    (FIG8.replace(lam=0.1, A=1.4), "1P+M"),   # Fig. 12: lower branch past its Hopf point
-    (FIG13, "M"),                             # Fig. 13: the only fixed point is unstable
-])
+@pytest.mark.parametrize(
+    "p, expected",
+    [
+        (FIG8.replace(lam=0.4, A=1.62), "2P"),  # Fig. 11: between the saddle-nodes
+        (FIG8.replace(lam=0.6, A=1.0), "1P"),  # Fig. 10
+        (FIG8.replace(lam=0.1, A=1.4), "1P+M"),  # Fig. 12: lower branch past its Hopf point
+        (FIG13, "M"),  # Fig. 13: the only fixed point is unstable
+    ],
+)
 def test_analytic_prediction(p, expected):
     assert analytic_prediction(p)["predicted"] == expected
 
@@ -64,13 +85,32 @@ def test_smr_threshold_in_prediction():
 
 def test_summary_counts_distinct_periodic_responses():
     rows = []
-    for ic, (reg, z) in enumerate([("periodic", 0.4 + 0.1j), ("periodic", 0.41 + 0.1j), ("periodic", 1.1 - 0.2j),
-                                   ("smr", 0.0)]):
-        rows.append({"i": 0, "j": 0, "lam": 0.2, "A": 0.3, "n_fixed": 3, "n_stable": 2,
-                     "n_oscillatory_unstable": 0, "predicted": "2P", "a_smr": 0.17, "smr_possible": True,
-                     "n_orbits": 3, "n_stable_orbits": 2, "floquet_predicted": "2P", "max_multiplier": 1.2,
-                     "regime": reg, "phi2_re": np.real(z), "phi2_im": np.imag(z), "settled": True,
-                     "periods_total": 100})
+    for ic, (reg, z) in enumerate(
+        [("periodic", 0.4 + 0.1j), ("periodic", 0.41 + 0.1j), ("periodic", 1.1 - 0.2j), ("smr", 0.0)]
+    ):
+        rows.append(
+            {
+                "i": 0,
+                "j": 0,
+                "lam": 0.2,
+                "A": 0.3,
+                "n_fixed": 3,
+                "n_stable": 2,
+                "n_oscillatory_unstable": 0,
+                "predicted": "2P",
+                "a_smr": 0.17,
+                "smr_possible": True,
+                "n_orbits": 3,
+                "n_stable_orbits": 2,
+                "floquet_predicted": "2P",
+                "max_multiplier": 1.2,
+                "regime": reg,
+                "phi2_re": np.real(z),
+                "phi2_im": np.imag(z),
+                "settled": True,
+                "periods_total": 100,
+            }
+        )
     pts = summarize_points(pd.DataFrame(rows), state_tol=0.05)
     assert pts.loc[0, "n_periodic_found"] == 2 and pts.loc[0, "found"] == "2P+M"
     assert not pts.loc[0, "agree"] and pts.loc[0, "smr_found"]
@@ -108,9 +148,11 @@ def test_tile_and_merge_jobs_are_compute_tile_and_summarize_points(tmp_path):
 
     from conftest import CONFIG
 
-    reg = {**{k: CONFIG["regimes"][k] for k in ("steps_per_period", "thresholds", "state_tol")},
-           "horizon": {"transient": 40, "window": 40, "tol": 1e-9, "extensions": 0},
-           "initial_states": {"n_random": 1, "seed": 1, "box": [0.5, 0.5, 0.5, 0.5], "fixed_points": False}}
+    reg = {
+        **{k: CONFIG["regimes"][k] for k in ("steps_per_period", "thresholds", "state_tol")},
+        "horizon": {"transient": 40, "window": 40, "tol": 1e-9, "extensions": 0},
+        "initial_states": {"n_random": 1, "seed": 1, "box": [0.5, 0.5, 0.5, 0.5], "fixed_points": False},
+    }
     m = dict(CONFIG["regimes"]["maps"]["smr_set"], n_lam=3, n_A=2, lam_min=0.1, lam_max=0.5)
     prm = {"name": "tiny", "map": m, "regimes": reg, "n_tiles": 2}
     tiles = [str(tmp_path / f"tile_{t}.csv") for t in range(2)]
@@ -137,8 +179,9 @@ def test_full_model_job_writes_the_continued_curves_inside_the_map(tmp_path):
 
     from conftest import CONFIG
 
-    reg = {k: CONFIG["regimes"][k] for k in ("steps_per_period", "horizon", "thresholds", "initial_states",
-                                             "state_tol")}
+    reg = {
+        k: CONFIG["regimes"][k] for k in ("steps_per_period", "horizon", "thresholds", "initial_states", "state_tol")
+    }
     reg["full_model"] = {"ds_max": 0.03, "xtol": 0.01}
     m = dict(CONFIG["regimes"]["maps"]["fig8_set"], lam_min=0.05, lam_max=0.3)
     out = str(tmp_path / "full_model.csv")
@@ -148,7 +191,10 @@ def test_full_model_job_writes_the_continued_curves_inside_the_map(tmp_path):
     assert df["lam"].between(m["lam_min"] - 0.03, m["lam_max"]).all() and df["A"].between(m["A_min"], m["A_max"]).all()
     # at λ = 0.1 the curves pass through the points located at fixed λ (to the curves' sampling)
     p = FIG8.replace(lam=0.1)
-    for curve, pts in (("fold_full", fold_points(p, m["A_max"])), ("ns_full", neimark_sacker_points(p, m["A_max"], criticality=False))):
+    for curve, pts in (
+        ("fold_full", fold_points(p, m["A_max"])),
+        ("ns_full", neimark_sacker_points(p, m["A_max"], criticality=False)),
+    ):
         d = df[df["curve"] == curve]
         near = d[(d["lam"] - 0.1).abs() < 0.03]
         for q in pts:
@@ -164,12 +210,14 @@ def test_progress_lines_give_points_done_of_total_and_an_eta(caplog, monkeypatch
     monkeypatch.setattr(regime_maps.time, "perf_counter", lambda: next(clock))
     with caplog.at_level(logging.INFO, logger="sloshrom.studies.regime_maps"):
         pr = regime_maps.Progress("map x tile 1/2", 40, every=10.0)
-        pr.advance(10)   # t = 5: too soon for a line
-        pr.advance(10)   # t = 20: 20 of 40 in 20 s -> ETA 20 s
-        pr.advance(20)   # t = 30: done
+        pr.advance(10)  # t = 5: too soon for a line
+        pr.advance(10)  # t = 20: 20 of 40 in 20 s -> ETA 20 s
+        pr.advance(20)  # t = 30: done
     lines = [r.getMessage() for r in caplog.records]
-    assert lines == ["map x tile 1/2: 20/40 points (50 %), 20 s elapsed, ETA 20 s",
-                     "map x tile 1/2: 40/40 points (100 %), 30 s elapsed, ETA 0 s"]
+    assert lines == [
+        "map x tile 1/2: 20/40 points (50 %), 20 s elapsed, ETA 20 s",
+        "map x tile 1/2: 40/40 points (100 %), 30 s elapsed, ETA 0 s",
+    ]
 
 
 def test_an_escaped_trajectory_has_no_final_state_and_no_nearest_fixed_point():
@@ -181,9 +229,11 @@ def test_an_escaped_trajectory_has_no_final_state_and_no_nearest_fixed_point():
 
     from conftest import CONFIG
 
-    reg = {**{k: CONFIG["regimes"][k] for k in ("steps_per_period", "thresholds", "state_tol")},
-           "horizon": {"transient": 40, "window": 40, "tol": 1e-9, "extensions": 0},
-           "initial_states": {"n_random": 2, "seed": 1, "box": [0.5, 0.5, 0.5, 0.5], "fixed_points": False}}
+    reg = {
+        **{k: CONFIG["regimes"][k] for k in ("steps_per_period", "thresholds", "state_tol")},
+        "horizon": {"transient": 40, "window": 40, "tol": 1e-9, "extensions": 0},
+        "initial_states": {"n_random": 2, "seed": 1, "box": [0.5, 0.5, 0.5, 0.5], "fixed_points": False},
+    }
     m = dict(CONFIG["regimes"]["maps"]["softening"], n_lam=2, n_A=2)
     spec = map_spec_from_config("soft", m, reg)
     with warnings.catch_warnings():

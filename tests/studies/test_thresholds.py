@@ -1,5 +1,6 @@
 """The thresholds table at config.yaml's parameter sets, and the full model's Floquet frequency at the first
 Neimark-Sacker point (FullBranch.first_neimark_sacker_frequency) on constructed branches."""
+
 import math
 
 import numpy as np
@@ -25,12 +26,15 @@ def _pair(r, theta):
 
 def test_floquet_frequency_at_the_first_neimark_sacker_crossing():
     theta = 2 * np.pi * 0.07
-    b = _branch([0.1, 0.2, 0.3, 0.4], [
-        [*_pair(0.95, theta), 0.5, 0.1],
-        [*_pair(0.99, theta), 0.5, 0.1],   # last point before the crossing
-        [*_pair(1.02, 1.1 * theta), 0.5, 0.1],
-        [*_pair(0.97, 1.2 * theta), 0.5, 0.1],  # a second crossing, back: not the first
-    ])
+    b = _branch(
+        [0.1, 0.2, 0.3, 0.4],
+        [
+            [*_pair(0.95, theta), 0.5, 0.1],
+            [*_pair(0.99, theta), 0.5, 0.1],  # last point before the crossing
+            [*_pair(1.02, 1.1 * theta), 0.5, 0.1],
+            [*_pair(0.97, 1.2 * theta), 0.5, 0.1],  # a second crossing, back: not the first
+        ],
+    )
     A, f = b.first_neimark_sacker_frequency()
     assert A == 0.2 and f == pytest.approx(0.07, rel=1e-12)
     assert b.neimark_sacker()[0] == pytest.approx(0.2 + 0.1 * (0.01 / 0.03))  # the same crossing, interpolated
@@ -38,10 +42,13 @@ def test_floquet_frequency_at_the_first_neimark_sacker_crossing():
 
 
 def test_the_critical_pair_is_the_complex_one_closest_to_the_unit_circle():
-    b = _branch([1.0, 2.0], [
-        [1.2, *_pair(0.98, 0.5), *_pair(0.4, 2.0)[:1]],  # a real multiplier > 1 does not count
-        [1.3, *_pair(1.01, 0.6), *_pair(0.4, 2.0)[:1]],
-    ])
+    b = _branch(
+        [1.0, 2.0],
+        [
+            [1.2, *_pair(0.98, 0.5), *_pair(0.4, 2.0)[:1]],  # a real multiplier > 1 does not count
+            [1.3, *_pair(1.01, 0.6), *_pair(0.4, 2.0)[:1]],
+        ],
+    )
     A, f = b.first_neimark_sacker_frequency()
     assert A == 1.0 and f == pytest.approx(0.5 / (2 * np.pi), rel=1e-12)
 

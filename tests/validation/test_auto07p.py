@@ -24,16 +24,19 @@ FIG6_8 = dict(eps=0.05, k=4.0 / 3.0, sigma=5.0, beta=5.0)
 # the models
 # --------------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("base", [FIG6_8, dict(eps=0.1, k=1.0, sigma=-2.0, beta=1.0),
-                                  dict(eps=0.3, k=-0.7, sigma=0.4, beta=2.5)])
+
+@pytest.mark.parametrize(
+    "base", [FIG6_8, dict(eps=0.1, k=1.0, sigma=-2.0, beta=1.0), dict(eps=0.3, k=-0.7, sigma=0.4, beta=2.5)]
+)
 def test_averaged_rhs_auto_is_eq_11(base):
     rng = np.random.default_rng(1)
     for _ in range(20):
         lam, A = rng.uniform(0, 1), rng.uniform(0, 3)
         y = rng.normal(size=4)
         p = Params(**base, lam=lam, A=A)
-        np.testing.assert_allclose(auto07p.averaged_rhs_auto(y, [A, lam], p), averaged_rhs_real(0.0, y, p),
-                                   rtol=1e-13, atol=1e-15)
+        np.testing.assert_allclose(
+            auto07p.averaged_rhs_auto(y, [A, lam], p), averaged_rhs_real(0.0, y, p), rtol=1e-13, atol=1e-15
+        )
 
 
 def test_oscillator_limit_cycle_is_sin_cos():
@@ -43,8 +46,9 @@ def test_oscillator_limit_cycle_is_sin_cos():
         assert (x, y) == (math.sin(tau), math.cos(tau))
         np.testing.assert_allclose(auto07p.oscillator_rhs(x, y), [math.cos(tau), -math.sin(tau)], atol=1e-15)
     # ... and integrating from (0, 1) at tau = 0 gives y = cos tau (the forcing of (5)), x = sin tau
-    sol = solve_ivp(lambda t, z: auto07p.oscillator_rhs(*z), (0, 6 * np.pi), [0.0, 1.0], rtol=1e-12, atol=1e-12,
-                    dense_output=True)
+    sol = solve_ivp(
+        lambda t, z: auto07p.oscillator_rhs(*z), (0, 6 * np.pi), [0.0, 1.0], rtol=1e-12, atol=1e-12, dense_output=True
+    )
     t = np.linspace(0, 6 * np.pi, 50)
     np.testing.assert_allclose(sol.sol(t)[1], np.cos(t), atol=1e-9)
     np.testing.assert_allclose(sol.sol(t)[0], np.sin(t), atol=1e-9)
@@ -67,6 +71,7 @@ def test_full_rhs_auto_equals_rhs_uv_on_the_cycle():
 # --------------------------------------------------------------------------------------------------
 # the comparison
 # --------------------------------------------------------------------------------------------------
+
 
 def test_rel_diff_and_verdict():
     assert auto07p_table.rel_diff(1.0, 1.0) == 0.0
@@ -91,7 +96,7 @@ def test_point_rows_tolerances_and_missing_points():
     rows = auto07p_table.point_rows("averaged", "s", "fold", 0.1, [1.0, 2.0, 3.0], [1.0 + 5e-7, 2.0 + 5e-6], "m")
     by_A = {r["A_sloshrom"]: r for r in rows}
     assert by_A[1.0]["verdict"] == "pass" and by_A[1.0]["tolerance"] == 1e-6
-    assert by_A[2.0]["verdict"] == "fail"                      # 2.5e-6 > 1e-6
+    assert by_A[2.0]["verdict"] == "fail"  # 2.5e-6 > 1e-6
     assert by_A[3.0]["verdict"] == "fail" and "sloshrom only" in by_A[3.0]["note"]
     rows = auto07p_table.point_rows("full", "s", "torus", 0.1, [], [1.4], "m")
     assert rows[0]["verdict"] == "fail" and rows[0]["note"] == "found by AUTO only"
@@ -126,6 +131,7 @@ def test_summary_markdown_counts_verdicts():
 # without the compiler or bifpy
 # --------------------------------------------------------------------------------------------------
 
+
 def test_missing_compiler_gives_the_install_message(monkeypatch):
     monkeypatch.setattr(auto07p.shutil, "which", lambda name: None)
     assert any("gfortran" in m for m in auto07p.missing_tools())
@@ -140,7 +146,9 @@ def test_missing_compiler_gives_the_install_message(monkeypatch):
 
 def test_missing_bifpy_gives_the_install_message(monkeypatch):
     real = auto07p.importlib.util.find_spec
-    monkeypatch.setattr(auto07p.importlib.util, "find_spec", lambda name, *a: None if name == "bifpy" else real(name, *a))
+    monkeypatch.setattr(
+        auto07p.importlib.util, "find_spec", lambda name, *a: None if name == "bifpy" else real(name, *a)
+    )
     with pytest.raises(auto07p.AutoUnavailable) as e:
         auto07p.require_auto()
     assert "bifpy" in str(e.value) and 'pip install -e ".[validation]"' in str(e.value)
@@ -150,6 +158,7 @@ def test_missing_bifpy_gives_the_install_message(monkeypatch):
 # --------------------------------------------------------------------------------------------------
 # the config section
 # --------------------------------------------------------------------------------------------------
+
 
 def test_config_section_resolves_and_rejects_unknown_keys():
     from sloshrom.pipeline.config import ConfigError, load_schema, read_config, resolve_config
@@ -172,9 +181,12 @@ def test_config_section_resolves_and_rejects_unknown_keys():
 # AUTO-07p itself
 # --------------------------------------------------------------------------------------------------
 
+
 @pytest.mark.slow
-@pytest.mark.skipif(bool(auto07p.missing_tools()), reason="AUTO-07p needs " + " and ".join(auto07p.missing_tools())
-                    + "; install: " + auto07p.INSTALL_HINT)
+@pytest.mark.skipif(
+    bool(auto07p.missing_tools()),
+    reason="AUTO-07p needs " + " and ".join(auto07p.missing_tools()) + "; install: " + auto07p.INSTALL_HINT,
+)
 @pytest.mark.parametrize("lam", [0.1, 0.2])
 def test_auto_folds_and_hopf_points_of_eq_11_at_fig6_8(lam):
     p = Params(**FIG6_8, lam=lam, A=0.0)

@@ -1,4 +1,5 @@
 """CITATION.cff names the software and the paper it reproduces; its version is the package's."""
+
 from pathlib import Path
 
 import yaml
@@ -36,6 +37,18 @@ def test_the_paper_reference_states_only_what_the_paper_states():
     (ref,) = yaml.safe_load(CFF.read_text())["references"]
     assert [(a["family-names"], a["given-names"]) for a in ref["authors"]] == [("Farid", "M."), ("Gendelman", "O. V.")]
     assert "Technion" in ref["institution"]["name"]
-    invented = {"journal", "year", "volume", "issue", "start", "end", "doi", "date-published", "month", "url",
-                "collection-title", "publisher"}
+    invented = {
+        "journal",
+        "year",
+        "volume",
+        "issue",
+        "start",
+        "end",
+        "doi",
+        "date-published",
+        "month",
+        "url",
+        "collection-title",
+        "publisher",
+    }
     assert not invented & set(ref), sorted(invented & set(ref))

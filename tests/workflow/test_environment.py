@@ -1,4 +1,5 @@
 """The pinned environment: requirements.lock satisfies pyproject.toml, and it is what is installed."""
+
 import re
 import tomllib
 from importlib import metadata

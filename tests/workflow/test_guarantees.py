@@ -8,6 +8,7 @@ tests/pipeline/test_config.py, test_checkout.py, test_commands.py, test_notebook
 * a moved or copied checkout is not out of date (no command names the checkout's location);
 * a read-only checkout is refused with what to do instead, not with an OSError traceback.
 """
+
 from __future__ import annotations
 
 import os
@@ -22,9 +23,22 @@ from conftest import CI_CONFIGS, copy_build
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "__pycache__", "*.egg-info",
-                                ".pytest_cache", ".hypothesis", "*.png", "*.pdf", "*.csv", "report.html",
-                                "MANIFEST.json")
+IGNORE = shutil.ignore_patterns(
+    ".git",
+    ".venv",
+    "venv",
+    ".snakemake",
+    "results",
+    "__pycache__",
+    "*.egg-info",
+    ".pytest_cache",
+    ".hypothesis",
+    "*.png",
+    "*.pdf",
+    "*.csv",
+    "report.html",
+    "MANIFEST.json",
+)
 
 
 def _run(args, cwd, env=None):
@@ -45,8 +59,11 @@ def test_a_map_name_leading_outside_the_checkout_is_refused_and_nothing_written(
     escape = tmp_path / "escaped"
     name = os.path.relpath(escape, ROOT / "results" / "regimes" / "maps")  # ../../../../tmp/.../escaped
     before = set(os.listdir(ROOT))
-    msg = _refused(tmp_path / "o.yaml", f"regimes:\n  maps:\n    {name!r}:\n"
-                   "      {parameter_set: fig13, lam_min: 0.01, lam_max: 0.6, n_lam: 4, A_min: 0.01, A_max: 1.0, n_A: 4}\n")
+    msg = _refused(
+        tmp_path / "o.yaml",
+        f"regimes:\n  maps:\n    {name!r}:\n"
+        "      {parameter_set: fig13, lam_min: 0.01, lam_max: 0.6, n_lam: 4, A_min: 0.01, A_max: 1.0, n_A: 4}\n",
+    )
     assert f'config key regimes.maps holds the name "{name}", which is not allowed' in msg
     assert "^[A-Za-z][A-Za-z0-9_]*$" in msg and "read by the rules of workflow/rules/regimes.smk" in msg
     assert f"set in {tmp_path / 'o.yaml'}" in msg
@@ -56,13 +73,17 @@ def test_a_map_name_leading_outside_the_checkout_is_refused_and_nothing_written(
 def test_bad_values_are_refused_naming_key_value_and_file(tmp_path):
     o = tmp_path / "o.yaml"
     msg = _refused(o, "fig04:\n  lam_min: .nan\nfigure_output:\n  dpi: 300.0\n")
-    assert f"config key fig04.lam_min = nan is invalid: not a finite number" in msg
-    assert f"config key figure_output.dpi = 300.0 is invalid: 300.0 is not of type 'integer'" in msg
+    assert "config key fig04.lam_min = nan is invalid: not a finite number" in msg
+    assert "config key figure_output.dpi = 300.0 is invalid: 300.0 is not of type 'integer'" in msg
     assert f"set in {o})" in msg
     assert f"config.yaml + {o} does not validate" in msg
     msg = _refused(o, "fig02:\n  h_over_R_min: 5.0\n")
-    assert "config keys fig02.h_over_R_min = 5.0 and fig02.h_over_R_max = 4.0 are invalid: h_over_R_min must be " \
-           "less than h_over_R_max" in msg and "read by rule fig02" in msg
+    assert (
+        "config keys fig02.h_over_R_min = 5.0 and fig02.h_over_R_max = 4.0 are invalid: h_over_R_min must be "
+        "less than h_over_R_max"
+        in msg
+        and "read by rule fig02" in msg
+    )
     assert f"fig02.h_over_R_min in {o}, fig02.h_over_R_max in config.yaml" in msg
     msg = _refused(o, "fig4:\n  lam_max: 0.7\n")
     assert "'fig4' was unexpected" in msg and "did you mean 'fig04'?" in msg
@@ -106,8 +127,12 @@ def test_a_moved_checkout_is_not_out_of_date(figures_build, tmp_path):
 def _read_only_mount_works() -> bool:
     if shutil.which("unshare") is None:
         return False
-    return subprocess.run(["unshare", "-m", "sh", "-c", "mount --bind -o ro / /mnt 2>/dev/null || exit 1"],
-                          capture_output=True).returncode == 0
+    return (
+        subprocess.run(
+            ["unshare", "-m", "sh", "-c", "mount --bind -o ro / /mnt 2>/dev/null || exit 1"], capture_output=True
+        ).returncode
+        == 0
+    )
 
 
 def test_a_read_only_checkout_is_refused_saying_what_to_do(tmp_path):
@@ -124,11 +149,14 @@ def test_a_read_only_checkout_is_refused_saying_what_to_do(tmp_path):
         cmd, cwd = ["unshare", "-m", "sh", "-c", script], tmp_path
         repo = mnt
     else:
-        pytest.skip("root without mount namespaces: chmod cannot make the checkout read-only "
-                    "(tests/pipeline/test_checkout.py checks the detection with a mocked os.access)")
+        pytest.skip(
+            "root without mount namespaces: chmod cannot make the checkout read-only "
+            "(tests/pipeline/test_checkout.py checks the detection with a mocked os.access)"
+        )
     try:
-        proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True,
-                              env={**os.environ, "PYTHONPATH": str(repo / "src")})
+        proc = subprocess.run(
+            cmd, cwd=cwd, capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(repo / "src")}
+        )
     finally:
         if os.geteuid() != 0:
             subprocess.run(["chmod", "-R", "u+w", str(tmp_path / "repo")], check=True)

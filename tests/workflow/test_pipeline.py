@@ -8,6 +8,7 @@ fresh clone would), checks the CSVs against the library, then checks the rebuild
 params- and library-triggered reruns of exactly the affected figures, a failing notebook that
 leaves no figure, and a byte-identical forced rebuild.
 """
+
 from __future__ import annotations
 
 import ast
@@ -46,8 +47,21 @@ SCHEMA = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").r
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("fig*.ipynb"))
 #: figure (config section, rule) -> notebook stem, as in workflow/rules/figures.smk
 FIGURES = {nb.stem.split("_")[0]: nb.stem for nb in NOTEBOOKS}
-PAPER_FIGURES = ["fig02", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12",
-                 "fig13", "fig14d", "fig15c"]
+PAPER_FIGURES = [
+    "fig02",
+    "fig04",
+    "fig05",
+    "fig06",
+    "fig07",
+    "fig08",
+    "fig09",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "fig14d",
+    "fig15c",
+]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 
@@ -137,8 +151,12 @@ def test_library_dependencies_of_the_notebooks():
     lib = lambda m: f"src/sloshrom/{m}.py"  # noqa: E731
     src = lambda fig: set(notebook_sources(ROOT, f"notebooks/{FIGURES[fig]}.ipynb"))  # noqa: E731
     fig08, fig13, fig02 = src("fig08"), src("fig13"), src("fig02")
-    assert {lib("averaged/bifurcation_diagram"), lib("averaged/stability"), lib("averaged/hopf"),
-            lib("figures/plotting")} <= fig08
+    assert {
+        lib("averaged/bifurcation_diagram"),
+        lib("averaged/stability"),
+        lib("averaged/hopf"),
+        lib("figures/plotting"),
+    } <= fig08
     assert lib("full/simulation") not in fig08 and lib("figures/time_history") not in fig08
     assert {lib("full/simulation"), lib("figures/time_history"), lib("averaged/slow_invariant_manifold")} <= fig13
     assert fig02 & {lib(m) for m in ("full/simulation", "averaged/hopf", "averaged/fixed_points")} == set()
@@ -151,8 +169,9 @@ def _dry_run_jobs(out: str) -> dict[str, dict]:
     for block in out.split("\nrule ")[1:]:
         name = block.split(":")[0].strip()
         m, cmd = re.search(r"input: (.*)", block), re.search(r"Shell command: (.*)", block)
-        jobs.setdefault(name, {"input": m.group(1).split(", ") if m else [],
-                               "args": shlex.split(cmd.group(1)) if cmd else []})
+        jobs.setdefault(
+            name, {"input": m.group(1).split(", ") if m else [], "args": shlex.split(cmd.group(1)) if cmd else []}
+        )
     return jobs
 
 
@@ -172,12 +191,13 @@ def test_the_rules_take_what_the_pipeline_computes():
         assert jobs[fig]["input"] == [nb, *notebook_sources(ROOT, nb)], fig
         expected = {**CONFIG[fig], "dpi": CONFIG["figure_output"]["dpi"], "output_stem": f"paper_figures/{fig}"}
         assert json.loads(_arg(jobs[fig]["args"], "--parameters")) == expected, fig
-    assert json.loads(_arg(jobs["fig13"]["args"], "--parameters"))["beta"] == \
-        RAW_CONFIG["parameter_sets"]["fig13"]["beta"]
+    assert (
+        json.loads(_arg(jobs["fig13"]["args"], "--parameters"))["beta"] == RAW_CONFIG["parameter_sets"]["fig13"]["beta"]
+    )
     assert "sigma" not in json.loads(_arg(jobs["fig09"]["args"], "--parameters"))  # fig09 takes only k from its set
     for job in ("regime_thresholds", "regime_figure_cases"):
         assert jobs[job]["input"] == job_sources(ROOT, job), job
-        assert jobs[job]["args"][jobs[job]["args"].index("-m") + 1:][:2] == ["sloshrom.pipeline.jobs", job]
+        assert jobs[job]["args"][jobs[job]["args"].index("-m") + 1 :][:2] == ["sloshrom.pipeline.jobs", job]
     prm = json.loads(_arg(jobs["regime_thresholds"]["args"], "--params"))
     assert prm["fig08"] == CONFIG["fig08"] and prm["fig13"] == CONFIG["fig13"]
     assert prm["regimes"]["maps"] == CONFIG["regimes"]["maps"]
@@ -212,10 +232,20 @@ def _stub_conda(folder: Path) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     calls = folder / "calls.log"
     stub = folder / "conda"
+    info = json.dumps(
+        {
+            "conda_prefix": str(folder),
+            "root_prefix": str(folder),
+            "envs_dirs": [f"{folder}/envs"],
+            "pkgs_dirs": [f"{folder}/pkgs"],
+            "platform": "linux-64",
+            "conda_version": "24.9.0",
+        }
+    )
     stub.write_text(f"""#!/bin/sh
 case "$*" in
   "--version") echo "conda 24.9.0";;
-  "info --json") echo '{{"conda_prefix": "{folder}", "root_prefix": "{folder}", "envs_dirs": ["{folder}/envs"], "pkgs_dirs": ["{folder}/pkgs"], "platform": "linux-64", "conda_version": "24.9.0"}}';;
+  "info --json") echo '{info}';;
   "config --get channel_priority --json") echo '{{"get": {{"channel_priority": "strict"}}}}';;
   *) echo "$*" >> {shlex.quote(str(calls))}; echo "stub conda: refusing $*" >&2; exit 1;;
 esac
@@ -257,10 +287,26 @@ def _assert_conda_commands(proc, calls=None):
 def test_commands_run_the_environments_python_under_sdm_conda(tmp_path):
     """With --sdm conda every command calls `python` of the rule's activated environment (dry run)."""
     if shutil.which("conda") is None:
-        pytest.skip("conda is not installed: `snakemake -n --sdm conda` checks the conda installation before "
-                    "it prints any command (the stub-conda test below checks the commands without it)")
-    proc = _run(["-n", "-p", "--nolock", "--forceall", "--sdm", "conda", "--conda-prefix", str(tmp_path / "envs"),
-                 "--", *CONDA_TARGETS], ROOT, check=False)
+        pytest.skip(
+            "conda is not installed: `snakemake -n --sdm conda` checks the conda installation before "
+            "it prints any command (the stub-conda test below checks the commands without it)"
+        )
+    proc = _run(
+        [
+            "-n",
+            "-p",
+            "--nolock",
+            "--forceall",
+            "--sdm",
+            "conda",
+            "--conda-prefix",
+            str(tmp_path / "envs"),
+            "--",
+            *CONDA_TARGETS,
+        ],
+        ROOT,
+        check=False,
+    )
     _assert_conda_commands(proc)
 
 
@@ -269,8 +315,23 @@ def test_commands_under_sdm_conda_with_a_stub_conda(tmp_path):
     `python`, and no environment is built (the stub fails any other request and logs it)."""
     calls = _stub_conda(tmp_path / "bin")
     env = {**os.environ, "PATH": f"{tmp_path / 'bin'}{os.pathsep}{os.environ['PATH']}"}
-    proc = _run(["-n", "-p", "--nolock", "--forceall", "--sdm", "conda", "--conda-prefix", str(tmp_path / "envs"),
-                 "--", *CONDA_TARGETS], ROOT, env=env, check=False)
+    proc = _run(
+        [
+            "-n",
+            "-p",
+            "--nolock",
+            "--forceall",
+            "--sdm",
+            "conda",
+            "--conda-prefix",
+            str(tmp_path / "envs"),
+            "--",
+            *CONDA_TARGETS,
+        ],
+        ROOT,
+        env=env,
+        check=False,
+    )
     _assert_conda_commands(proc, calls)
     assert not (tmp_path / "envs").exists() or not any((tmp_path / "envs").iterdir())
 
@@ -287,13 +348,17 @@ def test_bad_config_is_refused_before_any_job(tmp_path):
 
 def test_an_unknown_parameter_set_or_section_is_refused_naming_it(tmp_path):
     overlay = tmp_path / "bad.yaml"
-    overlay.write_text("fig13:\n  parameter_set: fig31\nregimes:\n  basins:\n    smr_coexistence: {parameter_set: nope}\n")
+    overlay.write_text(
+        "fig13:\n  parameter_set: fig31\nregimes:\n  basins:\n    smr_coexistence: {parameter_set: nope}\n"
+    )
     proc = _run(["-n", "--nolock", "--configfile", "config.yaml", str(overlay)], ROOT, check=False)
     msg = proc.stdout + proc.stderr
     assert proc.returncode != 0 and "no job was run" in msg
     known = ", ".join(sorted(RAW_CONFIG["parameter_sets"]))
-    assert f'config key fig13.parameter_set = "fig31" names no parameter set; the parameter sets (config section ' \
-           f"parameter_sets) are: {known}" in msg
+    assert (
+        f'config key fig13.parameter_set = "fig31" names no parameter set; the parameter sets (config section '
+        f"parameter_sets) are: {known}" in msg
+    )
     assert 'regimes.basins.smr_coexistence.parameter_set = "nope" names no parameter set' in msg
     overlay.write_text("fig13_extra:\n  lam: 0.1\n")
     proc = _run(["-n", "--nolock", "--configfile", "config.yaml", str(overlay)], ROOT, check=False)
@@ -304,8 +369,11 @@ def test_an_unknown_parameter_set_or_section_is_refused_naming_it(tmp_path):
 
 
 def _hashes(repo: Path) -> dict[str, str]:
-    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted((repo / "paper_figures").iterdir()) if p.suffix in (".png", ".pdf", ".csv")}
+    return {
+        p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted((repo / "paper_figures").iterdir())
+        if p.suffix in (".png", ".pdf", ".csv")
+    }
 
 
 @pytest.fixture(scope="module")
@@ -358,8 +426,13 @@ def test_fig8_markers_sit_at_the_sn_and_hopf_points(built):
         # the markers sit on the drawn branch: N0 of the marker gives back A through (13)
         for A, N in zip(pd_list(sn["x"]) + pd_list(hopf["x"]), pd_list(sn["y"]) + pd_list(hopf["y"])):
             assert float(branch_forcing(p, N)) == pytest.approx(A, rel=1e-9)
-    counts = {pn: (len(df[(df.panel == pn) & (df.series == "SN")]),
-                   len(df[(df.panel == pn) & df.series.str.startswith("Hopf")])) for pn in "abc"}
+    counts = {
+        pn: (
+            len(df[(df.panel == pn) & (df.series == "SN")]),
+            len(df[(df.panel == pn) & df.series.str.startswith("Hopf")]),
+        )
+        for pn in "abc"
+    }
     assert counts == {"a": (0, 0), "b": (2, 0), "c": (2, 2)}
 
 
@@ -386,7 +459,7 @@ def test_time_histories_show_the_claimed_regimes(built):
     # Fig. 13 and 15c: strongly modulated envelope (relaxation between the SIM branches)
     for fig in ("fig13", "fig15c"):
         N = _final_envelope(_csv(repo, fig), "time")
-        late = N[len(N) // 2:]
+        late = N[len(N) // 2 :]
         assert late.max() - late.min() > 0.8, fig
     # Fig. 10: a single periodic solution, reached
     c = CONFIG["fig10"]
@@ -396,7 +469,7 @@ def test_time_histories_show_the_claimed_regimes(built):
     assert N[-1] == pytest.approx(fp.N, rel=0.01) and np.ptp(N[-400:]) < 1e-4
     # Fig. 14d: beatings, a persistent weak modulation
     N = _final_envelope(_csv(repo, "fig14d"), "time")
-    late = N[len(N) // 2:]
+    late = N[len(N) // 2 :]
     assert 0.1 < late.max() - late.min() < 0.5
 
 
@@ -450,9 +523,11 @@ def test_rebuild_behaviour(built, tmp_path):
     assert figure_jobs(_run(["-n"] + args + [str(overlay)], repo, env).stdout) == set(FIGURES)
 
     # a library module changed: exactly the figures importing it rerun
-    for module, expected in [("averaged/bifurcation_diagram", {"fig08"}),
-                             ("full/simulation", {"fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c"}),
-                             ("model/linear_sloshing", {"fig02"})]:
+    for module, expected in [
+        ("averaged/bifurcation_diagram", {"fig08"}),
+        ("full/simulation", {"fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c"}),
+        ("model/linear_sloshing", {"fig02"}),
+    ]:
         src = repo / "src" / "sloshrom" / f"{module}.py"
         text = src.read_text()
         # a content change: Snakemake ignores a newer mtime when the file's checksum is unchanged
@@ -487,13 +562,15 @@ def test_the_chain_to_the_ledger_starts_first_and_no_job_waits_for_both_cores():
     stage, the claim jobs and the sympy derivation have priority 1 and the figure notebooks 0, so that the long
     chain to CLAIMS.md and the verdicts starts first; and no job asks for 2 threads, since such a job waits for
     both cores to be free while 1-thread jobs keep taking the core that frees, and so ran last and alone."""
-    out = _run(["-n", "-c2", "--nolock", "--forceall"], ROOT).stdout   # (threads are capped at the cores)
+    out = _run(["-n", "-c2", "--nolock", "--forceall"], ROOT).stdout  # (threads are capped at the cores)
     seen = {}
     for block in out.split("\nrule ")[1:]:
         name = block.split(":")[0].strip()
         prio, threads = re.search(r"\n    priority: (\d+)", block), re.search(r"\n    threads: (\d+)", block)
         seen.setdefault(name, set()).add((int(prio.group(1)) if prio else 0, int(threads.group(1)) if threads else 1))
-    assert {t for jobs in seen.values() for _, t in jobs} == {1}, {n: j for n, j in seen.items() if any(t > 1 for _, t in j)}
+    assert {t for jobs in seen.values() for _, t in jobs} == {1}, {
+        n: j for n, j in seen.items() if any(t > 1 for _, t in j)
+    }
     first = {n for n in seen if n.startswith(("regime_", "claim_")) or n == "derivation"}
     assert {"regime_map_tile", "regime_basins", "regime_convergence", "claim_fig8_branches", "derivation"} <= first
     assert all(seen[n] and all(p == 1 for p, _ in seen[n]) for n in first), {n: seen[n] for n in first}

@@ -3,6 +3,7 @@
 Snakemake looks for the workflow profile at profiles/default beside the Snakefile (the repository root);
 the root's profiles/default/config.yaml links to workflow/profiles/default/config.yaml.
 """
+
 from __future__ import annotations
 
 import json
@@ -42,9 +43,25 @@ def test_snakemake_loads_the_profile_by_itself():
     assert proc.returncode == 0 and LOADED not in proc.stderr
 
 
-IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "docs", "__pycache__",
-                                "*.egg-info", ".pytest_cache", ".hypothesis", "*.png", "*.pdf", "*.csv",
-                                "report.html", "MANIFEST.json", "CLAIMS.md", "ERRATA.md")
+IGNORE = shutil.ignore_patterns(
+    ".git",
+    ".venv",
+    "venv",
+    ".snakemake",
+    "results",
+    "docs",
+    "__pycache__",
+    "*.egg-info",
+    ".pytest_cache",
+    ".hypothesis",
+    "*.png",
+    "*.pdf",
+    "*.csv",
+    "report.html",
+    "MANIFEST.json",
+    "CLAIMS.md",
+    "ERRATA.md",
+)
 MARKER = "deliberately broken by tests/workflow/test_profile.py"
 
 
@@ -58,8 +75,17 @@ def test_a_failing_notebook_prints_its_cell_on_the_console_and_the_rest_is_built
     nb_path = repo / "notebooks" / "fig02_modal_masses.ipynb"
     nb = json.loads(nb_path.read_text())
     at = 1 + next(i for i, c in enumerate(nb["cells"]) if "parameters" in c.get("metadata", {}).get("tags", []))
-    nb["cells"].insert(at, {"cell_type": "code", "execution_count": None, "id": "broken", "metadata": {},
-                            "outputs": [], "source": f"raise RuntimeError({MARKER!r})"})
+    nb["cells"].insert(
+        at,
+        {
+            "cell_type": "code",
+            "execution_count": None,
+            "id": "broken",
+            "metadata": {},
+            "outputs": [],
+            "source": f"raise RuntimeError({MARKER!r})",
+        },
+    )
     nb_path.write_text(json.dumps(nb, indent=1))
     env = {**os.environ, "PYTHONPATH": str(repo / "src")}
     targets = ["paper_figures/fig02.png", "paper_figures/fig09.png"]
@@ -70,7 +96,7 @@ def test_a_failing_notebook_prints_its_cell_on_the_console_and_the_rest_is_built
     assert proc.returncode != 0
     assert LOADED in console
     assert f"raise RuntimeError({MARKER!r})" in console  # the cell's source ...
-    assert f"RuntimeError: {MARKER}" in console          # ... and its error, on the console
+    assert f"RuntimeError: {MARKER}" in console  # ... and its error, on the console
     assert (repo / "paper_figures" / "fig09.png").is_file()  # the other figure is built
     assert not (repo / "paper_figures" / "fig02.png").exists()
 

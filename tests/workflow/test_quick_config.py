@@ -1,5 +1,6 @@
 """The quick-mode overlay workflow/configs/quick.yaml (README, "Quick mode"): it validates merged onto
 config.yaml, coarsens only what it says, and changes no parameter of the paper."""
+
 from __future__ import annotations
 
 import subprocess
@@ -28,6 +29,7 @@ def _merged():
     from snakemake.utils import update_config
 
     import copy
+
     cfg = copy.deepcopy(BASE)
     update_config(cfg, yaml.safe_load(QUICK.read_text()))
     return cfg
@@ -48,8 +50,12 @@ def test_the_overlay_validates_and_only_coarsens_numerical_settings():
 
 
 def test_snakemake_plans_the_whole_workflow_with_it():
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--nolock", "--configfile",
-                           str(QUICK.relative_to(ROOT))], cwd=ROOT, capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--nolock", "--configfile", str(QUICK.relative_to(ROOT))],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out[-3000:]
     # the overlay's tiles per map (config.yaml: 8), one job each

@@ -12,6 +12,7 @@ opened in headless Chromium (Debian's `chromium`; CI installs it in .ci/run).
 * The checkout's own build, when there is one (CI runs it after `snakemake -c2`): the same checks on the
   real figures.
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -55,20 +56,22 @@ def _captions():
     for f in sorted(REPORT_DIR.glob("*.rst")):
         if f.name == "workflow.rst":
             continue
-        for wc in ([{"map": m} for m in maps] if f.name == "regime_map.rst" else [{}]):
+        for wc in [{"map": m} for m in maps] if f.name == "regime_map.rst" else [{}]:
             yield f, wc
 
 
-@pytest.mark.parametrize("caption, wildcards", list(_captions()),
-                         ids=[f"{f.stem}{'-' + w['map'] if w else ''}" for f, w in _captions()])
+@pytest.mark.parametrize(
+    "caption, wildcards", list(_captions()), ids=[f"{f.stem}{'-' + w['map'] if w else ''}" for f, w in _captions()]
+)
 def test_caption_renders_with_the_config_as_rst_and_reads_as_markdown(caption, wildcards):
     from docutils.core import publish_parts
 
     text = render_caption(caption.read_text(encoding="utf-8"), _config(), wildcards)  # no unknown field
     assert text.startswith("**") and "None" not in text, text[:200]
     warnings = io.StringIO()
-    publish_parts(text, writer="html",
-                  settings_overrides={"report_level": 2, "halt_level": 5, "warning_stream": warnings})
+    publish_parts(
+        text, writer="html", settings_overrides={"report_level": 2, "halt_level": 5, "warning_stream": warnings}
+    )
     assert warnings.getvalue() == "", warnings.getvalue()
     # nothing that Markdown would print as markup: roles, directives, rst links, substitutions
     assert not re.search(r":\w+:`|^\.\. |`[^`]+`_|(?<![\\\w])\|\S", text, re.M), text
@@ -76,12 +79,15 @@ def test_caption_renders_with_the_config_as_rst_and_reads_as_markdown(caption, w
 
 # ------------------------------------------------------------------ Chromium through the DevTools protocol
 
+
 def _chromium() -> str:
     for name in ("chromium", "chromium-browser", "google-chrome"):
         if shutil.which(name):
             return shutil.which(name)
-    pytest.skip("Chromium is not installed (Debian: `apt-get install -y chromium`; CI installs it in .ci/run): "
-                "the report cannot be opened in a browser here")
+    pytest.skip(
+        "Chromium is not installed (Debian: `apt-get install -y chromium`; CI installs it in .ci/run): "
+        "the report cannot be opened in a browser here"
+    )
 
 
 _INSPECT = r"""(async () => {
@@ -122,7 +128,7 @@ def _stop_group(proc) -> None:
             proc.wait(timeout=30)
         except subprocess.TimeoutExpired:
             continue
-        time.sleep(0.5)   # the helpers leave after the browser; what is left of the group gets SIGKILL
+        time.sleep(0.5)  # the helpers leave after the browser; what is left of the group gets SIGKILL
 
 
 async def _devtools(report: Path, screenshot: Path, shown: str) -> dict:
@@ -134,11 +140,24 @@ async def _devtools(report: Path, screenshot: Path, shown: str) -> dict:
     # into the profile while it is removed ("Directory not empty: 'Default'"): the browser gets a session of its
     # own and the whole group is stopped before the profile goes
     with tempfile.TemporaryDirectory(ignore_cleanup_errors=True) as profile:
-        proc = subprocess.Popen([_chromium(), "--headless=new", "--no-sandbox", "--disable-gpu",
-                                 "--disable-dev-shm-usage", "--no-first-run", f"--user-data-dir={profile}",
-                                 "--remote-debugging-port=0", f"--window-size={WINDOW[0]},{WINDOW[1]}",
-                                 "about:blank"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                                start_new_session=True)
+        proc = subprocess.Popen(
+            [
+                _chromium(),
+                "--headless=new",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-dev-shm-usage",
+                "--no-first-run",
+                f"--user-data-dir={profile}",
+                "--remote-debugging-port=0",
+                f"--window-size={WINDOW[0]},{WINDOW[1]}",
+                "about:blank",
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+            start_new_session=True,
+        )
         try:
             for line in proc.stderr:
                 m = re.search(r"DevTools listening on ws://[^:]+:(\d+)/", line)
@@ -147,8 +166,9 @@ async def _devtools(report: Path, screenshot: Path, shown: str) -> dict:
             else:
                 raise AssertionError(f"Chromium exited ({proc.wait()}) without opening the DevTools port")
             pages = json.loads(urllib.request.urlopen(f"http://127.0.0.1:{m.group(1)}/json/list").read())
-            ws = await websocket_connect(next(p for p in pages if p["type"] == "page")["webSocketDebuggerUrl"],
-                                         max_message_size=1 << 30)
+            ws = await websocket_connect(
+                next(p for p in pages if p["type"] == "page")["webSocketDebuggerUrl"], max_message_size=1 << 30
+            )
             ids = iter(range(1, 1 << 30))
 
             async def call(method, **params):
@@ -166,8 +186,13 @@ async def _devtools(report: Path, screenshot: Path, shown: str) -> dict:
                 return r["result"]["value"]
 
             await call("Page.enable")
-            await call("Emulation.setDeviceMetricsOverride", width=WINDOW[0], height=WINDOW[1], deviceScaleFactor=1,
-                       mobile=False)
+            await call(
+                "Emulation.setDeviceMetricsOverride",
+                width=WINDOW[0],
+                height=WINDOW[1],
+                deviceScaleFactor=1,
+                mobile=False,
+            )
             await call("Page.navigate", url=report.resolve().as_uri())
             while json.loads(await ws.read_message()).get("method") != "Page.loadEventFired":
                 pass
@@ -193,7 +218,9 @@ def _check_report(found: dict, pngs: dict[str, tuple[int, int]], html: set[str],
 
     res = found["results"]
     images = {p: r for p, r in res.items() if r["mime"].startswith("image/")}
-    assert set(images) == set(pngs), f"missing {sorted(set(pngs) - set(images))}, extra {sorted(set(images) - set(pngs))}"
+    assert set(images) == set(pngs), (
+        f"missing {sorted(set(pngs) - set(images))}, extra {sorted(set(images) - set(pngs))}"
+    )
     for p, r in images.items():
         assert r["image"] == list(pngs[p]), f"{p}: Chromium decoded {r['image']}, the file is {pngs[p]}"
         assert "<strong>" in r["caption"] and "system-message" not in r["caption"], (p, r["caption"][:300])
@@ -213,9 +240,25 @@ def _check_report(found: dict, pngs: dict[str, tuple[int, int]], html: set[str],
 
 # ------------------------------------------------------------------ the report of a miniature build
 
-IGNORE = shutil.ignore_patterns(".git", ".venv", "venv", ".snakemake", "results", "docs", "__pycache__",
-                                "*.egg-info", ".pytest_cache", ".hypothesis", "*.png", "*.pdf", "*.csv",
-                                "report.html", "MANIFEST.json", "CLAIMS.md", "ERRATA.md")
+IGNORE = shutil.ignore_patterns(
+    ".git",
+    ".venv",
+    "venv",
+    ".snakemake",
+    "results",
+    "docs",
+    "__pycache__",
+    "*.egg-info",
+    ".pytest_cache",
+    ".hypothesis",
+    "*.png",
+    "*.pdf",
+    "*.csv",
+    "report.html",
+    "MANIFEST.json",
+    "CLAIMS.md",
+    "ERRATA.md",
+)
 
 
 def _outputs(repo: Path) -> list[str]:
@@ -224,7 +267,7 @@ def _outputs(repo: Path) -> list[str]:
     assert proc.returncode == 0, proc.stdout + proc.stderr
     lines = proc.stdout.splitlines()
     start = next(i for i, line in enumerate(lines) if line.startswith("output_file\t"))
-    return [line.split("\t")[0] for line in lines[start + 1:] if "\t" in line]
+    return [line.split("\t")[0] for line in lines[start + 1 :] if "\t" in line]
 
 
 def _stand_in(repo: Path, outputs: list[str]) -> dict[str, tuple[int, int]]:
@@ -268,8 +311,13 @@ def test_report_holds_every_figure_the_ledgers_and_every_notebook(miniature, tmp
     # every rendered notebook
     notebooks = {p for p in outputs if p.startswith("results/notebooks/") and p.endswith(".html")}
     assert len(sizes) >= 20 and len(notebooks) >= 20
-    assert {"paper_figures/basins.png", "paper_figures/averaged_vs_full.png", "paper_figures/errata_comparison.png",
-            "paper_figures/atlas.png", "paper_figures/regime_map_fig8_set.png"} <= set(sizes)
+    assert {
+        "paper_figures/basins.png",
+        "paper_figures/averaged_vs_full.png",
+        "paper_figures/errata_comparison.png",
+        "paper_figures/atlas.png",
+        "paper_figures/regime_map_fig8_set.png",
+    } <= set(sizes)
     shot = tmp_path / "report.png"
     found = _open_in_chromium(repo / "report.html", shot, "paper_figures/basins.png")
     _check_report(found, sizes, notebooks | LEDGERS, shot, "paper_figures/basins.png")
@@ -285,8 +333,10 @@ def test_report_of_the_checkout_build(tmp_path):
     from PIL import Image
 
     if not (ROOT / "results" / "publish" / "index.json").is_file():
-        pytest.skip("no complete build in the checkout (results/publish/index.json is made last by "
-                    "`snakemake -c2`): the miniature build above covers the report")
+        pytest.skip(
+            "no complete build in the checkout (results/publish/index.json is made last by "
+            "`snakemake -c2`): the miniature build above covers the report"
+        )
     outputs = _outputs(ROOT)
     missing = [p for p in outputs if not (ROOT / p).exists()]
     if missing:
@@ -301,5 +351,10 @@ def test_report_of_the_checkout_build(tmp_path):
                 pngs[p] = im.size
     notebooks = {p for p in outputs if p.startswith("results/notebooks/") and p.endswith(".html")}
     shot = tmp_path / "report.png"
-    _check_report(_open_in_chromium(report, shot, "paper_figures/fig08.png"), pngs, notebooks | LEDGERS, shot,
-                  "paper_figures/fig08.png")
+    _check_report(
+        _open_in_chromium(report, shot, "paper_figures/fig08.png"),
+        pngs,
+        notebooks | LEDGERS,
+        shot,
+        "paper_figures/fig08.png",
+    )

@@ -1,4 +1,5 @@
 """workflow/profiles/slurm: the cluster profile plans the same workflow (dry run, no cluster needed)."""
+
 import re
 import subprocess
 import sys
@@ -20,8 +21,12 @@ def test_dry_run_with_the_profile_plans_every_tile_as_a_job(tmp_path):
     """`snakemake --profile workflow/profiles/slurm -n` must plan the regime stage with one job per
     tile of each map (config regimes: tiles), each with the profile's resources."""
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())["regimes"]
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "--profile", str(PROFILE), "-n", "--nolock", "--forceall",
-                           "regimes"], cwd=ROOT, capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--profile", str(PROFILE), "-n", "--nolock", "--forceall", "regimes"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     out = proc.stdout + proc.stderr
     assert proc.returncode == 0, out
     assert "Using profile" in out

@@ -1,4 +1,5 @@
 """Write paper_figures/MANIFEST.json (rule `manifest`, workflow/rules/provenance.smk)."""
+
 import sys
 from pathlib import Path
 

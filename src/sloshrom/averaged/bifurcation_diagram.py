@@ -41,8 +41,8 @@ def branch_diagram(p: Params, N_max: float, n_points: int, A_max: float | None =
 
     With ``A_max``, samples with A(N₀) > ``A_max`` are set to NaN in both A and N (not drawn:
     the diagram is drawn for A ≤ A_max, a line break where it leaves that range); SN and Hopf
-    points beyond it are dropped. The SN and Hopf points are added to the samples (so that the stable and unstable pieces
-    meet exactly there) and reported separately; ``p.A`` is not used. Hopf points where
+    points beyond it are dropped. The SN and Hopf points are added to the samples (so that the stable and
+    unstable pieces meet exactly there) and reported separately; ``p.A`` is not used. Hopf points where
     λ > 0 only (at λ = 0 every point of the branch is neutral, see :func:`hopf_points`).
     """
     require(N_max > 0.0, "N_max", N_max, "N_max > 0", "branch of (13) sampled on 0 < N0 <= N_max")

@@ -49,8 +49,9 @@ def branch_roots(f, lo: float, hi: float, n: int = GRID_POINTS) -> list[float]:
     for i in range(1, n - 1):
         if y[i - 1] * y[i] > 0.0 and y[i] * y[i + 1] > 0.0 and abs(y[i]) < abs(y[i - 1]) and abs(y[i]) <= abs(y[i + 1]):
             sgn = np.sign(y[i])
-            res = minimize_scalar(lambda x: sgn * scalar(x), bounds=(N[i - 1], N[i + 1]),
-                                  method="bounded", options={"xatol": 1e-14})
+            res = minimize_scalar(
+                lambda x: sgn * scalar(x), bounds=(N[i - 1], N[i + 1]), method="bounded", options={"xatol": 1e-14}
+            )
             if res.fun < 0.0:
                 roots.append(brentq(scalar, N[i - 1], res.x, xtol=1e-14, rtol=1e-14, maxiter=200))
                 roots.append(brentq(scalar, res.x, N[i + 1], xtol=1e-14, rtol=1e-14, maxiter=200))

@@ -62,21 +62,25 @@ def _fd_grad(fun, u, rel=1e-6):
 def _augmented_newton(sys, tau, u, grad=None):
     """Newton on (sys.G, τ) = 0; the gradient of τ by central differences unless given."""
     gfun = grad if grad is not None else (lambda x: _fd_grad(tau, x))
-    u, ok, _ = newton(lambda x: np.append(sys.G(x), tau(x)),
-                      lambda x: np.vstack([sys.DG(x), gfun(x)]), u, tol=1e-13, maxit=30)
+    u, ok, _ = newton(
+        lambda x: np.append(sys.G(x), tau(x)), lambda x: np.vstack([sys.DG(x), gfun(x)]), u, tol=1e-13, maxit=30
+    )
     res = float(np.max(np.abs(np.append(sys.G(u), tau(u))))) if ok else float("inf")
     return u, ok, res
 
 
 def _sign_brackets(values):
     vals = np.asarray(values, float)
-    return [i for i in range(len(vals) - 1)
-            if np.isfinite(vals[i]) and np.isfinite(vals[i + 1]) and vals[i] * vals[i + 1] < 0.0]
+    return [
+        i
+        for i in range(len(vals) - 1)
+        if np.isfinite(vals[i]) and np.isfinite(vals[i + 1]) and vals[i] * vals[i + 1] < 0.0
+    ]
 
 
 def _fold_tests(sys, u):
     n = sys.vf.n
-    y, a = u[:n], u[n:n + 2]
+    y, a = u[:n], u[n : n + 2]
     v, w, _ = sys.vectors(u)
     cusp = w @ sys.vf.hess(y, a, v, v)
     bt = (w @ v) / (np.linalg.norm(w) * np.linalg.norm(v))
@@ -86,8 +90,15 @@ def _fold_tests(sys, u):
 def _record(vf, kind, u, par_i, res, omega=float("nan")):
     n = vf.n
     y = u[:n]
-    return Codim2Point(kind=kind, lam=float(u[par_i]), A=float(u[par_i + 1]), N=vf.amplitude(y), state=y.copy(),
-                       omega=float(omega), residual=res)
+    return Codim2Point(
+        kind=kind,
+        lam=float(u[par_i]),
+        A=float(u[par_i + 1]),
+        N=vf.amplitude(y),
+        state=y.copy(),
+        omega=float(omega),
+        residual=res,
+    )
 
 
 def _fold_codim2(curve: Curve):
@@ -106,7 +117,10 @@ def _fold_codim2(curve: Curve):
             u = U[i] if abs(tests[i, col]) < abs(tests[i + 1, col]) else U[i + 1]
             s = fold_system_at(vf, u)
             s.refresh(u)
-            tau = (lambda x, s=s, col=col: _fold_tests(s, x)[col])
+
+            def tau(x, s=s, col=col):
+                return _fold_tests(s, x)[col]
+
             u, ok, res = _augmented_newton(s, tau, u)
             if ok:
                 out.append(_record(vf, kind, u, n, res))
@@ -117,34 +131,34 @@ def _hopf_codim2(curve: Curve):
     vf = curve.vf
     n = vf.n
     U = curve.u
-    dets = np.array([np.linalg.det(vf.jac(u[:n], u[3 * n + 1:])) for u in U])
+    dets = np.array([np.linalg.det(vf.jac(u[:n], u[3 * n + 1 :])) for u in U])
     l1 = curve.data[:, 4]
     out = []
     zh = _sign_brackets(dets)
     for i in zh:
         u = U[i] if abs(dets[i]) < abs(dets[i + 1]) else U[i + 1]
         s = hopf_system_at(vf, u)
-        fs = fold_system_at(vf, np.concatenate([u[:n], u[3 * n + 1:]]))
+        fs = fold_system_at(vf, np.concatenate([u[:n], u[3 * n + 1 :]]))
 
         def tau(x, fs=fs):
-            return fs.G(np.concatenate([x[:n], x[3 * n + 1:]]))[-1]
+            return fs.G(np.concatenate([x[:n], x[3 * n + 1 :]]))[-1]
 
         def grad(x, fs=fs):
-            d = fs.DG(np.concatenate([x[:n], x[3 * n + 1:]]))[-1]     # exact gradient of g
+            d = fs.DG(np.concatenate([x[:n], x[3 * n + 1 :]]))[-1]  # exact gradient of g
             g = np.zeros(3 * n + 3)
             g[:n] = d[:n]
-            g[3 * n + 1:] = d[n:]
+            g[3 * n + 1 :] = d[n:]
             return g
 
         u, ok, res = _augmented_newton(s, tau, u, grad)
         if ok:
             out.append(_record(vf, "fold-hopf", u, 3 * n + 1, res, u[3 * n]))
     for i in _sign_brackets(l1):
-        if any(j == i for j in zh):          # l1 has a pole at a fold-Hopf point: not a Bautin point
+        if any(j == i for j in zh):  # l1 has a pole at a fold-Hopf point: not a Bautin point
             continue
         u = U[i] if abs(l1[i]) < abs(l1[i + 1]) else U[i + 1]
         s = hopf_system_at(vf, u)
-        u, ok, res = _augmented_newton(s, lambda x: l1_at(vf, x[:n], x[3 * n + 1:], x[3 * n]), u)
+        u, ok, res = _augmented_newton(s, lambda x: l1_at(vf, x[:n], x[3 * n + 1 :], x[3 * n]), u)
         if ok:
             out.append(_record(vf, "bautin", u, 3 * n + 1, res, u[3 * n]))
     return out

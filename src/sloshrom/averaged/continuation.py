@@ -29,17 +29,47 @@ from ..model.params import Params, require
 from ..numerics.continuation import ContinuationOptions, newton, null_vector, solve_with_fixed, trace_both_ways
 from .codim2 import Codim2Point, hopf_turning_points, locate_codim2
 from .criticality import l1_at
-from .defining_systems import (Curve, SlowFlowField, VectorField, fold_points_at, fold_residual, fold_system_at,
-                               hopf_points_at, hopf_residual, hopf_start, hopf_system_at, refine_fold, refine_hopf)
+from .defining_systems import (
+    Curve,
+    SlowFlowField,
+    VectorField,
+    fold_points_at,
+    fold_residual,
+    fold_system_at,
+    hopf_points_at,
+    hopf_residual,
+    hopf_start,
+    hopf_system_at,
+    refine_fold,
+    refine_hopf,
+)
 from .hopf import hopf_linear_coefficient, lambda_hopf_critical
 from .saddle_node import lambda_sn_critical, sn_exists
 
-__all__ = ["BifurcationCurves", "continue_fold", "continue_hopf", "bifurcation_curves", "codim2_points", "cusp_point",
-           "hopf_lambda_max",
-           # defined in defining_systems, codim2 and numerics.continuation, importable from here as before
-           "VectorField", "SlowFlowField", "Curve", "Codim2Point", "newton", "fold_residual", "hopf_residual",
-           "refine_fold", "refine_hopf", "hopf_start", "locate_codim2", "hopf_turning_points", "fold_points_at",
-           "hopf_points_at"]
+__all__ = [
+    "BifurcationCurves",
+    "continue_fold",
+    "continue_hopf",
+    "bifurcation_curves",
+    "codim2_points",
+    "cusp_point",
+    "hopf_lambda_max",
+    # defined in defining_systems, codim2 and numerics.continuation, importable from here as before
+    "VectorField",
+    "SlowFlowField",
+    "Curve",
+    "Codim2Point",
+    "newton",
+    "fold_residual",
+    "hopf_residual",
+    "refine_fold",
+    "refine_hopf",
+    "hopf_start",
+    "locate_codim2",
+    "hopf_turning_points",
+    "fold_points_at",
+    "hopf_points_at",
+]
 
 
 def _par_index(vf, kind):
@@ -60,7 +90,7 @@ def _hopf_columns(vf, U):
     n = vf.n
     rows = []
     for u in U:
-        y, om, a = u[:n], u[3 * n], u[3 * n + 1:]
+        y, om, a = u[:n], u[3 * n], u[3 * n + 1 :]
         rows.append([a[0], a[1], vf.amplitude(y), om, l1_at(vf, y, a, om)])
     return np.array(rows)
 
@@ -130,19 +160,23 @@ def _points_at(curves, lam, kind):
                 sys = fold_system_at(vf, u) if kind == "fold" else hopf_system_at(vf, u)
                 u, ok, _ = solve_with_fixed(sys, u, pi, lam)
                 if ok:
-                    rows.append((u[pi + 1], vf.amplitude(u[:vf.n])))
+                    rows.append((u[pi + 1], vf.amplitude(u[: vf.n])))
     out = []
-    for a, n in sorted(rows):          # a λ equal to a stored point is bracketed by two segments
+    for a, n in sorted(rows):  # a λ equal to a stored point is bracketed by two segments
         if not out or abs(a - out[-1][0]) > 1e-10 * (1.0 + abs(a)) or abs(n - out[-1][1]) > 1e-10 * (1.0 + abs(n)):
             out.append((a, n))
     return np.array(out).reshape(-1, 2)
 
 
 def _require_nonlinear(p: Params, what: str):
-    require(p.k != 0.0, "k", p.k, "k != 0",
-            f"eqs. (14), (24): with k = 0, (11) is linear and has no {what}")
-    require(p.sigma != 1.0, "sigma", p.sigma, "sigma != 1",
-            "eqs. (13)-(14), Appendix A: the fixed-point branch divides by 1 - sigma")
+    require(p.k != 0.0, "k", p.k, "k != 0", f"eqs. (14), (24): with k = 0, (11) is linear and has no {what}")
+    require(
+        p.sigma != 1.0,
+        "sigma",
+        p.sigma,
+        "sigma != 1",
+        "eqs. (13)-(14), Appendix A: the fixed-point branch divides by 1 - sigma",
+    )
 
 
 def _on_curves(curves, kind, lam, A, tol=1e-7):
@@ -151,8 +185,9 @@ def _on_curves(curves, kind, lam, A, tol=1e-7):
     return bool(np.any(np.abs(pts[:, 0] - A) <= tol * (1.0 + abs(A))))
 
 
-def bifurcation_curves(p: Params, lam_max: float = 1.0, A_max: float = 5.0, lam_min: float = 1e-3,
-                       h_max: float = 0.05) -> BifurcationCurves:
+def bifurcation_curves(
+    p: Params, lam_max: float = 1.0, A_max: float = 5.0, lam_min: float = 1e-3, h_max: float = 0.05
+) -> BifurcationCurves:
     """Fold and Hopf curves of the averaged system (11) in the plane (λ, A), λ ∈ [lam_min, lam_max],
     A ∈ [0, A_max], at the ε, σ, β, k of ``p`` (``p.lam``, ``p.A`` are not used).
 
@@ -170,8 +205,13 @@ def bifurcation_curves(p: Params, lam_max: float = 1.0, A_max: float = 5.0, lam_
         k = 0 or σ = 1 ((14), (24): no fold and no Hopf point); an empty or invalid box.
     """
     _require_nonlinear(p, "fold or Hopf point")
-    require(0.0 < lam_min < lam_max, "lam_min, lam_max", (lam_min, lam_max), "0 < lam_min < lam_max",
-            "continuation box in lambda (eq. (22): lambda = 0 is degenerate)")
+    require(
+        0.0 < lam_min < lam_max,
+        "lam_min, lam_max",
+        (lam_min, lam_max),
+        "0 < lam_min < lam_max",
+        "continuation box in lambda (eq. (22): lambda = 0 is degenerate)",
+    )
     require(A_max > 0.0, "A_max", A_max, "A_max > 0", "continuation box in A (eq. (6): A >= 0)")
     vf = SlowFlowField(p)
     box = ((lam_min, lam_max), (0.0, A_max))
@@ -183,15 +223,25 @@ def bifurcation_curves(p: Params, lam_max: float = 1.0, A_max: float = 5.0, lam_
                 continue
             folds.append(continue_fold(vf, u, box, hmax=h_max))
     # (24): Hopf points exist (for 0 < lambda < (25)) only where k*u < 0; elsewhere there is no Hopf curve
-    lam0 = (min(0.5 * lambda_hopf_critical(p), 0.5 * (lam_min + lam_max))
-            if p.k != 0.0 and p.k * hopf_linear_coefficient(p) < 0.0 else 0.0)
+    lam0 = (
+        min(0.5 * lambda_hopf_critical(p), 0.5 * (lam_min + lam_max))
+        if p.k != 0.0 and p.k * hopf_linear_coefficient(p) < 0.0
+        else 0.0
+    )
     if lam0 > 0.0:
         for u in hopf_points_at(vf, lam0):
             if u[14] > A_max or _on_curves(hopfs, "hopf", u[13], u[14]):
                 continue
             hopfs.append(continue_hopf(vf, u, box, hmax=h_max))
-    return BifurcationCurves(params=p, fold=[c.data for c in folds], hopf=[c.data for c in hopfs],
-                             fold_curves=folds, hopf_curves=hopfs, lam_range=(lam_min, lam_max), A_max=A_max)
+    return BifurcationCurves(
+        params=p,
+        fold=[c.data for c in folds],
+        hopf=[c.data for c in hopfs],
+        fold_curves=folds,
+        hopf_curves=hopfs,
+        lam_range=(lam_min, lam_max),
+        A_max=A_max,
+    )
 
 
 def codim2_points(p: Params, curves: BifurcationCurves | None = None, **kw) -> list[Codim2Point]:
@@ -215,11 +265,16 @@ def cusp_point(p: Params, curves: BifurcationCurves | None = None, **kw) -> Codi
         or A > A_max, (17)-(18)).
     """
     _require_nonlinear(p, "fold")
-    lambda_sn_critical(p)       # existence only (raises by (19)); the cusp itself comes from the continuation
+    lambda_sn_critical(p)  # existence only (raises by (19)); the cusp itself comes from the continuation
     curves = bifurcation_curves(p, **kw) if curves is None else curves
     cusps = [q for q in locate_codim2(curves.fold_curves, []) if q.kind == "cusp"]
-    require(bool(cusps), "lam_max, A_max", (curves.lam_range[1], curves.A_max),
-            "a box containing the cusp of the fold curve", "eqs. (17)-(18)")
+    require(
+        bool(cusps),
+        "lam_max, A_max",
+        (curves.lam_range[1], curves.A_max),
+        "a box containing the cusp of the fold curve",
+        "eqs. (17)-(18)",
+    )
     return cusps[0]
 
 
@@ -234,6 +289,12 @@ def hopf_lambda_max(p: Params, curves: BifurcationCurves | None = None, **kw) ->
     """
     curves = bifurcation_curves(p, **kw) if curves is None else curves
     turns = [t for c in curves.hopf_curves for t in hopf_turning_points(c, 0)]
-    require(bool(turns), "lam_max", curves.lam_range[1], "a box containing the turning point of a Hopf curve",
-            "eqs. (24)-(25)", "no Hopf curve turns back in lambda inside the box")
+    require(
+        bool(turns),
+        "lam_max",
+        curves.lam_range[1],
+        "a box containing the turning point of a Hopf curve",
+        "eqs. (24)-(25)",
+        "no Hopf curve turns back in lambda inside the box",
+    )
     return max(turns, key=lambda t: t.lam)

@@ -94,8 +94,8 @@ def first_lyapunov_coefficient(J, B, C, omega: float, q=None, p=None, norm_sq: f
     if q is None or p is None:
         q, p = critical_eigenvectors(J, omega, norm_sq)
     qb = np.conj(q)
-    r1 = np.linalg.solve(J.astype(complex), B(q, qb))                       # A⁻¹ B(q, q̄)
-    r2 = np.linalg.solve(2j * omega * np.eye(n) - J, B(q, q))              # (2iωI − A)⁻¹ B(q, q)
+    r1 = np.linalg.solve(J.astype(complex), B(q, qb))  # A⁻¹ B(q, q̄)
+    r2 = np.linalg.solve(2j * omega * np.eye(n) - J, B(q, q))  # (2iωI − A)⁻¹ B(q, q)
     val = np.vdot(p, C(q, q, qb)) - 2.0 * np.vdot(p, B(q, r1)) + np.vdot(p, B(qb, r2))
     return float(np.real(val) / (2.0 * omega))
 
@@ -155,7 +155,17 @@ def hopf_criticality(p: Params) -> list[HopfCriticality]:
         l1 = first_lyapunov_coefficient(J, vf.B_at(y, a), vf.C_at(y, a), om)
         ev = np.linalg.eigvals(J)
         other = np.array(sorted(ev, key=lambda m: abs(abs(m.imag) - om) + abs(m.real))[2:])
-        out.append(HopfCriticality(lam=p.lam, A=float(A), N=float(vf.amplitude(y)), omega=float(om), l1=l1,
-                                   kind="subcritical" if l1 > 0 else "supercritical", state=y.copy(),
-                                   other_eigenvalues=other, saddle=bool(np.any(other.real > 0))))
+        out.append(
+            HopfCriticality(
+                lam=p.lam,
+                A=float(A),
+                N=float(vf.amplitude(y)),
+                omega=float(om),
+                l1=l1,
+                kind="subcritical" if l1 > 0 else "supercritical",
+                state=y.copy(),
+                other_eigenvalues=other,
+                saddle=bool(np.any(other.real > 0)),
+            )
+        )
     return sorted(out, key=lambda h: h.A)

@@ -37,9 +37,22 @@ from .saddle_node import sn_points
 from .slow_flow import coefficients
 from .stability import jacobian_real
 
-__all__ = ["VectorField", "SlowFlowField", "FoldSystem", "HopfSystem", "Curve", "fold_residual", "hopf_residual",
-           "fold_system_at", "hopf_system_at", "refine_fold", "refine_hopf", "hopf_start", "fold_points_at",
-           "hopf_points_at"]
+__all__ = [
+    "VectorField",
+    "SlowFlowField",
+    "FoldSystem",
+    "HopfSystem",
+    "Curve",
+    "fold_residual",
+    "hopf_residual",
+    "fold_system_at",
+    "hopf_system_at",
+    "refine_fold",
+    "refine_hopf",
+    "hopf_start",
+    "fold_points_at",
+    "hopf_points_at",
+]
 
 
 class VectorField:
@@ -131,10 +144,18 @@ class SlowFlowField(VectorField):
         c = coefficients(p)
         self.c24 = complex(c.c24)
         self.L0 = jacobian_real(p.replace(lam=0.0), 0.0)
-        self.Llam = jacobian_real(p.replace(lam=1.0), 0.0) - self.L0   # ∂J/∂λ: c22 = λ(1+ε)/2
-        self.fA = np.array([0.5 * p.eps, 0.0, 0.5 * p.eps, 0.0])       # ∂F/∂A: forcing εA/2
-        super().__init__(4, self._f, self._jac, self._jac_par, hess=self._hess2, third=self._third3,
-                         djac_par=self._djac, amplitude=lambda y: math.hypot(y[2], y[3]))
+        self.Llam = jacobian_real(p.replace(lam=1.0), 0.0) - self.L0  # ∂J/∂λ: c22 = λ(1+ε)/2
+        self.fA = np.array([0.5 * p.eps, 0.0, 0.5 * p.eps, 0.0])  # ∂F/∂A: forcing εA/2
+        super().__init__(
+            4,
+            self._f,
+            self._jac,
+            self._jac_par,
+            hess=self._hess2,
+            third=self._third3,
+            djac_par=self._djac,
+            amplitude=lambda y: math.hypot(y[2], y[3]),
+        )
 
     def _cubic(self, y):
         phi = complex(y[2], y[3])
@@ -146,11 +167,10 @@ class SlowFlowField(VectorField):
 
     def _jac(self, y, a):
         phi = complex(y[2], y[3])
-        z1 = 2.0 * self.c24 * abs(phi) ** 2      # δ ↦ z1 δ
-        z2 = self.c24 * phi * phi                # δ ↦ z2 δ̄
+        z1 = 2.0 * self.c24 * abs(phi) ** 2  # δ ↦ z1 δ
+        z2 = self.c24 * phi * phi  # δ ↦ z2 δ̄
         J = self.L0 + a[0] * self.Llam
-        J[2:4, 2:4] += np.array([[z1.real + z2.real, -z1.imag + z2.imag],
-                                 [z1.imag + z2.imag, z1.real - z2.real]])
+        J[2:4, 2:4] += np.array([[z1.real + z2.real, -z1.imag + z2.imag], [z1.imag + z2.imag, z1.real - z2.real]])
         return J
 
     def _jac_par(self, y, a):
@@ -182,6 +202,7 @@ class SlowFlowField(VectorField):
 # defining systems
 # --------------------------------------------------------------------------------------------------
 
+
 def _bordered(J, b, c):
     n = J.shape[0]
     M = np.zeros((n + 1, n + 1))
@@ -192,7 +213,7 @@ def _bordered(J, b, c):
     e[n] = 1.0
     s = np.linalg.solve(M, e)
     t = np.linalg.solve(M.T, e)
-    return s[:n], t[:n], s[n]          # v, w, g
+    return s[:n], t[:n], s[n]  # v, w, g
 
 
 class FoldSystem:
@@ -203,7 +224,7 @@ class FoldSystem:
 
     def split(self, u):
         n = self.vf.n
-        return u[:n], u[n:n + 2]
+        return u[:n], u[n : n + 2]
 
     def vectors(self, u):
         y, a = self.split(u)
@@ -252,14 +273,15 @@ class HopfSystem:
 
     def split(self, u):
         n = self.vf.n
-        return u[:n], u[n:2 * n], u[2 * n:3 * n], u[3 * n], u[3 * n + 1:3 * n + 3]
+        return u[:n], u[n : 2 * n], u[2 * n : 3 * n], u[3 * n], u[3 * n + 1 : 3 * n + 3]
 
     def G(self, u):
         y, ar, bi, om, a = self.split(u)
         J = self.vf.jac(y, a)
         a0, b0 = self.q0.real, self.q0.imag
-        return np.concatenate([self.vf.f(y, a), J @ ar + om * bi, J @ bi - om * ar,
-                               [a0 @ ar + b0 @ bi - 1.0, a0 @ bi - b0 @ ar]])
+        return np.concatenate(
+            [self.vf.f(y, a), J @ ar + om * bi, J @ bi - om * ar, [a0 @ ar + b0 @ bi - 1.0, a0 @ bi - b0 @ ar]]
+        )
 
     def DG(self, u):
         vf = self.vf
@@ -270,21 +292,21 @@ class HopfSystem:
         a0, b0 = self.q0.real, self.q0.imag
         D = np.zeros((3 * n + 2, 3 * n + 3))
         D[:n, :n] = J
-        D[:n, 3 * n + 1:] = vf.jac_par(y, a)
-        D[n:2 * n, :n] = vf.hess_matrix(y, a, ar)
-        D[n:2 * n, n:2 * n] = J
-        D[n:2 * n, 2 * n:3 * n] = om * I
-        D[n:2 * n, 3 * n] = bi
-        D[n:2 * n, 3 * n + 1:] = vf.djac_par(y, a, ar)
-        D[2 * n:3 * n, :n] = vf.hess_matrix(y, a, bi)
-        D[2 * n:3 * n, n:2 * n] = -om * I
-        D[2 * n:3 * n, 2 * n:3 * n] = J
-        D[2 * n:3 * n, 3 * n] = -ar
-        D[2 * n:3 * n, 3 * n + 1:] = vf.djac_par(y, a, bi)
-        D[3 * n, n:2 * n] = a0
-        D[3 * n, 2 * n:3 * n] = b0
-        D[3 * n + 1, n:2 * n] = -b0
-        D[3 * n + 1, 2 * n:3 * n] = a0
+        D[:n, 3 * n + 1 :] = vf.jac_par(y, a)
+        D[n : 2 * n, :n] = vf.hess_matrix(y, a, ar)
+        D[n : 2 * n, n : 2 * n] = J
+        D[n : 2 * n, 2 * n : 3 * n] = om * I
+        D[n : 2 * n, 3 * n] = bi
+        D[n : 2 * n, 3 * n + 1 :] = vf.djac_par(y, a, ar)
+        D[2 * n : 3 * n, :n] = vf.hess_matrix(y, a, bi)
+        D[2 * n : 3 * n, n : 2 * n] = -om * I
+        D[2 * n : 3 * n, 2 * n : 3 * n] = J
+        D[2 * n : 3 * n, 3 * n] = -ar
+        D[2 * n : 3 * n, 3 * n + 1 :] = vf.djac_par(y, a, bi)
+        D[3 * n, n : 2 * n] = a0
+        D[3 * n, 2 * n : 3 * n] = b0
+        D[3 * n + 1, n : 2 * n] = -b0
+        D[3 * n + 1, 2 * n : 3 * n] = a0
         return D
 
     @property
@@ -300,7 +322,7 @@ class HopfSystem:
         """Reset q₀ to the current q, scaled so that q̄₀ᵀq = 1 at u."""
         _, ar, bi, _, _ = self.split(u)
         q = ar + 1j * bi
-        self.q0 = q / np.vdot(q, q).real    # keeps q̄₀ᵀq = 1 at the current point
+        self.q0 = q / np.vdot(q, q).real  # keeps q̄₀ᵀq = 1 at the current point
 
 
 def fold_residual(vf: VectorField, y, a) -> float:
@@ -319,7 +341,7 @@ def hopf_residual(vf: VectorField, y, a, omega) -> float:
 def fold_system_at(vf: VectorField, u) -> FoldSystem:
     """The fold system at u = (y, α), bordered with the singular vectors of J(y, α) for its smallest singular value."""
     n = vf.n
-    y, a = u[:n], u[n:n + 2]
+    y, a = u[:n], u[n : n + 2]
     U, s, Vh = np.linalg.svd(vf.jac(y, a))
     return FoldSystem(vf, U[:, -1], Vh[-1])
 
@@ -327,7 +349,7 @@ def fold_system_at(vf: VectorField, u) -> FoldSystem:
 def hopf_system_at(vf: VectorField, u) -> HopfSystem:
     """The Hopf system at u = (y, a, b, ω, α), normalised with q₀ = q/‖q‖² (q = a + ib), so that q̄₀ᵀq = 1 at u."""
     n = vf.n
-    q = u[n:2 * n] + 1j * u[2 * n:3 * n]
+    q = u[n : 2 * n] + 1j * u[2 * n : 3 * n]
     return HopfSystem(vf, q / np.vdot(q, q).real)
 
 

@@ -45,13 +45,18 @@ def alpha(p: Params) -> tuple[float, float, float, float]:
     ParameterError
         σ = 1 (Appendix A divides by 1 − σ).
     """
-    require(p.sigma != 1.0, "sigma", p.sigma, "sigma != 1",
-            "eq. (14), Appendix A: alpha_1, alpha_2, alpha_4 contain 1/(1 - sigma)")
+    require(
+        p.sigma != 1.0,
+        "sigma",
+        p.sigma,
+        "sigma != 1",
+        "eq. (14), Appendix A: alpha_1, alpha_2, alpha_4 contain 1/(1 - sigma)",
+    )
     s, e, b = p.sigma, p.eps, p.beta
     a1 = p.lam**2 + s**2 / (1 - s) ** 2 + 2 * b * e * s / (1 - s) + b**2 * e**2
     a2 = 3 * p.k / (2 * (1 - s)) * (s + e * b * (1 - s))
     a3 = 9 * p.k**2 / 16
-    a4 = -p.A**2 / (1 - s) ** 2
+    a4 = -(p.A**2) / (1 - s) ** 2
     return a1, a2, a3, a4
 
 
@@ -155,12 +160,24 @@ def _roots_of_F(p: Params) -> list[float]:
     target = p.A * p.A
     if target == 0.0:
         if l == 0.0 and a == 0.0 and S == 0.0:
-            require(False, "A", p.A, "A > 0 when lam = 0, k = 0 and sigma/(1 - sigma) + eps*beta = 0",
-                    "eqs. (13)-(14)", "then F(Z) = 0 for every Z: every N0 is a (non-isolated) fixed point of (11)")
+            require(
+                False,
+                "A",
+                p.A,
+                "A > 0 when lam = 0, k = 0 and sigma/(1 - sigma) + eps*beta = 0",
+                "eqs. (13)-(14)",
+                "then F(Z) = 0 for every Z: every N0 is a (non-isolated) fixed point of (11)",
+            )
         if l == 0.0 and a != 0.0 and -S / a > 0.0:
-            require(False, "A", p.A, "A > 0 when lam = 0",
-                    "eq. (13)", "with A = 0 and lambda = 0 the fixed points with N^2 = "
-                    f"{-S / a:g} form a circle of non-isolated equilibria of (11)")
+            require(
+                False,
+                "A",
+                p.A,
+                "A > 0 when lam = 0",
+                "eq. (13)",
+                "with A = 0 and lambda = 0 the fixed points with N^2 = "
+                f"{-S / a:g} form a circle of non-isolated equilibria of (11)",
+            )
         return [0.0]
     # F'(Z) = 3a²Z² + 4aSZ + S² + l²: F is monotone between its real critical points.
     crit = []
@@ -206,6 +223,14 @@ def fixed_points(p: Params) -> list[FixedPoint]:
         phi1 = complex(branch_phi1(p, phi2))
         phi1, phi2 = _newton_polish(p, phi1, phi2)
         ev = eigenvalues(p, phi2)
-        out.append(FixedPoint(N=abs(phi2), theta=float(np.angle(phi2)), phi1=phi1, phi2=phi2,
-                              eigenvalues=ev, stable=bool(np.all(ev.real < 0.0))))
+        out.append(
+            FixedPoint(
+                N=abs(phi2),
+                theta=float(np.angle(phi2)),
+                phi1=phi1,
+                phi2=phi2,
+                eigenvalues=ev,
+                stable=bool(np.all(ev.real < 0.0)),
+            )
+        )
     return sorted(out, key=lambda f: f.N)

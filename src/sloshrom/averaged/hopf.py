@@ -68,12 +68,17 @@ def _require_hopf_set(p: Params, what: str) -> float:
     """Refuse parameter sets whose branch of (11) has no Hopf point for any λ > 0; return u."""
     require(p.k != 0.0, "k", p.k, "k != 0", "eq. (24): with k = 0 the Jacobian (22) is constant along the branch")
     u = hopf_linear_coefficient(p)
-    where = ("negative (or complex, for lambda > |u|/(sqrt(3)(1 + eps)))" if p.k * u > 0.0 else "complex")
-    require(p.k * u < 0.0, "k", p.k, "k*(eps*beta*(1 + eps) + eps*sigma - 1) < 0",
-            "eqs. (24), (25)",
-            f"here eps*beta*(1 + eps) + eps*sigma - 1 = {u:g} (eps = {p.eps:g}, sigma = {p.sigma:g}, "
-            f"beta = {p.beta:g}), so k*u = {p.k * u:g}: the roots N0^2 of (24) are {where} for every "
-            f"lambda > 0 and the fixed-point branch of (11) has no Hopf point, hence no {what}")
+    where = "negative (or complex, for lambda > |u|/(sqrt(3)(1 + eps)))" if p.k * u > 0.0 else "complex"
+    require(
+        p.k * u < 0.0,
+        "k",
+        p.k,
+        "k*(eps*beta*(1 + eps) + eps*sigma - 1) < 0",
+        "eqs. (24), (25)",
+        f"here eps*beta*(1 + eps) + eps*sigma - 1 = {u:g} (eps = {p.eps:g}, sigma = {p.sigma:g}, "
+        f"beta = {p.beta:g}), so k*u = {p.k * u:g}: the roots N0^2 of (24) are {where} for every "
+        f"lambda > 0 and the fixed-point branch of (11) has no Hopf point, hence no {what}",
+    )
     return u
 
 
@@ -163,8 +168,13 @@ def hopf_points(p: Params, grid_points: int | None = None) -> tuple[np.ndarray, 
         λ = 0: the trace of (22) is −λ(1+ε) = 0 and eigenvalues come in ±μ pairs,
         so every centre-type point would count.
     """
-    require(p.lam > 0.0, "lam", p.lam, "lam > 0",
-            "eq. (22): at lambda = 0 the eigenvalues come in pairs +-mu along the whole branch")
+    require(
+        p.lam > 0.0,
+        "lam",
+        p.lam,
+        "lam > 0",
+        "eq. (22): at lambda = 0 the eigenvalues come in pairs +-mu along the whole branch",
+    )
     if p.k == 0.0:
         return np.empty(0), np.empty(0)
 

@@ -61,8 +61,7 @@ def cubic_discriminant(p: Params) -> float:
 
 
 def _s(p: Params) -> float:
-    require(p.sigma != 1.0, "sigma", p.sigma, "sigma != 1",
-            "eqs. (17)-(19): s = sigma/(1 - sigma) + eps*beta")
+    require(p.sigma != 1.0, "sigma", p.sigma, "sigma != 1", "eqs. (17)-(19): s = sigma/(1 - sigma) + eps*beta")
     return p.sigma / (1.0 - p.sigma) + p.beta_bar
 
 
@@ -75,7 +74,9 @@ def sn_existence_polynomial(p: Params) -> float:
 def sn_existence_sigma_roots(beta_bar: float) -> tuple[float, float]:
     """Roots (20) of the polynomial (19) in σ: σ₁ = 1, σ₂ = β̄/(β̄ − 1)."""
     if beta_bar == 1.0:
-        raise ValueError("beta_bar = 1 is not allowed: need beta_bar != 1 (eq. (20): sigma_2 = beta_bar/(beta_bar - 1))")
+        raise ValueError(
+            "beta_bar = 1 is not allowed: need beta_bar != 1 (eq. (20): sigma_2 = beta_bar/(beta_bar - 1))"
+        )
     return 1.0, beta_bar / (beta_bar - 1.0)
 
 
@@ -97,10 +98,17 @@ def lambda_sn_critical(p: Params) -> float:
         k·s ≥ 0 (no saddle-node for any λ, condition (19)).
     """
     s = _s(p)
-    require(p.k != 0.0, "k", p.k, "k != 0", "eqs. (14)-(16): with k = 0 the cubic (14) is linear and has no saddle-node")
-    require(p.k * s < 0.0, "sigma", p.sigma,
-            "k*(sigma/(1-sigma) + eps*beta) < 0",
-            "eq. (19)", f"here k*s = {p.k * s:g}: the periodic branch has no fold for any lambda")
+    require(
+        p.k != 0.0, "k", p.k, "k != 0", "eqs. (14)-(16): with k = 0 the cubic (14) is linear and has no saddle-node"
+    )
+    require(
+        p.k * s < 0.0,
+        "sigma",
+        p.sigma,
+        "k*(sigma/(1-sigma) + eps*beta) < 0",
+        "eq. (19)",
+        f"here k*s = {p.k * s:g}: the periodic branch has no fold for any lambda",
+    )
     return abs(s) / math.sqrt(3.0)
 
 
@@ -128,8 +136,14 @@ def paper_a_sn_critical(p: Params) -> float:
     require(p.k != 0.0, "k", p.k, "k != 0", "eq. (18): 1/|k(sigma - 1)|")
     lambda_sn_critical(p)  # existence (19): the printed (18) too is the largest A of a saddle-node
     S = p.sigma - p.beta_bar * (p.sigma - 1.0)
-    require(S >= 0.0, "sigma", p.sigma, "sigma - eps*beta*(sigma - 1) >= 0",
-            "eq. (18) as printed: (sigma - eps*beta*(sigma-1))^(3/2)", f"here it is {S:g}")
+    require(
+        S >= 0.0,
+        "sigma",
+        p.sigma,
+        "sigma - eps*beta*(sigma - 1) >= 0",
+        "eq. (18) as printed: (sigma - eps*beta*(sigma-1))^(3/2)",
+        f"here it is {S:g}",
+    )
     return 4.0 / 9.0 * math.sqrt(2.0 / abs(p.k * (p.sigma - 1.0))) * S**1.5
 
 

@@ -86,13 +86,19 @@ def exact_slow_flow_rhs(t: float, phi, p: Params) -> np.ndarray:
     a = (1.0 + e * s) / (1.0 + e)
     r = np.exp(-2j * t)
     forcing = 0.5 * e * p.A * (1.0 + r)
-    dphi1 = (-0.5j * e * (1.0 - s) / (1.0 + e) * (phi1 - np.conj(phi1) * r)
-             + 0.5j * e * a * (phi2 - np.conj(phi2) * r) + forcing)
+    dphi1 = (
+        -0.5j * e * (1.0 - s) / (1.0 + e) * (phi1 - np.conj(phi1) * r)
+        + 0.5j * e * a * (phi2 - np.conj(phi2) * r)
+        + forcing
+    )
     cube = (phi2 * np.exp(1j * t) - np.conj(phi2) * np.exp(-1j * t)) ** 3 * np.exp(-1j * t)
-    dphi2 = (-0.5j * (1.0 - e * p.eta) * (phi2 - np.conj(phi2) * r)
-             - 0.5 * p.lam * (1.0 + e) * (phi2 + np.conj(phi2) * r)
-             + 0.5j * a * (phi1 - np.conj(phi1) * r)
-             - 1j * p.k * (1.0 + e) / 8.0 * cube + forcing)
+    dphi2 = (
+        -0.5j * (1.0 - e * p.eta) * (phi2 - np.conj(phi2) * r)
+        - 0.5 * p.lam * (1.0 + e) * (phi2 + np.conj(phi2) * r)
+        + 0.5j * a * (phi1 - np.conj(phi1) * r)
+        - 1j * p.k * (1.0 + e) / 8.0 * cube
+        + forcing
+    )
     return np.array([dphi1, dphi2])
 
 
@@ -135,17 +141,37 @@ def period_average(tau, z, samples_per_period: int, stride: int = 1) -> tuple[np
     tau = np.asarray(tau, dtype=float)
     z = np.asarray(z)
     S = samples_per_period
-    require(isinstance(S, (int, np.integer)) and S >= 1, "samples_per_period", S, "an integer >= 1",
-            "period average of (10)")
-    require(isinstance(stride, (int, np.integer)) and stride >= 1, "stride", stride, "an integer >= 1",
-            "period average of (10)")
-    require(tau.shape == z.shape and tau.ndim == 1, "tau, z", (tau.shape, z.shape), "1-D arrays of equal length",
-            "period average of (10)")
+    require(
+        isinstance(S, (int, np.integer)) and S >= 1,
+        "samples_per_period",
+        S,
+        "an integer >= 1",
+        "period average of (10)",
+    )
+    require(
+        isinstance(stride, (int, np.integer)) and stride >= 1,
+        "stride",
+        stride,
+        "an integer >= 1",
+        "period average of (10)",
+    )
+    require(
+        tau.shape == z.shape and tau.ndim == 1,
+        "tau, z",
+        (tau.shape, z.shape),
+        "1-D arrays of equal length",
+        "period average of (10)",
+    )
     require(len(tau) >= S, "tau", len(tau), f"at least one whole period ({S} samples)", "period average of (10)")
     h = 2.0 * np.pi / S
     if len(tau) > 1:
-        require(bool(np.allclose(np.diff(tau), h, rtol=1e-9, atol=1e-12)), "tau", "sampling",
-                f"uniform spacing 2 pi/{S}", "period average of (10)")
+        require(
+            bool(np.allclose(np.diff(tau), h, rtol=1e-9, atol=1e-12)),
+            "tau",
+            "sampling",
+            f"uniform spacing 2 pi/{S}",
+            "period average of (10)",
+        )
     csum = np.concatenate([np.zeros(1, dtype=z.dtype), np.cumsum(z)])
     mean = (csum[S:] - csum[:-S]) / S
     centre = tau[: len(mean)] + np.pi - 0.5 * h

@@ -62,10 +62,20 @@ def sim_curve(N, lam: float, k: float):
 
 def _check_folds(lam: float, k: float) -> None:
     require(lam >= 0.0, "lam", lam, "lam >= 0", "eq. (6): lambda = c/(m Omega), c >= 0; (44)-(45) are linear in lambda")
-    require(k > 0.0, "k", k, "k > 0",
-            "eqs. (32), (41): the folds Z_1,2 = (8 +- 4 sqrt(1 - 3 lambda^2))/(9k) are positive only for hardening k > 0")
-    require(lam < 1.0 / math.sqrt(3.0), "lam", lam, f"lam < 1/sqrt(3) = {1 / math.sqrt(3):.6f}",
-            "eqs. (32), (41), (44): sqrt(1 - 3 lambda^2) must be real for the SIM to fold")
+    require(
+        k > 0.0,
+        "k",
+        k,
+        "k > 0",
+        "eqs. (32), (41): the folds Z_1,2 = (8 +- 4 sqrt(1 - 3 lambda^2))/(9k) are positive only for hardening k > 0",
+    )
+    require(
+        lam < 1.0 / math.sqrt(3.0),
+        "lam",
+        lam,
+        f"lam < 1/sqrt(3) = {1 / math.sqrt(3):.6f}",
+        "eqs. (32), (41), (44): sqrt(1 - 3 lambda^2) must be real for the SIM to fold",
+    )
 
 
 def sim_folds(lam: float, k: float) -> tuple[float, float]:
@@ -90,8 +100,13 @@ def slow_flow_numerators(N, theta, p: Params):
     c, s = np.cos(theta), np.sin(theta)
     k, lam, A, sig = p.k, p.lam, p.A, p.sigma
     f1 = -0.75 * k * A * c * N * N - lam * N + lam * A * s + A * c
-    f2 = (-27.0 / 16.0 * k * k * (1 - sig) * N**4 + 0.75 * k * (1 - 4 * sig) * N * N + 2.25 * k * A * s * N
-          + (sig - lam * lam * (1 - sig)) + (lam * A * c - A * s) / N)
+    f2 = (
+        -27.0 / 16.0 * k * k * (1 - sig) * N**4
+        + 0.75 * k * (1 - 4 * sig) * N * N
+        + 2.25 * k * A * s * N
+        + (sig - lam * lam * (1 - sig))
+        + (lam * A * c - A * s) / N
+    )
     return f1, f2
 
 
@@ -106,22 +121,25 @@ def slow_flow_rhs(t: float, y, p: Params) -> np.ndarray:
 def xi_matrix(N, p: Params) -> np.ndarray:
     """Matrix ξ of (38), Appendix E: ξ (cos θ, sin θ)ᵀ = ρ is f₁ = f₂ = 0."""
     Z = float(N) ** 2
-    return np.array([[p.A * (1 - 0.75 * p.k * Z), p.lam * p.A],
-                     [p.lam * p.A, -p.A * (1 - 2.25 * p.k * Z)]])
+    return np.array([[p.A * (1 - 0.75 * p.k * Z), p.lam * p.A], [p.lam * p.A, -p.A * (1 - 2.25 * p.k * Z)]])
 
 
 def rho(N, p: Params) -> np.ndarray:
     """Right-hand side ρ of (38), derived from f₂ = 0: ρ₂ = (27k²(1−σ)/16)N⁵ − (3k/4)(1−4σ)N³ − (σ − λ²(1−σ))N."""
     N = float(N)
     k, s, lam = p.k, p.sigma, p.lam
-    return np.array([lam * N, 27.0 / 16.0 * k * k * (1 - s) * N**5 - 0.75 * k * (1 - 4 * s) * N**3 - (s - lam * lam * (1 - s)) * N])
+    return np.array(
+        [lam * N, 27.0 / 16.0 * k * k * (1 - s) * N**5 - 0.75 * k * (1 - 4 * s) * N**3 - (s - lam * lam * (1 - s)) * N]
+    )
 
 
 def paper_rho(N, p: Params) -> np.ndarray:
     """ρ of Appendix E as printed (no (1−σ) on the N⁵ term of ρ₂)."""
     N = float(N)
     k, s, lam = p.k, p.sigma, p.lam
-    return np.array([lam * N, 27.0 / 16.0 * k * k * N**5 - 0.75 * k * (1 - 4 * s) * N**3 - (s - lam * lam * (1 - s)) * N])
+    return np.array(
+        [lam * N, 27.0 / 16.0 * k * k * N**5 - 0.75 * k * (1 - 4 * s) * N**3 - (s - lam * lam * (1 - s)) * N]
+    )
 
 
 def regular_fixed_points(p: Params, n_grid: int = 4000) -> np.ndarray:
@@ -178,8 +196,10 @@ def a_smr(p: Params) -> tuple[float, float]:
     _check_folds(p.lam, p.k)
     q = math.sqrt(1.0 - 3.0 * p.lam**2)
     pre = p.lam * math.sqrt(2.0 / abs(p.k))
-    return (pre * math.sqrt((2.0 + q) / (1.0 + 3.0 * p.lam**2 - q)),
-            pre * math.sqrt((2.0 - q) / (1.0 + 3.0 * p.lam**2 + q)))
+    return (
+        pre * math.sqrt((2.0 + q) / (1.0 + 3.0 * p.lam**2 - q)),
+        pre * math.sqrt((2.0 - q) / (1.0 + 3.0 * p.lam**2 + q)),
+    )
 
 
 def a_smr_critical(p: Params) -> float:

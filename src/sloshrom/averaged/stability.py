@@ -35,12 +35,15 @@ def jacobian_complex(p: Params, phi2: complex) -> np.ndarray:
     """The matrix of the linearized system (22) at a fixed point with φ₂₀ = ``phi2``."""
     c = coefficients(p)
     N2 = abs(phi2) ** 2
-    return np.array([
-        [-c.c11, 0, c.c12, 0],
-        [0, c.c11, 0, -c.c12],
-        [c.c21, 0, -(c.c22 + c.c23) + 2 * c.c24 * N2, c.c24 * phi2**2],
-        [0, -c.c21, -c.c24 * np.conj(phi2) ** 2, -(c.c22 - c.c23) - 2 * c.c24 * N2],
-    ], dtype=complex)
+    return np.array(
+        [
+            [-c.c11, 0, c.c12, 0],
+            [0, c.c11, 0, -c.c12],
+            [c.c21, 0, -(c.c22 + c.c23) + 2 * c.c24 * N2, c.c24 * phi2**2],
+            [0, -c.c21, -c.c24 * np.conj(phi2) ** 2, -(c.c22 - c.c23) - 2 * c.c24 * N2],
+        ],
+        dtype=complex,
+    )
 
 
 def _mul(z):
@@ -115,11 +118,15 @@ def _gammas(p: Params, N, printed: bool):
     else:
         n2 = (e**2 * s - 1) / (1 + e)
         const = e**2 * s**2 + 1
-    g2 = (27 / 64 * k**2 * (1 + e) ** 2 * N2 * N2
-          + 3 * k * (1 + e) / 4 * (n2 + e * b * (1 + e)) * N2
-          + 0.25 * (lam**2 * (1 + e) ** 2 + const + 2 * e * b * (e**2 * s - 1) + e**2 * b**2 * (1 + e) ** 2))
+    g2 = (
+        27 / 64 * k**2 * (1 + e) ** 2 * N2 * N2
+        + 3 * k * (1 + e) / 4 * (n2 + e * b * (1 + e)) * N2
+        + 0.25 * (lam**2 * (1 + e) ** 2 + const + 2 * e * b * (e**2 * s - 1) + e**2 * b**2 * (1 + e) ** 2)
+    )
     g3 = 0.25 * e * lam * (e * s**2 + 1) + 0.0 * N2
-    g4 = (27 / 256 * e**2 * k**2 * (1 - s) ** 2 * N2 * N2
-          + 3 * k * e**2 * (1 - s) / 16 * (s + e * b * (1 - s)) * N2
-          + e**2 / 16 * (lam**2 * (1 - s) ** 2 + s**2 + 2 * e * b * s * (1 - s) + e**2 * b**2 * (1 - s) ** 2))
+    g4 = (
+        27 / 256 * e**2 * k**2 * (1 - s) ** 2 * N2 * N2
+        + 3 * k * e**2 * (1 - s) / 16 * (s + e * b * (1 - s)) * N2
+        + e**2 / 16 * (lam**2 * (1 - s) ** 2 + s**2 + 2 * e * b * s * (1 - s) + e**2 * b**2 * (1 - s) ** 2)
+    )
     return g1, g2, g3, g4

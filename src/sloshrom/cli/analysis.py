@@ -25,8 +25,15 @@ import numpy as np
 from ..model.params import ParameterError, require
 from .options import CLIError, ParameterChoice, check_output_dir, fmt, fmt_complex
 
-__all__ = ["fixed_points_text", "loci_text", "regime_horizon", "regime_text", "envelope_times", "plot_envelope",
-           "STAT_MEANINGS"]
+__all__ = [
+    "fixed_points_text",
+    "loci_text",
+    "regime_horizon",
+    "regime_text",
+    "envelope_times",
+    "plot_envelope",
+    "STAT_MEANINGS",
+]
 
 
 def fixed_points_text(choice: ParameterChoice) -> str:
@@ -34,15 +41,19 @@ def fixed_points_text(choice: ParameterChoice) -> str:
     from ..averaged.fixed_points import fixed_points
 
     fps = fixed_points(choice.params)
-    lines = [f"at {choice.describe()}",
-             f"{len(fps)} fixed point{'s' if len(fps) != 1 else ''} of (11): N0 = |phi_20| from (14), "
-             "theta0 = arg phi_20 from (13), eigenvalues of the Jacobian (22)",
-             f"{'#':>2}  {'N0':<14}{'theta0':<15}{'stability':<26}eigenvalues of (22)"]
+    lines = [
+        f"at {choice.describe()}",
+        f"{len(fps)} fixed point{'s' if len(fps) != 1 else ''} of (11): N0 = |phi_20| from (14), "
+        "theta0 = arg phi_20 from (13), eigenvalues of the Jacobian (22)",
+        f"{'#':>2}  {'N0':<14}{'theta0':<15}{'stability':<26}eigenvalues of (22)",
+    ]
     for i, f in enumerate(fps, 1):
         n_up = int(np.sum(np.real(f.eigenvalues) > 0.0))
         stability = "stable" if f.stable else f"unstable ({n_up} with Re > 0)"
-        lines.append(f"{i:>2}  {fmt(f.N):<14}{fmt(f.theta):<15}{stability:<26}"
-                     + ", ".join(fmt_complex(z) for z in f.eigenvalues))
+        lines.append(
+            f"{i:>2}  {fmt(f.N):<14}{fmt(f.theta):<15}{stability:<26}"
+            + ", ".join(fmt_complex(z) for z in f.eigenvalues)
+        )
     return "\n".join(lines)
 
 
@@ -76,8 +87,10 @@ def loci_text(choice: ParameterChoice) -> str:
     if sn is None:
         lines.append(f"  numerical (sn_locus): {why}")
     else:
-        lines.append(f"  numerical (sn_locus, a real eigenvalue of (22) through 0):  A = {_values(sn[0])}"
-                     + (f"  (N0 = {_values(sn[1])})" if sn[0].size else ""))
+        lines.append(
+            f"  numerical (sn_locus, a real eigenvalue of (22) through 0):  A = {_values(sn[0])}"
+            + (f"  (N0 = {_values(sn[1])})" if sn[0].size else "")
+        )
     closed, why = _attempt(sn_forcing_closed, p)
     lines.append(f"  closed form (16):  A = {_values(closed)}" if why is None else f"  closed form (16): {why}")
     lines.append(f"Hopf points of (11) at lambda = {fmt(p.lam)}:")
@@ -85,8 +98,10 @@ def loci_text(choice: ParameterChoice) -> str:
     if hp is None:
         lines.append(f"  numerical (hopf_locus): {why}")
     else:
-        lines.append(f"  numerical (hopf_locus, a complex pair of (22) on the imaginary axis):  A = {_values(hp[0])}"
-                     + (f"  (N0 = {_values(hp[1])})" if hp[0].size else ""))
+        lines.append(
+            f"  numerical (hopf_locus, a complex pair of (22) on the imaginary axis):  A = {_values(hp[0])}"
+            + (f"  (N0 = {_values(hp[1])})" if hp[0].size else "")
+        )
     closed, why = _attempt(hopf_points_closed, p)
     lines.append(f"  closed form (24):  A = {_values(closed)}" if why is None else f"  closed form (24): {why}")
     if hp is not None and hp[0].size:
@@ -94,11 +109,15 @@ def loci_text(choice: ParameterChoice) -> str:
         if crit is None:
             lines.append(f"  criticality: {why}")
         else:
-            lines.append("  criticality (first Lyapunov coefficient l1 on the Hopf defining system; l1 > 0 "
-                         "subcritical, < 0 supercritical):")
+            lines.append(
+                "  criticality (first Lyapunov coefficient l1 on the Hopf defining system; l1 > 0 "
+                "subcritical, < 0 supercritical):"
+            )
             for h in crit:
-                lines.append(f"    A = {fmt(h.A)}: l1 = {fmt(h.l1, 6)}, {h.kind}, N0 = {fmt(h.N)}, "
-                             f"omega = {fmt(h.omega)}" + (", on the saddle branch" if h.saddle else ""))
+                lines.append(
+                    f"    A = {fmt(h.A)}: l1 = {fmt(h.l1, 6)}, {h.kind}, N0 = {fmt(h.N)}, "
+                    f"omega = {fmt(h.omega)}" + (", on the saddle branch" if h.saddle else "")
+                )
     return "\n".join(lines)
 
 
@@ -107,15 +126,25 @@ STAT_MEANINGS = {
     "periods_run": "forcing periods of the last pass",
     "converged": "the stroboscopic state stopped moving (a periodic response)",
     "lle": "largest Lyapunov exponent of (5) over the window, per unit tau",
-    "u": "final state u", "v": "final state v", "du": "final state du/dtau", "dv": "final state dv/dtau",
-    "mean": "mean of N over the window", "min": "least N", "max": "largest N",
+    "u": "final state u",
+    "v": "final state v",
+    "du": "final state du/dtau",
+    "dv": "final state dv/dtau",
+    "mean": "mean of N over the window",
+    "min": "least N",
+    "max": "largest N",
     "depth": "modulation depth D = (Nmax - Nmin)/(Nmax + Nmin)",
-    "depth_first": "D over the first half of the window", "depth_second": "D over the second half",
-    "cycles": "modulation cycles in the window", "period": "mean cycle length, forcing periods",
-    "period_cv": "variation of the cycle lengths", "peak_cv": "spread of the cycle maxima / range",
+    "depth_first": "D over the first half of the window",
+    "depth_second": "D over the second half",
+    "cycles": "modulation cycles in the window",
+    "period": "mean cycle length, forcing periods",
+    "period_cv": "variation of the cycle lengths",
+    "peak_cv": "spread of the cycle maxima / range",
     "slope_ratio": "max|dN| / mean|dN| (pi/2 for a sinusoid; large for jumps)",
-    "periods_total": "forcing periods over all passes", "passes": "passes (the window rerun while unsettled)",
-    "settled": "the window shows a stationary response", "escaped": "the state left every bounded region",
+    "periods_total": "forcing periods over all passes",
+    "passes": "passes (the window rerun while unsettled)",
+    "settled": "the window shows a stationary response",
+    "escaped": "the state left every bounded region",
 }
 
 
@@ -127,8 +156,13 @@ def regime_horizon(cfg: dict, periods):
 
     if periods is None:
         return RegimeHorizon.from_mapping(cfg["regimes"]["horizon"])
-    require(periods >= 16, "periods", periods, "an integer >= 16",
-            "regime of the full model (5): transient + window of >= 8 periods each")
+    require(
+        periods >= 16,
+        "periods",
+        periods,
+        "an integer >= 16",
+        "regime of the full model (5): transient + window of >= 8 periods each",
+    )
     return RegimeHorizon(transient=periods // 2, window=periods - periods // 2, extensions=0)
 
 
@@ -149,11 +183,25 @@ def plot_envelope(stem: Path, record: np.ndarray, window_start: int, title: str,
     tau = envelope_times(record.size)
     series = []
     if window_start > 0:
-        series.append(pl.Series("a", "transient", tau[:window_start], record[:window_start],
-                                dict(color=pl.COLORS["grey"], lw=0.8, label="transient")))
+        series.append(
+            pl.Series(
+                "a",
+                "transient",
+                tau[:window_start],
+                record[:window_start],
+                dict(color=pl.COLORS["grey"], lw=0.8, label="transient"),
+            )
+        )
     if window_start < record.size:
-        series.append(pl.Series("a", "window", tau[window_start:], record[window_start:],
-                                dict(color=pl.COLORS["black"], lw=0.8, label="window of the statistics")))
+        series.append(
+            pl.Series(
+                "a",
+                "window",
+                tau[window_start:],
+                record[window_start:],
+                dict(color=pl.COLORS["black"], lw=0.8, label="window of the statistics"),
+            )
+        )
     frame = pl.series_frame(series)
     fig, ax = pl.figure(width=6.4, height=3.0)
     pl.draw(ax, frame, "a", series)
@@ -163,10 +211,20 @@ def plot_envelope(stem: Path, record: np.ndarray, window_start: int, title: str,
     top = float(np.max(record)) if record.size else 0.0
     ax.set_ylim(0.0, 1.25 * top if top > 0.0 else None)  # room above the curve for the legend
     ax.legend(loc="upper right", ncols=2)
-    paths = pl.save_figure(fig, frame, stem, dpi, title=title,
-                           axes_meaning={"a": ("tau, time of (5), at the centre of each half forcing period",
-                                               "N = |phi_2| (9), mean over half a forcing period")},
-                           notes=notes)
+    paths = pl.save_figure(
+        fig,
+        frame,
+        stem,
+        dpi,
+        title=title,
+        axes_meaning={
+            "a": (
+                "tau, time of (5), at the centre of each half forcing period",
+                "N = |phi_2| (9), mean over half a forcing period",
+            )
+        },
+        notes=notes,
+    )
     import matplotlib.pyplot as plt
 
     plt.close(fig)
@@ -176,8 +234,10 @@ def plot_envelope(stem: Path, record: np.ndarray, window_start: int, title: str,
 def _plot_stem(plot: str) -> Path:
     path = Path(plot)
     if path.suffix.lower() not in ("", ".png", ".pdf", ".csv"):
-        raise CLIError(f"--plot {plot}: the file must end in .png, .pdf or .csv (or have no suffix); the plot "
-                       "is written as STEM.png, STEM.pdf and STEM.csv")
+        raise CLIError(
+            f"--plot {plot}: the file must end in .png, .pdf or .csv (or have no suffix); the plot "
+            "is written as STEM.png, STEM.pdf and STEM.csv"
+        )
     stem = path.with_suffix("") if path.suffix else path
     return check_output_dir(stem.parent, "--plot folder") / stem.name
 
@@ -196,37 +256,51 @@ def regime_text(cfg: dict, choice: ParameterChoice, y0, periods=None, plot=None)
     thresholds = RegimeThresholds.from_mapping(reg["thresholds"])
     stats, record = regime_statistics(choice.params, y0, horizon, options, thresholds)
     y0_text = "(" + ", ".join(fmt(x) for x in y0) + ")"
-    where = ("config.yaml regimes: horizon" if periods is None else f"--periods {periods}")
-    lines = [f"at {choice.describe()}",
-             f"from y0 = (u0, v0, du0, dv0) = {y0_text}",
-             f"regime of the full model (5): {stats['regime']}",
-             f"horizon: transient {horizon.transient} + window {horizon.window} forcing periods, up to "
-             f"{horizon.extensions} extensions ({where}); RK4, {options.steps_per_period} steps per period; "
-             "decision rule: sloshrom.full.regimes, thresholds config.yaml regimes: thresholds",
-             "statistics:"]
+    where = "config.yaml regimes: horizon" if periods is None else f"--periods {periods}"
+    lines = [
+        f"at {choice.describe()}",
+        f"from y0 = (u0, v0, du0, dv0) = {y0_text}",
+        f"regime of the full model (5): {stats['regime']}",
+        f"horizon: transient {horizon.transient} + window {horizon.window} forcing periods, up to "
+        f"{horizon.extensions} extensions ({where}); RK4, {options.steps_per_period} steps per period; "
+        "decision rule: sloshrom.full.regimes, thresholds config.yaml regimes: thresholds",
+        "statistics:",
+    ]
     for key, value in stats.items():
         if key == "regime":
             continue
-        shown = ("yes" if value else "no") if isinstance(value, (bool, np.bool_)) else (
-            str(int(value)) if key in ("periods_run", "periods_total", "passes", "cycles") and np.isfinite(value)
-            else fmt(value, 6))
+        shown = (
+            ("yes" if value else "no")
+            if isinstance(value, (bool, np.bool_))
+            else (
+                str(int(value))
+                if key in ("periods_run", "periods_total", "passes", "cycles") and np.isfinite(value)
+                else fmt(value, 6)
+            )
+        )
         lines.append(f"  {key:<14}{shown:<16}{STAT_MEANINGS.get(key, '')}")
     finite = np.isfinite(record)
     if stem is not None and not finite.any():
-        lines.append("envelope N(tau) not drawn: the state left every bounded region before the first half "
-                     "period ended (escaped)")
+        lines.append(
+            "envelope N(tau) not drawn: the state left every bounded region before the first half "
+            "period ended (escaped)"
+        )
     elif stem is not None:
         last = int(stats["periods_run"])
         window_start = record.size - 2 * last + 2 * horizon.transient if last > horizon.transient else record.size
         # an escaping run ends in non-finite samples: the envelope is drawn up to the escape
-        record = record[:int(np.argmin(finite))] if not finite.all() else record
+        record = record[: int(np.argmin(finite))] if not finite.all() else record
         window_start = min(window_start, record.size)
-        title = (f"regime {stats['regime']}: " + ", ".join(f"{n} = {fmt(getattr(choice.params, n), 6)}"
-                                                          for n in ("eps", "sigma", "beta", "k", "lam", "A"))
-                 + f"; y0 = {y0_text}")
-        notes = [f"sloshrom regime; {choice.describe()}; y0 = {y0_text}",
-                 f"regime {stats['regime']}; depth {fmt(stats['depth'], 6)}; lle {fmt(stats['lle'], 6)}; "
-                 f"transient {horizon.transient}, window {horizon.window}, passes {stats['passes']}"]
+        title = (
+            f"regime {stats['regime']}: "
+            + ", ".join(f"{n} = {fmt(getattr(choice.params, n), 6)}" for n in ("eps", "sigma", "beta", "k", "lam", "A"))
+            + f"; y0 = {y0_text}"
+        )
+        notes = [
+            f"sloshrom regime; {choice.describe()}; y0 = {y0_text}",
+            f"regime {stats['regime']}; depth {fmt(stats['depth'], 6)}; lle {fmt(stats['lle'], 6)}; "
+            f"transient {horizon.transient}, window {horizon.window}, passes {stats['passes']}",
+        ]
         paths = plot_envelope(stem, record, window_start, title, notes, int(cfg["figure_output"]["dpi"]))
         lines.append("envelope N(tau) written to " + ", ".join(str(p) for p in paths))
     return "\n".join(lines)

@@ -21,8 +21,10 @@ __all__ = ["build_parser", "main"]
 
 DESCRIPTION = "The sloshing model of Farid & Gendelman at any parameter set."
 
-PARAMETERS_NOTE = ("Parameters: --paper-set NAME (config.yaml parameter_sets: fig6_8 default, fig13, fig14d,\n"
-                   "softening) with --eps --sigma --beta --k --lam --A giving or replacing values.")
+PARAMETERS_NOTE = (
+    "Parameters: --paper-set NAME (config.yaml parameter_sets: fig6_8 default, fig13, fig14d,\n"
+    "softening) with --eps --sigma --beta --k --lam --A giving or replacing values."
+)
 
 EPILOG = f"""{PARAMETERS_NOTE}
 
@@ -62,55 +64,97 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = _Parser(prog="sloshrom", usage="sloshrom [-h] [--version] COMMAND [options]", description=DESCRIPTION)
     parser.add_argument("--version", action="version", version=f"sloshrom {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser, help=argparse.SUPPRESS,
-                                prog="sloshrom")
+    sub = parser.add_subparsers(
+        dest="command", metavar="COMMAND", parser_class=_Parser, help=argparse.SUPPRESS, prog="sloshrom"
+    )
 
-    p = _sub(sub, "thresholds", "lambda_cr,SN (17), lambda_cr,H (25), A_cr,SMR (45), two ways each",
-             "lambda_cr,SN (17), lambda_cr,H (25) and A_cr,SMR (45), by closed form and numerical route: with no\n"
-             "option at the sets where the paper quotes them, else at --paper-set NAME with the values given.",
-             "sloshrom thresholds --paper-set fig13 --lam 0.3")
+    p = _sub(
+        sub,
+        "thresholds",
+        "lambda_cr,SN (17), lambda_cr,H (25), A_cr,SMR (45), two ways each",
+        "lambda_cr,SN (17), lambda_cr,H (25) and A_cr,SMR (45), by closed form and numerical route: with no\n"
+        "option at the sets where the paper quotes them, else at --paper-set NAME with the values given.",
+        "sloshrom thresholds --paper-set fig13 --lam 0.3",
+    )
     threshold_report.add_arguments(p)
 
-    p = _sub(sub, "fixed-points", "fixed points of (11) with stability and eigenvalues",
-             "The fixed points of the averaged system (11): N0 (14), theta0 (13), stability and the eigenvalues\n"
-             "of the Jacobian (22).", "sloshrom fixed-points --lam 0.1 --A 1.4")
+    p = _sub(
+        sub,
+        "fixed-points",
+        "fixed points of (11) with stability and eigenvalues",
+        "The fixed points of the averaged system (11): N0 (14), theta0 (13), stability and the eigenvalues\n"
+        "of the Jacobian (22).",
+        "sloshrom fixed-points --lam 0.1 --A 1.4",
+    )
     add_parameter_options(p)
 
-    p = _sub(sub, "loci", "SN and Hopf points (A) of (11) at lambda",
-             "The values of A at which (11) has a saddle-node or a Hopf point at damping lambda, numerically and\n"
-             "by the closed forms (16), (24), with the first Lyapunov coefficient l1 of each Hopf point.",
-             "sloshrom loci --lam 0.1")
+    p = _sub(
+        sub,
+        "loci",
+        "SN and Hopf points (A) of (11) at lambda",
+        "The values of A at which (11) has a saddle-node or a Hopf point at damping lambda, numerically and\n"
+        "by the closed forms (16), (24), with the first Lyapunov coefficient l1 of each Hopf point.",
+        "sloshrom loci --lam 0.1",
+    )
     add_parameter_options(p, names=tuple(n for n in PARAMETER_NAMES if n != "A"))
     p.add_argument("--A", type=float, help=argparse.SUPPRESS)  # refused with a reason (_run)
 
-    p = _sub(sub, "regime", "regime of the full model (5) from y0, with an envelope plot",
-             "The response regime of the full model (5) from y0 (periodic, weak-qp, smr, irregular, escape), its\n"
-             "statistics, and the envelope N(tau) = |phi_2| (9) drawn (PNG, PDF and a CSV of the data).",
-             "sloshrom regime --lam 0.4 --A 1.62 --y0 0 0 0.5 0 --plot fig11b.png")
+    p = _sub(
+        sub,
+        "regime",
+        "regime of the full model (5) from y0, with an envelope plot",
+        "The response regime of the full model (5) from y0 (periodic, weak-qp, smr, irregular, escape), its\n"
+        "statistics, and the envelope N(tau) = |phi_2| (9) drawn (PNG, PDF and a CSV of the data).",
+        "sloshrom regime --lam 0.4 --A 1.62 --y0 0 0 0.5 0 --plot fig11b.png",
+    )
     add_parameter_options(p)
-    p.add_argument("--y0", nargs=4, type=float, metavar=("U0", "V0", "DU0", "DV0"), default=[0.0, 0.0, 0.0, 0.0],
-                   help="initial state of (5) (default: at rest)")
-    p.add_argument("--periods", type=int, metavar="N",
-                   help="run exactly N forcing periods, half transient (default: config.yaml regimes: horizon)")
+    p.add_argument(
+        "--y0",
+        nargs=4,
+        type=float,
+        metavar=("U0", "V0", "DU0", "DV0"),
+        default=[0.0, 0.0, 0.0, 0.0],
+        help="initial state of (5) (default: at rest)",
+    )
+    p.add_argument(
+        "--periods",
+        type=int,
+        metavar="N",
+        help="run exactly N forcing periods, half transient (default: config.yaml regimes: horizon)",
+    )
     p.add_argument("--plot", metavar="FILE", help="write N(tau) to FILE's stem .png, .pdf and .csv")
 
-    p = _sub(sub, "figure", "one figure's notebook, run into a folder of yours",
-             "Run one figure's notebook with config.yaml's parameters and the changes given, writing the figure,\n"
-             "its CSV, the executed notebook and the log into DIR (never into paper_figures/ or results/).",
-             "sloshrom figure fig02 --set n_points=50 --out explore/")
+    p = _sub(
+        sub,
+        "figure",
+        "one figure's notebook, run into a folder of yours",
+        "Run one figure's notebook with config.yaml's parameters and the changes given, writing the figure,\n"
+        "its CSV, the executed notebook and the log into DIR (never into paper_figures/ or results/).",
+        "sloshrom figure fig02 --set n_points=50 --out explore/",
+    )
     p.add_argument("fig", metavar="FIG", help="the figure: fig02, fig04, ... fig15c (its config section)")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="settings",
-                   help="change a key of the figure's config section (or dpi); VALUE is read as YAML")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        dest="settings",
+        help="change a key of the figure's config section (or dpi); VALUE is read as YAML",
+    )
     p.add_argument("--out", metavar="DIR", required=True, help="folder for the figure, executed notebook and log")
     add_parameter_options(p, paper_set_help="replace the section's parameter set (default: the section's own)")
 
-    _sub(sub, "verify", "check the built results by rebuilding them",
-         "Check the built results against paper_figures/MANIFEST.json by rebuilding them: sloshrom.provenance.verify\n"
-         "(its options: sloshrom verify --help); --published: docs/ against the build, no rebuild.",
-         "sloshrom verify --cores 2", add_help=False)
+    _sub(
+        sub,
+        "verify",
+        "check the built results by rebuilding them",
+        "Check the built results against paper_figures/MANIFEST.json by rebuilding them: sloshrom.provenance.verify\n"
+        "(its options: sloshrom verify --help); --published: docs/ against the build, no rebuild.",
+        "sloshrom verify --cores 2",
+        add_help=False,
+    )
     width = max(map(len, _SUMMARIES))
-    parser.epilog = ("commands:\n" + "\n".join(f"  {n:<{width}}  {s}" for n, s in _SUMMARIES.items())
-                     + "\n\n" + EPILOG)
+    parser.epilog = "commands:\n" + "\n".join(f"  {n:<{width}}  {s}" for n, s in _SUMMARIES.items()) + "\n\n" + EPILOG
     return parser
 
 
@@ -130,8 +174,10 @@ def _run(args) -> int:
         print(analysis.fixed_points_text(params_from_args(cfg, args)))
     elif args.command == "loci":
         if args.A is not None:
-            raise CLIError("--A is not used: the loci are the values of A at which (11) has a saddle-node or a "
-                           "Hopf point at the damping --lam")
+            raise CLIError(
+                "--A is not used: the loci are the values of A at which (11) has a saddle-node or a "
+                "Hopf point at the damping --lam"
+            )
         print(analysis.loci_text(params_from_args(cfg, args, needed=("eps", "sigma", "beta", "k", "lam"))))
     elif args.command == "regime":
         print(analysis.regime_text(cfg, params_from_args(cfg, args), args.y0, args.periods, args.plot))
@@ -195,6 +241,9 @@ def main(argv=None) -> int:
     except Exception as exc:  # a failure of the library itself: one line, the traceback on request
         if os.environ.get("SLOSHROM_TRACEBACK"):
             raise
-        print(f"{prog}: error: the computation failed: {type(exc).__name__}: {exc} (SLOSHROM_TRACEBACK=1 shows "
-              "where; please report it)", file=sys.stderr)
+        print(
+            f"{prog}: error: the computation failed: {type(exc).__name__}: {exc} (SLOSHROM_TRACEBACK=1 shows "
+            "where; please report it)",
+            file=sys.stderr,
+        )
         return 1

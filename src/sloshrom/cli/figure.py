@@ -69,8 +69,14 @@ def parse_settings(items) -> dict:
     return out
 
 
-def figure_parameters(raw: dict, fig: str, settings: dict, paper_set: str | None = None,
-                      values: dict | None = None, schema: dict | None = None) -> dict:
+def figure_parameters(
+    raw: dict,
+    fig: str,
+    settings: dict,
+    paper_set: str | None = None,
+    values: dict | None = None,
+    schema: dict | None = None,
+) -> dict:
     """The papermill parameters of figure ``fig`` from the raw (unresolved) config ``raw`` with the changes
     of the command line, without ``output_stem``: the resolved section FIG and ``dpi``.
 
@@ -92,8 +98,9 @@ def figure_parameters(raw: dict, fig: str, settings: dict, paper_set: str | None
     section = cfg[fig]
     if paper_set is not None:
         if REFERENCE not in section:
-            raise CLIError(f"figure {fig} takes no parameter set (its config section names none); "
-                           f"give its values with --set")
+            raise CLIError(
+                f"figure {fig} takes no parameter set (its config section names none); give its values with --set"
+            )
         if paper_set not in (cfg.get(SETS) or {}):
             raise CLIError(f"no parameter set {paper_set!r}; the parameter sets are: {', '.join(sorted(cfg[SETS]))}")
         section[REFERENCE] = paper_set
@@ -141,23 +148,35 @@ def run_figure(fig: str, parameters: dict, out: Path, root: Path | None = None) 
         params = {**parameters, "output_stem": str(work / fig)}
         executed = work / notebook.name
         # the workflow's route (sloshrom.pipeline.notebook): an unknown parameter is refused, a failing cell named
-        cmd = [sys.executable, "-m", "sloshrom.pipeline.notebook", str(notebook), str(executed),
-               "--parameters", json.dumps(params, sort_keys=True), "--kernel", "python3"]
+        cmd = [
+            sys.executable,
+            "-m",
+            "sloshrom.pipeline.notebook",
+            str(notebook),
+            str(executed),
+            "--parameters",
+            json.dumps(params, sort_keys=True),
+            "--kernel",
+            "python3",
+        ]
         with open(work / log.name, "w") as fh:
             rc = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, env=_notebook_env(root), cwd=work).returncode
         if rc != 0:
             os.replace(work / log.name, log)
             tail = log.read_text(errors="replace").strip().splitlines()[-12:]
-            raise RuntimeError(f"notebook {notebook.relative_to(root)} failed (exit status {rc}); nothing "
-                               f"was written to {out} but the log {log}; its end:\n" + "\n".join(tail))
+            raise RuntimeError(
+                f"notebook {notebook.relative_to(root)} failed (exit status {rc}); nothing "
+                f"was written to {out} but the log {log}; its end:\n" + "\n".join(tail)
+            )
         # the executed notebook records the output stem: name the folder the files end up in
         executed.write_text(executed.read_text().replace(json.dumps(str(work))[1:-1], json.dumps(str(out))[1:-1]))
         produced = [work / f"{fig}{ext}" for ext in (".png", ".pdf", ".csv")] + [executed, work / log.name]
         missing = [p.name for p in produced if not p.is_file()]
         if missing:
             os.replace(work / log.name, log)
-            raise RuntimeError(f"notebook {notebook.relative_to(root)} ran but did not write {', '.join(missing)}; "
-                               f"see {log}")
+            raise RuntimeError(
+                f"notebook {notebook.relative_to(root)} ran but did not write {', '.join(missing)}; see {log}"
+            )
         final = []
         for p in produced:
             os.replace(p, out / p.name)

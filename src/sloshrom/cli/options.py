@@ -20,9 +20,21 @@ from pathlib import Path
 from ..model.params import PARAMETER_NAMES, Params
 from ..pipeline.config import parameter_set, read_configs, repo_root
 
-__all__ = ["DEFAULT_SET", "CONFIG_HELP", "PARAMETER_HELP", "CLIError", "PROTECTED", "add_parameter_options",
-           "given_values", "load_config", "ParameterChoice", "params_from_args", "check_output_dir", "fmt",
-           "fmt_complex"]
+__all__ = [
+    "DEFAULT_SET",
+    "CONFIG_HELP",
+    "PARAMETER_HELP",
+    "CLIError",
+    "PROTECTED",
+    "add_parameter_options",
+    "given_values",
+    "load_config",
+    "ParameterChoice",
+    "params_from_args",
+    "check_output_dir",
+    "fmt",
+    "fmt_complex",
+]
 
 #: the parameter set of config.yaml's ``parameter_sets`` used when none is named (Figs. 4-8, 10-12)
 DEFAULT_SET = "fig6_8"
@@ -53,8 +65,11 @@ def add_parameter_options(parser: argparse.ArgumentParser, names=PARAMETER_NAMES
     """``--config``, ``--paper-set NAME`` and ``--<name> X`` for each of ``names`` (parameters of (6))."""
     group = parser.add_argument_group("parameter set")
     group.add_argument("--config", metavar="FILE", action="append", default=[], help=CONFIG_HELP)
-    group.add_argument("--paper-set", metavar="NAME",
-                       help=paper_set_help or f"a set of config.yaml's parameter_sets (default {DEFAULT_SET})")
+    group.add_argument(
+        "--paper-set",
+        metavar="NAME",
+        help=paper_set_help or f"a set of config.yaml's parameter_sets (default {DEFAULT_SET})",
+    )
     for name in names:
         group.add_argument(f"--{name}", type=float, metavar="X", help=PARAMETER_HELP[name])
     return group
@@ -113,8 +128,10 @@ def params_from_args(cfg: dict, args: argparse.Namespace, needed=PARAMETER_NAMES
     missing = [n for n in needed if n not in merged]
     if missing:
         states = ", ".join(n for n in PARAMETER_NAMES if n in values)
-        raise CLIError(f"{' and '.join(missing)} not given: parameter set {name} states {states} only; give "
-                       + " ".join(f"--{n} X" for n in missing))
+        raise CLIError(
+            f"{' and '.join(missing)} not given: parameter set {name} states {states} only; give "
+            + " ".join(f"--{n} X" for n in missing)
+        )
     placeholders = tuple(n for n in PARAMETER_NAMES if n not in merged)
     p = Params.from_mapping({**merged, **{n: 0.0 for n in placeholders}})
     return ParameterChoice(p, name, tuple(given), placeholders)
@@ -130,9 +147,11 @@ def check_output_dir(path: Path, what: str) -> Path:
     for name in PROTECTED:
         guarded = root / name
         if path == guarded or guarded in path.parents:
-            raise CLIError(f"{what} {path} is inside {guarded}: the command never writes into "
-                           f"{', '.join(p + '/' for p in PROTECTED)} of the checkout; choose another folder, "
-                           "e.g. explore/")
+            raise CLIError(
+                f"{what} {path} is inside {guarded}: the command never writes into "
+                f"{', '.join(p + '/' for p in PROTECTED)} of the checkout; choose another folder, "
+                "e.g. explore/"
+            )
     return path
 
 

@@ -24,8 +24,16 @@ from ..model.params import PARAMETER_NAMES, Params
 from ..pipeline.config import parameter_set
 from .options import DEFAULT_SET, add_parameter_options, load_config
 
-__all__ = ["THRESHOLD_PARAMETERS", "paper_sets", "ThresholdRow", "thresholds_at", "format_thresholds",
-           "describe_params", "add_arguments", "thresholds_text"]
+__all__ = [
+    "THRESHOLD_PARAMETERS",
+    "paper_sets",
+    "ThresholdRow",
+    "thresholds_at",
+    "format_thresholds",
+    "describe_params",
+    "add_arguments",
+    "thresholds_text",
+]
 
 #: the parameters the thresholds take on the command line (A enters none of (17), (25), (45))
 THRESHOLD_PARAMETERS = ("eps", "sigma", "beta", "k", "lam")
@@ -75,20 +83,27 @@ def thresholds_at(p: Params, lam_given: bool = True) -> list[ThresholdRow]:
         notes += [f"numerical: {why_n}"] if why_n else []
         return ThresholdRow(name, eq, c, n, route, tuple(notes))
 
-    rows = [row("lambda_cr,SN", "(17)", lambda_sn_critical, lambda_sn_critical_numeric, "bisection on sn_locus"),
-            row("lambda_cr,H", "(25)", lambda_hopf_critical, lambda_hopf_critical_numeric, "bisection on hopf_locus")]
+    rows = [
+        row("lambda_cr,SN", "(17)", lambda_sn_critical, lambda_sn_critical_numeric, "bisection on sn_locus"),
+        row("lambda_cr,H", "(25)", lambda_hopf_critical, lambda_hopf_critical_numeric, "bisection on hopf_locus"),
+    ]
     if lam_given:
-        rows.append(row("A_cr,SMR", "(45)", a_smr_critical, a_smr_critical_numeric,
-                        f"min A solving (43), lam = {p.lam:.10g}"))
+        rows.append(
+            row("A_cr,SMR", "(45)", a_smr_critical, a_smr_critical_numeric, f"min A solving (43), lam = {p.lam:.10g}")
+        )
     else:
-        rows.append(ThresholdRow("A_cr,SMR", "(45)", None, None, "min A solving (43)",
-                                 ("depends on lambda (and k): give --lam",)))
+        rows.append(
+            ThresholdRow(
+                "A_cr,SMR", "(45)", None, None, "min A solving (43)", ("depends on lambda (and k): give --lam",)
+            )
+        )
     return rows
 
 
 def format_thresholds(rows: list[ThresholdRow]) -> str:
     """The rows as a table in the layout of :func:`sloshrom.studies.thresholds.report` (without its column
     of the paper's values), then one line per missing value, saying why."""
+
     def cell(x):
         return f"{x:>14.6f}" if x is not None else f"{'none':>14}"
 
@@ -106,8 +121,11 @@ def describe_params(p: Params, names=PARAMETER_NAMES) -> str:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The options of ``sloshrom thresholds``: those of :func:`~sloshrom.cli.options.add_parameter_options`
     for the parameters of :data:`THRESHOLD_PARAMETERS`."""
-    add_parameter_options(parser, THRESHOLD_PARAMETERS,
-                          f"a set of config.yaml's parameter_sets (default {DEFAULT_SET} when a value is given)")
+    add_parameter_options(
+        parser,
+        THRESHOLD_PARAMETERS,
+        f"a set of config.yaml's parameter_sets (default {DEFAULT_SET} when a value is given)",
+    )
 
 
 def thresholds_text(args: argparse.Namespace) -> str:
@@ -122,13 +140,16 @@ def thresholds_text(args: argparse.Namespace) -> str:
         sets = paper_sets(cfg)
         a = describe_params(sets["fig6_8"], ("eps", "sigma", "beta", "k"))
         b = describe_params(sets["fig13"], ("eps", "sigma", "beta", "k", "lam"))
-        head = (f"at the sets where the paper quotes them (config.yaml errata: parameter_sets):\n"
-                f"  lambda_cr,SN, lambda_cr,H at fig6_8: {a}\n  A_cr,SMR at fig13: {b}")
+        head = (
+            f"at the sets where the paper quotes them (config.yaml errata: parameter_sets):\n"
+            f"  lambda_cr,SN, lambda_cr,H at fig6_8: {a}\n  A_cr,SMR at fig13: {b}"
+        )
         return head + "\n" + report(sets)
     name = args.paper_set or DEFAULT_SET
     values = {**parameter_set(cfg, name), "lam": 0.0, "A": 0.0, **given}
     p = Params.from_mapping(values)
     shown = [n for n in THRESHOLD_PARAMETERS if n != "lam" or "lam" in given]
     head = f"at {describe_params(p, shown)} (parameter set {name}" + (
-        f" with {', '.join(given)} given)" if given else ")")
+        f" with {', '.join(given)} given)" if given else ")"
+    )
     return head + "\n" + format_thresholds(thresholds_at(p, lam_given="lam" in given))

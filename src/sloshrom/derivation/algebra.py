@@ -53,13 +53,13 @@ def taylor(expr: sp.Expr, x: sp.Symbol, order: int) -> list[sp.Expr]:
 
 #: admissible ranges of the random points (rational, inside the paper's ranges (6))
 DEFAULT_DOMAIN = {
-    S.eps: (1, 30, 100),        # ε ∈ [0.01, 0.3]
+    S.eps: (1, 30, 100),  # ε ∈ [0.01, 0.3]
     S.sigma: (-300, 600, 100),  # σ ∈ [−3, 6]
-    S.beta: (0, 800, 100),      # β ∈ [0, 8]
-    S.k: (-300, 300, 100),      # k ∈ [−3, 3] \ {0}
-    S.lam: (1, 57, 100),        # λ ∈ [0.01, 0.57] (below 1/√3: the SIM folds of (32) are real)
-    S.A: (5, 300, 100),         # A ∈ [0.05, 3]
-    S.N: (5, 250, 100),         # N ∈ [0.05, 2.5]
+    S.beta: (0, 800, 100),  # β ∈ [0, 8]
+    S.k: (-300, 300, 100),  # k ∈ [−3, 3] \ {0}
+    S.lam: (1, 57, 100),  # λ ∈ [0.01, 0.57] (below 1/√3: the SIM folds of (32) are real)
+    S.A: (5, 300, 100),  # A ∈ [0.05, 3]
+    S.N: (5, 250, 100),  # N ∈ [0.05, 2.5]
     S.Z: (5, 600, 100),
     S.theta: (0, 628, 100),
     S.tau: (0, 628, 100),
@@ -120,8 +120,18 @@ def _values(expr, rng, points, digits, domain, where=None):
         yield complex(sp.N(expr.xreplace(pt), digits))
 
 
-def compare(printed: sp.Expr, derived: sp.Expr, *, points: int = 4, digits: int = 50, seed: int = 0,
-            domain: dict | None = None, proportional: bool = False, where=None, variables=None) -> Check:
+def compare(
+    printed: sp.Expr,
+    derived: sp.Expr,
+    *,
+    points: int = 4,
+    digits: int = 50,
+    seed: int = 0,
+    domain: dict | None = None,
+    proportional: bool = False,
+    where=None,
+    variables=None,
+) -> Check:
     """Decide whether ``printed`` equals ``derived`` identically in all their symbols.
 
     ``proportional=True`` compares the equations ``printed = 0`` and ``derived = 0``:
@@ -136,19 +146,30 @@ def compare(printed: sp.Expr, derived: sp.Expr, *, points: int = 4, digits: int 
         printed, derived = sp.Matrix(printed), sp.Matrix(derived)
         if printed.shape != derived.shape:
             return Check(False, f"shapes differ: {printed.shape} vs {derived.shape}", sp.Integer(1))
-        parts = [compare(a, b, points=points, digits=digits, seed=seed, domain=domain, where=where)
-                 for a, b in zip(printed, derived)]
+        parts = [
+            compare(a, b, points=points, digits=digits, seed=seed, domain=domain, where=where)
+            for a, b in zip(printed, derived)
+        ]
         diff = sp.Matrix(printed.shape[0], printed.shape[1], [c.difference for c in parts])
         ok = all(c.equal for c in parts)
-        return Check(ok, "entry by entry: " + "; ".join(sorted(set(c.method for c in parts))), diff,
-                     max(c.max_residual for c in parts))
+        return Check(
+            ok,
+            "entry by entry: " + "; ".join(sorted(set(c.method for c in parts))),
+            diff,
+            max(c.max_residual for c in parts),
+        )
     if proportional and variables is not None:
         ratio = sp.cancel(sp.together(printed / derived))
         ok = ratio != 0 and not (ratio.free_symbols & set(variables))
         if not ratio.has(sp.I):
             ratio = sp.factor(ratio)
-        return Check(ok, f"exact (ratio printed/derived = {ratio}, free of {', '.join(map(str, variables))})"
-                     if ok else "exact (ratio depends on " + ", ".join(map(str, variables)) + ")", ratio)
+        return Check(
+            ok,
+            f"exact (ratio printed/derived = {ratio}, free of {', '.join(map(str, variables))})"
+            if ok
+            else "exact (ratio depends on " + ", ".join(map(str, variables)) + ")",
+            ratio,
+        )
     expr = printed / derived if proportional else printed - derived
     if _is_rational(expr) and where is None:
         d = sp.cancel(sp.together(sp.expand(expr) if not proportional else expr))
@@ -156,7 +177,9 @@ def compare(printed: sp.Expr, derived: sp.Expr, *, points: int = 4, digits: int 
             d = sp.factor(d)
         if proportional:
             ok = not d.free_symbols and d != 0
-            return Check(ok, f"exact (rational identity: printed = {d} × derived)" if ok else "exact (ratio not constant)", d)
+            return Check(
+                ok, f"exact (rational identity: printed = {d} × derived)" if ok else "exact (ratio not constant)", d
+            )
         return Check(d == 0, "exact (rational identity)", d)
     rng = random.Random(seed)
     vals = list(_values(expr, rng, points, digits, domain, where))
@@ -165,7 +188,11 @@ def compare(printed: sp.Expr, derived: sp.Expr, *, points: int = 4, digits: int 
     if proportional:
         spread = max(abs(v - vals[0]) for v in vals)
         ok = spread <= tol * max(1.0, abs(vals[0])) and abs(vals[0]) > tol
-        return Check(ok, how + (f": printed = {vals[0].real:.12g} × derived" if ok else ": ratio not constant"),
-                     sp.Integer(1) if ok else expr, spread)
+        return Check(
+            ok,
+            how + (f": printed = {vals[0].real:.12g} × derived" if ok else ": ratio not constant"),
+            sp.Integer(1) if ok else expr,
+            spread,
+        )
     worst = max(abs(v) for v in vals)
     return Check(worst <= tol, how, sp.Integer(0) if worst <= tol else expr, worst)

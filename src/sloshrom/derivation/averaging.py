@@ -58,15 +58,19 @@ def derive(D: dict) -> None:
     acc, _ = _acceleration_from_9()
     d1, d2 = sp.symbols("d_1 d_2")  # φ₁', φ₂'
     on = {
-        X: position(S.phi1, S.phi1c), Xd: velocity(S.phi1, S.phi1c), Xdd: acc(S.phi1, S.phi1c, d1),
-        w: position(S.phi2, S.phi2c), wd: velocity(S.phi2, S.phi2c), wdd: acc(S.phi2, S.phi2c, d2),
+        X: position(S.phi1, S.phi1c),
+        Xd: velocity(S.phi1, S.phi1c),
+        Xdd: acc(S.phi1, S.phi1c, d1),
+        w: position(S.phi2, S.phi2c),
+        wd: velocity(S.phi2, S.phi2c),
+        wdd: acc(S.phi2, S.phi2c, d2),
     }
     res = [sp.expand(e.subs(sp.cos(S.tau), (S.E + 1 / S.E) / 2).xreplace(on)) for e in D["eq8"]]
     sol = sp.solve(res, [d1, d2], dict=True)[0]
     D["eq9.X"], D["eq9.Xd"] = on[X], on[Xd]
-    D["eq9.Xdd_plus_X"] = sp.simplify(on[Xdd] + on[X])           # = φ₁'E
-    D["eq10.phi1"] = sp.expand(sp.cancel(sol[d1]))              # φ₁' = …
-    D["eq10.phi2"] = sp.expand(sp.cancel(sol[d2]))              # φ₂' = …
+    D["eq9.Xdd_plus_X"] = sp.simplify(on[Xdd] + on[X])  # = φ₁'E
+    D["eq10.phi1"] = sp.expand(sp.cancel(sol[d1]))  # φ₁' = …
+    D["eq10.phi2"] = sp.expand(sp.cancel(sol[d2]))  # φ₂' = …
     D["eq11.phi1"] = average(D["eq10.phi1"])
     D["eq11.phi2"] = average(D["eq10.phi2"])
 
@@ -80,12 +84,16 @@ def derive(D: dict) -> None:
     c23 = sp.factor(sp.simplify((lin - S.conj(lin)) / 2))  # i × detuning
     c24 = sp.simplify(f2.coeff(S.phi2, 2).coeff(S.phi2c, 1))
     D["appB"] = {"c11": c11, "c12": c12, "c21": c21, "c22": c22, "c23": c23, "c24": c24}
-    forcing = (sp.simplify(f1.subs({S.phi1: 0, S.phi2: 0, S.phi1c: 0, S.phi2c: 0})),
-               sp.simplify(f2.subs({S.phi1: 0, S.phi2: 0, S.phi1c: 0, S.phi2c: 0})))
+    forcing = (
+        sp.simplify(f1.subs({S.phi1: 0, S.phi2: 0, S.phi1c: 0, S.phi2c: 0})),
+        sp.simplify(f2.subs({S.phi1: 0, S.phi2: 0, S.phi1c: 0, S.phi2c: 0})),
+    )
     D["eq11.forcing"] = forcing
     # (11) rebuilt from the c_ij must be (11) itself (nothing left out of Appendix B)
-    rebuilt = (-c11 * S.phi1 + c12 * S.phi2 + forcing[0],
-               c21 * S.phi1 - (c22 + c23) * S.phi2 + c24 * S.phi2**2 * S.phi2c + forcing[1])
+    rebuilt = (
+        -c11 * S.phi1 + c12 * S.phi2 + forcing[0],
+        c21 * S.phi1 - (c22 + c23) * S.phi2 + c24 * S.phi2**2 * S.phi2c + forcing[1],
+    )
     D["appB.complete"] = all(sp.cancel(a - b) == 0 for a, b in zip(rebuilt, (f1, f2)))
 
     # (12): fixed points of (11), and the one-harmonic balance of (8)

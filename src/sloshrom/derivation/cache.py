@@ -25,12 +25,30 @@ import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["derive_all", "cached_derivation", "cache_dir", "cache_key", "cache_path", "sympy_version",
-           "DERIVATION_MODULES", "main"]
+__all__ = [
+    "derive_all",
+    "cached_derivation",
+    "cache_dir",
+    "cache_key",
+    "cache_path",
+    "sympy_version",
+    "DERIVATION_MODULES",
+    "main",
+]
 
 #: the modules whose code makes the derivation, in the order they run
-DERIVATION_MODULES = ("symbols", "algebra", "equations", "averaging", "periodic", "stability", "hopf",
-                      "multiple_scales", "slow_invariant_manifold", "cache")
+DERIVATION_MODULES = (
+    "symbols",
+    "algebra",
+    "equations",
+    "averaging",
+    "periodic",
+    "stability",
+    "hopf",
+    "multiple_scales",
+    "slow_invariant_manifold",
+    "cache",
+)
 
 _HERE = Path(__file__).resolve().parent
 _MEMO: dict = {}
@@ -123,14 +141,19 @@ def main(argv=None) -> int:
     naming another key (other sources) fails here instead of leaving a file of these sources under a wrong
     name; its folder may differ from :func:`cache_dir` (``$SLOSHROM_DERIVATION_CACHE`` set), and the jobs
     then find the derivation in theirs."""
-    ap = argparse.ArgumentParser(prog="python -m sloshrom.derivation",
-                                 description="Compute the sympy derivation (or find it cached) and store it at PATH.")
+    ap = argparse.ArgumentParser(
+        prog="python -m sloshrom.derivation",
+        description="Compute the sympy derivation (or find it cached) and store it at PATH.",
+    )
     ap.add_argument("--output", required=True, help="where the rule expects the pickled derivation")
     a = ap.parse_args(argv)
     out, want = Path(a.output), cache_path()
     if out.name != want.name:
-        print(f"error: the derivation of these sources is {want.name} (key of the sources, sympy and Python), "
-              f"not {out.name}: the rule was planned for other sources; run Snakemake again", file=sys.stderr)
+        print(
+            f"error: the derivation of these sources is {want.name} (key of the sources, sympy and Python), "
+            f"not {out.name}: the rule was planned for other sources; run Snakemake again",
+            file=sys.stderr,
+        )
         return 2
     D = cached_derivation(verbose=True)
     if out.resolve() != want.resolve():

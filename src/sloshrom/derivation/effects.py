@@ -113,8 +113,9 @@ def _positive_root_lambdas(p, gammas: dict) -> str:
     conds = [sp.cancel(-b / a), sp.cancel(c / a), sp.expand(b**2 - 4 * a * c)]
     region = sp.Interval.open(0, sp.oo)
     for e in conds:
-        region = region.intersect(sp.solve_univariate_inequality(e.subs(lam, lp) > 0, lp, relational=False,
-                                                                 domain=sp.Interval.open(0, sp.oo)))
+        region = region.intersect(
+            sp.solve_univariate_inequality(e.subs(lam, lp) > 0, lp, relational=False, domain=sp.Interval.open(0, sp.oo))
+        )
     return "none" if region == sp.S.EmptySet else _set_str(region)
 
 
@@ -142,6 +143,7 @@ def sim_thresholds(D, p, expansion: str):
 
 def _paper_values(D):
     from .slow_invariant_manifold import generic_values
+
     return generic_values(D["eq28.coefficients"])
 
 
@@ -165,9 +167,15 @@ def slow_flow_fixed_points(D, p, rho=None):
 # ------------------------------------------------------------------ one function per effect key
 def _eq10(D, sets, cfg):
     p = sets["fig6_8"]
-    return [Effect("N₀ of the periodic solutions, (14) (Fig. 8(b))", "fig6_8",
-                   _fmt_list(periodic_amplitudes(D, p, -1)), _fmt_list(periodic_amplitudes(D, p)),
-                   "printed: (11) as obtained by averaging the printed (10) (k → −k)")]
+    return [
+        Effect(
+            "N₀ of the periodic solutions, (14) (Fig. 8(b))",
+            "fig6_8",
+            _fmt_list(periodic_amplitudes(D, p, -1)),
+            _fmt_list(periodic_amplitudes(D, p)),
+            "printed: (11) as obtained by averaging the printed (10) (k → −k)",
+        )
+    ]
 
 
 def _eq18(D, sets, cfg):
@@ -176,8 +184,15 @@ def _eq18(D, sets, cfg):
     for name in ("sn_negative_base", "fig6_8"):
         p = sets[name]
         a, b = _num(pr, p), _num(D["eq18"], p)
-        out.append(Effect("A_SN,cr (18)", name, f"{a:.4f}" if isinstance(a, float) else f"not real ({a.real:.4f}{a.imag:+.4f}i)",
-                          f"{b:.4f}", "library a_sn_critical: " + f"{_lib('a_sn_critical', p):.4f}"))
+        out.append(
+            Effect(
+                "A_SN,cr (18)",
+                name,
+                f"{a:.4f}" if isinstance(a, float) else f"not real ({a.real:.4f}{a.imag:+.4f}i)",
+                f"{b:.4f}",
+                "library a_sn_critical: " + f"{_lib('a_sn_critical', p):.4f}",
+            )
+        )
     f5 = cfg.get("fig05")
     if f5:
         sg = np.linspace(f5["sigma_min"], f5["sigma_max"], f5["n_grid"])
@@ -186,10 +201,16 @@ def _eq18(D, sets, cfg):
         Sv = s_ + b_ * (1 - s_)
         exists = (f5["k"] * Sv * (s_ - 1) > 0) & (s_ != 1)
         bad = exists & (Sv < 0)
-        out.append(Effect("Fig. 5(a) grid points with a saddle-node where the printed (18) is not real",
-                          "fig05 grid", f"{int(bad.sum())} of {int(exists.sum())}", "0",
-                          f"k = {f5['k']:.4g}, σ ∈ [{f5['sigma_min']}, {f5['sigma_max']}], β̄ ∈ [{f5['beta_bar_min']}, "
-                          f"{f5['beta_bar_max']}], {f5['n_grid']}² points: the region σ < β̄/(β̄−1)"))
+        out.append(
+            Effect(
+                "Fig. 5(a) grid points with a saddle-node where the printed (18) is not real",
+                "fig05 grid",
+                f"{int(bad.sum())} of {int(exists.sum())}",
+                "0",
+                f"k = {f5['k']:.4g}, σ ∈ [{f5['sigma_min']}, {f5['sigma_max']}], β̄ ∈ [{f5['beta_bar_min']}, "
+                f"{f5['beta_bar_max']}], {f5['n_grid']}² points: the region σ < β̄/(β̄−1)",
+            )
+        )
     return out
 
 
@@ -197,12 +218,23 @@ def _eq19(D, sets, cfg):
     p = sets["fig6_8"]
     bbv = sp.Rational(repr(p.beta_bar))
     bb = D["eq19.beta_bar"]
-    pr = PR.PRINTED["(19)"].forms["polynomial"].xreplace({PR.PRINTED["(19)"].forms["beta_bar"]: bbv, k: rational_subs(p)[k]})
+    pr = (
+        PR.PRINTED["(19)"]
+        .forms["polynomial"]
+        .xreplace({PR.PRINTED["(19)"].forms["beta_bar"]: bbv, k: rational_subs(p)[k]})
+    )
     de = D["eq19"].xreplace({bb: bbv, k: rational_subs(p)[k]})
     a = sp.solve_univariate_inequality(pr < 0, sig, relational=False)
     b = sp.solve_univariate_inequality(de < 0, sig, relational=False)
-    return [Effect("σ with saddle-nodes by (19)", f"k, β̄ of fig6_8 (β̄ = {float(bbv):g})", _set_str(a), _set_str(b),
-                   f"they disagree on {_set_str(sp.SymmetricDifference(a, b).simplify())}")]
+    return [
+        Effect(
+            "σ with saddle-nodes by (19)",
+            f"k, β̄ of fig6_8 (β̄ = {float(bbv):g})",
+            _set_str(a),
+            _set_str(b),
+            f"they disagree on {_set_str(sp.SymmetricDifference(a, b).simplify())}",
+        )
+    ]
 
 
 def _regions(D, sets, cfg):
@@ -210,8 +242,15 @@ def _regions(D, sets, cfg):
     bb = D["eq19.beta_bar"]
     pr = PR.PRINTED["text after (20)"].forms["k_neg_bb_gt_1"].xreplace({PR.bb: bbv})
     de = sp.solve_univariate_inequality(D["eq19"].xreplace({bb: bbv, k: -1}) < 0, sig, relational=False)
-    return [Effect("σ with saddle-nodes, k < 0, β̄ > 1", f"β̄ = {float(bbv):g} (CHOICE)", _set_str(pr), _set_str(de),
-                   f"missed by the printed text: {_set_str(sp.Complement(de, pr))}")]
+    return [
+        Effect(
+            "σ with saddle-nodes, k < 0, β̄ > 1",
+            f"β̄ = {float(bbv):g} (CHOICE)",
+            _set_str(pr),
+            _set_str(de),
+            f"missed by the printed text: {_set_str(sp.Complement(de, pr))}",
+        )
+    ]
 
 
 def _set_str(s):
@@ -236,20 +275,36 @@ def _gamma2(D, sets, cfg):
         p = sets[name]
         a = hopf_amplitudes(D, p, printed_g)
         b = hopf_amplitudes(D, p, D["appC"])
-        out.append(Effect("A of the Hopf points, (24) with γ₂ (Fig. 6, 8)", f"{name} (λ = {p.lam:g})",
-                          _fmt_list([x[0] for x in a]), _fmt_list([x[0] for x in b]),
-                          "library eigenvalue route (hopf_locus): " + _fmt_list(list(_lib("hopf_locus", p)))))
+        out.append(
+            Effect(
+                "A of the Hopf points, (24) with γ₂ (Fig. 6, 8)",
+                f"{name} (λ = {p.lam:g})",
+                _fmt_list([x[0] for x in a]),
+                _fmt_list([x[0] for x in b]),
+                "library eigenvalue route (hopf_locus): " + _fmt_list(list(_lib("hopf_locus", p))),
+            )
+        )
     p = sets["fig6_8"]
-    out.append(Effect("λ > 0 at which (24) has a positive root N² (Vieta: sum and product of its roots in Z)",
-                      "fig6_8 (all λ > 0)", _positive_root_lambdas(p, printed_g), _positive_root_lambdas(p, D["appC"]),
-                      "exact (sympy): the λ-intervals where the sum and the product of the two roots are both positive"))
+    out.append(
+        Effect(
+            "λ > 0 at which (24) has a positive root N² (Vieta: sum and product of its roots in Z)",
+            "fig6_8 (all λ > 0)",
+            _positive_root_lambdas(p, printed_g),
+            _positive_root_lambdas(p, D["appC"]),
+            "exact (sympy): the λ-intervals where the sum and the product of the two roots are both positive",
+        )
+    )
     a = hopf_merging_lambda(p, printed_g)
     b = hopf_merging_lambda(p, D["appC"])
-    out.append(Effect("λ where the two roots Z of (24) merge (λ_H,cr)", "fig6_8",
-                      "; ".join(f"{lv:.4f} (at Z = {z:.4f})" for lv, z in a) or "none",
-                      "; ".join(f"{lv:.4f} (at Z = {z:.4f})" for lv, z in b) or "none",
-                      "a merging at Z ≤ 0 is no Hopf point; library lambda_hopf_critical: "
-                      f"{_lib('lambda_hopf_critical', p):.6f}"))
+    out.append(
+        Effect(
+            "λ where the two roots Z of (24) merge (λ_H,cr)",
+            "fig6_8",
+            "; ".join(f"{lv:.4f} (at Z = {z:.4f})" for lv, z in a) or "none",
+            "; ".join(f"{lv:.4f} (at Z = {z:.4f})" for lv, z in b) or "none",
+            f"a merging at Z ≤ 0 is no Hopf point; library lambda_hopf_critical: {_lib('lambda_hopf_critical', p):.6f}",
+        )
+    )
     return out
 
 
@@ -259,20 +314,33 @@ def _eq24b(D, sets, cfg):
     pts = _lib("hopf_points", q)
     from ..averaged.stability import eigenvalues
     from ..averaged.fixed_points import branch_phi2
+
     om = []
     for N in pts[1]:
         ev = eigenvalues(q, branch_phi2(q, N))
         om.append(float(abs(ev[np.argmin(np.abs(ev.real))].imag)))  # the pair on the imaginary axis
-    return [Effect("Hopf frequency Ω_H (24b)", "fig6_8", f"{_num(PR.PRINTED['(24)'].forms['Omega_value'], p):.4f}",
-                   f"{_num(D['eq24.Omega_H'], p):.4f}",
-                   f"imaginary part of the critical eigenvalue pair at the Hopf points of fig8c (library): {_fmt_list(om)}")]
+    return [
+        Effect(
+            "Hopf frequency Ω_H (24b)",
+            "fig6_8",
+            f"{_num(PR.PRINTED['(24)'].forms['Omega_value'], p):.4f}",
+            f"{_num(D['eq24.Omega_H'], p):.4f}",
+            f"imaginary part of the critical eigenvalue pair at the Hopf points of fig8c (library): {_fmt_list(om)}",
+        )
+    ]
 
 
 def _eq25(D, sets, cfg):
     p = sets["fig6_8"]
-    return [Effect("λ_H,cr (25)", "fig6_8", f"{_num(PR.PRINTED['(25)'].forms['value'], p):.6f}",
-                   f"{_num(D['eq25'][0], p):.6f}",
-                   f"library numerical (bisection on the eigenvalue route): {_lib('lambda_hopf_critical_numeric', p):.6f}")]
+    return [
+        Effect(
+            "λ_H,cr (25)",
+            "fig6_8",
+            f"{_num(PR.PRINTED['(25)'].forms['value'], p):.6f}",
+            f"{_num(D['eq25'][0], p):.6f}",
+            f"library numerical (bisection on the eigenvalue route): {_lib('lambda_hopf_critical_numeric', p):.6f}",
+        )
+    ]
 
 
 def _truncation(D, sets, cfg, which=("fold_lambda", "folds", "smr")):
@@ -282,16 +350,36 @@ def _truncation(D, sets, cfg, which=("fold_lambda", "folds", "smr")):
         tag = f"{name} (εσ = {p.eps * p.sigma:g}, εβ = {p.eps * p.beta:g}, λ = {p.lam:g})"
         if "fold_lambda" in which and name != "fig8c":
             lam_u = _num(_uniform_lambda(D), p)
-            out.append(Effect("largest λ with SIM folds", tag, f"{1 / math.sqrt(3):.4f} (text after (32))",
-                              f"{lam_u:.4f}", "untruncated = λ_H,cr (25): the untruncated SIM folds are the Hopf points of (11)"))
+            out.append(
+                Effect(
+                    "largest λ with SIM folds",
+                    tag,
+                    f"{1 / math.sqrt(3):.4f} (text after (32))",
+                    f"{lam_u:.4f}",
+                    "untruncated = λ_H,cr (25): the untruncated SIM folds are the Hopf points of (11)",
+                )
+            )
         lead, uni = sim_thresholds(D, p, "paper"), sim_thresholds(D, p, "uniform")
         if "folds" in which:
-            out.append(Effect("SIM folds N₁, N₂ (32)/(41)", tag, _fmt_list(lead[0]) if lead else "no folds",
-                              _fmt_list(uni[0]) if uni else "no folds", "printed = paper's order (32); derived = untruncated"))
+            out.append(
+                Effect(
+                    "SIM folds N₁, N₂ (32)/(41)",
+                    tag,
+                    _fmt_list(lead[0]) if lead else "no folds",
+                    _fmt_list(uni[0]) if uni else "no folds",
+                    "printed = paper's order (32); derived = untruncated",
+                )
+            )
         if "smr" in which:
-            out.append(Effect("A_cr,SMR (45): least A of a folded singularity", tag,
-                              f"{min(lead[1]):.4f}" if lead else "no folds", f"{min(uni[1]):.4f}" if uni else "no folds",
-                              "printed = paper's order (45); derived = untruncated"))
+            out.append(
+                Effect(
+                    "A_cr,SMR (45): least A of a folded singularity",
+                    tag,
+                    f"{min(lead[1]):.4f}" if lead else "no folds",
+                    f"{min(uni[1]):.4f}" if uni else "no folds",
+                    "printed = paper's order (45); derived = untruncated",
+                )
+            )
     return out
 
 
@@ -308,8 +396,15 @@ def _rho2(D, sets, cfg):
         p = sets[name]
         a = slow_flow_fixed_points(D, p, PR.PRINTED["App. E"].forms["rho"])
         b = slow_flow_fixed_points(D, p)
-        out.append(Effect("N of the regular fixed points of the slow flow (38)", name, _fmt_list(a), _fmt_list(b),
-                          "library regular_fixed_points: " + _fmt_list(list(_lib("regular_fixed_points", p)))))
+        out.append(
+            Effect(
+                "N of the regular fixed points of the slow flow (38)",
+                name,
+                _fmt_list(a),
+                _fmt_list(b),
+                "library regular_fixed_points: " + _fmt_list(list(_lib("regular_fixed_points", p))),
+            )
+        )
     return out
 
 
@@ -317,9 +412,15 @@ def _eq39(D, sets, cfg):
     out = []
     for name in ("fig6_8", "fig13"):
         p = sets[name]
-        out.append(Effect("N of the slow-flow fixed points (39) vs the periodic solutions of (11)", name,
-                          _fmt_list(slow_flow_fixed_points(D, p)), _fmt_list(periodic_amplitudes(D, p)),
-                          "printed = (39) (slow flow, β dropped); derived = (14) with β (the averaged system)"))
+        out.append(
+            Effect(
+                "N of the slow-flow fixed points (39) vs the periodic solutions of (11)",
+                name,
+                _fmt_list(slow_flow_fixed_points(D, p)),
+                _fmt_list(periodic_amplitudes(D, p)),
+                "printed = (39) (slow flow, β dropped); derived = (14) with β (the averaged system)",
+            )
+        )
     return out
 
 
@@ -330,19 +431,38 @@ def _eq43(D, sets, cfg):
     N1 = lead[0][0]
     a = _num(Rp.subs(S.N, sp.Float(N1, 30)), p)
     b = _num(D["eq43.rhs"].subs(S.N, sp.Float(N1, 30)), p)
-    return [Effect("right side of (43) at the lower fold N₁", f"fig13 (A = {p.A:g})", f"{a:.4f} (no A: solvable for every A)",
-                   f"{b:.4f} (solvable iff A ≥ {min(lead[1]):.4f})", "")]
+    return [
+        Effect(
+            "right side of (43) at the lower fold N₁",
+            f"fig13 (A = {p.A:g})",
+            f"{a:.4f} (no A: solvable for every A)",
+            f"{b:.4f} (solvable iff A ≥ {min(lead[1]):.4f})",
+            "",
+        )
+    ]
 
 
 def _quoted(key):
     def f(D, sets, cfg):
         from .printed_vs_derived import QUOTED_FORMS
+
         where, pset, value = PR.QUOTED[key]
         p = sets[pset]
-        lib = {"lambda_cr_SN": "lambda_sn_critical_numeric", "lambda_cr_H": "lambda_hopf_critical_numeric",
-               "A_cr_SMR": "a_smr_critical_numeric"}[key]
-        return [Effect(key.replace("_", " "), pset, f"{float(value):.3f} (quoted)", f"{_num(QUOTED_FORMS[key](D), p):.6f}",
-                       f"library numerical route: {_lib(lib, p):.6f}")]
+        lib = {
+            "lambda_cr_SN": "lambda_sn_critical_numeric",
+            "lambda_cr_H": "lambda_hopf_critical_numeric",
+            "A_cr_SMR": "a_smr_critical_numeric",
+        }[key]
+        return [
+            Effect(
+                key.replace("_", " "),
+                pset,
+                f"{float(value):.3f} (quoted)",
+                f"{_num(QUOTED_FORMS[key](D), p):.6f}",
+                f"library numerical route: {_lib(lib, p):.6f}",
+            )
+        ]
+
     return f
 
 
@@ -355,25 +475,39 @@ def _lib(name, p):
     if key not in _LIB_MEMO:
         from ..averaged import hopf, saddle_node, slow_invariant_manifold
         from ..studies import thresholds
-        fn = {"a_sn_critical": saddle_node.a_sn_critical, "hopf_locus": hopf.hopf_locus, "hopf_points": hopf.hopf_points,
-              "lambda_hopf_critical": hopf.lambda_hopf_critical,
-              "lambda_hopf_critical_numeric": thresholds.lambda_hopf_critical_numeric,
-              "lambda_sn_critical_numeric": thresholds.lambda_sn_critical_numeric,
-              "a_smr_critical_numeric": slow_invariant_manifold.a_smr_critical_numeric,
-              "regular_fixed_points": slow_invariant_manifold.regular_fixed_points}[name]
+
+        fn = {
+            "a_sn_critical": saddle_node.a_sn_critical,
+            "hopf_locus": hopf.hopf_locus,
+            "hopf_points": hopf.hopf_points,
+            "lambda_hopf_critical": hopf.lambda_hopf_critical,
+            "lambda_hopf_critical_numeric": thresholds.lambda_hopf_critical_numeric,
+            "lambda_sn_critical_numeric": thresholds.lambda_sn_critical_numeric,
+            "a_smr_critical_numeric": slow_invariant_manifold.a_smr_critical_numeric,
+            "regular_fixed_points": slow_invariant_manifold.regular_fixed_points,
+        }[name]
         _LIB_MEMO[key] = fn(p)
     return _LIB_MEMO[key]
 
 
 EFFECTS = {
-    "eq10": _eq10, "eq18": _eq18, "eq19": _eq19, "regions": _regions, "gamma2": _gamma2, "eq24b": _eq24b,
-    "eq25": _eq25, "eq28": _truncation,
+    "eq10": _eq10,
+    "eq18": _eq18,
+    "eq19": _eq19,
+    "regions": _regions,
+    "gamma2": _gamma2,
+    "eq24b": _eq24b,
+    "eq25": _eq25,
+    "eq28": _truncation,
     "eq32": lambda D, s, c: _truncation(D, s, c, ("folds",)),
     "eq32_text": lambda D, s, c: _truncation(D, s, c, ("fold_lambda",)),
     "eq44": lambda D, s, c: _truncation(D, s, c, ("smr",)),
     "eq45": lambda D, s, c: _truncation(D, s, c, ("smr",)),
-    "rho2": _rho2, "eq39": _eq39, "eq43": _eq43,
-    "quoted:lambda_cr_SN": _quoted("lambda_cr_SN"), "quoted:lambda_cr_H": _quoted("lambda_cr_H"),
+    "rho2": _rho2,
+    "eq39": _eq39,
+    "eq43": _eq43,
+    "quoted:lambda_cr_SN": _quoted("lambda_cr_SN"),
+    "quoted:lambda_cr_H": _quoted("lambda_cr_H"),
     "quoted:A_cr_SMR": _quoted("A_cr_SMR"),
 }
 
@@ -477,8 +611,10 @@ def figure_data(sets: dict, fig: dict, D: dict | None = None) -> dict:
     cub14 = _poly_coeff_funcs(D["eq14"], S.Z)
     xi = D["appE.xi"]
     g = _lam(D["eq40"], *S.PARAMS, S.N)
-    elim = {tag: _poly_coeff_funcs(fixed_point_polynomial(xi, rho), S.N)
-            for tag, rho in (("derived", D["appE.rho"]), ("printed", P["App. E"].forms["rho"]))}
+    elim = {
+        tag: _poly_coeff_funcs(fixed_point_polynomial(xi, rho), S.N)
+        for tag, rho in (("derived", D["appE.rho"]), ("printed", P["App. E"].forms["rho"]))
+    }
     e_pts = {"averaged": ([], []), "derived": ([], []), "printed": ([], [])}
     for Av in A_grid:
         q = p.replace(A=float(Av))
@@ -499,7 +635,7 @@ def figure_data(sets: dict, fig: dict, D: dict | None = None) -> dict:
     s_grid = np.linspace(fig["sigma_min"], fig["sigma_max"], fig["n_sigma"])
     s_grid = s_grid[s_grid != 1.0]
     Sv = s_grid + bbv * (1 - s_grid)
-    exists = p.k * Sv * (s_grid - 1) > 0          # (19) corrected: SN exists
+    exists = p.k * Sv * (s_grid - 1) > 0  # (19) corrected: SN exists
     args = (p.eps, s_grid.astype(complex), bbv / p.eps, p.k, p.lam, p.A)
     der = np.asarray(_lam(D["eq18"], *S.PARAMS)(*args), dtype=complex)
     prn = np.asarray(_lam(P["(18)"].forms["value"], *S.PARAMS)(*args), dtype=complex)

@@ -22,7 +22,8 @@ __all__ = ["DIM", "derive", "lagrange_equations"]
 
 #: dimensional quantities of (1)–(4)
 M, m, k1, k2, kbar, c, Abar, Om, w1, w2 = sp.symbols(
-    "M m k_1 k_2 \\bar{k} c \\bar{A} Omega_f omega_1 omega_2", positive=True)
+    "M m k_1 k_2 \\bar{k} c \\bar{A} Omega_f omega_1 omega_2", positive=True
+)
 #: coordinates of (4)/(5): u, v and their first and second derivatives
 u, v, ud, vd, udd, vdd = sp.symbols("u v \\dot{u} \\dot{v} \\ddot{u} \\ddot{v}", real=True)
 #: coordinates of (7)/(8)
@@ -59,7 +60,11 @@ def derive(D: dict) -> None:
     t = S.t
     uf, vf = sp.Function("u")(t), sp.Function("v")(t)
     T = sp.Rational(1, 2) * M * sp.diff(uf, t) ** 2 + sp.Rational(1, 2) * m * sp.diff(vf, t) ** 2
-    V = sp.Rational(1, 2) * k1 * uf**2 + sp.Rational(1, 2) * k2 * (vf - uf) ** 2 + sp.Rational(1, 4) * kbar * (vf - uf) ** 4
+    V = (
+        sp.Rational(1, 2) * k1 * uf**2
+        + sp.Rational(1, 2) * k2 * (vf - uf) ** 2
+        + sp.Rational(1, 4) * kbar * (vf - uf) ** 4
+    )
     Dis = sp.Rational(1, 2) * c * (sp.diff(vf, t) - sp.diff(uf, t)) ** 2
     eqs = lagrange_equations(T, V, Dis, [Abar * sp.cos(Om * t), 0], [uf, vf], t)
     names = [(u, ud, udd), (v, vd, vdd)]
@@ -91,8 +96,12 @@ def derive(D: dict) -> None:
 
     # (5) → (8) by (7): X = u + εv, w = u − v, solved for the accelerations
     sol5 = sp.solve(D["eq5"], [udd, vdd], dict=True)[0]
-    inv = {u: (X + eps * w) / (1 + eps), v: (X - w) / (1 + eps),
-           ud: (Xd + eps * wd) / (1 + eps), vd: (Xd - wd) / (1 + eps)}
+    inv = {
+        u: (X + eps * w) / (1 + eps),
+        v: (X - w) / (1 + eps),
+        ud: (Xd + eps * wd) / (1 + eps),
+        vd: (Xd - wd) / (1 + eps),
+    }
     Xdd_val = sp.simplify((sol5[udd] + eps * sol5[vdd]).subs(inv))
     wdd_val = sp.simplify((sol5[udd] - sol5[vdd]).subs(inv))
     D["eq8.Xdd"] = sp.expand(Xdd_val)

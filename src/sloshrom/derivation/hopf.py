@@ -32,7 +32,7 @@ def derive(D: dict) -> None:
     re, im = sp.re(at), sp.im(at)
     Om2 = sp.solve(sp.cancel(im / S.Omega), S.Omega**2)
     assert len(Om2) == 1
-    D["eq24.Omega_squared_generic"] = Om2[0]                 # γ₃/γ₁
+    D["eq24.Omega_squared_generic"] = Om2[0]  # γ₃/γ₁
     cond = sp.factor(sp.expand(re.subs(S.Omega**2, Om2[0]).subs(S.Omega**4, Om2[0] ** 2) * g1**2))
     D["eq24.condition_generic"] = sp.expand(cond)
     hurwitz = sp.Matrix([[g1, g3, 0], [1, g2, g4], [0, g1, g3]]).det()

@@ -35,7 +35,7 @@ def _reduce_to_phi2(D):
     # φ₁ from the second of (11), then its derivative from the first
     phi1_of = sp.solve(sp.Eq(sp.diff(p2, tau), rhs2), p1)[0]
     second = sp.diff(rhs2, tau).subs(sp.diff(p1, tau), rhs1).subs(p1, phi1_of)
-    eq = sp.expand(sp.diff(p2, tau, 2) - second)    # (26) as residual = 0
+    eq = sp.expand(sp.diff(p2, tau, 2) - second)  # (26) as residual = 0
     # read off c̄ᵢ: coefficients of φ₂', φ₂²φ̄₂', φ₂, |φ₂|²φ₂ and the constant
     d1, dd, d1c = sp.symbols("d1 dd d1c")
     e = eq.subs(sp.diff(p2, tau, 2), dd).subs({sp.diff(p2, tau): d1, sp.diff(p2c, tau): d1c})
@@ -51,8 +51,17 @@ def _reduce_to_phi2(D):
         "cb5": sp.factor(-co(1) / (S.eps * S.A / 2)),
     }
     total_derivative = sp.cancel(co(x, xc, d1) - 2 * cb["cb2"]) == 0 and co(dd) == 1
-    leftover = sp.expand(e - (dd + cb["cb1"] * d1 + cb["cb2"] * (2 * x * xc * d1 + x**2 * d1c)
-                              - cb["cb3"] * x - cb["cb4"] * x**2 * xc - S.eps * S.A / 2 * cb["cb5"]))
+    leftover = sp.expand(
+        e
+        - (
+            dd
+            + cb["cb1"] * d1
+            + cb["cb2"] * (2 * x * xc * d1 + x**2 * d1c)
+            - cb["cb3"] * x
+            - cb["cb4"] * x**2 * xc
+            - S.eps * S.A / 2 * cb["cb5"]
+        )
+    )
     return eq, cb, total_derivative and sp.cancel(leftover) == 0, (p2, p2c)
 
 
@@ -83,8 +92,12 @@ def hierarchy(cb: dict, expansion: str = "paper"):
     D0 = lambda g: sp.diff(g, T0)  # noqa: E731
     D1 = lambda g: sp.diff(g, T1)  # noqa: E731
     order1 = D0(D0(f)) + D0(o1_lin * f + o1_cub * cube)
-    orderE = (2 * D0(D1(f)) + D0(e_lin * f + e_cub * cube) + D1(o1_lin * f + o1_cub * cube)
-              - (g3 * f + g4 * cube + S.A / 2 * g5))
+    orderE = (
+        2 * D0(D1(f))
+        + D0(e_lin * f + e_cub * cube)
+        + D1(o1_lin * f + o1_cub * cube)
+        - (g3 * f + g4 * cube + S.A / 2 * g5)
+    )
     coeffs = dict(o1_lin=o1_lin, o1_cub=o1_cub, e_lin=e_lin, e_cub=e_cub, g3=g3, g4=g4, g5=g5)
     return sp.expand(order1), sp.expand(orderE), coeffs, (f, fc)
 
@@ -101,8 +114,11 @@ def derive(D: dict) -> None:
     # the exact ε-dependence: the full equation (26) with d/dτ = D₀ + εD₁, expanded in ε
     f, fc = sp.Function("f")(T0, T1), sp.Function("fc")(T0, T1)
     Dt = lambda g: sp.diff(g, T0) + S.eps * sp.diff(g, T1)  # noqa: E731
-    full = (Dt(Dt(f)) + Dt(cb["cb1"] * f + cb["cb2"] * f**2 * fc)
-            - (cb["cb3"] * f + cb["cb4"] * f**2 * fc + S.eps * S.A / 2 * cb["cb5"]))
+    full = (
+        Dt(Dt(f))
+        + Dt(cb["cb1"] * f + cb["cb2"] * f**2 * fc)
+        - (cb["cb3"] * f + cb["cb4"] * f**2 * fc + S.eps * S.A / 2 * cb["cb5"])
+    )
     e0, e1 = taylor(full, S.eps, 1)
     D["eq28.taylor_of_26"] = (sp.expand(e0), sp.expand(e1))
 

@@ -34,8 +34,8 @@ def sn_condition_generic(a1, a2, a3, a4):
     """
     z = sp.Symbol("z")
     cubic = a3 * z**3 + a2 * z**2 + a1 * z + a4
-    quad = sp.expand(3 * cubic - z * sp.diff(cubic, z))          # α₂z² + 2α₁z + 3α₄
-    lin = sp.expand(3 * a3 * quad - a2 * sp.diff(cubic, z))       # degree 1 in z
+    quad = sp.expand(3 * cubic - z * sp.diff(cubic, z))  # α₂z² + 2α₁z + 3α₄
+    lin = sp.expand(3 * a3 * quad - a2 * sp.diff(cubic, z))  # degree 1 in z
     u, d = -lin.coeff(z, 0), lin.coeff(z, 1)
     return sp.expand(sp.diff(cubic, z).subs(z, u / d) * d**2)
 
@@ -53,10 +53,10 @@ def derive(D: dict) -> None:
     lead = P.LC()
     scale = sp.Rational(9, 16) * S.k**2 / lead
     a3, a2, a1, a0 = [sp.factor(sp.cancel(c * scale)) for c in P.all_coeffs()]
-    D["eq13.phi10"] = sp.factor(phi10)          # φ₁₀ in terms of φ₂₀, from the first of (12)
+    D["eq13.phi10"] = sp.factor(phi10)  # φ₁₀ in terms of φ₂₀, from the first of (12)
     D["eq13.W"], D["eq13.r"] = sp.collect(W, S.Z), sp.factor(r)
-    D["eq13.phi20"] = sp.factor(-r / W)         # φ₂₀ = −r/W(Z): the fixed point of amplitude √Z
-    D["eq13.theta0"] = None                      # θ₀ = arg φ₂₀; numeric only
+    D["eq13.phi20"] = sp.factor(-r / W)  # φ₂₀ = −r/W(Z): the fixed point of amplitude √Z
+    D["eq13.theta0"] = None  # θ₀ = arg φ₂₀; numeric only
     D["eq13"] = sp.expand(sp.cancel((S.Z * W * Wc - r * S.conj(r)) * scale))  # (13) as Z·|W|² − |r|², scaled
     D["appA"] = {"alpha1": a1, "alpha2": a2, "alpha3": a3, "alpha4": a0}
     cubic = a3 * S.Z**3 + a2 * S.Z**2 + a1 * S.Z + a0
@@ -71,12 +71,12 @@ def derive(D: dict) -> None:
     D["eq16.ratio_to_discriminant"] = sp.factor(sp.cancel(D["eq16.generic"] / disc))
     D["eq16.resultant_generic"] = sp.factor(sp.resultant(generic, sp.diff(generic, _Zg), _Zg))
     al = {g1: a1, g2: a2, g3: a3, g4: a0}
-    D["eq16"] = sp.factor(D["eq16.generic"].subs(al))       # the SN condition in the parameters
+    D["eq16"] = sp.factor(D["eq16.generic"].subs(al))  # the SN condition in the parameters
     D["eq16.discriminant"] = sp.factor(disc.subs(al))
 
     # cusp: (15) has a double root Z* (disc of (15) = 0) ⇒ λ_SN,cr; Z* = −α₂/(3α₃)
     d15 = sp.factor(sp.discriminant(sp.diff(generic, _Zg), _Zg))
-    D["eq17.cusp_condition_generic"] = d15          # −4(3α₁α₃ − α₂²)
+    D["eq17.cusp_condition_generic"] = d15  # −4(3α₁α₃ − α₂²)
     lam2 = sp.solve(sp.numer(sp.together(d15.subs(al))), S.lam**2)
     lam2 = [sp.factor(x) for x in lam2 if x != 0]
     assert len(lam2) == 1
@@ -99,8 +99,8 @@ def derive(D: dict) -> None:
     # the sign of Z* is that of −k s = −k S/(1−σ), i.e. of −k(1−σ)S, a quadratic in σ
     bb = sp.Symbol("\\bar{beta}", nonnegative=True)
     S_ = S.sigma + S.eps * S.beta * (1 - S.sigma)
-    D["eq19.Zcusp_sign_check"] = sp.factor(sp.cancel(Zc * (1 - S.sigma) ** 2 / (-(1 - S.sigma) * S_ / S.k) ))
+    D["eq19.Zcusp_sign_check"] = sp.factor(sp.cancel(Zc * (1 - S.sigma) ** 2 / (-(1 - S.sigma) * S_ / S.k)))
     poly19 = sp.expand((S.k * (1 - S.sigma) * S_).subs(S.eps * S.beta, bb))
-    D["eq19"] = sp.collect(poly19, S.sigma)       # SN exists ⇔ this < 0
+    D["eq19"] = sp.collect(poly19, S.sigma)  # SN exists ⇔ this < 0
     D["eq19.beta_bar"] = bb
     D["eq20"] = sorted(sp.solve(poly19, S.sigma), key=sp.default_sort_key)

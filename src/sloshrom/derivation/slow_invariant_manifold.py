@@ -28,8 +28,8 @@ from .multiple_scales import T1, hierarchy
 
 __all__ = ["derive", "slow_flow", "ETH", "C2", "sim_lhs", "conj_eth"]
 
-ETH = sp.Symbol("e_theta")   # e^{iθ}
-C2 = sp.Symbol("C2", nonnegative=True)   # |C(T₁)|²
+ETH = sp.Symbol("e_theta")  # e^{iθ}
+C2 = sp.Symbol("C2", nonnegative=True)  # |C(T₁)|²
 _cos = (ETH + 1 / ETH) / 2
 _sin = (ETH - 1 / ETH) / (2 * sp.I)
 
@@ -94,8 +94,14 @@ def generic_values(co: dict) -> dict:
     re = lambda z: sp.factor(sp.expand((z + S.conj(z)) / 2))  # noqa: E731
     im = lambda z: sp.factor(sp.expand((z - S.conj(z)) / (2 * sp.I)))  # noqa: E731
     assert re(cub) == 0 and im(g4) == 0 and sp.simplify(g5 - sp.I / 2) == 0, "unexpected coefficient structure"
-    return {GEN["a"]: re(lin), GEN["b"]: im(lin), GEN["c"]: -im(cub),
-            GEN["h3r"]: re(g3), GEN["h3i"]: im(g3), GEN["h4"]: re(g4)}
+    return {
+        GEN["a"]: re(lin),
+        GEN["b"]: im(lin),
+        GEN["c"]: -im(cub),
+        GEN["h3r"]: re(g3),
+        GEN["h3i"]: im(g3),
+        GEN["h4"]: re(g4),
+    }
 
 
 def slow_flow_generic() -> dict:
@@ -111,7 +117,7 @@ def slow_flow_generic() -> dict:
     #   = e^{iθ}[ (a N' − (b − cZ) N θ') + i((b − 3cZ) N' + a N θ') ]  (with Z' = 2NN')
     Nd, th = sp.symbols("N_d theta_d")
     Kd = (a + sp.I * (b - c * Z)) * (Nd + sp.I * S.N * th) - 2 * sp.I * c * Z * Nd
-    H = (h3r + sp.I * h3i) * S.N + h4 * Z * S.N + S.A / 2 * (sp.I / 2) / ETH   # e^{−iθ}·H(Φ), c̄₅ = i/2
+    H = (h3r + sp.I * h3i) * S.N + h4 * Z * S.N + S.A / 2 * (sp.I / 2) / ETH  # e^{−iθ}·H(Φ), c̄₅ = i/2
     eqs = [sp.expand((Kd - H + conj_eth(Kd - H)) / 2), sp.expand((Kd - H - conj_eth(Kd - H)) / (2 * sp.I))]
     M = sp.Matrix([[sp.expand(e).coeff(Nd) for e in eqs], [sp.expand(e).coeff(th) for e in eqs]]).T
     rhs = -sp.Matrix([sp.expand(e.subs({Nd: 0, th: 0})) for e in eqs])
@@ -121,10 +127,16 @@ def slow_flow_generic() -> dict:
     # fold: det = 0 ⇔ d/dZ [Z|c̄₁ + c̄₂Z|²] = 0; folded singularity: num[0] = 0 there
     fold = sp.expand(sp.diff(S.Z * ((a**2) + (b - c * S.Z) ** 2), S.Z))
     a0, p, qq = trig_coefficients(sp.expand(num[0]))
-    smr = sp.factor(a0**2 / ((p**2 + qq**2) / S.A**2))   # A ≥ |a0|/√(p² + q²) (p, q ∝ A)
-    return dict(Nd=Ndv, thd=thv, det=det, fold=fold, smr_A_squared=smr,
-                fold_vs_det=sp.cancel(det.subs(S.N, sp.sqrt(S.Z)) / fold),
-                fixed_points=sp.expand(H))
+    smr = sp.factor(a0**2 / ((p**2 + qq**2) / S.A**2))  # A ≥ |a0|/√(p² + q²) (p, q ∝ A)
+    return dict(
+        Nd=Ndv,
+        thd=thv,
+        det=det,
+        fold=fold,
+        smr_A_squared=smr,
+        fold_vs_det=sp.cancel(det.subs(S.N, sp.sqrt(S.Z)) / fold),
+        fixed_points=sp.expand(H),
+    )
 
 
 def _fold_data(co, flow, g_norm):
@@ -143,7 +155,7 @@ def derive(D: dict) -> None:
     co, cb = D["eq28.coefficients"], D["appD.derived"]
     # (31) and (32) at the paper's order
     lhs = sim_lhs(co)
-    D["eq31"] = sp.expand(4 * lhs - 4 * C2)             # = 0 on the SIM, ×4 as printed
+    D["eq31"] = sp.expand(4 * lhs - 4 * C2)  # = 0 on the SIM, ×4 as printed
     D["eq32"] = sp.expand(sp.diff(4 * lhs, S.Z))
     D["eq32.roots"] = [sp.factor(r) for r in sp.solve(D["eq32"], S.Z)]
 
@@ -176,8 +188,10 @@ def derive(D: dict) -> None:
     D["eq41"] = [sp.sqrt(r) for r in D["eq32.roots"]]
     aug = xi.row_join(rho)
     minors = [sp.expand(aug[0, i] * aug[1, j] - aug[0, j] * aug[1, i]) for i, j in ((0, 1), (0, 2), (1, 2))]
-    D["eq42.minors_mod_g"] = [sp.rem(sp.Poly(sp.expand(m * S.N**0), S.N), sp.Poly(gt, S.N)).as_expr()
-                              if m.is_polynomial(S.N) else m for m in minors]
+    D["eq42.minors_mod_g"] = [
+        sp.rem(sp.Poly(sp.expand(m * S.N**0), S.N), sp.Poly(gt, S.N)).as_expr() if m.is_polynomial(S.N) else m
+        for m in minors
+    ]
     D["eq42"] = [sp.expand((xi[i, 0] * sp.cos(S.theta) + xi[i, 1] * sp.sin(S.theta)) - rho[i]) for i in range(2)]
 
     # (43): first row as A R cos(θ − γ₀) = λN with cos γ₀ = ξ₁₁/(A R), sin γ₀ = ξ₁₂/(A R)
@@ -185,7 +199,7 @@ def derive(D: dict) -> None:
     D["eq43.R"] = R
     D["eq43.cos_gamma0"] = sp.factor(xi[0, 0] / (S.A * R))
     D["eq43.sin_gamma0"] = sp.factor(xi[0, 1] / (S.A * R))
-    D["eq43.rhs"] = sp.factor(rho[0] / (S.A * R))      # cos(θ₀ − γ₀) = this
+    D["eq43.rhs"] = sp.factor(rho[0] / (S.A * R))  # cos(θ₀ − γ₀) = this
     # the row itself, for comparison with the printed (43) multiplied out
     D["eq43.row"] = sp.expand(xi[0, 0] * _cos + xi[0, 1] * _sin - rho[0])
 
@@ -194,12 +208,17 @@ def derive(D: dict) -> None:
     A_fold = []
     for sgn in (1, -1):
         Zf = (8 + sgn * 4 * q) / (9 * S.k)
-        val = sp.factor(sp.cancel((rho[0] ** 2 / ((xi[0, 0] / S.A) ** 2 + (xi[0, 1] / S.A) ** 2))
-                                  .subs(S.N, sp.sqrt(Zf)).subs(S.lam**2, (1 - q**2) / 3)
-                                  .subs(S.lam, sp.sqrt((1 - q**2) / 3))))
+        val = sp.factor(
+            sp.cancel(
+                (rho[0] ** 2 / ((xi[0, 0] / S.A) ** 2 + (xi[0, 1] / S.A) ** 2))
+                .subs(S.N, sp.sqrt(Zf))
+                .subs(S.lam**2, (1 - q**2) / 3)
+                .subs(S.lam, sp.sqrt((1 - q**2) / 3))
+            )
+        )
         A_fold.append(val)
     D["eq44.q"] = q
-    D["eq44.A_squared"] = A_fold                         # [upper fold (+), lower fold (−)], in q
+    D["eq44.A_squared"] = A_fold  # [upper fold (+), lower fold (−)], in q
     D["eq45.difference"] = sp.factor(sp.cancel(A_fold[0] - A_fold[1]))  # > 0 ⇒ lower fold gives the minimum
 
     # the same for generic coefficients, then without the paper's truncation (εσ, εβ = O(1))
@@ -210,7 +229,8 @@ def derive(D: dict) -> None:
     paper_vals = generic_values(co)
     D["generic.reproduces_paper"] = (
         sp.cancel(gen["Nd"].subs(paper_vals) - flow["Nd"]) == 0
-        and sp.cancel(gen["thd"].subs(paper_vals) - flow["thd"]) == 0)
+        and sp.cancel(gen["thd"].subs(paper_vals) - flow["thd"]) == 0
+    )
     uco = D["eq28.uniform.coefficients"]
     D["uniform.values"] = generic_values(uco)
     D["uniform.sim"] = sp.expand(sim_lhs(uco) - C2)

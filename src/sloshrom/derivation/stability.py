@@ -28,12 +28,14 @@ def derive(D: dict) -> None:
     # the same matrix written with c_ij: replace each derived c_ij value by its symbol
     cs = D["appB"]
     c = C_SYMBOLS
-    Jc = sp.Matrix([
-        [-c["c11"], 0, c["c12"], 0],
-        [0, c["c11"], 0, -c["c12"]],
-        [c["c21"], 0, -(c["c22"] + c["c23"]) + 2 * c["c24"] * S.phi2 * S.phi2c, c["c24"] * S.phi2**2],
-        [0, -c["c21"], -c["c24"] * S.phi2c**2, -(c["c22"] - c["c23"]) - 2 * c["c24"] * S.phi2 * S.phi2c],
-    ])
+    Jc = sp.Matrix(
+        [
+            [-c["c11"], 0, c["c12"], 0],
+            [0, c["c11"], 0, -c["c12"]],
+            [c["c21"], 0, -(c["c22"] + c["c23"]) + 2 * c["c24"] * S.phi2 * S.phi2c, c["c24"] * S.phi2**2],
+            [0, -c["c21"], -c["c24"] * S.phi2c**2, -(c["c22"] - c["c23"]) - 2 * c["c24"] * S.phi2 * S.phi2c],
+        ]
+    )
     D["eq22.in_c"] = Jc  # hypothesis for the structure; compared with J after inserting the derived c_ij
     D["eq22.in_c_matches"] = all(sp.cancel(x) == 0 for x in (Jc.subs({c[n]: cs[n] for n in c}) - J))
     D["eq22.conjugations"] = {n: sp.cancel(S.conj(cs[n]) + (cs[n] if n != "c22" else -cs[n])) == 0 for n in cs}

@@ -13,9 +13,28 @@ from __future__ import annotations
 import sympy as sp
 
 __all__ = [
-    "eps", "sigma", "beta", "k", "lam", "A", "tau", "t",
-    "N", "Z", "theta", "mu", "Omega", "E",
-    "phi1", "phi1c", "phi2", "phi2c", "PARAMS", "conj", "beta_bar", "eta",
+    "eps",
+    "sigma",
+    "beta",
+    "k",
+    "lam",
+    "A",
+    "tau",
+    "t",
+    "N",
+    "Z",
+    "theta",
+    "mu",
+    "Omega",
+    "E",
+    "phi1",
+    "phi1c",
+    "phi2",
+    "phi2c",
+    "PARAMS",
+    "conj",
+    "beta_bar",
+    "eta",
 ]
 
 #: (6): ε = m/M, σ detuning, β linear coupling, k cubic coupling, λ damping, A forcing

@@ -31,8 +31,20 @@ from ..averaged.slow_invariant_manifold import a_smr_critical
 from ..model.params import ParameterError, Params, require
 from . import plotting as pl
 
-__all__ = ["LAM", "A", "L1", "CODIM2_STYLE", "join_curves", "split_by_l1", "smr_threshold_curve",
-           "closed_form_deviation", "fold_deviation", "hopf_deviation", "sampled_deviation", "atlas_series"]
+__all__ = [
+    "LAM",
+    "A",
+    "L1",
+    "CODIM2_STYLE",
+    "join_curves",
+    "split_by_l1",
+    "smr_threshold_curve",
+    "closed_form_deviation",
+    "fold_deviation",
+    "hopf_deviation",
+    "sampled_deviation",
+    "atlas_series",
+]
 
 #: columns of the continued curves (:class:`~sloshrom.averaged.continuation.BifurcationCurves`)
 LAM, A, L1 = 0, 1, 4
@@ -63,7 +75,7 @@ def _runs(c: np.ndarray, x: int, y: int):
             runs.append((0.0, []))
         elif runs and runs[-1][0] == sign[i]:
             runs[-1][1].append(xy[i])
-        elif runs and runs[-1][0] == -sign[i]:       # sign change between points i-1 and i: shared junction
+        elif runs and runs[-1][0] == -sign[i]:  # sign change between points i-1 and i: shared junction
             t = l1[i - 1] / (l1[i - 1] - l1[i])
             j = xy[i - 1] + t * (xy[i] - xy[i - 1])
             runs[-1][1].append(j)
@@ -80,8 +92,13 @@ def split_by_l1(curves: Sequence[np.ndarray], x: int = LAM, y: int = A):
     parts = {1.0: [], -1.0: []}
     for c in curves:
         c = np.asarray(c, dtype=float)
-        require(c.ndim == 2 and c.shape[1] > L1, "curves", c.shape, "arrays with columns lam, A, N0, omega, l1",
-                "Hopf curves of bifurcation_curves")
+        require(
+            c.ndim == 2 and c.shape[1] > L1,
+            "curves",
+            c.shape,
+            "arrays with columns lam, A, N0, omega, l1",
+            "Hopf curves of bifurcation_curves",
+        )
         for s, r in _runs(c, x, y):
             parts[s].append(r)
     out = []
@@ -178,36 +195,93 @@ def atlas_series(panel: str, curves, points, turn, lam_hopf_cr: float, smr, A_ma
     if full is not None:
         fold_full, ns_full = full
         if len(fold_full):
-            out.append(pl.Series(panel, "full model fold", fold_full["lam"], fold_full["A"],
-                                 dict(color=pl.COLORS["grey"], lw=3.0, alpha=0.5, label="fold of the full model (5)")))
+            out.append(
+                pl.Series(
+                    panel,
+                    "full model fold",
+                    fold_full["lam"],
+                    fold_full["A"],
+                    dict(color=pl.COLORS["grey"], lw=3.0, alpha=0.5, label="fold of the full model (5)"),
+                )
+            )
         if len(ns_full):
-            out.append(pl.Series(panel, "full model Neimark-Sacker", ns_full["lam"], ns_full["A"],
-                                 dict(color="#ff7f0e", lw=3.0, alpha=0.5, label="Neimark–Sacker of the full model (5)")))
+            out.append(
+                pl.Series(
+                    panel,
+                    "full model Neimark-Sacker",
+                    ns_full["lam"],
+                    ns_full["A"],
+                    dict(color="#ff7f0e", lw=3.0, alpha=0.5, label="Neimark–Sacker of the full model (5)"),
+                )
+            )
     x, y = join_curves(curves.fold)
     if x.size:
         out.append(pl.Series(panel, "fold", x, y, dict(color=pl.COLORS["black"], ls="-", label="fold (SN) of (11)")))
     (xs, ys), (xp, yp) = split_by_l1(curves.hopf)
     if xs.size:
-        out.append(pl.Series(panel, "Hopf subcritical", xs, ys, dict(color=pl.COLORS["red"], ls="--",
-                                                                    label=r"Hopf of (11), subcritical ($l_1 > 0$)")))
+        out.append(
+            pl.Series(
+                panel,
+                "Hopf subcritical",
+                xs,
+                ys,
+                dict(color=pl.COLORS["red"], ls="--", label=r"Hopf of (11), subcritical ($l_1 > 0$)"),
+            )
+        )
     if xp.size:
-        out.append(pl.Series(panel, "Hopf supercritical", xp, yp, dict(color=pl.COLORS["blue"], ls="-", lw=1.8,
-                                                                      label=r"Hopf of (11), supercritical ($l_1 < 0$)")))
+        out.append(
+            pl.Series(
+                panel,
+                "Hopf supercritical",
+                xp,
+                yp,
+                dict(color=pl.COLORS["blue"], ls="-", lw=1.8, label=r"Hopf of (11), supercritical ($l_1 < 0$)"),
+            )
+        )
     lam_s, A_s = smr
     if np.any(np.isfinite(A_s)):
-        out.append(pl.Series(panel, "A_cr,SMR (45)", lam_s, A_s, dict(color=pl.COLORS["green"], ls="-.",
-                                                                     label=r"$A_{cr,SMR}$ (45)")))
+        out.append(
+            pl.Series(
+                panel, "A_cr,SMR (45)", lam_s, A_s, dict(color=pl.COLORS["green"], ls="-.", label=r"$A_{cr,SMR}$ (45)")
+            )
+        )
     if np.isfinite(lam_hopf_cr):
-        out.append(pl.Series(panel, "lambda_cr,H (25)", [lam_hopf_cr, lam_hopf_cr], [0.0, A_max],
-                             dict(color=pl.COLORS["grey"], ls=":", lw=1.0,
-                                  label=rf"$\lambda_{{cr,H}}$ (25) = {lam_hopf_cr:.4f}")))
+        out.append(
+            pl.Series(
+                panel,
+                "lambda_cr,H (25)",
+                [lam_hopf_cr, lam_hopf_cr],
+                [0.0, A_max],
+                dict(color=pl.COLORS["grey"], ls=":", lw=1.0, label=rf"$\lambda_{{cr,H}}$ (25) = {lam_hopf_cr:.4f}"),
+            )
+        )
     if turn is not None:
-        out.append(pl.Series(panel, "Hopf lambda max", [turn.lam], [turn.A],
-                             dict(ls="none", marker="v", ms=6, mfc="white", color=pl.COLORS["red"],
-                                  label=r"largest $\lambda$ of the Hopf curve")))
+        out.append(
+            pl.Series(
+                panel,
+                "Hopf lambda max",
+                [turn.lam],
+                [turn.A],
+                dict(
+                    ls="none",
+                    marker="v",
+                    ms=6,
+                    mfc="white",
+                    color=pl.COLORS["red"],
+                    label=r"largest $\lambda$ of the Hopf curve",
+                ),
+            )
+        )
     for kind, (marker, _, text) in CODIM2_STYLE.items():
         pts = [q for q in points if q.kind == kind]
         if pts:
-            out.append(pl.Series(panel, kind, [q.lam for q in pts], [q.A for q in pts],
-                                 dict(ls="none", marker=marker, ms=5, color=pl.COLORS["black"], label=text)))
+            out.append(
+                pl.Series(
+                    panel,
+                    kind,
+                    [q.lam for q in pts],
+                    [q.A for q in pts],
+                    dict(ls="none", marker=marker, ms=5, color=pl.COLORS["black"], label=text),
+                )
+            )
     return out

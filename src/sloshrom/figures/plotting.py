@@ -122,13 +122,27 @@ class Series:
     def __post_init__(self):
         self.x = np.asarray(self.x, dtype=float).ravel()
         self.y = np.asarray(self.y, dtype=float).ravel()
-        require(self.x.shape == self.y.shape, "x, y", (self.x.shape, self.y.shape),
-                "arrays of the same length", f"plotted series {self.panel}/{self.name}")
-        require(bool(np.all(np.isnan(self.x) == np.isnan(self.y))), "x, y", f"{self.panel}/{self.name}",
-                "NaN at the same places in x and y (a NaN marks a line break)",
-                f"plotted series {self.panel}/{self.name}")
-        require(bool(np.all(np.isfinite(self.x[~np.isnan(self.x)])) and np.all(np.isfinite(self.y[~np.isnan(self.y)]))),
-                "x, y", f"{self.panel}/{self.name}", "finite values", f"plotted series {self.panel}/{self.name}")
+        require(
+            self.x.shape == self.y.shape,
+            "x, y",
+            (self.x.shape, self.y.shape),
+            "arrays of the same length",
+            f"plotted series {self.panel}/{self.name}",
+        )
+        require(
+            bool(np.all(np.isnan(self.x) == np.isnan(self.y))),
+            "x, y",
+            f"{self.panel}/{self.name}",
+            "NaN at the same places in x and y (a NaN marks a line break)",
+            f"plotted series {self.panel}/{self.name}",
+        )
+        require(
+            bool(np.all(np.isfinite(self.x[~np.isnan(self.x)])) and np.all(np.isfinite(self.y[~np.isnan(self.y)]))),
+            "x, y",
+            f"{self.panel}/{self.name}",
+            "finite values",
+            f"plotted series {self.panel}/{self.name}",
+        )
 
 
 def _segments(s: Series) -> np.ndarray:
@@ -147,8 +161,9 @@ def series_frame(series: list[Series]) -> pd.DataFrame:
     for s in series:
         seg = _segments(s)
         keep = seg >= 0
-        parts.append(pd.DataFrame({"panel": s.panel, "series": s.name, "segment": seg[keep],
-                                   "x": s.x[keep], "y": s.y[keep]}))
+        parts.append(
+            pd.DataFrame({"panel": s.panel, "series": s.name, "segment": seg[keep], "x": s.x[keep], "y": s.y[keep]})
+        )
     return pd.concat(parts, ignore_index=True)
 
 
@@ -195,8 +210,15 @@ def _header(title: str, axes_meaning: dict[str, tuple[str, str]], notes: list[st
     return "\n".join(lines) + "\n"
 
 
-def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
-                axes_meaning: dict[str, tuple[str, str]], notes: list[str] | None = None) -> SavedFigure:
+def save_figure(
+    fig,
+    frame: pd.DataFrame,
+    stem,
+    dpi: int,
+    title: str,
+    axes_meaning: dict[str, tuple[str, str]],
+    notes: list[str] | None = None,
+) -> SavedFigure:
     """Write ``stem``.png (``dpi``), ``stem``.pdf and ``stem``.csv, byte-reproducibly.
 
     ``axes_meaning`` maps each panel of ``frame`` to the meaning of its (x, y) (symbol and
@@ -206,11 +228,21 @@ def save_figure(fig, frame: pd.DataFrame, stem, dpi: int, title: str,
     the PNG's left it); no layout pass runs before, so the files do not depend on whether or how often the
     figure was drawn for display (it never is: the figures are not pyplot's).
     """
-    require(isinstance(dpi, (int, np.integer)) and dpi >= 200, "dpi", dpi, "an integer >= 200",
-            "figure output: PNG at >= 200 dpi")
+    require(
+        isinstance(dpi, (int, np.integer)) and dpi >= 200,
+        "dpi",
+        dpi,
+        "an integer >= 200",
+        "figure output: PNG at >= 200 dpi",
+    )
     missing = sorted(set(frame["panel"]) - set(axes_meaning))
-    require(not missing, "axes_meaning", sorted(axes_meaning), f"an entry for every panel (missing {missing})",
-            "figure CSV header")
+    require(
+        not missing,
+        "axes_meaning",
+        sorted(axes_meaning),
+        f"an entry for every panel (missing {missing})",
+        "figure CSV header",
+    )
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     png, pdf, csv = (stem.with_suffix(s) for s in (".png", ".pdf", ".csv"))
@@ -241,8 +273,7 @@ class Preview:
             scale = STYLE["figure.dpi"] / self.dpi
             # each pixel the mean of the saved pixels it covers (3 x 3 at 300 dpi); as small as the inline
             # backend's own image, where a sharper filter's ringing made it ~1.5 times larger
-            small = im.resize((max(1, round(im.width * scale)), max(1, round(im.height * scale))),
-                              Image.Resampling.BOX)
+            small = im.resize((max(1, round(im.width * scale)), max(1, round(im.height * scale))), Image.Resampling.BOX)
         if small.mode == "RGBA" and small.getchannel("A").getextrema()[0] == 255:
             small = small.convert("RGB")  # opaque: the alpha channel carries nothing
         buf = io.BytesIO()

@@ -13,11 +13,26 @@ from . import plotting as pl
 __all__ = ["CLASS_COLORS", "MODULATED_COLORS", "map_series", "basin_series", "comparison_series"]
 
 #: Marker colours of the found classes and of the modulated-response types (figures).
-CLASS_COLORS = {"1P": "#9ecae1", "2P": "#3182bd", "3P": "#08306b", "1P+M": "#fd8d3c", "2P+M": "#d94801",
-                "3P+M": "#7f2704", "M": "#31a354", "E": "#bdbdbd"}
-MODULATED_COLORS = {"none": "#e0e0e0", "weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a",
-                    "smr+weak-qp": "#ff7f00", "irregular+smr": "#8c2d04", "irregular+weak-qp": "#9e9ac8",
-                    "irregular+smr+weak-qp": "#000000"}
+CLASS_COLORS = {
+    "1P": "#9ecae1",
+    "2P": "#3182bd",
+    "3P": "#08306b",
+    "1P+M": "#fd8d3c",
+    "2P+M": "#d94801",
+    "3P+M": "#7f2704",
+    "M": "#31a354",
+    "E": "#bdbdbd",
+}
+MODULATED_COLORS = {
+    "none": "#e0e0e0",
+    "weak-qp": "#1f78b4",
+    "smr": "#e31a1c",
+    "irregular": "#6a3d9a",
+    "smr+weak-qp": "#ff7f00",
+    "irregular+smr": "#8c2d04",
+    "irregular+weak-qp": "#9e9ac8",
+    "irregular+smr+weak-qp": "#000000",
+}
 
 
 def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.DataFrame, marker_size: float = 2.0):
@@ -27,23 +42,44 @@ def map_series(points: pd.DataFrame, boundaries: pd.DataFrame, full_model: pd.Da
     series = []
     for cls in sorted(set(points["found"]), key=lambda c: (c not in CLASS_COLORS, c)):
         d = points[points["found"] == cls]
-        series.append(pl.Series("a", f"found {cls}", d["lam"], d["A"],
-                                dict(ls="none", marker="s", ms=marker_size, mew=0,
-                                     color=CLASS_COLORS.get(cls, "#777777"), label=cls)))
+        series.append(
+            pl.Series(
+                "a",
+                f"found {cls}",
+                d["lam"],
+                d["A"],
+                dict(ls="none", marker="s", ms=marker_size, mew=0, color=CLASS_COLORS.get(cls, "#777777"), label=cls),
+            )
+        )
     bad = points[~points["agree"].astype(bool)]
-    series.append(pl.Series("a", "disagrees with (11)", bad["lam"], bad["A"],
-                            dict(ls="none", marker="x", ms=marker_size * 0.9, mew=0.4, color="k",
-                                 label="found ≠ (11)")))
+    series.append(
+        pl.Series(
+            "a",
+            "disagrees with (11)",
+            bad["lam"],
+            bad["A"],
+            dict(ls="none", marker="x", ms=marker_size * 0.9, mew=0.4, color="k", label="found ≠ (11)"),
+        )
+    )
     for mod in sorted(set(points["modulated_found"]), key=lambda m: (m != "none", m)):
         d = points[points["modulated_found"] == mod]
         color = MODULATED_COLORS.get(mod, "#ff7f00")
-        series.append(pl.Series("b", f"modulated {mod}", d["lam"], d["A"],
-                                dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod)))
-    styles = {"SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
-              "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
-              "A_SMR": dict(ls="-", lw=1.2, color="#f781bf", label=r"$A_{crit,SMR}$ (45)"),
-              "fold_full": dict(ls="none", marker="^", ms=2.6, mfc="none", mew=0.6, color="k", label="fold of (8)"),
-              "ns_full": dict(ls="none", marker="o", ms=2.6, mfc="none", mew=0.6, color="#b2182b", label="NS of (8)")}
+        series.append(
+            pl.Series(
+                "b",
+                f"modulated {mod}",
+                d["lam"],
+                d["A"],
+                dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod),
+            )
+        )
+    styles = {
+        "SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
+        "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
+        "A_SMR": dict(ls="-", lw=1.2, color="#f781bf", label=r"$A_{crit,SMR}$ (45)"),
+        "fold_full": dict(ls="none", marker="^", ms=2.6, mfc="none", mew=0.6, color="k", label="fold of (8)"),
+        "ns_full": dict(ls="none", marker="o", ms=2.6, mfc="none", mew=0.6, color="#b2182b", label="NS of (8)"),
+    }
     curves = pd.concat([boundaries, full_model], ignore_index=True)
     for panel in "ab":
         for name, style in styles.items():
@@ -65,10 +101,25 @@ def basin_series(df: pd.DataFrame, panel: str, axes: tuple, marker_size: float =
     out = []
     for n, (a, sh) in enumerate(zip(shares["attractor"], shares["share"])):
         d = df[df["attractor"] == a]
-        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a", "escape": "#969696"}.get(a, palette[n % len(palette)])
-        out.append(pl.Series(panel, a, d[axes[0]], d[axes[1]],
-                             dict(ls="none", marker="s", ms=marker_size, mew=0, color=color,
-                                  label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}")))
+        color = {"weak-qp": "#1f78b4", "smr": "#e31a1c", "irregular": "#6a3d9a", "escape": "#969696"}.get(
+            a, palette[n % len(palette)]
+        )
+        out.append(
+            pl.Series(
+                panel,
+                a,
+                d[axes[0]],
+                d[axes[1]],
+                dict(
+                    ls="none",
+                    marker="s",
+                    ms=marker_size,
+                    mew=0,
+                    color=color,
+                    label=f"{a.replace(' (Floquet-stable orbit)', '')}: {sh:.1%}",
+                ),
+            )
+        )
     return out
 
 
@@ -80,6 +131,8 @@ def comparison_series(series: pd.DataFrame, case: str, periods: int | None = Non
     if periods is not None:
         d = d[d["period"] < periods]
     x = d["period"].to_numpy() + 0.5
-    return [pl.Series(case, "N_full", x, d["N_full"], dict(color="k", lw=0.9, label="(8): ⟨N⟩ per period")),
-            pl.Series(case, "N_avg", x, d["N_avg"], dict(color="#e31a1c", lw=0.9, ls="--", label="(11)")),
-            pl.Series(case, "error", x, d["error"], dict(color="#1f78b4", lw=0.7, label="|difference|"))]
+    return [
+        pl.Series(case, "N_full", x, d["N_full"], dict(color="k", lw=0.9, label="(8): ⟨N⟩ per period")),
+        pl.Series(case, "N_avg", x, d["N_avg"], dict(color="#e31a1c", lw=0.9, ls="--", label="(11)")),
+        pl.Series(case, "error", x, d["error"], dict(color="#1f78b4", lw=0.7, label="|difference|")),
+    ]

@@ -30,8 +30,15 @@ from .plotting import COLORS, LABELS, Preview, SavedFigure, Series, draw, figure
 from ..full.simulation import SolverOptions, simulate
 from ..averaged.slow_invariant_manifold import sim_curve, sim_curve_averaged, sim_plane, trajectory_on_sim
 
-__all__ = ["TimeHistory", "time_history", "time_history_series", "draw_time_history", "sim_range",
-           "TimeHistoryFigure", "time_history_figure"]
+__all__ = [
+    "TimeHistory",
+    "time_history",
+    "time_history_series",
+    "draw_time_history",
+    "sim_range",
+    "TimeHistoryFigure",
+    "time_history_figure",
+]
 
 
 @dataclass(frozen=True)
@@ -49,8 +56,9 @@ class TimeHistory:
     fixed_C4: np.ndarray
 
 
-def time_history(p: Params, y0, periods: int, steps_per_period: int, samples_per_period: int,
-                 slow_samples_per_period: int) -> TimeHistory:
+def time_history(
+    p: Params, y0, periods: int, steps_per_period: int, samples_per_period: int, slow_samples_per_period: int
+) -> TimeHistory:
     """Integrate (5) from ``y0 = (u0, v0, du0, dv0)`` over ``periods`` forcing periods (RK4, numba).
 
     ``w = u − v`` (7) is kept at ``samples_per_period`` samples per period; the slow evolution
@@ -58,19 +66,31 @@ def time_history(p: Params, y0, periods: int, steps_per_period: int, samples_per
     :func:`~sloshrom.averaged.slow_invariant_manifold.trajectory_on_sim`) at ``slow_samples_per_period``
     (a divisor of ``samples_per_period``).
     """
-    require(isinstance(slow_samples_per_period, (int, np.integer)) and slow_samples_per_period >= 1
-            and samples_per_period % slow_samples_per_period == 0, "slow_samples_per_period",
-            slow_samples_per_period, f"a positive divisor of samples_per_period = {samples_per_period}",
-            "subsampling of the period means")
-    require(isinstance(periods, (int, np.integer)) and periods >= 1, "periods", periods, "an integer >= 1",
-            "time history of (5)")
-    r = simulate(p, y0, periods, SolverOptions(steps_per_period=steps_per_period,
-                                               samples_per_period=samples_per_period))
+    require(
+        isinstance(slow_samples_per_period, (int, np.integer))
+        and slow_samples_per_period >= 1
+        and samples_per_period % slow_samples_per_period == 0,
+        "slow_samples_per_period",
+        slow_samples_per_period,
+        f"a positive divisor of samples_per_period = {samples_per_period}",
+        "subsampling of the period means",
+    )
+    require(
+        isinstance(periods, (int, np.integer)) and periods >= 1,
+        "periods",
+        periods,
+        "an integer >= 1",
+        "time history of (5)",
+    )
+    r = simulate(
+        p, y0, periods, SolverOptions(steps_per_period=steps_per_period, samples_per_period=samples_per_period)
+    )
     t, N, C4 = trajectory_on_sim(r, samples_per_period, samples_per_period // slow_samples_per_period)
     fps = fixed_points(p)
     fixed_C4 = np.array([sim_plane(p, f.phi1, f.phi2)[1] for f in fps])
-    return TimeHistory(params=p, y0=tuple(float(v) for v in y0), tau=r.tau, w=r.w, t_slow=t, N=N, C4=C4,
-                       fixed=fps, fixed_C4=fixed_C4)
+    return TimeHistory(
+        params=p, y0=tuple(float(v) for v in y0), tau=r.tau, w=r.w, t_slow=t, N=N, C4=C4, fixed=fps, fixed_C4=fixed_C4
+    )
 
 
 def sim_range(th: TimeHistory, curve, n_points: int = 600, margin: float = 1.15) -> tuple[np.ndarray, np.ndarray]:
@@ -99,22 +119,48 @@ def time_history_series(th: TimeHistory, prefix: str) -> list[Series]:
     avgN, avgC = sim_range(th, lambda N: sim_curve_averaged(N, p))
     out = [
         Series(pt, "w", th.tau, th.w, dict(color=COLORS["blue"], lw=0.25, label=r"$w(\tau)$, eq. (8)")),
-        Series(pt, "N", th.t_slow, th.N, dict(color=COLORS["red"], lw=1.2,
-                                             label=r"envelope $N = |\langle\varphi_2\rangle|$")),
+        Series(
+            pt,
+            "N",
+            th.t_slow,
+            th.N,
+            dict(color=COLORS["red"], lw=1.2, label=r"envelope $N = |\langle\varphi_2\rangle|$"),
+        ),
         Series(ps, "SIM (31)", simN, simC, dict(color=COLORS["black"], lw=1.2, label=r"SIM (31), $\varepsilon \to 0$")),
-        Series(ps, "SIM of (11)", avgN, avgC, dict(color=COLORS["grey"], lw=1.0, ls="--",
-                                                   label=r"slow manifold of (11) at this $\varepsilon$")),
-        Series(ps, "slow trajectory", th.N, th.C4, dict(color=COLORS["red"], lw=0.6,
-                                                          label="simulation of (8), period means")),
+        Series(
+            ps,
+            "SIM of (11)",
+            avgN,
+            avgC,
+            dict(color=COLORS["grey"], lw=1.0, ls="--", label=r"slow manifold of (11) at this $\varepsilon$"),
+        ),
+        Series(
+            ps,
+            "slow trajectory",
+            th.N,
+            th.C4,
+            dict(color=COLORS["red"], lw=0.6, label="simulation of (8), period means"),
+        ),
     ]
     for stable in (True, False):
         sel = [i for i, f in enumerate(th.fixed) if f.stable == stable]
         if sel:
-            out.append(Series(ps, "stable fixed points of (11)" if stable else "unstable fixed points of (11)",
-                              [th.fixed[i].N for i in sel], th.fixed_C4[sel],
-                              dict(ls="none", marker="o", ms=5, mec=COLORS["black"],
-                                   mfc=COLORS["black"] if stable else "white",
-                                   label=("stable" if stable else "unstable") + " periodic solution, (11)")))
+            out.append(
+                Series(
+                    ps,
+                    "stable fixed points of (11)" if stable else "unstable fixed points of (11)",
+                    [th.fixed[i].N for i in sel],
+                    th.fixed_C4[sel],
+                    dict(
+                        ls="none",
+                        marker="o",
+                        ms=5,
+                        mec=COLORS["black"],
+                        mfc=COLORS["black"] if stable else "white",
+                        label=("stable" if stable else "unstable") + " periodic solution, (11)",
+                    ),
+                )
+            )
     return out
 
 
@@ -134,10 +180,14 @@ def draw_time_history(ax_time, ax_sim, frame, series: list[Series], prefix: str,
 
 #: what the CSV header says the x and y of the two panels of a run are (``prefix + "time"``, ``prefix + "sim"``)
 AXES_MEANING = {
-    "time": ("tau, normalized time",
-             "w = u - v (7) [series w]; envelope N = |<phi_2>|, one-period moving mean [series N]"),
-    "sim": ("N = |<phi_2>|",
-            "4|C|^2, C = c21 <phi_1> + eps A/2 [slow trajectory, fixed points]; SIM (31) [series SIM (31)]"),
+    "time": (
+        "tau, normalized time",
+        "w = u - v (7) [series w]; envelope N = |<phi_2>|, one-period moving mean [series N]",
+    ),
+    "sim": (
+        "N = |<phi_2>|",
+        "4|C|^2, C = c21 <phi_1> + eps A/2 [slow trajectory, fixed points]; SIM (31) [series SIM (31)]",
+    ),
 }
 
 
@@ -164,11 +214,15 @@ class TimeHistoryFigure:
         envelope N over the last tenth of the run (min, max, final value)."""
         lines = []
         for pre, th in self.runs.items():
-            lines.append(f"run {pre!r}: y0 = {th.y0}; steady states of (11): "
-                         + ", ".join(f"N = {f.N:.4f} ({'stable' if f.stable else 'unstable'})" for f in th.fixed))
-            last = th.N[-len(th.N) // 10:]
-            lines.append(f"   envelope N over the last 10% of the run: min {last.min():.4f}, "
-                         f"max {last.max():.4f}; final {th.N[-1]:.4f}")
+            lines.append(
+                f"run {pre!r}: y0 = {th.y0}; steady states of (11): "
+                + ", ".join(f"N = {f.N:.4f} ({'stable' if f.stable else 'unstable'})" for f in th.fixed)
+            )
+            last = th.N[-len(th.N) // 10 :]
+            lines.append(
+                f"   envelope N over the last 10% of the run: min {last.min():.4f}, "
+                f"max {last.max():.4f}; final {th.N[-1]:.4f}"
+            )
         return "\n".join(lines)
 
 
@@ -178,13 +232,22 @@ def _check_y0(prefix: str, y0) -> None:
     except (TypeError, ValueError):
         arr = None
     ok = arr is not None and arr.shape == (4,) and bool(np.all(np.isfinite(arr)))
-    require(ok, f"y0 of run {prefix!r}", y0, "four finite numbers [u0, v0, du0/dtau, dv0/dtau]",
-            "initial state of (5)")
+    require(ok, f"y0 of run {prefix!r}", y0, "four finite numbers [u0, v0, du0/dtau, dv0/dtau]", "initial state of (5)")
 
 
-def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, periods: int, steps_per_period: int,
-                        samples_per_period: int, slow_samples_per_period: int, title: str, output_stem, dpi: int,
-                        labels: Mapping[str, str] | None = None) -> TimeHistoryFigure:
+def time_history_figure(
+    p: Params,
+    runs: Mapping[str, Sequence[float]],
+    *,
+    periods: int,
+    steps_per_period: int,
+    samples_per_period: int,
+    slow_samples_per_period: int,
+    title: str,
+    output_stem,
+    dpi: int,
+    labels: Mapping[str, str] | None = None,
+) -> TimeHistoryFigure:
     """Simulate, draw and save one time-history figure; the notebooks of Figs. 10–13, 14d, 15c call it.
 
     Parameters
@@ -223,20 +286,37 @@ def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, perio
         that :func:`time_history` rejects.
     """
     require(isinstance(p, Params), "p", p, "a sloshrom Params", "parameters (6) of the time history")
-    require(isinstance(runs, Mapping) and len(runs) >= 1 and all(isinstance(k, str) for k in runs), "runs", runs,
-            "a non-empty mapping panel prefix (str) -> y0", "time-history figure")
+    require(
+        isinstance(runs, Mapping) and len(runs) >= 1 and all(isinstance(k, str) for k in runs),
+        "runs",
+        runs,
+        "a non-empty mapping panel prefix (str) -> y0",
+        "time-history figure",
+    )
     for pre, y0 in runs.items():
         _check_y0(pre, y0)
     labels = dict(labels or {})
     unknown = sorted(set(labels) - set(runs))
-    require(not unknown, "labels", labels, f"keys among the run prefixes {list(runs)} (unknown: {unknown})",
-            "time-history figure")
+    require(
+        not unknown,
+        "labels",
+        labels,
+        f"keys among the run prefixes {list(runs)} (unknown: {unknown})",
+        "time-history figure",
+    )
     require(isinstance(title, str) and title != "", "title", title, "a non-empty string", "figure CSV header")
-    require(isinstance(dpi, (int, np.integer)) and not isinstance(dpi, bool) and dpi >= 200, "dpi", dpi,
-            "an integer >= 200", "figure output (PNG resolution)")
+    require(
+        isinstance(dpi, (int, np.integer)) and not isinstance(dpi, bool) and dpi >= 200,
+        "dpi",
+        dpi,
+        "an integer >= 200",
+        "figure output (PNG resolution)",
+    )
 
-    done = {pre: time_history(p, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period)
-            for pre, y0 in runs.items()}
+    done = {
+        pre: time_history(p, y0, periods, steps_per_period, samples_per_period, slow_samples_per_period)
+        for pre, y0 in runs.items()
+    }
     series = [x for pre, th in done.items() for x in time_history_series(th, pre)]
     frame = series_frame(series)
     ncols = len(done)
@@ -245,11 +325,17 @@ def time_history_figure(p: Params, runs: Mapping[str, Sequence[float]], *, perio
         draw_time_history(axes[0, j], axes[1, j], frame, series, pre, labels.get(pre, ""))
     meaning = {pre + panel: m for pre in done for panel, m in AXES_MEANING.items()}
     paths = save_figure(
-        fig, frame, output_stem, dpi,
+        fig,
+        frame,
+        output_stem,
+        dpi,
         title=f"{title}; eps = {p.eps}, k = {p.k}, sigma = {p.sigma}, beta = {p.beta}, lambda = {p.lam}, A = {p.A}",
         axes_meaning=meaning,
-        notes=[f"RK4, {steps_per_period} steps per forcing period, {periods} periods; "
-               f"w kept at {samples_per_period} samples per period",
-               f"envelope and SIM-plane points: moving means of phi_1, phi_2 (9) over one forcing period, "
-               f"{slow_samples_per_period} per period"])
+        notes=[
+            f"RK4, {steps_per_period} steps per forcing period, {periods} periods; "
+            f"w kept at {samples_per_period} samples per period",
+            f"envelope and SIM-plane points: moving means of phi_1, phi_2 (9) over one forcing period, "
+            f"{slow_samples_per_period} per period",
+        ],
+    )
     return TimeHistoryFigure(runs=done, series=series, frame=frame, figure=fig, paths=paths)

@@ -61,10 +61,23 @@ from ..numerics.continuation import ContinuationOptions, null_vector, trace
 from .periodic_orbits import complex_abs_max, full_branch, period_map
 from .simulation import SolverOptions
 
-__all__ = ["bialternate", "fold_system", "ns_system", "BifurcationPoint", "refine_point", "fold_points",
-           "neimark_sacker_points", "lyapunov_from_jacobian", "ns_lyapunov_coefficient",
-           "ns_criticality_by_simulation", "BifurcationCurves", "continue_curve", "full_bifurcation_curves",
-           "strong_resonances", "distance_to_averaged"]
+__all__ = [
+    "bialternate",
+    "fold_system",
+    "ns_system",
+    "BifurcationPoint",
+    "refine_point",
+    "fold_points",
+    "neimark_sacker_points",
+    "lyapunov_from_jacobian",
+    "ns_lyapunov_coefficient",
+    "ns_criticality_by_simulation",
+    "BifurcationCurves",
+    "continue_curve",
+    "full_bifurcation_curves",
+    "strong_resonances",
+    "distance_to_averaged",
+]
 
 _PAIRS = list(combinations(range(4), 2))
 # the pairs (i, j), i < j, as two columns of indices: _PI[a], _PJ[a] are the i and j of pair a
@@ -223,8 +236,12 @@ def _orbit_numbers(kind: str, x, M) -> dict:
     """A, N, θ and whether the critical pair is complex, of the orbit x = (y, A, ...) with monodromy M."""
     m, _ = _critical_pair(M) if kind == "ns" else (1.0 + 0j, 0.0)
     y = x[:4]
-    return {"A": abs(float(x[4])), "N": float(np.hypot(y[2] - y[3], y[0] - y[1])), "theta": abs(float(np.angle(m))),
-            "complex_pair": bool(abs(m.imag) > 1e-8)}
+    return {
+        "A": abs(float(x[4])),
+        "N": float(np.hypot(y[2] - y[3], y[0] - y[1])),
+        "theta": abs(float(np.angle(m))),
+        "complex_pair": bool(abs(m.imag) > 1e-8),
+    }
 
 
 def _point(system: _DefiningSystem, x, borders, ok, A_guess=np.nan):
@@ -232,14 +249,23 @@ def _point(system: _DefiningSystem, x, borders, ok, A_guess=np.nan):
     G, M = system.residual(x, borders)
     mu = np.linalg.eigvals(M)
     mu = mu[np.argsort(-np.abs(mu), kind="stable")]
-    return BifurcationPoint(kind=kind, lam=float(lam), **_orbit_numbers(kind, x, M), y=x[:4].copy(),
-                            residual=float(np.max(np.abs(G[:4]))), g=float(G[4]),
-                            det=float(np.linalg.det(_test_matrix(kind, M))), multipliers=mu, converged=ok,
-                            A_guess=float(A_guess))
+    return BifurcationPoint(
+        kind=kind,
+        lam=float(lam),
+        **_orbit_numbers(kind, x, M),
+        y=x[:4].copy(),
+        residual=float(np.max(np.abs(G[:4]))),
+        g=float(G[4]),
+        det=float(np.linalg.det(_test_matrix(kind, M))),
+        multipliers=mu,
+        converged=ok,
+        A_guess=float(A_guess),
+    )
 
 
-def refine_point(p: Params, kind: str, y_guess, A_guess: float, options=None, tol: float = 1e-11,
-                 max_iter: int = 25) -> BifurcationPoint:
+def refine_point(
+    p: Params, kind: str, y_guess, A_guess: float, options=None, tol: float = 1e-11, max_iter: int = 25
+) -> BifurcationPoint:
     """Newton's method on the fold or NS defining system at damping p.lam, from (y_guess, A_guess)."""
     require(kind in ("fold", "ns"), "kind", kind, '"fold" or "ns"', "defining system of a bifurcation of (5)")
     x = np.r_[np.asarray(y_guess, float), float(A_guess)]
@@ -331,20 +357,25 @@ def lyapunov_from_jacobian(Mf, y, h: float = 1e-4) -> tuple[float, complex]:
     Bqq = dM(q) @ q
     Bqqb = dM(q) @ np.conj(q)
     I = np.eye(n)
-    c = (np.vdot(pv, C) + 2 * np.vdot(pv, dM(q) @ np.linalg.solve(I - M0, Bqqb))
-         + np.vdot(pv, dM(np.conj(q)) @ np.linalg.solve(lam0 ** 2 * I - M0, Bqq)))
+    c = (
+        np.vdot(pv, C)
+        + 2 * np.vdot(pv, dM(q) @ np.linalg.solve(I - M0, Bqqb))
+        + np.vdot(pv, dM(np.conj(q)) @ np.linalg.solve(lam0**2 * I - M0, Bqq))
+    )
     return float(0.5 * np.real(np.conj(lam0) / abs(lam0) * c)), complex(c)
 
 
-def ns_lyapunov_coefficient(p: Params, y, options: SolverOptions | None = None,
-                            h: float = 1e-4) -> tuple[float, complex]:
+def ns_lyapunov_coefficient(
+    p: Params, y, options: SolverOptions | None = None, h: float = 1e-4
+) -> tuple[float, complex]:
     """(d, c) of :func:`lyapunov_from_jacobian` for the period map Φ of (5) at p (A = p.A), its Jacobian
     being the monodromy M(y) of the variational equation of (5)."""
     return lyapunov_from_jacobian(lambda z: period_map(p, z, options)[1], y, h)
 
 
-def neimark_sacker_points(p: Params, A_max: float, options: SolverOptions | None = None,
-                          criticality: bool = True) -> list[BifurcationPoint]:
+def neimark_sacker_points(
+    p: Params, A_max: float, options: SolverOptions | None = None, criticality: bool = True
+) -> list[BifurcationPoint]:
     """The NS points of the branch of 2π-periodic orbits of (5) at damping p.lam, 0 < A ≤ A_max, each
     solved from the NS defining system (Φ(y; A) − y = 0, ∧²M − I singular with a complex critical pair)
     by Newton from the interpolated crossing of :func:`~sloshrom.full.periodic_orbits.full_branch`;
@@ -352,8 +383,14 @@ def neimark_sacker_points(p: Params, A_max: float, options: SolverOptions | None
     return _points(p, "ns", A_max, options, full_branch(p, A_max, options), criticality)
 
 
-def ns_criticality_by_simulation(p: Params, point: BifurcationPoint, dA: float, periods: int = 3000,
-                                 amplitude: float = 1e-4, options: SolverOptions | None = None) -> dict:
+def ns_criticality_by_simulation(
+    p: Params,
+    point: BifurcationPoint,
+    dA: float,
+    periods: int = 3000,
+    amplitude: float = 1e-4,
+    options: SolverOptions | None = None,
+) -> dict:
     """The numerical check of an NS point's criticality: at A = point.A + dA (the side where the orbit
     is unstable, |μ| > 1), start on the periodic orbit of (5) perturbed by ``amplitude`` along the real
     part of the critical eigenvector, integrate (5) (:func:`~sloshrom.full.simulation.simulate`) and
@@ -373,17 +410,23 @@ def ns_criticality_by_simulation(p: Params, point: BifurcationPoint, dA: float, 
     v = V[:, i].real / np.linalg.norm(V[:, i].real)
     o = options or SolverOptions()
     s = simulate(q, orb.y + amplitude * v, periods, o)
-    Y = np.column_stack([s.u, s.v, s.du, s.dv])[::o.samples_per_period]
+    Y = np.column_stack([s.u, s.v, s.du, s.dv])[:: o.samples_per_period]
     dist = np.max(np.abs(Y - orb.y), axis=1)
     left = bool(dist[-1] > 0.1)
-    return {"A": q.A, "mu_abs": float(np.abs(mu[i])), "dist": dist[:: max(1, periods // 6)].tolist(),
-            "final_N": float(np.hypot(Y[-1, 2] - Y[-1, 3], Y[-1, 0] - Y[-1, 1])), "left": left,
-            "verdict": "subcritical" if left else "supercritical"}
+    return {
+        "A": q.A,
+        "mu_abs": float(np.abs(mu[i])),
+        "dist": dist[:: max(1, periods // 6)].tolist(),
+        "final_N": float(np.hypot(Y[-1, 2] - Y[-1, 3], Y[-1, 0] - Y[-1, 1])),
+        "left": left,
+        "verdict": "subcritical" if left else "supercritical",
+    }
 
 
 # ------------------------------------------------------------------------------------------------
 # two-parameter continuation in (lambda, A)
 # ------------------------------------------------------------------------------------------------
+
 
 class _CurveProblem:
     """The fold / NS defining system with λ free as a continuation problem (:mod:`sloshrom.numerics.continuation`):
@@ -417,13 +460,31 @@ class _CurveProblem:
     def row(self, x) -> dict:
         """The row of the accepted point x: curve, lam, A, N, theta, complex_pair, u, v, du, dv."""
         kind, y = self.system.kind, x[:4]
-        return {"curve": kind, "lam": float(x[5]), **_orbit_numbers(kind, x, self.monodromy[x.tobytes()]),
-                "u": y[0], "v": y[1], "du": y[2], "dv": y[3]}
+        return {
+            "curve": kind,
+            "lam": float(x[5]),
+            **_orbit_numbers(kind, x, self.monodromy[x.tobytes()]),
+            "u": y[0],
+            "v": y[1],
+            "du": y[2],
+            "dv": y[3],
+        }
 
 
-def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_max: float,
-                   options: SolverOptions | None = None, *, ds: float = 0.01, ds_min: float = 1e-6,
-                   ds_max: float = 0.03, max_steps: int = 2000, direction: float = 1.0):
+def continue_curve(
+    p: Params,
+    kind: str,
+    start: BifurcationPoint,
+    lam_range,
+    A_max: float,
+    options: SolverOptions | None = None,
+    *,
+    ds: float = 0.01,
+    ds_min: float = 1e-6,
+    ds_max: float = 0.03,
+    max_steps: int = 2000,
+    direction: float = 1.0,
+):
     """Pseudo-arclength continuation (:func:`sloshrom.numerics.continuation.trace`) of the fold / NS defining
     system with λ free, in x = (y, A, λ) ∈ R⁶, from ``start``: Euler predictor along the null vector of the 5×6
     Jacobian (its right singular vector, oriented along the previous one), Newton corrector with the
@@ -436,15 +497,35 @@ def continue_curve(p: Params, kind: str, start: BifurcationPoint, lam_range, A_m
     Returns (rows, lam_turns, end): rows of dicts (curve, lam, A, N, theta, complex_pair, u, v, du,
     dv); λ at each turning point in λ (located where the λ-component of the tangent changes sign, by a secant
     on the arclength); the reason the continuation stopped."""
-    require(lam_range[0] > 0, "lam_range", tuple(lam_range), "lam_range[0] > 0",
-            "continuation of a bifurcation of (5) in lambda (central differences in lambda need lambda > 0)")
+    require(
+        lam_range[0] > 0,
+        "lam_range",
+        tuple(lam_range),
+        "lam_range[0] > 0",
+        "continuation of a bifurcation of (5) in lambda (central differences in lambda need lambda > 0)",
+    )
     x = np.r_[start.y, start.A, start.lam]
     problem = _CurveProblem(_DefiningSystem(p, kind, options), x)
     t = null_vector(problem.DG(x), np.r_[np.zeros(5), direction])
-    steps = ContinuationOptions(h0=ds, hmin=ds_min, hmax=ds_max, max_steps=max_steps, count_rejected=True,
-                                grow=1.3, corrector="residual", tol=1e-11, maxit=10, max_correction=None,
-                                max_advance=3.0, min_cos=None, tangent="svd", failures=(ParameterError,),
-                                land_on_box=False, closed_curves=False, turning_index=5)
+    steps = ContinuationOptions(
+        h0=ds,
+        hmin=ds_min,
+        hmax=ds_max,
+        max_steps=max_steps,
+        count_rejected=True,
+        grow=1.3,
+        corrector="residual",
+        tol=1e-11,
+        maxit=10,
+        max_correction=None,
+        max_advance=3.0,
+        min_cos=None,
+        tangent="svd",
+        failures=(ParameterError,),
+        land_on_box=False,
+        closed_curves=False,
+        turning_index=5,
+    )
     # 0 < A as a closed interval of floats: A >= the smallest positive float
     box = ((5, lam_range[0], lam_range[1]), (4, np.nextafter(0.0, 1.0), A_max))
     path = trace(problem, x, t, steps, box, stop=problem.pair_turned_real if kind == "ns" else None)
@@ -496,9 +577,14 @@ def _passes_through(df: pd.DataFrame, lam: float, A: float, rtol: float = 1e-3) 
     return False
 
 
-def full_bifurcation_curves(p: Params, lam_range=(0.05, 0.7), A_max: float = 2.5,
-                            options: SolverOptions | None = None, lam_start: float | None = None,
-                            **continuation) -> BifurcationCurves:
+def full_bifurcation_curves(
+    p: Params,
+    lam_range=(0.05, 0.7),
+    A_max: float = 2.5,
+    options: SolverOptions | None = None,
+    lam_start: float | None = None,
+    **continuation,
+) -> BifurcationCurves:
     """The full model's fold and Neimark–Sacker curves in (λ, A), by pseudo-arclength continuation of
     their defining systems (module docstring) from the points of the branch at λ = ``lam_start``
     (default: lam_range[0] + 0.05), in both directions, through turning points in λ, within lam_range and
@@ -528,8 +614,9 @@ def full_bifurcation_curves(p: Params, lam_range=(0.05, 0.7), A_max: float = 2.5
         out[kind] = pd.concat(frames, ignore_index=True)
         ends[kind] = all_ends[0] if len(all_ends) == 1 else tuple(all_ends)
         lam_max[kind] = max(all_turns) if all_turns else np.nan
-    return BifurcationCurves(fold=out["fold"], ns=out["ns"], lam_max_fold=lam_max["fold"],
-                             lam_max_ns=lam_max["ns"], ends=ends, start=starts)
+    return BifurcationCurves(
+        fold=out["fold"], ns=out["ns"], lam_max_fold=lam_max["fold"], lam_max_ns=lam_max["ns"], ends=ends, start=starts
+    )
 
 
 def strong_resonances(ns: pd.DataFrame, qs=(1, 2, 3, 4)) -> pd.DataFrame:
@@ -546,8 +633,14 @@ def strong_resonances(ns: pd.DataFrame, qs=(1, 2, 3, 4)) -> pd.DataFrame:
         for i in range(len(d) - 1):
             if d[i] == 0 or d[i] * d[i + 1] < 0:
                 s = d[i] / (d[i] - d[i + 1]) if d[i] != d[i + 1] else 0.0
-                rows.append({"q": q, "lam": ns["lam"].iat[i] + s * (ns["lam"].iat[i + 1] - ns["lam"].iat[i]),
-                             "A": ns["A"].iat[i] + s * (ns["A"].iat[i + 1] - ns["A"].iat[i]), "theta": target})
+                rows.append(
+                    {
+                        "q": q,
+                        "lam": ns["lam"].iat[i] + s * (ns["lam"].iat[i + 1] - ns["lam"].iat[i]),
+                        "A": ns["A"].iat[i] + s * (ns["A"].iat[i + 1] - ns["A"].iat[i]),
+                        "theta": target,
+                    }
+                )
     return pd.DataFrame(rows, columns=["q", "lam", "A", "theta"])
 
 
@@ -563,13 +656,24 @@ def distance_to_averaged(p: Params, lams, A_max: float = 2.5, options: SolverOpt
     for lam in lams:
         q = p.replace(lam=float(lam))
         branch = full_branch(q, A_max, options)  # shared by fold_points and neimark_sacker_points
-        for kind, full, avg in (("fold", _points(q, "fold", A_max, options, branch), sn_points(q)[0]),
-                                ("ns", _points(q, "ns", A_max, options, branch), hopf_points(q)[0])):
+        for kind, full, avg in (
+            ("fold", _points(q, "fold", A_max, options, branch), sn_points(q)[0]),
+            ("ns", _points(q, "ns", A_max, options, branch), hopf_points(q)[0]),
+        ):
             fa = [s.A for s in full if s.converged and (kind == "fold" or s.complex_pair)]
             avg = [a for a in avg if a <= A_max]
             for i in range(max(len(fa), len(avg))):
                 af = fa[i] if i < len(fa) else np.nan
                 aa = avg[i] if i < len(avg) else np.nan
-                rows.append({"lam": float(lam), "kind": kind, "index": i, "A_full": af, "A_averaged": aa,
-                             "dA": af - aa, "dA_rel": (af - aa) / aa})
+                rows.append(
+                    {
+                        "lam": float(lam),
+                        "kind": kind,
+                        "index": i,
+                        "A_full": af,
+                        "A_averaged": aa,
+                        "dA": af - aa,
+                        "dA_rel": (af - aa) / aa,
+                    }
+                )
     return pd.DataFrame(rows)

@@ -72,6 +72,7 @@ def _cache_root() -> Path:
 def jit(**options):
     """``numba.njit(cache=True, **options)`` with the on-disk cache in ``<root>/<KERNEL_SOURCES_KEY>``
     (see the module docstring): a kernel is never loaded from a cache made by other kernel sources."""
+
     def decorate(func):
         saved = numba.config.CACHE_DIR
         # numba picks the cache folder when the dispatcher is made, from config.CACHE_DIR
@@ -80,4 +81,5 @@ def jit(**options):
             return numba.njit(cache=True, **options)(func)
         finally:
             numba.config.CACHE_DIR = saved
+
     return decorate

@@ -32,10 +32,21 @@ from .jit import jit
 from .rk4 import rk4_step, rk4_tangent_step
 from .simulation import SolverOptions, param_row, state_from_amplitudes
 
-__all__ = ["PeriodicOrbit", "period_map", "periodic_orbit", "orbits_from_averaged", "floquet_prediction",
-           "AttractionBall", "attraction_ball", "BALL_SAFETY",
-           "FullBranch", "full_branch", "full_model_bifurcations", "full_model_critical_damping",
-           "complex_abs_max"]
+__all__ = [
+    "PeriodicOrbit",
+    "period_map",
+    "periodic_orbit",
+    "orbits_from_averaged",
+    "floquet_prediction",
+    "AttractionBall",
+    "attraction_ball",
+    "BALL_SAFETY",
+    "FullBranch",
+    "full_branch",
+    "full_model_bifurcations",
+    "full_model_critical_damping",
+    "complex_abs_max",
+]
 
 
 @jit()
@@ -134,8 +145,9 @@ class PeriodicOrbit:
         return complex(self.y[2] - self.y[3], self.y[0] - self.y[1])
 
 
-def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol: float = 1e-11,
-                   max_iter: int = 30) -> PeriodicOrbit:
+def periodic_orbit(
+    p: Params, y_guess, options: SolverOptions | None = None, tol: float = 1e-11, max_iter: int = 30
+) -> PeriodicOrbit:
     """Newton's method on Φ(y) − y = 0 from ``y_guess`` (a damped step when the residual grows)."""
     # (a compiled version of this loop was 4x faster per call but cost 7 s of numba compilation for
     # np.linalg.solve in every fresh checkout, more than it saves on a whole build)
@@ -171,8 +183,9 @@ def periodic_orbit(p: Params, y_guess, options: SolverOptions | None = None, tol
     return PeriodicOrbit(y=y, multipliers=mu[np.argsort(-np.abs(mu), kind="stable")], converged=ok, monodromy=M)
 
 
-def orbits_from_averaged(p: Params, options: SolverOptions | None = None, fps=None,
-                         state_tol: float = 1e-6) -> list[tuple[int, PeriodicOrbit | None]]:
+def orbits_from_averaged(
+    p: Params, options: SolverOptions | None = None, fps=None, state_tol: float = 1e-6
+) -> list[tuple[int, PeriodicOrbit | None]]:
     """For each fixed point of (11) (sorted by N), the periodic orbit of (5) Newton finds from it,
     or None where Newton fails or lands on an orbit already found from another fixed point."""
     fps = fixed_points(p) if fps is None else fps
@@ -221,8 +234,9 @@ class AttractionBall:
     rho: float
 
 
-def attraction_ball(p: Params, orbit: PeriodicOrbit, options: SolverOptions | None = None,
-                    periodic_depth: float = 1e-3) -> AttractionBall | None:
+def attraction_ball(
+    p: Params, orbit: PeriodicOrbit, options: SolverOptions | None = None, periodic_depth: float = 1e-3
+) -> AttractionBall | None:
     """A ball around the Floquet-stable orbit ``orbit`` of (5) inside its basin of attraction (None if the orbit
     is not stable or M is not diagonalizable).
 
@@ -262,7 +276,7 @@ def attraction_ball(p: Params, orbit: PeriodicOrbit, options: SolverOptions | No
     options = options or SolverOptions()
     _period_states(y + X, options.steps_per_period, param_row(p), out)
     q = (out - Phi - X @ M.T) @ winv.T
-    C = float(np.max(2.0 * np.linalg.norm(q, axis=1) / D ** 2))
+    C = float(np.max(2.0 * np.linalg.norm(q, axis=1) / D**2))
     w2 = float(sv[0])
     radius = BALL_SAFETY * (1.0 - rho) / C if C > 0.0 else np.inf
     radius = min(radius, periodic_depth * abs(orbit.phi2) / (2.0 * np.sqrt(2.0) * w2))
@@ -391,8 +405,15 @@ class _BranchProblem:
         self.monodromies.append(self._at(z)[1])
 
 
-def full_branch(p: Params, A_max: float, options: SolverOptions | None = None, ds: float = 0.02,
-                ds_min: float = 1e-5, ds_max: float = 0.05, max_steps: int = 20000) -> FullBranch:
+def full_branch(
+    p: Params,
+    A_max: float,
+    options: SolverOptions | None = None,
+    ds: float = 0.02,
+    ds_min: float = 1e-5,
+    ds_max: float = 0.05,
+    max_steps: int = 20000,
+) -> FullBranch:
     """The periodic branch of the full model (5) at damping p.lam, from A = 0 (the rest state is the orbit
     there) to the first orbit with A ≥ ``A_max``, by pseudo-arclength continuation in (y, A) of Φ(y; A) − y = 0
     (:func:`sloshrom.numerics.continuation.trace`; no averaging): tangent the null vector of [M − I | ∂Φ/∂A],
@@ -402,10 +423,22 @@ def full_branch(p: Params, A_max: float, options: SolverOptions | None = None, d
     z = np.zeros(5)
     t = null_vector(problem.DG(z), np.array([0, 0, 0, 0, 1.0]))  # towards larger A
     problem.refresh(z)
-    steps = ContinuationOptions(h0=ds, hmin=ds_min, hmax=ds_max, max_steps=max_steps if A_max > 0 else 0,
-                                count_rejected=True, grow=1.3, corrector="residual", relative_tol=True,
-                                max_correction=None, max_advance=3.0, min_cos=None, tangent="svd",
-                                land_on_box=False, closed_curves=False)
+    steps = ContinuationOptions(
+        h0=ds,
+        hmin=ds_min,
+        hmax=ds_max,
+        max_steps=max_steps if A_max > 0 else 0,
+        count_rejected=True,
+        grow=1.3,
+        corrector="residual",
+        relative_tol=True,
+        max_correction=None,
+        max_advance=3.0,
+        min_cos=None,
+        tangent="svd",
+        land_on_box=False,
+        closed_curves=False,
+    )
     # the curve ends at its first point outside the box, A > hi: with hi the float below A_max, A >= A_max
     Z = np.array(trace(problem, z, t, steps, box=((4, -np.inf, np.nextafter(A_max, -np.inf)),)).points)
     mus = [np.linalg.eigvals(M) for M in problem.monodromies]
@@ -421,12 +454,23 @@ def full_model_bifurcations(p: Params, A_max: float, options: SolverOptions | No
     b = full_branch(p, A_max, options)
     keep = lambda a: np.sort(a[(a > 0) & (a <= A_max)])  # noqa: E731
     real = np.array([_real_abs_max(m) for m in b.multipliers])
-    return {"folds": keep(b.folds()), "ns": keep(b.neimark_sacker()),
-            "unstable_real": bool(np.any(real[np.isfinite(real)] > 1.0)), "branch": b}
+    return {
+        "folds": keep(b.folds()),
+        "ns": keep(b.neimark_sacker()),
+        "unstable_real": bool(np.any(real[np.isfinite(real)] > 1.0)),
+        "branch": b,
+    }
 
 
-def full_model_critical_damping(p: Params, kind: str, A_max: float, lam_lo: float, lam_hi: float,
-                                xtol: float = 1e-3, options: SolverOptions | None = None) -> float:
+def full_model_critical_damping(
+    p: Params,
+    kind: str,
+    A_max: float,
+    lam_lo: float,
+    lam_hi: float,
+    xtol: float = 1e-3,
+    options: SolverOptions | None = None,
+) -> float:
     """The full model's counterpart of λ_SN,cr (17) (``kind="fold"``) or λ_H,cr (25) (``kind="ns"``):
     the damping above which the periodic branch of (5) (0 < A ≤ A_max) has no fold (no saddle
     part) / no Neimark–Sacker point; bisection on λ ∈ [lam_lo, lam_hi] to ``xtol``."""
@@ -436,8 +480,13 @@ def full_model_critical_damping(p: Params, kind: str, A_max: float, lam_lo: floa
         r = full_model_bifurcations(p.replace(lam=float(lam)), A_max, options)
         return bool(r["ns"].size) if kind == "ns" else bool(r["folds"].size or r["unstable_real"])
 
-    require(has(lam_lo) and not has(lam_hi), "lam_lo, lam_hi", (lam_lo, lam_hi),
-            f"a bracket with {kind} points at lam_lo and none at lam_hi", "full-model critical damping")
+    require(
+        has(lam_lo) and not has(lam_hi),
+        "lam_lo, lam_hi",
+        (lam_lo, lam_hi),
+        f"a bracket with {kind} points at lam_lo and none at lam_hi",
+        "full-model critical damping",
+    )
     lo, hi = lam_lo, lam_hi
     while hi - lo > xtol:
         mid = 0.5 * (lo + hi)

@@ -38,8 +38,8 @@ How the trajectories are integrated (:func:`regime_statistics_many`): LANES traj
 compiled loop (:func:`_ensemble`) whose lane loops LLVM vectorizes (AVX-512 on the reference machine), each
 lane doing the operations of one run, so the table is the same bit for bit as one run per trajectory
 (:func:`envelope_run` is that kernel with one trajectory; tests/full/test_regimes.py); the transient is run
-without the tangent vector, the window with it. Given :class:`KnownOrbits`, a run also stops — as converged, rule 1 — once its
-stroboscopic state enters the attraction ball of a Floquet-stable orbit
+without the tangent vector, the window with it. Given :class:`KnownOrbits`, a run also stops — as converged,
+rule 1 — once its stroboscopic state enters the attraction ball of a Floquet-stable orbit
 (:func:`~sloshrom.full.periodic_orbits.attraction_ball`): from there it provably converges to that orbit,
 and the ball is small enough that a later window would read periodic as well, so no label changes
 (measured on every map and basin: benchmarks/compare_labels.py).
@@ -84,8 +84,19 @@ REGIMES = ("periodic", "weak-qp", "smr", "irregular", "escape")
 ESCAPE_LABEL = "escape"
 
 #: Envelope statistics returned by :func:`envelope_statistics` (see module docstring).
-STAT_FIELDS = ("mean", "min", "max", "depth", "depth_first", "depth_second", "cycles", "period",
-               "period_cv", "peak_cv", "slope_ratio")
+STAT_FIELDS = (
+    "mean",
+    "min",
+    "max",
+    "depth",
+    "depth_first",
+    "depth_second",
+    "cycles",
+    "period",
+    "period_cv",
+    "peak_cv",
+    "slope_ratio",
+)
 
 
 @jit()
@@ -117,7 +128,7 @@ def _envelope_stats(x, samples_per_period, out):
     out[3] = (hi - lo) / (hi + lo) if hi + lo > 0.0 else 0.0
     h = m // 2
     for part in range(2):
-        a = x[part * h:(part + 1) * h] if part == 0 else x[h:]
+        a = x[part * h : (part + 1) * h] if part == 0 else x[h:]
         pl = np.inf
         ph = -np.inf
         for i in range(a.size):
@@ -179,8 +190,13 @@ def envelope_statistics(x, samples_per_period: int = 2) -> dict:
     constructed test signal); it must have at least 8 finite samples.
     """
     x = np.ascontiguousarray(x, dtype=float)
-    require(x.ndim == 1 and x.size >= 8 and bool(np.all(np.isfinite(x))), "x", f"array of shape {x.shape}",
-            "a 1-D finite series of >= 8 samples", "envelope N(tau) = |phi_2|, eq. (9)")
+    require(
+        x.ndim == 1 and x.size >= 8 and bool(np.all(np.isfinite(x))),
+        "x",
+        f"array of shape {x.shape}",
+        "a 1-D finite series of >= 8 samples",
+        "envelope N(tau) = |phi_2|, eq. (9)",
+    )
     out = np.empty(len(STAT_FIELDS))
     _envelope_stats(x, samples_per_period, out)
     return dict(zip(STAT_FIELDS, out.tolist()))
@@ -226,8 +242,9 @@ def is_settled(stats: dict, converged: bool = False, thresholds: RegimeThreshold
     return bool(min(d1, d2) >= t.settle_ratio * max(d1, d2))
 
 
-def classify_statistics(stats: dict, converged: bool = False, lle: float = np.nan,
-                        thresholds: RegimeThresholds | None = None) -> str:
+def classify_statistics(
+    stats: dict, converged: bool = False, lle: float = np.nan, thresholds: RegimeThresholds | None = None
+) -> str:
     """The regime label (one of :data:`REGIMES`) from envelope statistics, by the decision rule of the
     module docstring. ``lle`` = NaN (a constructed signal) skips the Lyapunov test."""
     t = thresholds or RegimeThresholds()
@@ -238,10 +255,12 @@ def classify_statistics(stats: dict, converged: bool = False, lle: float = np.na
         return "periodic"
     if D >= t.smr_depth and stats["slope_ratio"] >= t.smr_slope_ratio:
         return "smr"
-    irregular = (not stats["cycles"] >= t.min_cycles
-                 or not stats["period_cv"] <= t.max_period_cv
-                 or not stats["peak_cv"] <= t.max_peak_cv
-                 or (np.isfinite(lle) and lle > t.chaos_lle))
+    irregular = (
+        not stats["cycles"] >= t.min_cycles
+        or not stats["period_cv"] <= t.max_period_cv
+        or not stats["peak_cv"] <= t.max_peak_cv
+        or (np.isfinite(lle) and lle > t.chaos_lle)
+    )
     return "irregular" if irregular else "weak-qp"
 
 
@@ -262,13 +281,28 @@ class RegimeHorizon:
     extensions: int = 2
 
     def __post_init__(self):
-        require(isinstance(self.transient, int) and self.transient >= 0, "transient", self.transient,
-                "an integer >= 0", "regime classification horizon")
-        require(isinstance(self.window, int) and self.window >= 8, "window", self.window,
-                "an integer >= 8", "regime classification horizon")
+        require(
+            isinstance(self.transient, int) and self.transient >= 0,
+            "transient",
+            self.transient,
+            "an integer >= 0",
+            "regime classification horizon",
+        )
+        require(
+            isinstance(self.window, int) and self.window >= 8,
+            "window",
+            self.window,
+            "an integer >= 8",
+            "regime classification horizon",
+        )
         require(self.tol > 0.0, "tol", self.tol, "tol > 0", "stroboscopic convergence test")
-        require(isinstance(self.extensions, int) and self.extensions >= 0, "extensions", self.extensions,
-                "an integer >= 0", "regime classification horizon")
+        require(
+            isinstance(self.extensions, int) and self.extensions >= 0,
+            "extensions",
+            self.extensions,
+            "an integer >= 0",
+            "regime classification horizon",
+        )
 
     @property
     def periods(self) -> int:
@@ -284,9 +318,9 @@ def _window_stats(rec, n, n_transient, out):
     # statistics of the window after the transient; a run that converged earlier is summarized
     # by its last 20 periods (a constant envelope: depth ~ 0)
     if n > n_transient and 2 * (n - n_transient) >= 8:
-        _envelope_stats(rec[2 * n_transient:2 * n], 2, out)
+        _envelope_stats(rec[2 * n_transient : 2 * n], 2, out)
     elif 2 * n >= 8:
-        _envelope_stats(rec[max(0, 2 * n - 40):2 * n], 2, out)
+        _envelope_stats(rec[max(0, 2 * n - 40) : 2 * n], 2, out)
     else:
         out[:] = np.nan
 
@@ -376,8 +410,12 @@ class Lanes(NamedTuple):
 @jit()
 def _new_lanes(spp, n_stop):
     # empty lanes for a segment up to period n_stop with spp RK4 steps per period
-    return Lanes(np.empty((20, LANES)), np.empty((3, LANES), np.int64), np.empty((2 * spp + 1, LANES)),
-                 np.empty((LANES, 2 * n_stop)))
+    return Lanes(
+        np.empty((20, LANES)),
+        np.empty((3, LANES), np.int64),
+        np.empty((2 * spp + 1, LANES)),
+        np.empty((LANES, 2 * n_stop)),
+    )
 
 
 @jit(inline="always")
@@ -586,8 +624,9 @@ def _ensemble_threads(J, Y0, P, seg: Segment, balls: Balls, out: Outputs) -> Non
     from concurrent.futures import ThreadPoolExecutor
 
     with ThreadPoolExecutor(chunks) as pool:
-        for f in [pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), Y0, P, seg, balls, out)
-                  for c in range(chunks)]:
+        for f in [
+            pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), Y0, P, seg, balls, out) for c in range(chunks)
+        ]:
             f.result()
 
 
@@ -616,8 +655,15 @@ class KnownOrbits:
 
     def balls(self, rows=slice(None)) -> Balls:
         """The kernel's form (:class:`Balls`) for the trajectories ``rows``."""
-        return Balls(np.ascontiguousarray(self.ids[rows]), self.y, self.winv.real.copy(), self.winv.imag.copy(),
-                     self.radius, self.prefilter, self.tags)
+        return Balls(
+            np.ascontiguousarray(self.ids[rows]),
+            self.y,
+            self.winv.real.copy(),
+            self.winv.imag.copy(),
+            self.radius,
+            self.prefilter,
+            self.tags,
+        )
 
     @classmethod
     def build(cls, balls_per_trajectory) -> "KnownOrbits":
@@ -633,13 +679,24 @@ class KnownOrbits:
         K = max([1] + [len(i) for i in ids])
         out = np.full((len(ids), K), -1, dtype=np.int64)
         for r, i in enumerate(ids):
-            out[r, :len(i)] = i
+            out[r, : len(i)] = i
         if not rows:
-            return cls(out, np.zeros((0, 4)), np.zeros((0, 4, 4), complex), np.zeros(0), np.zeros(0),
-                       np.zeros(0, dtype=np.int64))
-        return cls(out, np.array([b.y for _, b in rows], dtype=float), np.array([b.winv for _, b in rows]),
-                   np.array([b.radius for _, b in rows]), np.array([b.prefilter for _, b in rows]),
-                   np.array([t for t, _ in rows], dtype=np.int64))
+            return cls(
+                out,
+                np.zeros((0, 4)),
+                np.zeros((0, 4, 4), complex),
+                np.zeros(0),
+                np.zeros(0),
+                np.zeros(0, dtype=np.int64),
+            )
+        return cls(
+            out,
+            np.array([b.y for _, b in rows], dtype=float),
+            np.array([b.winv for _, b in rows]),
+            np.array([b.radius for _, b in rows]),
+            np.array([b.prefilter for _, b in rows]),
+            np.array([t for t, _ in rows], dtype=np.int64),
+        )
 
 
 #: Columns of the table returned by :func:`regime_statistics_many`.
@@ -670,12 +727,19 @@ def _one_pass(Y0, P, seg: Segment, balls: Balls, out: Outputs) -> None:
 
 def _outputs(m: int, n_periods: int, hit: np.ndarray, record: bool) -> Outputs:
     """Empty :class:`Outputs` for m trajectories over a pass of ``n_periods``; the record only if ``record``."""
-    return Outputs(np.empty((m, len(INFO_FIELDS))), np.empty((m, len(STAT_FIELDS))), np.zeros(m, dtype=np.int64),
-                   np.full((m, TAIL), np.nan), hit, np.empty((m, 2 * n_periods) if record else (0, 0)))
+    return Outputs(
+        np.empty((m, len(INFO_FIELDS))),
+        np.empty((m, len(STAT_FIELDS))),
+        np.zeros(m, dtype=np.int64),
+        np.full((m, TAIL), np.nan),
+        hit,
+        np.empty((m, 2 * n_periods) if record else (0, 0)),
+    )
 
 
-def envelope_run(p: Params, y0, periods: int, transient: int = 0, tol: float = 1e-9,
-                 options: SolverOptions | None = None) -> tuple[dict, np.ndarray]:
+def envelope_run(
+    p: Params, y0, periods: int, transient: int = 0, tol: float = 1e-9, options: SolverOptions | None = None
+) -> tuple[dict, np.ndarray]:
     """One run of (5) from ``y0`` at τ = 0: the ensemble kernel :func:`_ensemble` with one lane (every table
     of :func:`regime_statistics_many` holds the same bits). RK4 (:func:`~sloshrom.full.rk4.rk4_step`) with
     h = 2π/steps_per_period; per half period the mean of N = |φ₂| (9) over the step nodes goes to the record.
@@ -694,11 +758,19 @@ def envelope_run(p: Params, y0, periods: int, transient: int = 0, tol: float = 1
     out = _outputs(1, int(periods), np.full((1, 2), -1, dtype=np.int64), True)
     seg = Segment(options.steps_per_period, 0, int(periods), int(transient), float(tol), False, 0)
     _one_pass(y, param_row(p).reshape(1, 6), seg, KnownOrbits.none(1).balls(), out)
-    return _rows_to_dicts(out.info, out.stats)[0], out.record[0, :2 * int(out.info[0, 0])]
+    return _rows_to_dicts(out.info, out.stats)[0], out.record[0, : 2 * int(out.info[0, 0])]
 
 
-def _passes(P, Y0, horizon: RegimeHorizon, options: SolverOptions, thresholds: RegimeThresholds,
-            known: KnownOrbits, mode: int, record: bool = False):
+def _passes(
+    P,
+    Y0,
+    horizon: RegimeHorizon,
+    options: SolverOptions,
+    thresholds: RegimeThresholds,
+    known: KnownOrbits,
+    mode: int,
+    record: bool = False,
+):
     """Passes of the horizon over every trajectory: a trajectory whose window is not settled (and that did not
     escape) is continued from its final state, at most ``horizon.extensions`` times; each pass starts at a
     period end, where the forcing phase is again 0, so restarting at τ = 0 is exact. Returns (info, stats of
@@ -713,8 +785,15 @@ def _passes(P, Y0, horizon: RegimeHorizon, options: SolverOptions, thresholds: R
     records = [[] for _ in range(m)]
     todo = np.arange(m)
     start = Y0
-    seg = Segment(options.steps_per_period, 0, horizon.periods, horizon.transient, horizon.tol, False,
-                  mode if known.y.shape[0] else 0)
+    seg = Segment(
+        options.steps_per_period,
+        0,
+        horizon.periods,
+        horizon.transient,
+        horizon.tol,
+        False,
+        mode if known.y.shape[0] else 0,
+    )
     for _ in range(horizon.extensions + 1):
         out = _outputs(todo.size, horizon.periods, np.ascontiguousarray(hit[todo]), record)
         _one_pass(np.ascontiguousarray(start), np.ascontiguousarray(P[todo]), seg, known.balls(todo), out)
@@ -722,10 +801,15 @@ def _passes(P, Y0, horizon: RegimeHorizon, options: SolverOptions, thresholds: R
         total[todo] += out.info[:, 0]
         passes[todo] += 1
         for r, j in enumerate(todo if record else ()):
-            records[j].append(out.record[r, :2 * int(out.info[r, 0])])
+            records[j].append(out.record[r, : 2 * int(out.info[r, 0])])
         rows = _rows_to_dicts(out.info, out.stats)
-        again = np.array([not is_settled(r, bool(r["converged"]), thresholds) and not _escaped(i[3:7])
-                          for r, i in zip(rows, out.info)], dtype=bool)
+        again = np.array(
+            [
+                not is_settled(r, bool(r["converged"]), thresholds) and not _escaped(i[3:7])
+                for r, i in zip(rows, out.info)
+            ],
+            dtype=bool,
+        )
         todo = todo[again]
         if todo.size == 0:
             break
@@ -733,9 +817,15 @@ def _passes(P, Y0, horizon: RegimeHorizon, options: SolverOptions, thresholds: R
     return info, stats, total, passes, hit, records
 
 
-def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options: SolverOptions | None = None,
-                           thresholds: RegimeThresholds | None = None, known: KnownOrbits | None = None,
-                           mode: int = 1):
+def regime_statistics_many(
+    P,
+    Y0,
+    horizon: RegimeHorizon | None = None,
+    options: SolverOptions | None = None,
+    thresholds: RegimeThresholds | None = None,
+    known: KnownOrbits | None = None,
+    mode: int = 1,
+):
     """Statistics and regime of many trajectories of (5), in parallel on all numba threads.
 
     Parameters
@@ -767,16 +857,22 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     t = thresholds or RegimeThresholds()
     Y0 = np.ascontiguousarray(check_initial_state(Y0, many=True).reshape(-1, 4))
     P = np.ascontiguousarray(np.asarray(P, dtype=float).reshape(-1, 6))
-    require(P.shape[0] == Y0.shape[0], "P", P.shape, f"({Y0.shape[0]}, 6): one row per initial state",
-            "regime_statistics_many")
+    require(
+        P.shape[0] == Y0.shape[0],
+        "P",
+        P.shape,
+        f"({Y0.shape[0]}, 6): one row per initial state",
+        "regime_statistics_many",
+    )
     for q in {tuple(r) for r in P.tolist()}:
         Params(*q)
     m = Y0.shape[0]
     require(mode in (1, 2), "mode", mode, "1 (stop in a ball) or 2 (record only)", "regime_statistics_many")
     known = known if known is not None else KnownOrbits.none(m)
     require(known.ids.shape[0] == m, "known", known.ids.shape, f"ids for {m} trajectories", "regime_statistics_many")
-    info, stats, total, passes, hit, _ = _passes(P, Y0, horizon or RegimeHorizon(), options or SolverOptions(), t,
-                                                 known, mode)
+    info, stats, total, passes, hit, _ = _passes(
+        P, Y0, horizon or RegimeHorizon(), options or SolverOptions(), t, known, mode
+    )
     rows = _rows_to_dicts(info, stats)
     df = pd.DataFrame(rows, columns=list(INFO_FIELDS + STAT_FIELDS))
     df["converged"] = df["converged"].astype(bool)
@@ -788,13 +884,19 @@ def regime_statistics_many(P, Y0, horizon: RegimeHorizon | None = None, options:
     df["on_orbit"] = hit[:, 0]
     if mode == 2:
         df["on_orbit_period"] = hit[:, 1]
-    df["regime"] = [ESCAPE_LABEL if e else classify_statistics(r, bool(r["converged"]), r["lle"], t)
-                    for r, e in zip(rows, esc)]
+    df["regime"] = [
+        ESCAPE_LABEL if e else classify_statistics(r, bool(r["converged"]), r["lle"], t) for r, e in zip(rows, esc)
+    ]
     return df
 
 
-def regime_statistics(p: Params, y0, horizon: RegimeHorizon | None = None, options: SolverOptions | None = None,
-                      thresholds: RegimeThresholds | None = None) -> tuple[dict, np.ndarray]:
+def regime_statistics(
+    p: Params,
+    y0,
+    horizon: RegimeHorizon | None = None,
+    options: SolverOptions | None = None,
+    thresholds: RegimeThresholds | None = None,
+) -> tuple[dict, np.ndarray]:
     """One trajectory of (5) from ``y0``: (its row of :func:`regime_statistics_many` as a dict,
     the envelope record). The record holds the half-period means of N = |φ₂| (9), two per forcing
     period, from τ = 0 to the end of the last pass."""
@@ -802,18 +904,36 @@ def regime_statistics(p: Params, y0, horizon: RegimeHorizon | None = None, optio
 
     t = thresholds or RegimeThresholds()
     y = check_initial_state(y0).reshape(1, 4)
-    info, stats, total, passes, _, records = _passes(param_row(p).reshape(1, 6), y, horizon or RegimeHorizon(),
-                                                     options or SolverOptions(), t, KnownOrbits.none(1), 1, True)
+    info, stats, total, passes, _, records = _passes(
+        param_row(p).reshape(1, 6),
+        y,
+        horizon or RegimeHorizon(),
+        options or SolverOptions(),
+        t,
+        KnownOrbits.none(1),
+        1,
+        True,
+    )
     d = _rows_to_dicts(info, stats)[0]
     d["converged"] = bool(d["converged"])
     esc = _escaped(info[0, 3:7])
-    d.update(periods_total=int(total[0]), passes=int(passes[0]), settled=esc or is_settled(d, d["converged"], t),
-             escaped=esc, regime=ESCAPE_LABEL if esc else classify_statistics(d, d["converged"], d["lle"], t))
+    d.update(
+        periods_total=int(total[0]),
+        passes=int(passes[0]),
+        settled=esc or is_settled(d, d["converged"], t),
+        escaped=esc,
+        regime=ESCAPE_LABEL if esc else classify_statistics(d, d["converged"], d["lle"], t),
+    )
     return d, np.concatenate(records[0])
 
 
-def classify_regime(p: Params, y0, periods: int | None = None, thresholds: RegimeThresholds | None = None,
-                    options: SolverOptions | None = None) -> str:
+def classify_regime(
+    p: Params,
+    y0,
+    periods: int | None = None,
+    thresholds: RegimeThresholds | None = None,
+    options: SolverOptions | None = None,
+) -> str:
     """Regime of the full model (5) started at ``y0 = (u0, v0, du0, dv0)``: one of :data:`REGIMES`.
 
     ``periods`` = None uses the default :class:`RegimeHorizon` (transient, window, extensions of
@@ -823,8 +943,13 @@ def classify_regime(p: Params, y0, periods: int | None = None, thresholds: Regim
     if periods is None:
         horizon = RegimeHorizon()
     else:
-        require(int(periods) == periods and periods >= 16, "periods", periods, "an integer >= 16",
-                "classify_regime: transient + window of the full model (5)")
+        require(
+            int(periods) == periods and periods >= 16,
+            "periods",
+            periods,
+            "an integer >= 16",
+            "classify_regime: transient + window of the full model (5)",
+        )
         periods = int(periods)
         horizon = RegimeHorizon(transient=periods // 2, window=periods - periods // 2, extensions=0)
     return regime_statistics(p, y0, horizon, options, thresholds)[0]["regime"]

@@ -19,8 +19,17 @@ from ..model.params import Params, require
 from .jit import jit
 from .rk4 import rk4_step
 
-__all__ = ["SolverOptions", "SimulationResult", "simulate", "simulate_many", "state_from_amplitudes",
-           "check_initial_state", "check_bounded", "physical_memory", "param_row"]
+__all__ = [
+    "SolverOptions",
+    "SimulationResult",
+    "simulate",
+    "simulate_many",
+    "state_from_amplitudes",
+    "check_initial_state",
+    "check_bounded",
+    "physical_memory",
+    "param_row",
+]
 
 TWO_PI = 2.0 * np.pi
 
@@ -44,12 +53,22 @@ class SolverOptions:
     samples_per_period: int = 32
 
     def __post_init__(self):
-        require(isinstance(self.steps_per_period, int) and self.steps_per_period >= 8, "steps_per_period",
-                self.steps_per_period, "an integer >= 8", "RK4 step h = 2 pi / steps_per_period")
-        require(isinstance(self.samples_per_period, int) and self.samples_per_period >= 1
-                and self.steps_per_period % self.samples_per_period == 0, "samples_per_period",
-                self.samples_per_period, f"a positive divisor of steps_per_period = {self.steps_per_period}",
-                "output sampling of the RK4 solution")
+        require(
+            isinstance(self.steps_per_period, int) and self.steps_per_period >= 8,
+            "steps_per_period",
+            self.steps_per_period,
+            "an integer >= 8",
+            "RK4 step h = 2 pi / steps_per_period",
+        )
+        require(
+            isinstance(self.samples_per_period, int)
+            and self.samples_per_period >= 1
+            and self.steps_per_period % self.samples_per_period == 0,
+            "samples_per_period",
+            self.samples_per_period,
+            f"a positive divisor of steps_per_period = {self.steps_per_period}",
+            "output sampling of the RK4 solution",
+        )
 
 
 @jit()
@@ -129,27 +148,39 @@ def _grid(periods: float, options: SolverOptions, n_trajectories: int = 1):
     """(h, stride, nsamples) of a run of ``periods`` forcing periods; refuses a horizon that is not a
     finite positive number, or whose stored samples (4 float64 each, ``n_trajectories`` of them) would
     not fit in this machine's memory — named in GiB, before anything is allocated."""
-    require(isinstance(periods, (int, float, np.integer, np.floating)) and not isinstance(periods, bool)
-            and np.isfinite(periods) and periods > 0, "periods", periods, "a finite number > 0",
-            "integration horizon tau = 2 pi * periods")
+    require(
+        isinstance(periods, (int, float, np.integer, np.floating))
+        and not isinstance(periods, bool)
+        and np.isfinite(periods)
+        and periods > 0,
+        "periods",
+        periods,
+        "a finite number > 0",
+        "integration horizon tau = 2 pi * periods",
+    )
     stride = options.steps_per_period // options.samples_per_period
     nsamples = int(round(periods * options.samples_per_period)) + 1
-    need = 32.0 * nsamples * n_trajectories          # bytes of the (n_trajectories, nsamples, 4) output
+    need = 32.0 * nsamples * n_trajectories  # bytes of the (n_trajectories, nsamples, 4) output
     have = physical_memory()
-    require(need <= have, "periods", periods,
-            f"a horizon whose samples fit in memory ({have / 2**30:.1f} GiB here)",
-            "integration horizon tau = 2 pi * periods",
-            f"{n_trajectories} x {nsamples} samples x 4 float64 would need {need / 2**30:.3g} GiB; lower "
-            "periods or samples_per_period")
+    require(
+        need <= have,
+        "periods",
+        periods,
+        f"a horizon whose samples fit in memory ({have / 2**30:.1f} GiB here)",
+        "integration horizon tau = 2 pi * periods",
+        f"{n_trajectories} x {nsamples} samples x 4 float64 would need {need / 2**30:.3g} GiB; lower "
+        "periods or samples_per_period",
+    )
     return TWO_PI / options.steps_per_period, stride, nsamples
 
 
 def physical_memory() -> float:
     """This machine's physical memory in bytes (the bound of :func:`simulate`'s output)."""
     import os
+
     try:
         return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
-    except (ValueError, OSError, AttributeError):   # no sysconf (not POSIX): no bound known
+    except (ValueError, OSError, AttributeError):  # no sysconf (not POSIX): no bound known
         return float("inf")
 
 
@@ -162,11 +193,16 @@ def check_initial_state(y0, many: bool = False) -> np.ndarray:
     except (TypeError, ValueError):
         require(False, "y0", y0, "finite (u0, v0, du0, dv0)", "initial conditions of eq. (5)")
     shapes = "shape (4,) or (m, 4)" if many else "shape (4,)"
-    require(y0.shape == (4,) or (many and y0.ndim == 2 and y0.shape[1] == 4 and len(y0) > 0), "y0",
-            f"an array of shape {y0.shape}", f"4 numbers (u0, v0, du0, dv0), {shapes}",
-            "initial conditions of eq. (5)")
-    require(bool(np.all(np.isfinite(y0))), "y0", y0.tolist(), "finite (u0, v0, du0, dv0)",
-            "initial conditions of eq. (5)")
+    require(
+        y0.shape == (4,) or (many and y0.ndim == 2 and y0.shape[1] == 4 and len(y0) > 0),
+        "y0",
+        f"an array of shape {y0.shape}",
+        f"4 numbers (u0, v0, du0, dv0), {shapes}",
+        "initial conditions of eq. (5)",
+    )
+    require(
+        bool(np.all(np.isfinite(y0))), "y0", y0.tolist(), "finite (u0, v0, du0, dv0)", "initial conditions of eq. (5)"
+    )
     return y0
 
 
@@ -183,11 +219,13 @@ def check_bounded(out: np.ndarray, tau, p: Params, options: SolverOptions) -> No
         f"the trajectory of eq. (5) is no longer finite at tau = {float(tau[first]):.6g} (eps={p.eps}, "
         f"sigma={p.sigma}, beta={p.beta}, k={p.k}, lam={p.lam}, A={p.A}): the response is unbounded, or the "
         f"RK4 step 2 pi/{options.steps_per_period} is unstable for the stiffness it reaches (raise "
-        "steps_per_period, or lower A); sloshrom.full.regimes.classify_regime labels such runs 'escape'")
+        "steps_per_period, or lower A); sloshrom.full.regimes.classify_regime labels such runs 'escape'"
+    )
 
 
-def simulate(p: Params, y0, periods: float, options: SolverOptions | None = None,
-             tau0: float = 0.0) -> SimulationResult:
+def simulate(
+    p: Params, y0, periods: float, options: SolverOptions | None = None, tau0: float = 0.0
+) -> SimulationResult:
     """Integrate the full equations of motion (5) from ``y0 = (u0, v0, du0, dv0)`` at τ = ``tau0``.
 
     Parameters

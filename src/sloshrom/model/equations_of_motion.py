@@ -14,8 +14,16 @@ import numpy as np
 
 from .params import Params
 
-__all__ = ["acceleration_uv", "tangent_acceleration_uv", "rhs_uv", "rhs_Xw", "uv_to_Xw", "Xw_to_uv",
-           "state_uv_to_Xw", "state_Xw_to_uv"]
+__all__ = [
+    "acceleration_uv",
+    "tangent_acceleration_uv",
+    "rhs_uv",
+    "rhs_Xw",
+    "uv_to_Xw",
+    "Xw_to_uv",
+    "state_uv_to_Xw",
+    "state_Xw_to_uv",
+]
 
 
 def acceleration_uv(f, u, v, du, dv, eps, sigma, beta, k, lam):

@@ -33,15 +33,25 @@ __all__ = [
 
 def bessel_j1p_zeros(n_modes: int) -> np.ndarray:
     """The first ``n_modes`` positive zeros ξ_n of J₁′ (the antisymmetric sloshing modes, Dodge)."""
-    require(isinstance(n_modes, (int, np.integer)) and n_modes >= 1, "n_modes", n_modes,
-            "an integer >= 1", "Dodge's modal masses: xi_n, zeros of J1'")
+    require(
+        isinstance(n_modes, (int, np.integer)) and n_modes >= 1,
+        "n_modes",
+        n_modes,
+        "an integer >= 1",
+        "Dodge's modal masses: xi_n, zeros of J1'",
+    )
     return jnp_zeros(1, int(n_modes))
 
 
 def _check_depth(h_over_R) -> np.ndarray:
     h = np.asarray(h_over_R, dtype=float)
-    require(bool(np.all(np.isfinite(h)) and np.all(h > 0.0)), "h_over_R", h_over_R,
-            "finite h/R > 0", "Dodge's modal masses: m_n/m_F divides by h/R")
+    require(
+        bool(np.all(np.isfinite(h)) and np.all(h > 0.0)),
+        "h_over_R",
+        h_over_R,
+        "finite h/R > 0",
+        "Dodge's modal masses: m_n/m_F divides by h/R",
+    )
     return h
 
 
@@ -71,6 +81,11 @@ def fixed_mass_tail_bound(n_modes: int) -> float:
     and Σ_{n > M} 1/(n − 1/2)² < ∫_M^∞ dx/(x − 1/2)² = 1/(M − 1/2). Hence the tail is below
     2/((π² − 4/9)(M − 1/2)).
     """
-    require(isinstance(n_modes, (int, np.integer)) and n_modes >= 1, "n_modes", n_modes,
-            "an integer >= 1", "tail bound of the m_0 series")
+    require(
+        isinstance(n_modes, (int, np.integer)) and n_modes >= 1,
+        "n_modes",
+        n_modes,
+        "an integer >= 1",
+        "tail bound of the m_0 series",
+    )
     return 2.0 / ((np.pi**2 - 4.0 / 9.0) * (n_modes - 0.5))

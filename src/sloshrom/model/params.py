@@ -111,9 +111,12 @@ class Params:
         if not 0.0 < self.eps < 1.0:
             raise _fail("eps", self.eps, "0 < eps < 1", "eq. (6): eps = m/M is the small mass ratio of the analysis")
         if not 1.0 + self.eps * self.sigma > 0.0:
-            raise _fail("sigma", self.sigma,
-                        f"1 + eps*sigma > 0, i.e. sigma > {-1.0 / self.eps:g} at eps = {self.eps:g}",
-                        "eq. (6): Omega = omega_1 / sqrt(1 + eps*sigma)")
+            raise _fail(
+                "sigma",
+                self.sigma,
+                f"1 + eps*sigma > 0, i.e. sigma > {-1.0 / self.eps:g} at eps = {self.eps:g}",
+                "eq. (6): Omega = omega_1 / sqrt(1 + eps*sigma)",
+            )
         if not self.beta >= 0.0:
             raise _fail("beta", self.beta, "beta >= 0", "eq. (6): eps*beta = (omega_2/omega_1)^2 (1 + eps*sigma)")
         if not self.lam >= 0.0:
@@ -139,12 +142,22 @@ class Params:
         values = {**{n: mapping[n] for n in PARAMETER_NAMES if n in mapping}, **overrides}
         missing = [n for n in PARAMETER_NAMES if n not in values]
         if missing:
-            raise _fail(", ".join(missing), None, f"a value for each of {', '.join(PARAMETER_NAMES)}", "eq. (6)",
-                        f"the mapping gives only {sorted(values)}")
+            raise _fail(
+                ", ".join(missing),
+                None,
+                f"a value for each of {', '.join(PARAMETER_NAMES)}",
+                "eq. (6)",
+                f"the mapping gives only {sorted(values)}",
+            )
         unknown = sorted(set(overrides) - set(PARAMETER_NAMES))
         if unknown:
-            raise _fail(", ".join(unknown), [overrides[n] for n in unknown], f"one of {', '.join(PARAMETER_NAMES)}",
-                        "eq. (6)", "not a parameter of the model")
+            raise _fail(
+                ", ".join(unknown),
+                [overrides[n] for n in unknown],
+                f"one of {', '.join(PARAMETER_NAMES)}",
+                "eq. (6)",
+                "not a parameter of the model",
+            )
         return cls(**{n: values[n] for n in PARAMETER_NAMES})
 
     def replace(self, **changes) -> "Params":

@@ -38,38 +38,50 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["ContinuationOptions", "Path", "newton", "newton_residual", "tangent", "null_vector",
-           "solve_with_fixed", "correct", "trace", "trace_both_ways"]
+__all__ = [
+    "ContinuationOptions",
+    "Path",
+    "newton",
+    "newton_residual",
+    "tangent",
+    "null_vector",
+    "solve_with_fixed",
+    "correct",
+    "trace",
+    "trace_both_ways",
+]
 
 
 @dataclass(frozen=True)
 class ContinuationOptions:
     """The settings of :func:`trace` (module docstring). The defaults are those of the curves of (11)."""
 
-    h0: float = 0.01                    # first step
-    hmin: float = 1e-9                  # below it the curve ends ("step_too_small")
-    hmax: float = 0.05                  # largest step
-    max_steps: int = 5000               # accepted steps (or every trial, count_rejected) before "max_steps"
+    h0: float = 0.01  # first step
+    hmin: float = 1e-9  # below it the curve ends ("step_too_small")
+    hmax: float = 0.05  # largest step
+    max_steps: int = 5000  # accepted steps (or every trial, count_rejected) before "max_steps"
     count_rejected: bool = False
-    grow: float = 1.5                   # step growth factor after an easy correction
-    easy: int = 3                       # at most this many corrector iterations count as easy
-    corrector: str = "step"             # "step" or "residual" convergence test of Newton's method
+    grow: float = 1.5  # step growth factor after an easy correction
+    easy: int = 3  # at most this many corrector iterations count as easy
+    corrector: str = "step"  # "step" or "residual" convergence test of Newton's method
     tol: float = 1e-11
-    relative_tol: bool = False          # "residual": max|H| < tol (1 + max|v|), not max|H| < tol
+    relative_tol: bool = False  # "residual": max|H| < tol (1 + max|v|), not max|H| < tol
     maxit: int = 8
     max_correction: float | None = 0.5  # ‖v − u_p‖ < max_correction·h + 1e-12
-    max_advance: float | None = None    # ‖v − u‖ ≤ max_advance·h
-    min_cos: float | None = 0.9         # tᵀt' > min_cos (t' at v with the step's border)
-    tangent: str = "bordered"           # "bordered" or "svd"
-    failures: tuple = ()                # exceptions of G, DG that count as a failed correction
+    max_advance: float | None = None  # ‖v − u‖ ≤ max_advance·h
+    min_cos: float | None = 0.9  # tᵀt' > min_cos (t' at v with the step's border)
+    tangent: str = "bordered"  # "bordered" or "svd"
+    failures: tuple = ()  # exceptions of G, DG that count as a failed correction
     land_on_box: bool = True
     closed_curves: bool = True
     turning_index: int | None = None
 
     def __post_init__(self):
         if self.corrector not in ("step", "residual") or self.tangent not in ("bordered", "svd"):
-            raise ValueError(f"corrector {self.corrector!r} (not 'step' or 'residual') or tangent "
-                             f"{self.tangent!r} (not 'bordered' or 'svd')")
+            raise ValueError(
+                f"corrector {self.corrector!r} (not 'step' or 'residual') or tangent "
+                f"{self.tangent!r} (not 'bordered' or 'svd')"
+            )
 
 
 @dataclass
@@ -140,13 +152,15 @@ def solve_with_fixed(problem, u, index: int, value: float, tol: float = 1e-13):
     with that coordinate. Returns (u, converged, iterations)."""
     e = np.zeros(len(u))
     e[index] = 1.0
-    return newton(lambda v: np.append(problem.G(v), v[index] - value),
-                  lambda v: np.vstack([problem.DG(v), e]), u, tol=tol)
+    return newton(
+        lambda v: np.append(problem.G(v), v[index] - value), lambda v: np.vstack([problem.DG(v), e]), u, tol=tol
+    )
 
 
 def correct(problem, up, t, o: ContinuationOptions):
     """The corrector: Newton's method on (G(v), tᵀ(v − u_p)) = 0 from the predictor u_p. Returns
     (v, converged, iterations); an exception of ``o.failures`` raised by G or DG is a failed correction."""
+
     def H(x):
         return np.append(problem.G(x), t @ (x - up))
 
@@ -284,6 +298,6 @@ def trace_both_ways(problem, u0, t0, options: ContinuationOptions, box=()) -> np
     fwd = trace(problem, u0, t0, options, box).points
     problem.border = border
     if len(fwd) > 6 and np.linalg.norm(fwd[-1] - u0) < 1e-14:
-        return np.array(fwd)              # closed
+        return np.array(fwd)  # closed
     bwd = trace(problem, u0, -t0, options, box).points
     return np.array(bwd[::-1] + fwd[1:])

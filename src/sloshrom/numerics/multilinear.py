@@ -16,8 +16,7 @@ def complexify2(b):
         u = np.asarray(u, dtype=complex)
         v = np.asarray(v, dtype=complex)
         ur, ui, vr, vi = u.real, u.imag, v.real, v.imag
-        return (np.asarray(b(ur, vr)) - np.asarray(b(ui, vi))
-                + 1j * (np.asarray(b(ur, vi)) + np.asarray(b(ui, vr))))
+        return np.asarray(b(ur, vr)) - np.asarray(b(ui, vi)) + 1j * (np.asarray(b(ur, vi)) + np.asarray(b(ui, vr)))
 
     return B
 

@@ -36,13 +36,15 @@ def unwritable(workdir, names: Iterable[str] = WRITTEN) -> list[str]:
 def read_only_message(workdir, folders: Iterable[str]) -> str:
     """What to do when the checkout ``workdir`` cannot be written (``folders``: :func:`unwritable`)."""
     workdir = Path(workdir)
-    return (f"this checkout cannot be written: {', '.join(folders)} (read-only folder or file system). "
-            "Snakemake keeps its records in .snakemake/ and the rules write results/, paper_figures/ and "
-            "CLAIMS.md, ERRATA.md into the checkout, and its rules read notebooks/, src/ and config.yaml "
-            "relative to it, so the workflow runs in a writable copy, not with --directory elsewhere. "
-            f"Copy the checkout somewhere writable and run there, e.g.\n"
-            f"  cp -a {workdir} ~/sloshrom && cd ~/sloshrom && snakemake -c2\n"
-            "(or `git clone` it). Nothing was run or written.")
+    return (
+        f"this checkout cannot be written: {', '.join(folders)} (read-only folder or file system). "
+        "Snakemake keeps its records in .snakemake/ and the rules write results/, paper_figures/ and "
+        "CLAIMS.md, ERRATA.md into the checkout, and its rules read notebooks/, src/ and config.yaml "
+        "relative to it, so the workflow runs in a writable copy, not with --directory elsewhere. "
+        f"Copy the checkout somewhere writable and run there, e.g.\n"
+        f"  cp -a {workdir} ~/sloshrom && cd ~/sloshrom && snakemake -c2\n"
+        "(or `git clone` it). Nothing was run or written."
+    )
 
 
 def outside(paths: Iterable[str], root) -> list[str]:

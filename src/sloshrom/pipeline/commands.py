@@ -23,8 +23,18 @@ import shlex
 import sys
 from pathlib import Path
 
-__all__ = ["LIBRARY", "python_command", "conda_deployment", "library_env", "notebook_env", "papermill_command",
-           "module_command", "job_command", "CONSOLE", "QUIET"]
+__all__ = [
+    "LIBRARY",
+    "python_command",
+    "conda_deployment",
+    "library_env",
+    "notebook_env",
+    "papermill_command",
+    "module_command",
+    "job_command",
+    "CONSOLE",
+    "QUIET",
+]
 
 #: this checkout's library as the job's shell finds it: the working directory's src/
 LIBRARY = '"$PWD"/src'
@@ -67,8 +77,10 @@ def papermill_command(python: str) -> str:
     :mod:`sloshrom.pipeline.notebook` (which refuses a parameter the notebook does not take), parameters
     ``{params.parameters}`` (one JSON object), stderr and the cell outputs to ``{log}``, where a failing
     cell is named with the notebook; papermill starts and stops the kernel."""
-    return (f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
-            "--parameters {params.parameters:q} --kernel python3 > {log:q} 2>&1")
+    return (
+        f"{notebook_env()} {python} -m sloshrom.pipeline.notebook {{input.notebook:q}} {{output.notebook:q}} "
+        "--parameters {params.parameters:q} --kernel python3 > {log:q} 2>&1"
+    )
 
 
 def module_command(python: str, module: str, args: str) -> str:
@@ -88,6 +100,8 @@ def job_command(python: str, job: str = "{params.job}", console: str = "{params.
     The defaults take the job and the console from the rule's params, so that one command serves every
     job rule (a rule's shell expression is evaluated again when its job runs, after the loop that made
     the rules has ended)."""
-    return (f"NUMBA_NUM_THREADS={{threads}} {library_env()} {python} -m sloshrom.pipeline.jobs {job} "
-            f"--params {{params.parameters:q}} --inputs {{input.data:q}} --outputs {{output:q}} 2>&1 "
-            f"| tee {{log:q}} >{console}")
+    return (
+        f"NUMBA_NUM_THREADS={{threads}} {library_env()} {python} -m sloshrom.pipeline.jobs {job} "
+        f"--params {{params.parameters:q}} --inputs {{input.data:q}} --outputs {{output:q}} 2>&1 "
+        f"| tee {{log:q}} >{console}"
+    )

@@ -38,10 +38,32 @@ import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-__all__ = ["SETS", "REFERENCE", "ConfigError", "repo_root", "load_schema", "parse_config", "load_config_file",
-           "load_layers", "config_layers", "merge_layers", "key_sources", "source_of", "nonfinite_errors",
-           "schema_errors", "section_keys", "references", "resolve", "resolve_config", "manifest_sections",
-           "wildcard_alternatives", "read_configs", "read_config", "parameter_set", "paper_params"]
+__all__ = [
+    "SETS",
+    "REFERENCE",
+    "ConfigError",
+    "repo_root",
+    "load_schema",
+    "parse_config",
+    "load_config_file",
+    "load_layers",
+    "config_layers",
+    "merge_layers",
+    "key_sources",
+    "source_of",
+    "nonfinite_errors",
+    "schema_errors",
+    "section_keys",
+    "references",
+    "resolve",
+    "resolve_config",
+    "manifest_sections",
+    "wildcard_alternatives",
+    "read_configs",
+    "read_config",
+    "parameter_set",
+    "paper_params",
+]
 
 #: the top-level section holding the named parameter sets
 SETS = "parameter_sets"
@@ -90,8 +112,12 @@ def _strict_loader():
             key = loader.construct_object(key_node, deep=True)
             line = key_node.start_mark.line + 1
             if key in seen:
-                raise ConfigError([f"{loader.name}, line {line}: duplicate key {key!r} (first written at line "
-                                   f"{seen[key]}); YAML would silently keep only the last one - write each key once"])
+                raise ConfigError(
+                    [
+                        f"{loader.name}, line {line}: duplicate key {key!r} (first written at line "
+                        f"{seen[key]}); YAML would silently keep only the last one - write each key once"
+                    ]
+                )
             seen[key] = line
         return loader.construct_mapping(node, deep=True)
 
@@ -151,7 +177,7 @@ def config_layers(workflow) -> list[tuple[str, dict]]:
     Snakemake merges each layer into the previous ones (:func:`merge_layers`), it does not replace them."""
     settings = workflow.config_settings
     cli = [str(f) for f in settings.configfiles]
-    own = [str(f) for f in workflow.configfiles[len(cli):]]
+    own = [str(f) for f in workflow.configfiles[len(cli) :]]
     layers = load_layers(([] if getattr(settings, "replace_workflow_config", False) else own) + cli)
     if settings.config:
         layers.append(("--config", copy.deepcopy(dict(settings.config))))
@@ -172,7 +198,7 @@ def merge_layers(layers: Iterable[tuple[str, Mapping]]) -> tuple[dict, dict[tupl
     sources: dict[tuple, list[str]] = {}
 
     def drop(path):
-        for p in [p for p in sources if p[:len(path)] == path and len(p) > len(path)]:
+        for p in [p for p in sources if p[: len(path)] == path and len(p) > len(path)]:
             del sources[p]
 
     def touch(path, label):
@@ -223,7 +249,7 @@ def source_of(sources: Mapping[tuple, list[str]], path: Iterable) -> list[str]:
 
 
 def _has_children(sources, path) -> bool:
-    return any(len(p) > len(path) and p[:len(path)] == path for p in sources)
+    return any(len(p) > len(path) and p[: len(path)] == path for p in sources)
 
 
 def _show(value) -> str:
@@ -261,19 +287,26 @@ def _suffix(schema_path: str, reader: str, files: list[str]) -> str:
     return f" (schema: {schema_path}; read by {reader}{where})"
 
 
-def nonfinite_errors(cfg: Mapping, readers: Mapping[str, str] | None = None,
-                     sources: Mapping[tuple, list[str]] | None = None) -> list[str]:
+def nonfinite_errors(
+    cfg: Mapping, readers: Mapping[str, str] | None = None, sources: Mapping[tuple, list[str]] | None = None
+) -> list[str]:
     """One line per NaN or infinity anywhere in ``cfg`` (YAML ``.nan``, ``.inf``; they pass every
     ``minimum`` and ``maximum`` of the schema, and no parameter of the model or of a grid may be one)."""
     readers, sources = readers or {}, sources or {}
-    return [f"config key {'.'.join(path)} = {_show(value)} is invalid: not a finite number (NaN and "
-            f"infinities are refused: every value is a parameter of the model or a numerical setting)"
-            + _suffix("finite numbers only", _reader(readers, path[0] if path else None), source_of(sources, path))
-            for path, value in _walk(cfg) if _nonfinite(value)]
+    return [
+        f"config key {'.'.join(path)} = {_show(value)} is invalid: not a finite number (NaN and "
+        f"infinities are refused: every value is a parameter of the model or a numerical setting)"
+        + _suffix("finite numbers only", _reader(readers, path[0] if path else None), source_of(sources, path))
+        for path, value in _walk(cfg)
+        if _nonfinite(value)
+    ]
 
 
-_OPS = {"<": ("be less than", lambda a, b: a < b), "<=": ("be at most", lambda a, b: a <= b),
-        "divides": ("divide", lambda a, b: a != 0 and b % a == 0)}
+_OPS = {
+    "<": ("be less than", lambda a, b: a < b),
+    "<=": ("be at most", lambda a, b: a <= b),
+    "divides": ("divide", lambda a, b: a != 0 and b % a == 0),
+}
 
 
 def _select(instance, path) -> Iterable[tuple[tuple[str, ...], object]]:
@@ -308,8 +341,9 @@ def _compare(validator, rules, instance, schema):
             for rpath, b in _select(instance, rhs):
                 if number(a, op) and number(b, op) and not holds(a, b):
                     reason = f" ({why[0]})" if why else ""
-                    err = ValidationError(f"{'.'.join(lpath)} = {_show(a)} must {text} "
-                                          f"{'.'.join(rpath)} = {_show(b)}{reason}")
+                    err = ValidationError(
+                        f"{'.'.join(lpath)} = {_show(a)} must {text} {'.'.join(rpath)} = {_show(b)}{reason}"
+                    )
                     err.related = ((lpath, a), (rpath, b), f"must {text}", reason)
                     yield err
 
@@ -328,12 +362,17 @@ def _validator(schema: Mapping):
 
     base = jsonschema.validators.validator_for(schema)
     checker = base.TYPE_CHECKER.redefine(
-        "integer", lambda _checker, value: isinstance(value, int) and not isinstance(value, bool))
+        "integer", lambda _checker, value: isinstance(value, int) and not isinstance(value, bool)
+    )
     return jsonschema.validators.extend(base, validators={"x-compare": _compare}, type_checker=checker)(schema)
 
 
-def schema_errors(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | None = None,
-                  sources: Mapping[tuple, list[str]] | None = None) -> list[str]:
+def schema_errors(
+    cfg: Mapping,
+    schema: Mapping,
+    readers: Mapping[str, str] | None = None,
+    sources: Mapping[tuple, list[str]] | None = None,
+) -> list[str]:
     """One line per violation of ``cfg``: key path, value, what is allowed, the schema's rule, who reads the
     section (``readers``: section -> description; default "rule <section>") and the file the value came
     from (``sources``, :func:`key_sources`). NaN and infinities are refused first (:func:`nonfinite_errors`);
@@ -353,37 +392,52 @@ def schema_errors(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | No
             (lpath, a), (rpath, b), text, reason = related
             keys = [".".join((*path, *lpath)), ".".join((*path, *rpath))]
             own = [source_of(sources, (*path, *p)) for p in (lpath, rpath)]
-            files = own[0] if own[0] == own[1] else [
-                f"{k} in {', '.join(f) or '?'}" for k, f in zip(keys, own)]
+            files = own[0] if own[0] == own[1] else [f"{k} in {', '.join(f) or '?'}" for k, f in zip(keys, own)]
             short = [_indexed(p, path[-1] if path else "") for p in (lpath, rpath)]
-            head = (f"config keys {keys[0]} = {_show(a)} and {keys[1]} = {_show(b)} are invalid: "
-                    f"{short[0]} {text} {short[1]}{reason}")
+            head = (
+                f"config keys {keys[0]} = {_show(a)} and {keys[1]} = {_show(b)} are invalid: "
+                f"{short[0]} {text} {short[1]}{reason}"
+            )
         elif err.validator == "required":
-            name = next((r for r in err.validator_value if r not in err.instance and repr(r) in err.message),
-                        err.message)
+            name = next(
+                (r for r in err.validator_value if r not in err.instance and repr(r) in err.message), err.message
+            )
             key = (*path, str(name))
             section = key[0]
             files = source_of(sources, path) if path else []
-            head = (f"config key {'.'.join(key)} is missing: {err.message}" if path else
-                    f"config section {name} is missing: {err.message} (every section of the schema is needed)")
+            head = (
+                f"config key {'.'.join(key)} is missing: {err.message}"
+                if path
+                else f"config section {name} is missing: {err.message} (every section of the schema is needed)"
+            )
         elif "propertyNames" in err.absolute_schema_path:
             name = err.instance
             pattern = err.schema.get("pattern", "")
             files = source_of(sources, (*path, str(name)))
-            head = (f"config key {where} holds the name {_show(name)}, which is not allowed: the names in "
-                    f"{where} become parts of output paths and of wildcards, so each must match {pattern} "
-                    f"(a letter, then letters, digits or _, at most {err.schema.get('maxLength', '-')} "
-                    f"characters): {err.message}")
+            head = (
+                f"config key {where} holds the name {_show(name)}, which is not allowed: the names in "
+                f"{where} become parts of output paths and of wildcards, so each must match {pattern} "
+                f"(a letter, then letters, digits or _, at most {err.schema.get('maxLength', '-')} "
+                f"characters): {err.message}"
+            )
         elif err.validator == "additionalProperties" and isinstance(err.instance, Mapping):
             allowed = list(err.schema.get("properties", {}))
-            unexpected = [k for k in err.instance if k not in allowed
-                          and not any(re.search(p, str(k)) for p in err.schema.get("patternProperties", {}))]
+            unexpected = [
+                k
+                for k in err.instance
+                if k not in allowed and not any(re.search(p, str(k)) for p in err.schema.get("patternProperties", {}))
+            ]
             files = list(dict.fromkeys(f for k in unexpected for f in source_of(sources, (*path, str(k)))))
-            hints = [f"{k!r}: did you mean {m[0]!r}?" for k in unexpected
-                     if (m := difflib.get_close_matches(str(k), allowed, n=1))]
-            head = (f"config key {where} = {{...}} is invalid: {err.message}"
-                    + (f"; allowed here: {', '.join(allowed)}" if allowed else "")
-                    + (f" ({'; '.join(hints)})" if hints else ""))
+            hints = [
+                f"{k!r}: did you mean {m[0]!r}?"
+                for k in unexpected
+                if (m := difflib.get_close_matches(str(k), allowed, n=1))
+            ]
+            head = (
+                f"config key {where} = {{...}} is invalid: {err.message}"
+                + (f"; allowed here: {', '.join(allowed)}" if allowed else "")
+                + (f" ({'; '.join(hints)})" if hints else "")
+            )
         else:
             files = source_of(sources, path)
             head = f"config key {where} = {_show(err.instance)} is invalid: {err.message}"
@@ -448,8 +502,10 @@ def resolve(cfg: Mapping, schema: Mapping | None = None) -> dict:
     for path, name in sorted(references(cfg).items()):
         where = ".".join(path)
         if not isinstance(name, str) or name not in sets:
-            errors.append(f"config key {where}.{REFERENCE} = {json.dumps(name)} names no parameter set; the "
-                          f"parameter sets (config section {SETS}) are: {', '.join(sorted(sets)) or '(none)'}")
+            errors.append(
+                f"config key {where}.{REFERENCE} = {json.dumps(name)} names no parameter set; the "
+                f"parameter sets (config section {SETS}) are: {', '.join(sorted(sets)) or '(none)'}"
+            )
             continue
         parent = out
         for key in path[:-1]:
@@ -463,8 +519,12 @@ def resolve(cfg: Mapping, schema: Mapping | None = None) -> dict:
     return out
 
 
-def resolve_config(cfg: Mapping, schema: Mapping, readers: Mapping[str, str] | None = None,
-                   sources: Mapping[tuple, list[str]] | None = None) -> dict:
+def resolve_config(
+    cfg: Mapping,
+    schema: Mapping,
+    readers: Mapping[str, str] | None = None,
+    sources: Mapping[tuple, list[str]] | None = None,
+) -> dict:
     """Validate ``cfg``, resolve its parameter sets and validate the result (each section complete);
     :class:`ConfigError` with every problem found, else the resolved config. ``sources``
     (:func:`key_sources`) lets every message name the file its value came from."""

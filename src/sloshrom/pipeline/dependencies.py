@@ -18,8 +18,17 @@ import ast
 import json
 from pathlib import Path
 
-__all__ = ["module_file", "imported_modules", "package_exports", "notebook_code", "notebook_modules",
-           "module_closure", "module_sources", "notebook_sources", "DependencyError"]
+__all__ = [
+    "module_file",
+    "imported_modules",
+    "package_exports",
+    "notebook_code",
+    "notebook_modules",
+    "module_closure",
+    "module_sources",
+    "notebook_sources",
+    "DependencyError",
+]
 
 PACKAGE = "sloshrom"
 
@@ -89,8 +98,12 @@ def package_exports(root, package: str = PACKAGE) -> dict[str, str]:
                 out[a.asname or a.name] = f"{package}.{node.module}"
         elif isinstance(node, (ast.Assign, ast.AnnAssign)) and isinstance(node.value, ast.Dict):
             for k, v in zip(node.value.keys, node.value.values):
-                if isinstance(k, ast.Constant) and isinstance(v, ast.Constant) and isinstance(v.value, str) \
-                        and v.value.startswith(f"{package}."):
+                if (
+                    isinstance(k, ast.Constant)
+                    and isinstance(v, ast.Constant)
+                    and isinstance(v.value, str)
+                    and v.value.startswith(f"{package}.")
+                ):
                     out[k.value] = v.value
     return out
 
@@ -103,12 +116,20 @@ def notebook_code(notebook) -> str:
 
 def _names_from_package(tree: ast.AST) -> set[str]:
     """Names used as ``s.<name>`` where ``import sloshrom as s``, and those of ``from sloshrom import ...``."""
-    aliases = {a.asname or a.name for n in ast.walk(tree) if isinstance(n, ast.Import)
-               for a in n.names if a.name == PACKAGE}
-    names = {n.attr for n in ast.walk(tree)
-             if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name) and n.value.id in aliases}
-    names |= {a.name for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module == PACKAGE
-              and not n.level for a in n.names}
+    aliases = {
+        a.asname or a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names if a.name == PACKAGE
+    }
+    names = {
+        n.attr
+        for n in ast.walk(tree)
+        if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name) and n.value.id in aliases
+    }
+    names |= {
+        a.name
+        for n in ast.walk(tree)
+        if isinstance(n, ast.ImportFrom) and n.module == PACKAGE and not n.level
+        for a in n.names
+    }
     return names
 
 

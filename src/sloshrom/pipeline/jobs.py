@@ -31,8 +31,21 @@ from pathlib import Path
 from ..studies.regime_cases import BASIN_SECTIONS, FIGURE_CASE_SECTIONS
 from .dependencies import module_sources
 
-__all__ = ["JOBS", "Job", "Read", "Wildcard", "ParameterSets", "DataNames", "REGIME_COMMON_KEYS",
-           "job_parameters", "job_function", "job_sources", "write_result", "run", "main"]
+__all__ = [
+    "JOBS",
+    "Job",
+    "Read",
+    "Wildcard",
+    "ParameterSets",
+    "DataNames",
+    "REGIME_COMMON_KEYS",
+    "job_parameters",
+    "job_function",
+    "job_sources",
+    "write_result",
+    "run",
+    "main",
+]
 
 log = logging.getLogger("sloshrom.jobs")
 
@@ -111,37 +124,59 @@ class Job:
 #: job name -> its function and what it reads of the config
 JOBS: dict[str, Job] = {
     # regime maps (workflow/rules/jobs.smk, all job rules)
-    "regime_map_tile": Job("sloshrom.studies.regime_maps:tile_job",
-                           (_regimes(), *_MAP, Wildcard("tile", "tile", int), Read("n_tiles", ("regimes", "tiles")))),
+    "regime_map_tile": Job(
+        "sloshrom.studies.regime_maps:tile_job",
+        (_regimes(), *_MAP, Wildcard("tile", "tile", int), Read("n_tiles", ("regimes", "tiles"))),
+    ),
     "regime_map_merge": Job("sloshrom.studies.regime_maps:merge_job", (_regimes(), *_MAP)),
     "regime_map_boundaries": Job("sloshrom.studies.regime_maps:boundaries_job", (_regimes("boundaries_n_lam"), *_MAP)),
     "regime_map_full_model": Job("sloshrom.studies.regime_maps:full_model_job", (_regimes("full_model"), *_MAP)),
     # thresholds, figure cases, basins, averaged vs full, convergence
-    "regime_thresholds": Job("sloshrom.studies.thresholds:thresholds_job",
-                             (_regimes("maps", "full_model"), Read("fig08", ("fig08",)), Read("fig13", ("fig13",)))),
-    "regime_figure_cases": Job("sloshrom.studies.regime_maps:figure_cases_job",
-                               (_regimes(), *(Read(s, (s,)) for s in FIGURE_CASE_SECTIONS))),
-    "regime_basins": Job("sloshrom.studies.basins:basins_job",
-                         (_regimes("basins"), *(Read(s, (s,)) for s in BASIN_SECTIONS), Wildcard("case", "case"))),
-    "regime_averaged_vs_full": Job("sloshrom.studies.averaged_vs_full:averaged_vs_full_job",
-                                   (_regimes("averaged_vs_full"), *(Read(s, (s,)) for s in FIGURE_CASE_SECTIONS))),
-    "regime_convergence": Job("sloshrom.studies.convergence:convergence_job",
-                              (_regimes("maps"), Read("n", ("regimes", "convergence", "n")))),
+    "regime_thresholds": Job(
+        "sloshrom.studies.thresholds:thresholds_job",
+        (_regimes("maps", "full_model"), Read("fig08", ("fig08",)), Read("fig13", ("fig13",))),
+    ),
+    "regime_figure_cases": Job(
+        "sloshrom.studies.regime_maps:figure_cases_job", (_regimes(), *(Read(s, (s,)) for s in FIGURE_CASE_SECTIONS))
+    ),
+    "regime_basins": Job(
+        "sloshrom.studies.basins:basins_job",
+        (_regimes("basins"), *(Read(s, (s,)) for s in BASIN_SECTIONS), Wildcard("case", "case")),
+    ),
+    "regime_averaged_vs_full": Job(
+        "sloshrom.studies.averaged_vs_full:averaged_vs_full_job",
+        (_regimes("averaged_vs_full"), *(Read(s, (s,)) for s in FIGURE_CASE_SECTIONS)),
+    ),
+    "regime_convergence": Job(
+        "sloshrom.studies.convergence:convergence_job", (_regimes("maps"), Read("n", ("regimes", "convergence", "n")))
+    ),
     # claim ledger
     "claim_fig8_branches": Job("sloshrom.studies.claim_inputs:fig8_branches", (_FIG08,)),
-    "claim_case_sensitivity": Job("sloshrom.studies.claim_inputs:case_sensitivity",
-                                  (Read("thresholds", ("regimes", "thresholds")),)),
-    "claim_bifurcation_structure": Job("sloshrom.studies.claim_inputs:bifurcation_structure", (
-        ParameterSets("parameter_sets", ("fig08", "fig13")),
-        Read("fig06", ("fig06",), ("eps", "sigma", "k", "beta_points", "lam_points")),
-        _FIG08,
-        Read("fig12", ("fig12",), ("eps", "sigma", "beta", "k", "lam")),
-        Read("full_model", ("regimes", "full_model"), ("lam_min", "lam_max")))),
+    "claim_case_sensitivity": Job(
+        "sloshrom.studies.claim_inputs:case_sensitivity", (Read("thresholds", ("regimes", "thresholds")),)
+    ),
+    "claim_bifurcation_structure": Job(
+        "sloshrom.studies.claim_inputs:bifurcation_structure",
+        (
+            ParameterSets("parameter_sets", ("fig08", "fig13")),
+            Read("fig06", ("fig06",), ("eps", "sigma", "k", "beta_points", "lam_points")),
+            _FIG08,
+            Read("fig12", ("fig12",), ("eps", "sigma", "beta", "k", "lam")),
+            Read("full_model", ("regimes", "full_model"), ("lam_min", "lam_max")),
+        ),
+    ),
     # the map and basin settings (maps are found by their parameter set), the thresholds and state tolerance of
     # the regime labels, and the figure sections whose sets and values the claims name
-    "claims": Job("sloshrom.studies.claims.render:ledger", (
-        Read("regimes", ("regimes",), ("maps", "basins", "thresholds", "state_tol")),
-        Read("fig06", ("fig06",)), Read("fig08", ("fig08",)), Read("fig13", ("fig13",)), DataNames("input_names"))),
+    "claims": Job(
+        "sloshrom.studies.claims.render:ledger",
+        (
+            Read("regimes", ("regimes",), ("maps", "basins", "thresholds", "state_tol")),
+            Read("fig06", ("fig06",)),
+            Read("fig08", ("fig08",)),
+            Read("fig13", ("fig13",)),
+            DataNames("input_names"),
+        ),
+    ),
     # validation
     "validation_auto07p": Job("sloshrom.validation.auto07p_table:auto07p_job", (Read("validation", ("validation",)),)),
 }
@@ -153,8 +188,7 @@ def _at(cfg: Mapping, path, wildcards: Mapping):
     return cfg
 
 
-def job_parameters(name: str, resolved: Mapping, raw: Mapping, wildcards: Mapping | None = None,
-                   data_names=()) -> str:
+def job_parameters(name: str, resolved: Mapping, raw: Mapping, wildcards: Mapping | None = None, data_names=()) -> str:
     """The JSON parameter of job ``name`` (sorted keys): what its declaration (:data:`JOBS`) reads of the
     ``resolved`` config (parameter sets filled in; ``raw``: as written, for the set names), with the rule's
     ``wildcards`` and the names of its data inputs. As a rule's params, a change reruns exactly that job."""

@@ -20,8 +20,19 @@ import json
 import logging
 import sys
 
-__all__ = ["NotebookError", "reproducible_notebook", "cell_parameters", "notebook_parameters", "check_parameters", "parse_parameters",
-           "kernel_died_starting", "with_kernel_retry", "KERNEL_START_ATTEMPTS", "KERNEL_ARGUMENTS", "main"]
+__all__ = [
+    "NotebookError",
+    "reproducible_notebook",
+    "cell_parameters",
+    "notebook_parameters",
+    "check_parameters",
+    "parse_parameters",
+    "kernel_died_starting",
+    "with_kernel_retry",
+    "KERNEL_START_ATTEMPTS",
+    "KERNEL_ARGUMENTS",
+    "main",
+]
 
 #: how often a kernel that died while starting is started again (see :func:`with_kernel_retry`)
 KERNEL_START_ATTEMPTS = 3
@@ -34,9 +45,11 @@ KERNEL_START_ATTEMPTS = 3
 #: then walks only that cell's new objects, not the ~300 000 of numpy, matplotlib, scipy and IPython
 #: (fig04: 3 full collections took 1.2 s, 1 after freezing 0.1 s, on the loaded 2-core machine). Run with
 #: store_history=False, the line binds no name and counts no execution; cells cannot see it.
-KERNEL_ARGUMENTS = ("--HistoryManager.hist_file=:memory:",
-                    "--IPKernelApp.exec_lines=get_ipython().events.register('post_run_cell', "
-                    "lambda result, freeze=__import__('gc').freeze: freeze())")
+KERNEL_ARGUMENTS = (
+    "--HistoryManager.hist_file=:memory:",
+    "--IPKernelApp.exec_lines=get_ipython().events.register('post_run_cell', "
+    "lambda result, freeze=__import__('gc').freeze: freeze())",
+)
 
 
 class NotebookError(ValueError):
@@ -74,8 +87,10 @@ def notebook_parameters(path) -> list[str]:
     inferred = list(papermill.inspect_notebook(str(path), parameters=None))
     lost = [n for n in assigned if n not in inferred]
     if lost:
-        raise NotebookError(f"{path}: papermill cannot parse the parameters cell's line(s) for {', '.join(lost)} "
-                            "(one `name: type = value  # comment` per line; a comment must not hold `=`)")
+        raise NotebookError(
+            f"{path}: papermill cannot parse the parameters cell's line(s) for {', '.join(lost)} "
+            "(one `name: type = value  # comment` per line; a comment must not hold `=`)"
+        )
     return inferred
 
 
@@ -84,9 +99,11 @@ def check_parameters(path, parameters: dict) -> None:
     takes = notebook_parameters(path)
     unknown = [k for k in parameters if k not in takes]
     if unknown:
-        raise NotebookError(f"{path} takes no parameter {', '.join(map(repr, unknown))}: its parameters cell "
-                            f"defines {', '.join(takes)}; the rule passing it (or the config key it came from) "
-                            "is wrong, or the notebook lacks the parameter")
+        raise NotebookError(
+            f"{path} takes no parameter {', '.join(map(repr, unknown))}: its parameters cell "
+            f"defines {', '.join(takes)}; the rule passing it (or the config key it came from) "
+            "is wrong, or the notebook lacks the parameter"
+        )
 
 
 def kernel_died_starting(exc: BaseException) -> bool:
@@ -113,6 +130,7 @@ def with_kernel_retry(run, attempts: int = KERNEL_START_ATTEMPTS, log=None):
 
 def parse_parameters(text: str) -> dict:
     """The rule's parameters: one JSON object (NaN and infinities refused, as the config refuses them)."""
+
     def refuse(constant):
         raise NotebookError(f"parameter value {constant} is not a finite number")
 
@@ -149,16 +167,26 @@ def main(argv=None) -> int:
     def execute():
         # the kernel is stopped at once when the last cell is done (every output has arrived, and the
         # history is in memory): a graceful shutdown only waited ~0.2 s for it
-        return papermill.execute_notebook(args.input, args.output, parameters=parameters, kernel_name=args.kernel,
-                                          log_output=True, progress_bar=False,
-                                          extra_arguments=list(KERNEL_ARGUMENTS), shutdown_kernel="immediate")
+        return papermill.execute_notebook(
+            args.input,
+            args.output,
+            parameters=parameters,
+            kernel_name=args.kernel,
+            log_output=True,
+            progress_bar=False,
+            extra_arguments=list(KERNEL_ARGUMENTS),
+            shutdown_kernel="immediate",
+        )
 
     try:
         # a kernel that died while starting (two jobs' kernels on one port) is started again
         with_kernel_retry(execute, log=sys.stderr)
     except PapermillExecutionError as exc:
-        print(f"error: {args.input} failed in cell In [{exc.exec_count}] (counting papermill's injected cell): "
-              f"{exc.ename}: {exc.evalue}\n{exc}", file=sys.stderr)
+        print(
+            f"error: {args.input} failed in cell In [{exc.exec_count}] (counting papermill's injected cell): "
+            f"{exc.ename}: {exc.evalue}\n{exc}",
+            file=sys.stderr,
+        )
         return 1
     reproducible_notebook(args.output)
     return 0
@@ -169,11 +197,16 @@ def merged_streams(outputs) -> list:
     how the kernel splits printed text into messages depends on timing, the text does not."""
     merged = []
     for o in outputs:
-        if (o.get("output_type") == "stream" and merged and merged[-1].get("output_type") == "stream"
-                and merged[-1].get("name") == o.get("name")):
+        if (
+            o.get("output_type") == "stream"
+            and merged
+            and merged[-1].get("output_type") == "stream"
+            and merged[-1].get("name") == o.get("name")
+        ):
             text = merged[-1]["text"]
             merged[-1]["text"] = ("".join(text) if isinstance(text, list) else text) + (
-                "".join(o["text"]) if isinstance(o["text"], list) else o["text"])
+                "".join(o["text"]) if isinstance(o["text"], list) else o["text"]
+            )
         else:
             o = o.copy()
             if o.get("output_type") == "stream" and isinstance(o.get("text"), list):

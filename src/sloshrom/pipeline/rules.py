@@ -19,11 +19,30 @@ from .commands import CONSOLE, QUIET
 from .config import manifest_sections
 from .jobs import JOBS, job_parameters
 
-__all__ = ["FIGURE_EXTENSIONS", "EXECUTED_NOTEBOOKS", "regime_maps", "basin_cases", "claim_inputs", "job_rules",
-           "job_parameters_function", "figure_parameters", "map_figure_parameters", "basins_figure_parameters",
-           "averaged_vs_full_figure_parameters", "errata_parameters", "errata_figure_parameters",
-           "regime_notebooks", "notebook_names", "verdict_batches", "claim_evidence_figures", "paper_figure_targets",
-           "all_targets", "manifest_entries", "published_figures", "gallery_spec"]
+__all__ = [
+    "FIGURE_EXTENSIONS",
+    "EXECUTED_NOTEBOOKS",
+    "regime_maps",
+    "basin_cases",
+    "claim_inputs",
+    "job_rules",
+    "job_parameters_function",
+    "figure_parameters",
+    "map_figure_parameters",
+    "basins_figure_parameters",
+    "averaged_vs_full_figure_parameters",
+    "errata_parameters",
+    "errata_figure_parameters",
+    "regime_notebooks",
+    "notebook_names",
+    "verdict_batches",
+    "claim_evidence_figures",
+    "paper_figure_targets",
+    "all_targets",
+    "manifest_entries",
+    "published_figures",
+    "gallery_spec",
+]
 
 #: the files of every figure
 FIGURE_EXTENSIONS = ("png", "pdf", "csv")
@@ -62,14 +81,24 @@ def claim_inputs(resolved: Mapping) -> dict[str, tuple[str, str]]:
 
 def claim_evidence_figures(resolved: Mapping) -> list[str]:
     """The figures CLAIMS.md cites as evidence (inputs of rule claims: the ledger is not older than them)."""
-    return [*(f"paper_figures/regime_map_{m}.png" for m in regime_maps(resolved)), "paper_figures/basins.png",
-            "paper_figures/averaged_vs_full.png", "paper_figures/atlas.png"]
+    return [
+        *(f"paper_figures/regime_map_{m}.png" for m in regime_maps(resolved)),
+        "paper_figures/basins.png",
+        "paper_figures/averaged_vs_full.png",
+        "paper_figures/atlas.png",
+    ]
 
 
 def _job_rule(outputs, log, data=(), priority=1, console=False, runtime=None, figures=()) -> dict:
-    return {"outputs": list(outputs), "log": log, "data": list(data), "figures": list(figures),
-            "priority": priority, "console": CONSOLE if console else QUIET,
-            "resources": {} if runtime is None else {"runtime": runtime}}
+    return {
+        "outputs": list(outputs),
+        "log": log,
+        "data": list(data),
+        "figures": list(figures),
+        "priority": priority,
+        "console": CONSOLE if console else QUIET,
+        "resources": {} if runtime is None else {"runtime": runtime},
+    }
 
 
 def job_rules(resolved: Mapping) -> dict[str, dict]:
@@ -84,38 +113,54 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
     tiles = range(resolved["regimes"]["tiles"])
     maps, cases = "results/regimes/maps/{map}", "results/regimes/basins/{case}"
     return {
-        "regime_map_tile": _job_rule([f"{maps}/tile_{{tile}}.csv"], "results/logs/regimes/{map}_tile_{tile}.log",
-                                     console=True, runtime=30),
-        "regime_map_merge": _job_rule([f"{maps}/points.csv", f"{maps}/scores.json"],
-                                      "results/logs/regimes/{map}_merge.log",
-                                      data=[f"{maps}/tile_{t}.csv" for t in tiles]),
+        "regime_map_tile": _job_rule(
+            [f"{maps}/tile_{{tile}}.csv"], "results/logs/regimes/{map}_tile_{tile}.log", console=True, runtime=30
+        ),
+        "regime_map_merge": _job_rule(
+            [f"{maps}/points.csv", f"{maps}/scores.json"],
+            "results/logs/regimes/{map}_merge.log",
+            data=[f"{maps}/tile_{t}.csv" for t in tiles],
+        ),
         "regime_map_boundaries": _job_rule([f"{maps}/boundaries.csv"], "results/logs/regimes/{map}_boundaries.log"),
         "regime_map_full_model": _job_rule([f"{maps}/full_model.csv"], "results/logs/regimes/{map}_full_model.log"),
         "regime_thresholds": _job_rule(["results/regimes/thresholds.json"], "results/logs/regimes/thresholds.log"),
-        "regime_figure_cases": _job_rule(["results/regimes/figure_cases.csv"],
-                                         "results/logs/regimes/figure_cases.log"),
+        "regime_figure_cases": _job_rule(["results/regimes/figure_cases.csv"], "results/logs/regimes/figure_cases.log"),
         # one thread: a 2-thread job waits for both cores while 1-thread jobs keep taking the one that frees,
         # so it ran last and alone; 6 basin jobs 2 at a time use both cores as well (the slurm profile sets 2)
-        "regime_basins": _job_rule([f"{cases}.csv", f"{cases}_shares.csv"],
-                                   "results/logs/regimes/basins_{case}.log", console=True, runtime=30),
-        "regime_averaged_vs_full": _job_rule(["results/regimes/averaged_vs_full.csv",
-                                              "results/regimes/averaged_vs_full_summary.csv"],
-                                             "results/logs/regimes/averaged_vs_full.log"),
-        "regime_convergence": _job_rule(["results/regimes/convergence.csv"], "results/logs/regimes/convergence.log",
-                                        console=True),
-        "claim_fig8_branches": _job_rule(["results/regimes/claims/fig8_branches.csv"],
-                                         "results/logs/claims/fig8_branches.log"),
-        "claim_case_sensitivity": _job_rule(["results/regimes/claims/case_sensitivity.csv"],
-                                            "results/logs/claims/case_sensitivity.log",
-                                            data=["results/regimes/figure_cases.csv"]),
-        "claim_bifurcation_structure": _job_rule(["results/regimes/claims/bifurcation_structure.json",
-                                                  "results/regimes/claims/hopf_criticality.csv"],
-                                                 "results/logs/claims/bifurcation_structure.log"),
-        "claims": _job_rule(["CLAIMS.md", "results/claims.csv"], "results/logs/regimes/claims.log",
-                            data=[p for p, _ in claim_inputs(resolved).values()], priority=0,
-                            figures=claim_evidence_figures(resolved)),
-        "validation_auto07p": _job_rule(["results/validation/auto07p.csv", "results/validation/AUTO07P.md"],
-                                        "results/logs/validation/auto07p.log", priority=0),
+        "regime_basins": _job_rule(
+            [f"{cases}.csv", f"{cases}_shares.csv"], "results/logs/regimes/basins_{case}.log", console=True, runtime=30
+        ),
+        "regime_averaged_vs_full": _job_rule(
+            ["results/regimes/averaged_vs_full.csv", "results/regimes/averaged_vs_full_summary.csv"],
+            "results/logs/regimes/averaged_vs_full.log",
+        ),
+        "regime_convergence": _job_rule(
+            ["results/regimes/convergence.csv"], "results/logs/regimes/convergence.log", console=True
+        ),
+        "claim_fig8_branches": _job_rule(
+            ["results/regimes/claims/fig8_branches.csv"], "results/logs/claims/fig8_branches.log"
+        ),
+        "claim_case_sensitivity": _job_rule(
+            ["results/regimes/claims/case_sensitivity.csv"],
+            "results/logs/claims/case_sensitivity.log",
+            data=["results/regimes/figure_cases.csv"],
+        ),
+        "claim_bifurcation_structure": _job_rule(
+            ["results/regimes/claims/bifurcation_structure.json", "results/regimes/claims/hopf_criticality.csv"],
+            "results/logs/claims/bifurcation_structure.log",
+        ),
+        "claims": _job_rule(
+            ["CLAIMS.md", "results/claims.csv"],
+            "results/logs/regimes/claims.log",
+            data=[p for p, _ in claim_inputs(resolved).values()],
+            priority=0,
+            figures=claim_evidence_figures(resolved),
+        ),
+        "validation_auto07p": _job_rule(
+            ["results/validation/auto07p.csv", "results/validation/AUTO07P.md"],
+            "results/logs/validation/auto07p.log",
+            priority=0,
+        ),
     }
 
 
@@ -148,15 +193,30 @@ def figure_parameters(resolved: Mapping, fig: str) -> str:
 def map_figure_parameters(resolved: Mapping, name: str) -> str:
     """Papermill parameters of the figure of regime map ``name``: its result files, model parameters, output."""
     m, d = resolved["regimes"]["maps"][name], f"results/regimes/maps/{name}"
-    return _dumps({"map_name": name, "points_csv": f"{d}/points.csv", "scores_json": f"{d}/scores.json",
-                   "boundaries_csv": f"{d}/boundaries.csv", "full_model_csv": f"{d}/full_model.csv",
-                   **{k: m[k] for k in ("eps", "k", "sigma", "beta")}, **_output(resolved, f"regime_map_{name}")})
+    return _dumps(
+        {
+            "map_name": name,
+            "points_csv": f"{d}/points.csv",
+            "scores_json": f"{d}/scores.json",
+            "boundaries_csv": f"{d}/boundaries.csv",
+            "full_model_csv": f"{d}/full_model.csv",
+            **{k: m[k] for k in ("eps", "k", "sigma", "beta")},
+            **_output(resolved, f"regime_map_{name}"),
+        }
+    )
 
 
 def basins_figure_parameters(resolved: Mapping, basin_csvs, share_csvs) -> str:
     """Papermill parameters of the basins figure: the cases, their result files, the axes, output."""
-    return _dumps({"cases": basin_cases(resolved), "basin_csvs": list(basin_csvs), "share_csvs": list(share_csvs),
-                   "axes": resolved["regimes"]["basins"]["axes"], **_output(resolved, "basins")})
+    return _dumps(
+        {
+            "cases": basin_cases(resolved),
+            "basin_csvs": list(basin_csvs),
+            "share_csvs": list(share_csvs),
+            "axes": resolved["regimes"]["basins"]["axes"],
+            **_output(resolved, "basins"),
+        }
+    )
 
 
 def averaged_vs_full_figure_parameters(resolved: Mapping, series_csv: str, summary_csv: str) -> str:
@@ -172,8 +232,9 @@ def errata_parameters(resolved: Mapping) -> str:
 def errata_figure_parameters(resolved: Mapping) -> str:
     """Papermill parameters of the errata comparison figure: the grids, the parameter sets, output."""
     errata = resolved["errata"]
-    return _dumps({**errata["figure"], "parameter_sets": errata["parameter_sets"],
-                   **_output(resolved, "errata_comparison")})
+    return _dumps(
+        {**errata["figure"], "parameter_sets": errata["parameter_sets"], **_output(resolved, "errata_comparison")}
+    )
 
 
 def regime_notebooks(resolved: Mapping) -> list[str]:
@@ -200,18 +261,27 @@ def _figure_files(stem: str) -> list[str]:
 
 def paper_figure_targets(figures: Mapping[str, str]) -> list[str]:
     """Target ``paper_figures``: the figures' files and executed notebooks (no regime stage)."""
-    return [*(f for fig in figures for f in _figure_files(fig)),
-            *(f"{EXECUTED_NOTEBOOKS}/{nb}.ipynb" for nb in figures.values())]
+    return [
+        *(f for fig in figures for f in _figure_files(fig)),
+        *(f"{EXECUTED_NOTEBOOKS}/{nb}.ipynb" for nb in figures.values()),
+    ]
 
 
 def all_targets(figures: Mapping[str, str], resolved: Mapping) -> list[str]:
     """Target ``all``: the paper's figures, every notebook with its verdict as HTML, the regime stage's and the
     errata comparison's figures, the ledgers, the published gallery and report pages, the manifest."""
-    return [*paper_figure_targets(figures),
-            *(f for stem in [*regime_notebooks(resolved), "errata_comparison"] for f in _figure_files(stem)),
-            *(f"results/notebooks/{nb}.html" for nb in notebook_names(figures, resolved)),
-            "CLAIMS.md", "ERRATA.md", "results/publish/README.md", "results/publish/index.json",
-            "results/report/CLAIMS.html", "results/report/ERRATA.html", "paper_figures/MANIFEST.json"]
+    return [
+        *paper_figure_targets(figures),
+        *(f for stem in [*regime_notebooks(resolved), "errata_comparison"] for f in _figure_files(stem)),
+        *(f"results/notebooks/{nb}.html" for nb in notebook_names(figures, resolved)),
+        "CLAIMS.md",
+        "ERRATA.md",
+        "results/publish/README.md",
+        "results/publish/index.json",
+        "results/report/CLAIMS.html",
+        "results/report/ERRATA.html",
+        "paper_figures/MANIFEST.json",
+    ]
 
 
 def _job_sections(*jobs: str) -> list[str]:
@@ -224,6 +294,7 @@ def manifest_entries(figures: Mapping[str, str], resolved: Mapping, raw: Mapping
     figure, ``regimes`` and figure_output and the sections the jobs of its data read; for CLAIMS.md, those of
     the claims job and of every job whose result it reads; ``parameter_sets`` where one of them names a set
     (:func:`sloshrom.pipeline.config.manifest_sections`)."""
+
     def sections_of(sections):
         sets = ["parameter_sets"] if "parameter_sets" in sections else []
         return manifest_sections(raw, sorted(set(sections) - {"parameter_sets"}) + sets)
@@ -233,17 +304,32 @@ def manifest_entries(figures: Mapping[str, str], resolved: Mapping, raw: Mapping
 
     out = [e for fig, nb in figures.items() for e in entries(fig, f"notebooks/{nb}.ipynb", fig, "figure_output")]
     for m in regime_maps(resolved):
-        out += entries(f"regime_map_{m}", "notebooks/regime_map.ipynb", "regimes", "figure_output",
-                       *_job_sections("regime_map_tile", "regime_map_merge", "regime_map_boundaries",
-                                      "regime_map_full_model"))
+        out += entries(
+            f"regime_map_{m}",
+            "notebooks/regime_map.ipynb",
+            "regimes",
+            "figure_output",
+            *_job_sections("regime_map_tile", "regime_map_merge", "regime_map_boundaries", "regime_map_full_model"),
+        )
     out += entries("basins", "notebooks/basins.ipynb", "regimes", "figure_output", *_job_sections("regime_basins"))
-    out += entries("averaged_vs_full", "notebooks/averaged_vs_full.ipynb", "regimes", "figure_output",
-                   *_job_sections("regime_averaged_vs_full"))
+    out += entries(
+        "averaged_vs_full",
+        "notebooks/averaged_vs_full.ipynb",
+        "regimes",
+        "figure_output",
+        *_job_sections("regime_averaged_vs_full"),
+    )
     claims = _job_sections("claims", *(job for _, job in claim_inputs(resolved).values()))
-    out += [{"path": "CLAIMS.md", "notebook": "python -m sloshrom.pipeline.jobs claims",
-             "sections": sections_of(claims)}]
-    out += [{"path": "ERRATA.md", "notebook": "python -m sloshrom.derivation.errata",
-             "sections": sections_of(["errata", "fig05"])}]
+    out += [
+        {"path": "CLAIMS.md", "notebook": "python -m sloshrom.pipeline.jobs claims", "sections": sections_of(claims)}
+    ]
+    out += [
+        {
+            "path": "ERRATA.md",
+            "notebook": "python -m sloshrom.derivation.errata",
+            "sections": sections_of(["errata", "fig05"]),
+        }
+    ]
     out += entries("errata_comparison", "notebooks/errata_comparison.ipynb", "errata", "figure_output")
     return out
 
@@ -252,20 +338,50 @@ def published_figures(figures: Mapping[str, str], resolved: Mapping) -> list[dic
     """Every figure of the build, in the gallery's order (sloshrom.provenance.publish): name, PNG, executed
     notebook (results/notebooks/<notebook>.ipynb/.html), caption (the report's), its wildcards and the
     gallery section."""
-    out = [{"name": fig, "notebook": nb, "caption": f"workflow/report/{fig}.rst",
-            "category": "Paper figures" if fig != "atlas" else "Beyond the paper"} for fig, nb in figures.items()]
-    out += [{"name": f"regime_map_{m}", "notebook": f"regime_map_{m}", "caption": "workflow/report/regime_map.rst",
-             "wildcards": {"map": m}, "category": "Beyond the paper"} for m in regime_maps(resolved)]
-    out += [{"name": nb, "notebook": nb, "caption": f"workflow/report/{nb}.rst", "category": "Beyond the paper"}
-            for nb in ("basins", "averaged_vs_full")]
-    out += [{"name": "errata_comparison", "notebook": "errata_comparison",
-             "caption": "workflow/report/errata_comparison.rst", "category": "Errata"}]
+    out = [
+        {
+            "name": fig,
+            "notebook": nb,
+            "caption": f"workflow/report/{fig}.rst",
+            "category": "Paper figures" if fig != "atlas" else "Beyond the paper",
+        }
+        for fig, nb in figures.items()
+    ]
+    out += [
+        {
+            "name": f"regime_map_{m}",
+            "notebook": f"regime_map_{m}",
+            "caption": "workflow/report/regime_map.rst",
+            "wildcards": {"map": m},
+            "category": "Beyond the paper",
+        }
+        for m in regime_maps(resolved)
+    ]
+    out += [
+        {"name": nb, "notebook": nb, "caption": f"workflow/report/{nb}.rst", "category": "Beyond the paper"}
+        for nb in ("basins", "averaged_vs_full")
+    ]
+    out += [
+        {
+            "name": "errata_comparison",
+            "notebook": "errata_comparison",
+            "caption": "workflow/report/errata_comparison.rst",
+            "category": "Errata",
+        }
+    ]
     return [{**f, "png": f"paper_figures/{f['name']}.png"} for f in out]
 
 
 def gallery_spec(figures: Mapping[str, str], resolved: Mapping, raw: Mapping) -> str:
     """The gallery's JSON spec (``python -m sloshrom.provenance.publish --gallery``): the published figures,
     the ledgers, the claim table, the manifest and the config as written."""
-    return _dumps({"figures": published_figures(figures, resolved), "claims": "CLAIMS.md",
-                   "claims_table": "results/claims.csv", "errata": "ERRATA.md",
-                   "manifest": "paper_figures/MANIFEST.json", "config": raw})
+    return _dumps(
+        {
+            "figures": published_figures(figures, resolved),
+            "claims": "CLAIMS.md",
+            "claims_table": "results/claims.csv",
+            "errata": "ERRATA.md",
+            "manifest": "paper_figures/MANIFEST.json",
+            "config": raw,
+        }
+    )

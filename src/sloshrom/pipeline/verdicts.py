@@ -37,8 +37,16 @@ from pathlib import Path
 from ..studies.claims.table import TABLE_ENV
 from .notebook import KERNEL_ARGUMENTS, with_kernel_retry
 
-__all__ = ["VerdictError", "VERDICT_TAG", "verdict_cells", "verdict_notebook", "render_html", "add_verdicts",
-           "add_verdict", "main"]
+__all__ = [
+    "VerdictError",
+    "VERDICT_TAG",
+    "verdict_cells",
+    "verdict_notebook",
+    "render_html",
+    "add_verdicts",
+    "add_verdict",
+    "main",
+]
 
 #: the tag of a notebook's verdict cell(s)
 VERDICT_TAG = "verdict"
@@ -61,8 +69,11 @@ def verdict_cells(nb) -> list[int]:
 
 
 def _status(outputs) -> list[str]:
-    return [o.get("metadata", {}).get("sloshrom", {}).get("verdict") for o in outputs
-            if o.get("output_type") in ("display_data", "execute_result")]
+    return [
+        o.get("metadata", {}).get("sloshrom", {}).get("verdict")
+        for o in outputs
+        if o.get("output_type") in ("display_data", "execute_result")
+    ]
 
 
 def _verdict_run(nb, notebook):
@@ -71,8 +82,10 @@ def _verdict_run(nb, notebook):
 
     targets = verdict_cells(nb)
     if not targets:
-        raise VerdictError(f"{notebook} has no code cell tagged {VERDICT_TAG!r}: every notebook ends with its verdict "
-                           "cell (`from sloshrom.studies.claims import verdict; verdict(output_stem)`)")
+        raise VerdictError(
+            f"{notebook} has no code cell tagged {VERDICT_TAG!r}: every notebook ends with its verdict "
+            "cell (`from sloshrom.studies.claims import verdict; verdict(output_stem)`)"
+        )
     setup = [i for i, c in enumerate(nb.cells) if c.cell_type == "code" and _tags(c) & _SETUP_TAGS]
     run = nbformat.v4.new_notebook(metadata=copy.deepcopy(nb.metadata))
     run.cells = [nbformat.v4.new_code_cell(_RESET)] + [copy.deepcopy(nb.cells[i]) for i in setup + targets]
@@ -86,7 +99,7 @@ def verdict_notebook(nb, run, targets, notebook, claims):
     ``len(targets)`` cells); a :class:`VerdictError` naming ``notebook`` if a verdict cell failed or shows no
     verdict table although the claim table ``claims`` exists. A result's execution count is the cell's own in
     ``nb`` (its ``In [n]``), not the shared kernel's count."""
-    done_cells = run.cells[len(run.cells) - len(targets):]
+    done_cells = run.cells[len(run.cells) - len(targets) :]
     for i, done in zip(targets, done_cells):
         errors = [o for o in done.outputs if o.get("output_type") == "error"]
         if errors:
@@ -94,8 +107,10 @@ def verdict_notebook(nb, run, targets, notebook, claims):
             raise VerdictError(f"{notebook}: the verdict cell {i} failed: {e.get('ename')}: {e.get('evalue')}")
         status = _status(done.outputs)
         if not status or any(s not in ("table", "none") for s in status):
-            raise VerdictError(f"{notebook}: the verdict cell {i} shows no verdict table (status {status}) although "
-                               f"the claim table {claims} exists")
+            raise VerdictError(
+                f"{notebook}: the verdict cell {i} shows no verdict table (status {status}) although "
+                f"the claim table {claims} exists"
+            )
         for o in done.outputs:
             if o.get("output_type") == "execute_result":
                 o["execution_count"] = nb.cells[i].get("execution_count")
@@ -129,6 +144,7 @@ class _Kernel:
         old = os.environ.get(TABLE_ENV)
         os.environ[TABLE_ENV] = str(self.claims.resolve())  # the kernel inherits the environment
         try:
+
             def start():
                 km = KernelManager(kernel_name=self.kernel_name)
                 km.start_kernel(extra_arguments=list(KERNEL_ARGUMENTS))
@@ -155,8 +171,14 @@ class _Kernel:
         """Execute notebook ``run`` in this kernel (the kernel is kept for the next one)."""
         from nbclient import NotebookClient
 
-        NotebookClient(run, km=self.km, timeout=timeout, kernel_name=self.kernel_name, allow_errors=True,
-                       resources={"metadata": {"path": os.getcwd()}}).execute()
+        NotebookClient(
+            run,
+            km=self.km,
+            timeout=timeout,
+            kernel_name=self.kernel_name,
+            allow_errors=True,
+            resources={"metadata": {"path": os.getcwd()}},
+        ).execute()
 
     def __exit__(self, *exc):
         if self.km is not None:
@@ -222,19 +244,26 @@ def add_verdict(notebook, claims, output, timeout: int = 600) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m sloshrom.pipeline.verdicts",
-                                 description="Execute the verdict cells of executed notebooks against the claim "
-                                             "table (one kernel), and render each to HTML.")
+    ap = argparse.ArgumentParser(
+        prog="python -m sloshrom.pipeline.verdicts",
+        description="Execute the verdict cells of executed notebooks against the claim "
+        "table (one kernel), and render each to HTML.",
+    )
     ap.add_argument("names", nargs="+", help="the notebooks, by name (NAME.ipynb in --executed)")
     ap.add_argument("--claims", required=True, help="the claim table (results/claims.csv)")
-    ap.add_argument("--executed", required=True, help="the folder of the executed notebooks (results/notebooks/executed)")
+    ap.add_argument(
+        "--executed", required=True, help="the folder of the executed notebooks (results/notebooks/executed)"
+    )
     ap.add_argument("--output-dir", required=True, help="where NAME.ipynb and NAME.html go (results/notebooks)")
     ap.add_argument("--timeout", type=int, default=600, help="seconds per cell")
     a = ap.parse_args(argv)
     out = Path(a.output_dir)
     try:
-        add_verdicts([(Path(a.executed, f"{n}.ipynb"), out / f"{n}.ipynb", out / f"{n}.html") for n in a.names],
-                     a.claims, a.timeout)
+        add_verdicts(
+            [(Path(a.executed, f"{n}.ipynb"), out / f"{n}.ipynb", out / f"{n}.html") for n in a.names],
+            a.claims,
+            a.timeout,
+        )
     except (VerdictError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1

@@ -29,8 +29,19 @@ import yaml
 from .._version import __version__
 from ..pipeline.config import parse_config
 
-__all__ = ["sha256_file", "section_hash", "git_state", "environment", "build_manifest", "write_manifest",
-           "load_manifest", "config_record", "workflow_config_record", "MANIFEST_FORMAT", "ManifestError"]
+__all__ = [
+    "sha256_file",
+    "section_hash",
+    "git_state",
+    "environment",
+    "build_manifest",
+    "write_manifest",
+    "load_manifest",
+    "config_record",
+    "workflow_config_record",
+    "MANIFEST_FORMAT",
+    "ManifestError",
+]
 
 #: bumped when the manifest's layout changes (2: ``config_files`` records the merge, see config_record)
 MANIFEST_FORMAT = 2
@@ -65,10 +76,15 @@ def git_state(repo) -> dict:
     Outside a git checkout (e.g. an exported tarball) both are ``None``.
     """
     try:
-        commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], capture_output=True, text=True,
-                                check=True).stdout.strip()
-        status = subprocess.run(["git", "-C", str(repo), "status", "--porcelain", "--untracked-files=no"],
-                                capture_output=True, text=True, check=True).stdout
+        commit = subprocess.run(
+            ["git", "-C", str(repo), "rev-parse", "HEAD"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        status = subprocess.run(
+            ["git", "-C", str(repo), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
     except (OSError, subprocess.CalledProcessError):
         return {"commit": None, "dirty": None}
     return {"commit": commit, "dirty": bool(status.strip())}
@@ -143,8 +159,13 @@ def config_record(directive_files, cli_files, overrides, replace: bool, root) ->
     def entry(path, role, data: bytes, **extra):
         # the one strict reader of config text (the workflow has read these files with it already)
         values = parse_config(data.decode(), f"config file {path or '--config'}")
-        return {"path": path, "role": role, "sha256": hashlib.sha256(data).hexdigest(),
-                "sections": sorted(values) if isinstance(values, dict) else [], **extra}
+        return {
+            "path": path,
+            "role": role,
+            "sha256": hashlib.sha256(data).hexdigest(),
+            "sections": sorted(values) if isinstance(values, dict) else [],
+            **extra,
+        }
 
     for f in directive_files:
         data = Path(root, f).read_bytes()
@@ -168,9 +189,13 @@ def workflow_config_record(workflow, root) -> list[dict]:
     relative to the working directory (the checkout ``root``) as Snakemake reads them."""
     cli_files = [str(f) for f in workflow.overwrite_configfiles]
     settings = workflow.config_settings
-    return config_record(directive_files=[str(f) for f in workflow.configfiles[len(cli_files):]],
-                         cli_files=cli_files, overrides=dict(settings.config),
-                         replace=getattr(settings, "replace_workflow_config", False), root=root)
+    return config_record(
+        directive_files=[str(f) for f in workflow.configfiles[len(cli_files) :]],
+        cli_files=cli_files,
+        overrides=dict(settings.config),
+        replace=getattr(settings, "replace_workflow_config", False),
+        root=root,
+    )
 
 
 def write_manifest(manifest: dict, path) -> None:

@@ -48,9 +48,23 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:  # the claim table's type, for the annotations only (pandas is imported where it is read)
     import pandas
 
-__all__ = ["GALLERY", "INDEX", "DOCS", "render_caption",
-           "caption_title", "gallery_markdown", "published_index", "write_gallery", "normalize_notebook",
-           "manifest_record", "published_bytes", "publish", "check_published", "markdown_html", "main"]
+__all__ = [
+    "GALLERY",
+    "INDEX",
+    "DOCS",
+    "render_caption",
+    "caption_title",
+    "gallery_markdown",
+    "published_index",
+    "write_gallery",
+    "normalize_notebook",
+    "manifest_record",
+    "published_bytes",
+    "publish",
+    "check_published",
+    "markdown_html",
+    "main",
+]
 
 #: the gallery page the build renders (copied to docs/README.md)
 GALLERY = "results/publish/README.md"
@@ -71,6 +85,7 @@ REFRESH = "snakemake -c2 publish"
 
 # ------------------------------------------------------------------ the verdicts: the claim table
 
+
 def _md_cell(text) -> str:
     """``text`` as one cell of a Markdown table: its unescaped ``|`` escaped (a caption's ``\\|`` stays)."""
     return re.sub(r"(?<!\\)\|", r"\\|", str(text)).replace("\n", " ")
@@ -88,6 +103,7 @@ def _verdict_counts(verdicts) -> str:
 
 
 # ------------------------------------------------------------------ captions (the report's, workflow/report/*.rst)
+
 
 def render_caption(rst: str, config: dict, wildcards: dict | None = None) -> str:
     """A report caption (``workflow/report/<figure>.rst``) with its Jinja fields filled in as
@@ -109,6 +125,7 @@ def caption_title(caption: str, default: str) -> str:
 
 
 # ------------------------------------------------------------------ the gallery and the index of docs/
+
 
 def _docs_figure(f: dict) -> str:
     return f"figures/{Path(f['png']).name}"
@@ -164,17 +181,24 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
             out += [f'<a id="{n}"></a>', "", f"### {titles[n]}", "", f"![{titles[n]}]({img})", "", captions[n], ""]
             mine = rows[n]
             if len(mine):
-                out += [f"**Verdicts** ({_verdict_counts(mine['verdict'])}): the claims of CLAIMS.md on this "
-                        "figure, as its notebook's verdict table shows them.", "",
-                        "| " + " | ".join(TABLE_COLUMNS) + " |", "|" + "---|" * len(TABLE_COLUMNS)]
+                out += [
+                    f"**Verdicts** ({_verdict_counts(mine['verdict'])}): the claims of CLAIMS.md on this "
+                    "figure, as its notebook's verdict table shows them.",
+                    "",
+                    "| " + " | ".join(TABLE_COLUMNS) + " |",
+                    "|" + "---|" * len(TABLE_COLUMNS),
+                ]
                 for _, r in mine.iterrows():
                     cells = [r["id"], r["statement"], r["paper"], r["computed"], r["tolerance"], f"**{r['verdict']}**"]
                     out.append("| " + " | ".join(_md_cell(c) for c in cells) + " |")
                 out.append("")
             else:
                 out += ["**Verdicts:** no claim of CLAIMS.md is on this figure.", ""]
-            out += [f"Notebook: [`{nb}.ipynb`](notebooks/{nb}.ipynb) ([HTML](notebooks/{nb}.html)) · "
-                    f"claims: [CLAIMS.md](CLAIMS.md) · figure: [`{Path(f['png']).name}`]({img})", ""]
+            out += [
+                f"Notebook: [`{nb}.ipynb`](notebooks/{nb}.ipynb) ([HTML](notebooks/{nb}.html)) · "
+                f"claims: [CLAIMS.md](CLAIMS.md) · figure: [`{Path(f['png']).name}`]({img})",
+                "",
+            ]
     return "\n".join(out).rstrip() + "\n"
 
 
@@ -182,15 +206,22 @@ def published_index(spec: dict) -> list[dict]:
     """What docs/ holds: ``{"docs": path in docs/, "build": path in the build, "compare": "bytes" |
     "notebook" | "manifest"}`` for the gallery, every figure and its executed notebook (``.ipynb`` and
     ``.html``), the two ledgers and the manifest, sorted by docs path."""
-    entries = [{"docs": "README.md", "build": GALLERY, "compare": "bytes"},
-               {"docs": "CLAIMS.md", "build": spec["claims"], "compare": "bytes"},
-               {"docs": "ERRATA.md", "build": spec["errata"], "compare": "bytes"},
-               {"docs": "MANIFEST.json", "build": spec["manifest"], "compare": "manifest"}]
+    entries = [
+        {"docs": "README.md", "build": GALLERY, "compare": "bytes"},
+        {"docs": "CLAIMS.md", "build": spec["claims"], "compare": "bytes"},
+        {"docs": "ERRATA.md", "build": spec["errata"], "compare": "bytes"},
+        {"docs": "MANIFEST.json", "build": spec["manifest"], "compare": "manifest"},
+    ]
     for f in spec["figures"]:
         entries.append({"docs": _docs_figure(f), "build": f["png"], "compare": "bytes"})
         for ext, how in (("html", "bytes"), ("ipynb", "notebook")):
-            entries.append({"docs": f"notebooks/{f['notebook']}.{ext}",
-                            "build": f"results/notebooks/{f['notebook']}.{ext}", "compare": how})
+            entries.append(
+                {
+                    "docs": f"notebooks/{f['notebook']}.{ext}",
+                    "build": f"results/notebooks/{f['notebook']}.{ext}",
+                    "compare": how,
+                }
+            )
     seen: dict[str, str] = {}
     unique = []
     for e in entries:
@@ -213,8 +244,9 @@ def write_gallery(spec: dict, root, gallery=GALLERY, index=INDEX) -> None:
     captions = {}
     for f in spec["figures"]:
         try:
-            captions[f["name"]] = render_caption((root / f["caption"]).read_text(encoding="utf-8"), spec["config"],
-                                                 f.get("wildcards"))
+            captions[f["name"]] = render_caption(
+                (root / f["caption"]).read_text(encoding="utf-8"), spec["config"], f.get("wildcards")
+            )
         except jinja2.TemplateError as exc:
             raise ValueError(f"caption {f['caption']} of figure {f['name']} does not render: {exc}") from None
     from ..studies.claims.table import read_claims
@@ -230,6 +262,7 @@ def write_gallery(spec: dict, root, gallery=GALLERY, index=INDEX) -> None:
 
 
 # ------------------------------------------------------------------ what a docs/ file must hold
+
 
 def normalize_notebook(data: bytes) -> bytes:
     """An executed notebook without its execution stamps: papermill's start/end times and durations
@@ -284,6 +317,7 @@ def _docs_files(docs: Path) -> set[str]:
 
 # ------------------------------------------------------------------ publish and check
 
+
 def _config_sources(config_files) -> list[str]:
     """The config sources a manifest records (``config_files``: paths, or the records of
     :func:`sloshrom.provenance.manifest.config_record`), as ``path`` for the Snakefile's configfile and
@@ -295,8 +329,13 @@ def _config_sources(config_files) -> list[str]:
         elif e.get("role") == "configfile" and not e.get("replaced"):
             out.append(e.get("path"))
         else:
-            out.append(" ".join(str(x) for x in (e.get("role"), e.get("path"), "(replaced)" if e.get("replaced")
-                                                 else None) if x is not None))
+            out.append(
+                " ".join(
+                    str(x)
+                    for x in (e.get("role"), e.get("path"), "(replaced)" if e.get("replaced") else None)
+                    if x is not None
+                )
+            )
     return out
 
 
@@ -311,8 +350,10 @@ def publish(root, docs=None) -> list[str]:
     manifest = next(e for e in index if e["compare"] == "manifest")
     sources = _config_sources(json.loads((root / manifest["build"]).read_text()).get("config_files"))
     if sources != CANONICAL_CONFIG_FILES:
-        raise ValueError(f"the build in {root} was made from the config sources {sources}; {DOCS}/ publishes "
-                         f"the canonical build only ({CANONICAL_CONFIG_FILES}): rebuild with `snakemake -c2`")
+        raise ValueError(
+            f"the build in {root} was made from the config sources {sources}; {DOCS}/ publishes "
+            f"the canonical build only ({CANONICAL_CONFIG_FILES}): rebuild with `snakemake -c2`"
+        )
     missing = [e["build"] for e in index if not (root / e["build"]).is_file()]
     if missing:
         raise FileNotFoundError(f"the build lacks {missing}: run `snakemake -c2` first")
@@ -366,8 +407,9 @@ def check_published(root, docs=None) -> list[str]:
     for e in index:
         src, dst = root / e["build"], docs / e["docs"]
         if not src.is_file():
-            problems.append(f"build incomplete: {e['build']} (published as docs/{e['docs']}) is not in {root}; "
-                            "run `snakemake -c2`")
+            problems.append(
+                f"build incomplete: {e['build']} (published as docs/{e['docs']}) is not in {root}; run `snakemake -c2`"
+            )
             continue
         if not dst.is_file():
             problems.append(f"missing docs/{e['docs']}: the build makes it from {e['build']}; refresh: `{REFRESH}`")
@@ -382,8 +424,10 @@ def check_published(root, docs=None) -> list[str]:
                 problems.append(f"stale docs/{e['docs']}: differs from {e['build']} in {diff}; refresh: `{REFRESH}`")
         elif want != have:
             how = " after removing execution stamps" if e["compare"] == "notebook" else ""
-            problems.append(f"stale docs/{e['docs']}: sha256 {_sha(have)[:12]}… but {e['build']}{how} is "
-                            f"{_sha(want)[:12]}… ({len(have)} vs {len(want)} bytes); refresh: `{REFRESH}`")
+            problems.append(
+                f"stale docs/{e['docs']}: sha256 {_sha(have)[:12]}… but {e['build']}{how} is "
+                f"{_sha(want)[:12]}… ({len(have)} vs {len(want)} bytes); refresh: `{REFRESH}`"
+            )
     for rel in sorted(_docs_files(docs) - {e["docs"] for e in index}):
         problems.append(f"extra docs/{rel}: the build publishes no such file; refresh (`{REFRESH}`) removes it")
     return problems
@@ -391,38 +435,51 @@ def check_published(root, docs=None) -> list[str]:
 
 # ------------------------------------------------------------------ the report's readable ledgers
 
+
 def markdown_html(markdown: str, title: str) -> str:
     """A Markdown ledger (CLAIMS.md, ERRATA.md) as a standalone HTML page (tables included), for
     ``snakemake --report``, which shows HTML but not Markdown."""
     import mistune
 
     body = mistune.create_markdown(plugins=["table"], escape=False)(markdown)
-    css = ("body{font-family:sans-serif;max-width:80em;margin:1em auto;line-height:1.4}"
-           "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #bbb;padding:2px 5px;"
-           "vertical-align:top}code{background:#f3f3f3}")
-    return (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>{title}</title>'
-            f"<style>{css}</style></head><body>\n{body}</body></html>\n")
+    css = (
+        "body{font-family:sans-serif;max-width:80em;margin:1em auto;line-height:1.4}"
+        "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #bbb;padding:2px 5px;"
+        "vertical-align:top}code{background:#f3f3f3}"
+    )
+    return (
+        f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>{title}</title>'
+        f"<style>{css}</style></head><body>\n{body}</body></html>\n"
+    )
 
 
 # ------------------------------------------------------------------ command line
+
 
 def main(argv=None) -> int:
     """``python -m sloshrom.provenance.publish [--check] [--root DIR] [--docs DIR]``: publish the build of
     the checkout into docs/ (what rule ``publish`` runs), or with ``--check`` report how docs/ differs
     from it (exit 1 if it does). The rules also call ``--gallery SPEC`` (write the gallery and index) and
     ``--html IN OUT`` (a ledger as HTML)."""
-    ap = argparse.ArgumentParser(prog="python -m sloshrom.provenance.publish",
-                                 description="Publish the canonical build into docs/, or check that docs/ is "
-                                             "what the build makes.",
-                                 epilog=f"refresh: `{REFRESH}`; check: `python -m sloshrom.provenance.publish --check`")
+    ap = argparse.ArgumentParser(
+        prog="python -m sloshrom.provenance.publish",
+        description="Publish the canonical build into docs/, or check that docs/ is what the build makes.",
+        epilog=f"refresh: `{REFRESH}`; check: `python -m sloshrom.provenance.publish --check`",
+    )
     ap.add_argument("--root", default=".", help="the checkout holding the build (default: .)")
     ap.add_argument("--docs", default=None, help=f"the published copy (default: ROOT/{DOCS})")
     mode = ap.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true", help="compare docs/ with the build; exit 1 if it differs")
-    mode.add_argument("--gallery", metavar="SPEC", help="JSON spec from workflow/rules/publish.smk: write "
-                                                        f"{GALLERY} and {INDEX}")
-    mode.add_argument("--html", nargs=2, action="append", metavar=("IN", "OUT"),
-                      help="write Markdown file IN as HTML page OUT (repeatable)")
+    mode.add_argument(
+        "--gallery", metavar="SPEC", help=f"JSON spec from workflow/rules/publish.smk: write {GALLERY} and {INDEX}"
+    )
+    mode.add_argument(
+        "--html",
+        nargs=2,
+        action="append",
+        metavar=("IN", "OUT"),
+        help="write Markdown file IN as HTML page OUT (repeatable)",
+    )
     args = ap.parse_args(argv)
     root = Path(args.root)
     if args.gallery:
@@ -432,8 +489,7 @@ def main(argv=None) -> int:
     if args.html:
         for src, dst in args.html:
             Path(dst).parent.mkdir(parents=True, exist_ok=True)
-            Path(dst).write_text(markdown_html(Path(src).read_text(encoding="utf-8"), Path(src).name),
-                                 encoding="utf-8")
+            Path(dst).write_text(markdown_html(Path(src).read_text(encoding="utf-8"), Path(src).name), encoding="utf-8")
         return 0
     if args.check:
         problems = check_published(root, args.docs)
@@ -449,8 +505,10 @@ def main(argv=None) -> int:
         return 1
     docs = Path(args.docs) if args.docs else root / DOCS
     size = sum((docs / rel).stat().st_size for rel in written)
-    print(f"published {len(written)} files into {docs} ({size / 1e6:.1f} MB); check: "
-          "python -m sloshrom.provenance.publish --check")
+    print(
+        f"published {len(written)} files into {docs} ({size / 1e6:.1f} MB); check: "
+        "python -m sloshrom.provenance.publish --check"
+    )
     return 0
 
 

@@ -48,9 +48,24 @@ import pandas as pd
 from ..pipeline.config import ConfigError, load_schema, merge_layers, parse_config, resolve_config
 from .manifest import ManifestError, load_manifest, section_hash, sha256_file
 
-__all__ = ["Verdict", "VerifyError", "compare_files", "compare_csv", "config_changes", "copy_sources",
-           "current_config", "stray_files", "rebuild_config_args", "run_streaming", "output_dirs", "verify", "main",
-           "DEFAULT_RTOL", "OUTPUT_DIRS", "SCHEMA"]
+__all__ = [
+    "Verdict",
+    "VerifyError",
+    "compare_files",
+    "compare_csv",
+    "config_changes",
+    "copy_sources",
+    "current_config",
+    "stray_files",
+    "rebuild_config_args",
+    "run_streaming",
+    "output_dirs",
+    "verify",
+    "main",
+    "DEFAULT_RTOL",
+    "OUTPUT_DIRS",
+    "SCHEMA",
+]
 
 #: Relative tolerance for "numerically equal" CSV values: a few hundred ulps of
 #: double precision, enough for a different libm/BLAS on smooth quantities;
@@ -63,7 +78,6 @@ SCHEMA = "workflow/schemas/config.schema.yaml"
 #: the folders the workflow writes its outputs to (with the top folder of every file the manifest lists);
 #: a file there that nothing makes is stray
 OUTPUT_DIRS = ("paper_figures", "results")
-
 
 
 class VerifyError(Exception):
@@ -130,8 +144,11 @@ def compare_files(path: str, original: Path, rebuilt: Path, rtol: float = DEFAUL
     """Verdict for one output: identical bytes, numerically equal CSV, differs, or missing (on disk or
     in the rebuild)."""
     if not original.is_file():
-        return Verdict(path, "missing", "not on disk; the rebuild made it" if rebuilt.is_file()
-                       else "neither on disk nor made by the rebuild")
+        return Verdict(
+            path,
+            "missing",
+            "not on disk; the rebuild made it" if rebuilt.is_file() else "neither on disk nor made by the rebuild",
+        )
     if not rebuilt.is_file():
         return Verdict(path, "missing", "not produced by the rebuild")
     if sha256_file(original) == sha256_file(rebuilt):
@@ -174,8 +191,10 @@ def _source_text(repo: Path, rec: dict) -> tuple[str | None, str]:
         return data.decode(), " (changed since the build)" if changed else ""
     if "content" in rec:
         return rec["content"], " (not on disk: its content recorded in the manifest is used)"
-    raise VerifyError(f"config file {rec['path']} of the build is not on disk and the manifest does not hold "
-                      f"its content; restore it (git restore {rec['path']}) and rerun verify")
+    raise VerifyError(
+        f"config file {rec['path']} of the build is not on disk and the manifest does not hold "
+        f"its content; restore it (git restore {rec['path']}) and rerun verify"
+    )
 
 
 def current_config(repo, records) -> tuple[dict, list[str], list[str | None]]:
@@ -194,11 +213,16 @@ def current_config(repo, records) -> tuple[dict, list[str], list[str | None]]:
                 continue
             text, note = _source_text(repo, rec)
             texts.append(text)
-            label, name = (rec["path"], f"config file {rec['path']}") if rec["path"] is not None else (
-                "--config", "--config values")
+            label, name = (
+                (rec["path"], f"config file {rec['path']}")
+                if rec["path"] is not None
+                else ("--config", "--config values")
+            )
             layers.append((label, parse_config(text, name)))
-            lines.append(f"config source {name.removeprefix('config file ')} ({rec['role']}; "
-                         f"sets {', '.join(rec['sections']) or 'nothing'}){note}")
+            lines.append(
+                f"config source {name.removeprefix('config file ')} ({rec['role']}; "
+                f"sets {', '.join(rec['sections']) or 'nothing'}){note}"
+            )
         config, sources = merge_layers(layers)
         if (repo / SCHEMA).is_file():
             resolve_config(config, load_schema(repo / SCHEMA), sources=sources)
@@ -218,8 +242,11 @@ def copy_sources(repo: Path, dest: Path, exclude=()) -> None:
     files = _tracked(repo)
     if files is None:
         skip = {".git", ".venv", "venv", ".snakemake", "results", "__pycache__"}
-        files = [str(p.relative_to(repo)) for p in repo.rglob("*")
-                 if p.is_file() and not (set(p.relative_to(repo).parts) & skip)]
+        files = [
+            str(p.relative_to(repo))
+            for p in repo.rglob("*")
+            if p.is_file() and not (set(p.relative_to(repo).parts) & skip)
+        ]
     for f in files:
         src = repo / f
         if src.is_file() and f not in exclude:
@@ -263,8 +290,9 @@ def run_streaming(cmd, cwd, out, prefix: str = "  | ") -> int:
     """Run ``cmd`` in ``cwd``, copying its output (stdout and stderr) line by line to ``out`` as it comes,
     each line after ``prefix``; its exit status. Interrupted (Ctrl-C), the child is stopped before this
     returns, so that the caller can remove its directory."""
-    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            errors="replace", bufsize=1)
+    proc = subprocess.Popen(
+        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace", bufsize=1
+    )
     try:
         for line in proc.stdout:
             print(prefix + line.rstrip("\n"), file=out, flush=True)
@@ -294,8 +322,12 @@ def _candidates(repo: Path, listed) -> list[str]:
     for d in output_dirs(listed):
         for p in sorted((repo / d).rglob("*")) if (repo / d).is_dir() else ():
             rel = p.relative_to(repo)
-            if p.is_file() and not any(part.startswith(".") for part in rel.parts) \
-                    and str(rel) not in listed and str(rel) not in tracked:
+            if (
+                p.is_file()
+                and not any(part.startswith(".") for part in rel.parts)
+                and str(rel) not in listed
+                and str(rel) not in tracked
+            ):
                 found.append(str(rel))
     return found
 
@@ -316,11 +348,17 @@ def stray_files(repo, listed, workdir, config_args) -> list[str]:
                 (workdir / c).parent.mkdir(parents=True, exist_ok=True)
                 (workdir / c).touch()
                 made.append(workdir / c)
-        r = subprocess.run([sys.executable, "-m", "snakemake", "--list-untracked", *config_args],
-                           cwd=workdir, capture_output=True, text=True)
+        r = subprocess.run(
+            [sys.executable, "-m", "snakemake", "--list-untracked", *config_args],
+            cwd=workdir,
+            capture_output=True,
+            text=True,
+        )
         if r.returncode != 0:
-            raise VerifyError("cannot look for stray outputs: snakemake --list-untracked failed:\n"
-                              + "\n".join(r.stderr.strip().splitlines()[-15:]))
+            raise VerifyError(
+                "cannot look for stray outputs: snakemake --list-untracked failed:\n"
+                + "\n".join(r.stderr.strip().splitlines()[-15:])
+            )
         untracked = set(r.stdout.split("\n"))
     finally:
         for f in made:
@@ -328,8 +366,15 @@ def stray_files(repo, listed, workdir, config_args) -> list[str]:
     return [c for c in candidates if c in untracked]
 
 
-def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores: int = 2,
-           rtol: float = DEFAULT_RTOL, keep: bool = False, out=sys.stdout) -> int:
+def verify(
+    repo=".",
+    manifest="paper_figures/MANIFEST.json",
+    rebuilt=None,
+    cores: int = 2,
+    rtol: float = DEFAULT_RTOL,
+    keep: bool = False,
+    out=sys.stdout,
+) -> int:
     """Run the verification; print one line per finding and a last verdict line; return the exit status
     (0 = all verified, 1 = something reported, 2 = cannot verify; see the module docstring)."""
     repo = Path(repo).resolve()
@@ -344,8 +389,11 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
     build = "snakemake -c2" + (f" --configfile {' '.join(overlays)}" if overlays else "")
 
     sw = m["software"]
-    print(f"manifest: {manifest} (sloshrom {sw['version']}, commit {sw['commit']}"
-          f"{' dirty' if sw['dirty'] else ''}; {len(m['files'])} outputs)", file=out)
+    print(
+        f"manifest: {manifest} (sloshrom {sw['version']}, commit {sw['commit']}"
+        f"{' dirty' if sw['dirty'] else ''}; {len(m['files'])} outputs)",
+        file=out,
+    )
 
     # 1. the outputs on disk against their recorded hashes
     gone = changed = 0
@@ -359,12 +407,15 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
             changed += 1
     if gone:
         problems.append(f"{gone} missing on disk")
-        todo.append(f"missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run "
-                    f"was killed), then {build} --rerun-incomplete")
+        todo.append(
+            f"missing outputs (what an interrupted build leaves): snakemake --unlock (only if a run "
+            f"was killed), then {build} --rerun-incomplete"
+        )
     if changed:
         problems.append(f"{changed} changed since the build")
-        todo.append(f"outputs edited after the build: restore them, or rebuild them with {build} --forcerun "
-                    "<their rule>")
+        todo.append(
+            f"outputs edited after the build: restore them, or rebuild them with {build} --forcerun <their rule>"
+        )
 
     # 2. the config: the build's merge repeated with today's files
     config, lines, texts = current_config(repo, records)
@@ -372,12 +423,16 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
         print(line, file=out)
     touched = config_changes(m, config)
     if touched:
-        sources = {sec: [r["path"] or "--config" for r in records if sec in r["sections"] and not r.get("replaced")]
-                   for sec in touched}
+        sources = {
+            sec: [r["path"] or "--config" for r in records if sec in r["sections"] and not r.get("replaced")]
+            for sec in touched
+        }
         for sec, paths in sorted(touched.items()):
             where = f" (set in {', '.join(sources[sec])})" if sources[sec] else " (in no config file now)"
-            print(f"config section {sec!r} changed since the build{where}; it touches: {', '.join(sorted(paths))}",
-                  file=out)
+            print(
+                f"config section {sec!r} changed since the build{where}; it touches: {', '.join(sorted(paths))}",
+                file=out,
+            )
         problems.append(f"config section(s) {', '.join(sorted(touched))} changed since the build")
         todo.append(f"changed config: {build} rebuilds what the changed sections touch; or restore the config")
     else:
@@ -395,8 +450,11 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
             print(f"rebuilding in {src}: snakemake {' '.join(cmd[3:])}", file=out, flush=True)
             rc = run_streaming(cmd, src, out)
             if rc != 0:
-                print(f"rebuild failed: snakemake exit status {rc} (its output above; "
-                      "--keep keeps the temporary checkout)", file=out)
+                print(
+                    f"rebuild failed: snakemake exit status {rc} (its output above; "
+                    "--keep keeps the temporary checkout)",
+                    file=out,
+                )
                 for line in todo:
                     print(f"to do: {line}", file=out)
                 print(f"verify: FAILED ({'; '.join([*problems, 'the rebuild failed'])})", file=out)
@@ -420,8 +478,10 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
 
         strays = stray_files(repo, [*m["files"], manifest], src, config_args)
         for s in strays:
-            print(f"stray                {s}  (not in the manifest, not tracked, made by no rule of the workflow)",
-                  file=out)
+            print(
+                f"stray                {s}  (not in the manifest, not tracked, made by no rule of the workflow)",
+                file=out,
+            )
         dirs = "/, ".join(output_dirs([*m["files"], manifest])) + "/"
         if strays:
             problems.append(f"{len(strays)} stray file(s) under {dirs}")
@@ -439,8 +499,10 @@ def verify(repo=".", manifest="paper_figures/MANIFEST.json", rebuilt=None, cores
             print(f"to do: {line}", file=out)
         print(f"verify: FAILED ({'; '.join(problems)})", file=out)
         return 1
-    print(f"verify: OK (all {len(m['files'])} outputs verified against the rebuild; config unchanged; "
-          "no stray files)", file=out)
+    print(
+        f"verify: OK (all {len(m['files'])} outputs verified against the rebuild; config unchanged; no stray files)",
+        file=out,
+    )
     return 0
 
 
@@ -454,8 +516,10 @@ def published(repo, docs=None) -> int:
     for line in problems:
         print(f"  {line}")
     where = docs or f"{repo}/docs"
-    print(f"verify: {'FAILED' if problems else 'OK'} (published copy {where}: "
-          f"{len(problems) or 'no'} difference{'s' if len(problems) != 1 else ''} from the build)")
+    print(
+        f"verify: {'FAILED' if problems else 'OK'} (published copy {where}: "
+        f"{len(problems) or 'no'} difference{'s' if len(problems) != 1 else ''} from the build)"
+    )
     return 1 if problems else 0
 
 
@@ -463,18 +527,26 @@ def main(argv=None, prog: str = "python -m sloshrom.provenance.verify") -> int:
     """``python -m sloshrom.provenance.verify [options]``: :func:`verify`, its exit status; a reason and
     status 2 instead of a traceback when it cannot verify, 130 when interrupted. ``--published [DIR]``:
     :func:`published` instead (the published copy against this checkout's build)."""
-    ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0],
-                                 epilog="exit status: 0 verified, 1 something reported, 2 cannot verify, "
-                                        "130 interrupted")
+    ap = argparse.ArgumentParser(
+        prog=prog,
+        description=__doc__.split("\n\n")[0],
+        epilog="exit status: 0 verified, 1 something reported, 2 cannot verify, 130 interrupted",
+    )
     ap.add_argument("--repo", default=".", help="repository root (default: .)")
     ap.add_argument("--manifest", default="paper_figures/MANIFEST.json", help="manifest path relative to --repo")
     ap.add_argument("--rebuilt", default=None, help="compare with an existing rebuild in this directory instead")
     ap.add_argument("--cores", type=int, default=2, help="cores for the rebuild (default: 2)")
     ap.add_argument("--rtol", type=float, default=DEFAULT_RTOL, help=f"CSV relative tolerance (default {DEFAULT_RTOL})")
     ap.add_argument("--keep", action="store_true", help="keep the temporary rebuild directory")
-    ap.add_argument("--published", nargs="?", const="", default=None, metavar="DIR",
-                    help="instead: check the published copy DIR (default: REPO/docs) against the build in "
-                         "--repo, without rebuilding (CI runs it after a build from scratch)")
+    ap.add_argument(
+        "--published",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="DIR",
+        help="instead: check the published copy DIR (default: REPO/docs) against the build in "
+        "--repo, without rebuilding (CI runs it after a build from scratch)",
+    )
     a = ap.parse_args(argv)
     if a.published is not None:
         return published(a.repo, a.published or None)

@@ -54,8 +54,13 @@ class BasinSpec:
     thresholds: RegimeThresholds = field(default_factory=RegimeThresholds)
 
     def __post_init__(self):
-        require(len(self.axes) == 2 and all(a in AXES for a in self.axes) and self.axes[0] != self.axes[1], "axes",
-                self.axes, f"two different names among {AXES}", "basin plane of initial states of (5)")
+        require(
+            len(self.axes) == 2 and all(a in AXES for a in self.axes) and self.axes[0] != self.axes[1],
+            "axes",
+            self.axes,
+            f"two different names among {AXES}",
+            "basin plane of initial states of (5)",
+        )
         require(self.n >= 2, "n", self.n, "n >= 2", "basin grid")
         require(len(self.fixed) == 4, "fixed", self.fixed, "four values (u0, v0, du0, dv0)", "basin plane")
 
@@ -64,12 +69,20 @@ def basin_spec_from_config(name: str, case: dict, common: dict) -> BasinSpec:
     """A :class:`BasinSpec` from config.yaml ``regimes: basins: cases: <name>`` and ``regimes:``."""
     p = Params.from_mapping(case)
     b = common["basins"]
-    return BasinSpec(name=name, params=p, axes=tuple(b["axes"]), x_range=tuple(b["x_range"]),
-                     y_range=tuple(b["y_range"]), n=b["n"], fixed=tuple(b["fixed"]), state_tol=common["state_tol"],
-                     attraction_balls=common.get("attraction_balls", True),
-                     horizon=RegimeHorizon.from_mapping(common["horizon"]),
-                     options=SolverOptions(steps_per_period=common["steps_per_period"], samples_per_period=1),
-                     thresholds=RegimeThresholds.from_mapping(common["thresholds"]))
+    return BasinSpec(
+        name=name,
+        params=p,
+        axes=tuple(b["axes"]),
+        x_range=tuple(b["x_range"]),
+        y_range=tuple(b["y_range"]),
+        n=b["n"],
+        fixed=tuple(b["fixed"]),
+        state_tol=common["state_tol"],
+        attraction_balls=common.get("attraction_balls", True),
+        horizon=RegimeHorizon.from_mapping(common["horizon"]),
+        options=SolverOptions(steps_per_period=common["steps_per_period"], samples_per_period=1),
+        thresholds=RegimeThresholds.from_mapping(common["thresholds"]),
+    )
 
 
 def initial_state_plane(spec: BasinSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -111,8 +124,7 @@ def compute_basins(spec: BasinSpec, mode: int = 1, progress: Progress | None = N
     for a in range(0, len(Y0), CHUNK):
         b = min(a + CHUNK, len(Y0))
         known = KnownOrbits.build([balls] * (b - a)) if spec.attraction_balls else None
-        parts.append(regime_statistics_many(P[a:b], Y0[a:b], spec.horizon, spec.options, spec.thresholds, known,
-                                            mode))
+        parts.append(regime_statistics_many(P[a:b], Y0[a:b], spec.horizon, spec.options, spec.thresholds, known, mode))
         progress.advance(b - a)
     df = pd.concat(parts, ignore_index=True)
     df.insert(0, spec.axes[1], y)

@@ -1,7 +1,8 @@
 """The computations the claim ledger (CLAIMS.md, :mod:`sloshrom.studies.claims`) reads, as job functions.
 
 The ledger only reads result files; what it needs beyond the regime stage's results is computed here,
-by jobs of :mod:`sloshrom.pipeline.jobs` (rules of ``workflow/rules/jobs.smk``, from the table of :mod:`sloshrom.pipeline.rules`):
+by jobs of :mod:`sloshrom.pipeline.jobs` (rules of ``workflow/rules/jobs.smk``, from the table of
+:mod:`sloshrom.pipeline.rules`):
 
 * :func:`fig8_branches` — for each damping of Fig. 8 (config ``fig08.lams``), the saddle-node and Hopf
   points of (11) on its fixed-point branch, and the folds and Neimark–Sacker points of the full model's
@@ -34,8 +35,15 @@ from ..full.regimes import RegimeThresholds, classify_statistics
 from ..model.params import Params
 from .claims.tolerances import SENSITIVITY
 
-__all__ = ["SENSITIVITY", "FIG8_CURVES", "fig8_branches", "case_sensitivity", "bifurcation_structure",
-           "supercritical_segments", "HOPF_POINT_SECTIONS"]
+__all__ = [
+    "SENSITIVITY",
+    "FIG8_CURVES",
+    "fig8_branches",
+    "case_sensitivity",
+    "bifurcation_structure",
+    "supercritical_segments",
+    "HOPF_POINT_SECTIONS",
+]
 
 #: the curves of :func:`fig8_branches`: SN and Hopf points of (11), folds and NS points of the full model
 FIG8_CURVES = ("SN", "Hopf", "fold_full", "ns_full")
@@ -86,10 +94,15 @@ def case_sensitivity(prm: dict, inputs: list[str]) -> pd.DataFrame:
     for _, case in cases.iterrows():
         st = case.to_dict()
         for factor in (1 - SENSITIVITY, 1 + SENSITIVITY):
-            t = RegimeThresholds.from_mapping({**thr.as_dict(), "smr_depth": thr.smr_depth * factor,
-                                               "smr_slope_ratio": thr.smr_slope_ratio * factor,
-                                               "max_period_cv": thr.max_period_cv * factor,
-                                               "max_peak_cv": thr.max_peak_cv * factor})
+            t = RegimeThresholds.from_mapping(
+                {
+                    **thr.as_dict(),
+                    "smr_depth": thr.smr_depth * factor,
+                    "smr_slope_ratio": thr.smr_slope_ratio * factor,
+                    "max_period_cv": thr.max_period_cv * factor,
+                    "max_peak_cv": thr.max_peak_cv * factor,
+                }
+            )
             rows.append((st["case"], factor, classify_statistics(st, bool(st["converged"]), st["lle"], t)))
     return pd.DataFrame(rows, columns=["case", "factor", "regime"])
 
@@ -101,8 +114,22 @@ def case_sensitivity(prm: dict, inputs: list[str]) -> pd.DataFrame:
 HOPF_POINT_SECTIONS = {"fig06": ("beta_points", "lam_points"), "fig08": ("beta", "lams"), "fig12": ("beta", "lam")}
 
 #: the columns of the criticality table (second output of :func:`bifurcation_structure`)
-HOPF_POINT_COLUMNS = ["model", "section", "eps", "sigma", "beta", "k", "lam", "A", "N", "omega", "l1", "kind",
-                      "saddle", "note"]
+HOPF_POINT_COLUMNS = [
+    "model",
+    "section",
+    "eps",
+    "sigma",
+    "beta",
+    "k",
+    "lam",
+    "A",
+    "N",
+    "omega",
+    "l1",
+    "kind",
+    "saddle",
+    "note",
+]
 
 
 def supercritical_segments(lam, A, crit, saddle_test, names, exact=(), turns=()) -> list[dict]:
@@ -130,8 +157,11 @@ def supercritical_segments(lam, A, crit, saddle_test, names, exact=(), turns=())
         lo_l, hi_l = sorted((lam[i], lam[j]))
         lo_a, hi_a = sorted((A[i], A[j]))
         step = math.hypot(lam[j] - lam[i], A[j] - A[i])
-        near = [(math.hypot(el - 0.5 * (lam[i] + lam[j]), ea - 0.5 * (A[i] + A[j])), el, ea)
-                for k, el, ea in exact if k == kind]
+        near = [
+            (math.hypot(el - 0.5 * (lam[i] + lam[j]), ea - 0.5 * (A[i] + A[j])), el, ea)
+            for k, el, ea in exact
+            if k == kind
+        ]
         near = [x for x in near if x[0] <= step]
         if near:
             _, el, ea = min(near)
@@ -151,14 +181,25 @@ def supercritical_segments(lam, A, crit, saddle_test, names, exact=(), turns=())
             j += 1
         start = ("end", float(lam[i]), float(A[i])) if i == 0 else end_point(i, i - 1)
         end = ("end", float(lam[j]), float(A[j])) if j == n - 1 else end_point(j, j + 1)
-        ls = [start[1], end[1], *lam[i:j + 1]]
-        As = [start[2], end[2], *A[i:j + 1]]
+        ls = [start[1], end[1], *lam[i : j + 1]]
+        As = [start[2], end[2], *A[i : j + 1]]
         for tl, ta in turns:
             if min(As) - 1e-9 <= ta <= max(As) + 1e-9 and min(ls) - 0.05 <= tl:
                 ls.append(tl)
-        segs.append({"lam_lo": float(min(ls)), "lam_hi": float(max(ls)), "A_lo": float(min(As)),
-                     "A_hi": float(max(As)), "start": start[0], "end": end[0], "lam_start": start[1],
-                     "A_start": start[2], "lam_end": end[1], "A_end": end[2]})
+        segs.append(
+            {
+                "lam_lo": float(min(ls)),
+                "lam_hi": float(max(ls)),
+                "A_lo": float(min(As)),
+                "A_hi": float(max(As)),
+                "start": start[0],
+                "end": end[0],
+                "lam_start": start[1],
+                "A_start": start[2],
+                "lam_end": end[1],
+                "A_end": end[2],
+            }
+        )
         i = j + 1
     return segs
 
@@ -187,18 +228,30 @@ def _averaged_structure(p) -> dict:
         lam_min = min(lam_min, float(lam.min()))
         sad = []
         for u in c.u:
-            y, om, a = u[:n], u[3 * n], u[3 * n + 1:]
+            y, om, a = u[:n], u[3 * n], u[3 * n + 1 :]
             ev = np.linalg.eigvals(vf.jac(y, a))
             other = sorted(ev, key=lambda m: abs(abs(m.imag) - om) + abs(m.real))[2:]
             sad.append(max(m.real for m in other))
-        segs += supercritical_segments(lam, A, l1, sad, ("bautin", "fold-hopf"),
-                                       exact=[(q.kind, q.lam, q.A) for q in pts], turns=[(t.lam, t.A) for t in turns])
+        segs += supercritical_segments(
+            lam,
+            A,
+            l1,
+            sad,
+            ("bautin", "fold-hopf"),
+            exact=[(q.kind, q.lam, q.A) for q in pts],
+            turns=[(t.lam, t.A) for t in turns],
+        )
     top = max(turns, key=lambda t: t.lam) if turns else None
-    return {"lam_range": list(curves.lam_range), "A_max": curves.A_max, "hopf_curves": len(curves.hopf_curves),
-            "fold_curves": len(curves.fold_curves), "hopf_lam_min": lam_min if curves.hopf_curves else math.nan,
-            "hopf_lambda_max": ({"lam": top.lam, "A": top.A, "N": top.N, "residual": top.residual} if top else None),
-            "codim2": [{"kind": q.kind, "lam": q.lam, "A": q.A, "N": q.N, "residual": q.residual} for q in pts],
-            "supercritical_segments": sorted(segs, key=lambda s: s["lam_lo"])}
+    return {
+        "lam_range": list(curves.lam_range),
+        "A_max": curves.A_max,
+        "hopf_curves": len(curves.hopf_curves),
+        "fold_curves": len(curves.fold_curves),
+        "hopf_lam_min": lam_min if curves.hopf_curves else math.nan,
+        "hopf_lambda_max": ({"lam": top.lam, "A": top.A, "N": top.N, "residual": top.residual} if top else None),
+        "codim2": [{"kind": q.kind, "lam": q.lam, "A": q.A, "N": q.N, "residual": q.residual} for q in pts],
+        "supercritical_segments": sorted(segs, key=lambda s: s["lam_lo"]),
+    }
 
 
 def _full_structure(p, A_max: float, full_model: dict) -> dict:
@@ -222,12 +275,17 @@ def _full_structure(p, A_max: float, full_model: dict) -> dict:
         lam, A = ns["lam"].to_numpy(float), ns["A"].to_numpy(float)
         turns = [(c.lam_max_ns, float(A[np.argmax(lam)]))] if len(lam) and np.isfinite(c.lam_max_ns) else []
         segs = supercritical_segments(lam, A, d, sad, ("degenerate-ns", "fold-ns"), turns=turns)
-        out.update(lam_max_ns=c.lam_max_ns, lam_max_fold=c.lam_max_fold, ns_points=len(ns),
-                   ns_lam_min=float(lam.min()) if len(lam) else math.nan,
-                   max_step_lam=float(np.max(np.abs(np.diff(lam)))) if len(lam) > 1 else math.nan,
-                   ends={k: list(v) for k, v in c.ends.items()}, supercritical_segments=segs,
-                   theta_range=[float(ns["theta"].min()), float(ns["theta"].max())] if len(ns) else [],
-                   resonances=strong_resonances(ns).to_dict("records"))
+        out.update(
+            lam_max_ns=c.lam_max_ns,
+            lam_max_fold=c.lam_max_fold,
+            ns_points=len(ns),
+            ns_lam_min=float(lam.min()) if len(lam) else math.nan,
+            max_step_lam=float(np.max(np.abs(np.diff(lam)))) if len(lam) > 1 else math.nan,
+            ends={k: list(v) for k, v in c.ends.items()},
+            supercritical_segments=segs,
+            theta_range=[float(ns["theta"].min()), float(ns["theta"].max())] if len(ns) else [],
+            resonances=strong_resonances(ns).to_dict("records"),
+        )
     except Exception as exc:  # noqa: BLE001 - the ledger states that the full model was not computed, and why
         out["error"] = f"{type(exc).__name__}: {exc}"
     return out
@@ -251,18 +309,53 @@ def _hopf_rows(p, section: str, A_max: float) -> list[dict]:
     from ..full.bifurcation_curves import neimark_sacker_points
 
     base = {"section": section, "eps": p.eps, "sigma": p.sigma, "beta": p.beta, "k": p.k, "lam": p.lam}
-    rows = [{**base, "model": "averaged", "A": h.A, "N": h.N, "omega": h.omega, "l1": h.l1, "kind": h.kind,
-             "saddle": h.saddle, "note": ""} for h in hopf_criticality(p) if h.A <= A_max]
+    rows = [
+        {
+            **base,
+            "model": "averaged",
+            "A": h.A,
+            "N": h.N,
+            "omega": h.omega,
+            "l1": h.l1,
+            "kind": h.kind,
+            "saddle": h.saddle,
+            "note": "",
+        }
+        for h in hopf_criticality(p)
+        if h.A <= A_max
+    ]
     try:
         for q in neimark_sacker_points(p, A_max):
             if not (q.converged and q.complex_pair):
                 continue
             sad = bool(np.any(np.abs(_noncritical_multipliers(q.multipliers)) > 1.0))
-            rows.append({**base, "model": "full", "A": q.A, "N": q.N, "omega": q.theta, "l1": q.lyapunov,
-                         "kind": q.criticality, "saddle": sad, "note": ""})
+            rows.append(
+                {
+                    **base,
+                    "model": "full",
+                    "A": q.A,
+                    "N": q.N,
+                    "omega": q.theta,
+                    "l1": q.lyapunov,
+                    "kind": q.criticality,
+                    "saddle": sad,
+                    "note": "",
+                }
+            )
     except Exception as exc:  # noqa: BLE001
-        rows.append({**base, "model": "full", "A": math.nan, "N": math.nan, "omega": math.nan, "l1": math.nan,
-                     "kind": "not computed", "saddle": False, "note": f"{type(exc).__name__}: {exc}"})
+        rows.append(
+            {
+                **base,
+                "model": "full",
+                "A": math.nan,
+                "N": math.nan,
+                "omega": math.nan,
+                "l1": math.nan,
+                "kind": "not computed",
+                "saddle": False,
+                "note": f"{type(exc).__name__}: {exc}",
+            }
+        )
     return rows
 
 
@@ -294,9 +387,16 @@ def bifurcation_structure(prm: dict, inputs: list[str]):
     sets = []
     for values in prm["parameter_sets"]:
         p = Params.from_mapping(values, lam=0.1, A=1.0)  # λ, A are the axes: 0.1, 1.0 only complete the set
-        sets.append({"name": values["name"], **{key: float(values[key]) for key in ("eps", "sigma", "beta", "k")},
-                     "lambda_hopf_closed": lambda_hopf_critical(p), "averaged": _averaged_structure(p),
-                     "full": _full_structure(p, A_max, prm["full_model"]), "distance": _distance(p, prm, A_max)})
+        sets.append(
+            {
+                "name": values["name"],
+                **{key: float(values[key]) for key in ("eps", "sigma", "beta", "k")},
+                "lambda_hopf_closed": lambda_hopf_critical(p),
+                "averaged": _averaged_structure(p),
+                "full": _full_structure(p, A_max, prm["full_model"]),
+                "distance": _distance(p, prm, A_max),
+            }
+        )
     rows = []
     for section, (beta_key, lam_key) in HOPF_POINT_SECTIONS.items():
         sec = prm[section]

@@ -25,9 +25,16 @@ CONVERGENCE_MAPS = ("fig8_set", "smr_set")
 
 def variants(reg: dict) -> dict[str, dict]:
     """The ``regimes:`` settings compared: nominal, step halved, horizon doubled."""
-    return {"nominal": reg, "step_halved": dict(reg, steps_per_period=2 * reg["steps_per_period"]),
-            "horizon_doubled": dict(reg, horizon=dict(reg["horizon"], transient=2 * reg["horizon"]["transient"],
-                                                       window=2 * reg["horizon"]["window"]))}
+    return {
+        "nominal": reg,
+        "step_halved": dict(reg, steps_per_period=2 * reg["steps_per_period"]),
+        "horizon_doubled": dict(
+            reg,
+            horizon=dict(
+                reg["horizon"], transient=2 * reg["horizon"]["transient"], window=2 * reg["horizon"]["window"]
+            ),
+        ),
+    }
 
 
 def compare_tables(base: pd.DataFrame, t: pd.DataFrame, chaos_lle: float, state_tol: float) -> dict:
@@ -51,19 +58,22 @@ def compare_tables(base: pd.DataFrame, t: pd.DataFrame, chaos_lle: float, state_
 
     pts_b = summarize_points(base, state_tol)
     pts_t = summarize_points(t, state_tol)
-    return {"trajectories": len(base),
-            "labels_changed": int(changed.sum()), "share_changed": float(changed.mean()),
-            "points_class_changed": int((pts_b["found"] != pts_t["found"]).sum()),
-            "points": len(pts_b),
-            "regular_modulated": int(regular.sum()),
-            "regular_violations": violations(regular),
-            "p99_rel_change_depth_regular": rel("depth", regular, 99.0),
-            "p99_rel_change_period_regular": rel("period", regular, 99.0),
-            "max_rel_change_depth_regular": rel("depth", regular),
-            "max_rel_change_period_regular": rel("period", regular),
-            "chaotic_modulated": int((same_mod & ~regular).sum()),
-            "max_rel_change_depth_chaotic": rel("depth", same_mod & ~regular),
-            "changed_lam_max": float(base["lam"][changed].max()) if changed.any() else math.nan}
+    return {
+        "trajectories": len(base),
+        "labels_changed": int(changed.sum()),
+        "share_changed": float(changed.mean()),
+        "points_class_changed": int((pts_b["found"] != pts_t["found"]).sum()),
+        "points": len(pts_b),
+        "regular_modulated": int(regular.sum()),
+        "regular_violations": violations(regular),
+        "p99_rel_change_depth_regular": rel("depth", regular, 99.0),
+        "p99_rel_change_period_regular": rel("period", regular, 99.0),
+        "max_rel_change_depth_regular": rel("depth", regular),
+        "max_rel_change_period_regular": rel("period", regular),
+        "chaotic_modulated": int((same_mod & ~regular).sum()),
+        "max_rel_change_depth_chaotic": rel("depth", same_mod & ~regular),
+        "changed_lam_max": float(base["lam"][changed].max()) if changed.any() else math.nan,
+    }
 
 
 def convergence_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
@@ -78,6 +88,11 @@ def convergence_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
         m = dict(reg["maps"][name], n_lam=prm["n"], n_A=prm["n"])
         tables = {v: compute_tile(map_spec_from_config(name, m, r), 0, 1, progress) for v, r in vs.items()}
         for v in ("step_halved", "horizon_doubled"):
-            rows.append({"map": name, "variant": v,
-                         **compare_tables(tables["nominal"], tables[v], reg["thresholds"]["chaos_lle"], reg["state_tol"])})
+            rows.append(
+                {
+                    "map": name,
+                    "variant": v,
+                    **compare_tables(tables["nominal"], tables[v], reg["thresholds"]["chaos_lle"], reg["state_tol"]),
+                }
+            )
     return pd.DataFrame(rows)

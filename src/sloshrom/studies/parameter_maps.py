@@ -81,8 +81,9 @@ class Loci:
     hopf_hi: np.ndarray
 
 
-def lambda_where_locus_ends(points: Callable[[Params], tuple[np.ndarray, np.ndarray]], p: Params,
-                            lam_lo: float, lam_hi: float, xtol: float) -> float:
+def lambda_where_locus_ends(
+    points: Callable[[Params], tuple[np.ndarray, np.ndarray]], p: Params, lam_lo: float, lam_hi: float, xtol: float
+) -> float:
     """Largest damping in [lam_lo, lam_hi] at which ``points(p)`` still returns two points (bisection).
 
     Returns ``lam_hi`` if there are two points there, ``nan`` if already fewer at ``lam_lo``.
@@ -107,14 +108,19 @@ def _locus(points, p: Params, lam_lo: float, lam_hi: float, n: int, xtol: float)
     lo, hi = np.empty(lam.size), np.empty(lam.size)
     for i, l in enumerate(lam):
         A = points(p.replace(lam=float(l)))[0]
-        require(A.size == 2, "lam", float(l), "two locus points below the cusp",
-                "SN/Hopf locus of (11)", f"found {A.size}: {A}; refine xtol or grid_points")
+        require(
+            A.size == 2,
+            "lam",
+            float(l),
+            "two locus points below the cusp",
+            "SN/Hopf locus of (11)",
+            f"found {A.size}: {A}; refine xtol or grid_points",
+        )
         lo[i], hi[i] = A
     return lam, lo, hi
 
 
-def loci_over_lambda(p: Params, lam_lo: float, lam_hi: float, n: int, grid_points: int,
-                     xtol: float = 1e-5) -> Loci:
+def loci_over_lambda(p: Params, lam_lo: float, lam_hi: float, n: int, grid_points: int, xtol: float = 1e-5) -> Loci:
     """Numerical SN (:func:`sn_points`) and Hopf (:func:`hopf_points`) loci of (11) for λ in [lam_lo, lam_hi].
 
     For each locus the damping at which its two points merge (the cusp, λ_SN,cr or λ_H,cr)
@@ -134,8 +140,9 @@ def horn(lam: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, n
     return np.concatenate([lo, hi[::-1]]), np.concatenate([lam, lam[::-1]])
 
 
-def critical_map(threshold: Callable[[Params], float], base: Params, sigma: np.ndarray,
-                 beta_bar: np.ndarray) -> np.ndarray:
+def critical_map(
+    threshold: Callable[[Params], float], base: Params, sigma: np.ndarray, beta_bar: np.ndarray
+) -> np.ndarray:
     """``threshold(base with σ, β = β̄/ε)`` on the grid ``sigma`` × ``beta_bar`` (shape (len(β̄), len(σ))).
 
     Where the threshold does not exist — the library raises :class:`ParameterError`, e.g. no

@@ -45,7 +45,13 @@ def basin_cases(sections: Mapping) -> dict[str, dict]:
     f6, f11, f12 = sections["fig06"], sections["fig11"], sections["fig12"]
     cases = {"fig11": {k: f11[k] for k in _PICK}, "fig12": {k: f12[k] for k in _PICK}}
     for n, A in enumerate(f6["A_points"], start=1):
-        cases[f"fig6b_point{n}"] = {"eps": f6["eps"], "k": f6["k"], "sigma": f6["sigma"], "beta": f6["beta_points"],
-                                    "lam": f6["lam_points"], "A": A}
+        cases[f"fig6b_point{n}"] = {
+            "eps": f6["eps"],
+            "k": f6["k"],
+            "sigma": f6["sigma"],
+            "beta": f6["beta_points"],
+            "lam": f6["lam_points"],
+            "A": A,
+        }
     cases["smr_coexistence"] = dict(sections["regimes"]["basins"]["smr_coexistence"])
     return cases

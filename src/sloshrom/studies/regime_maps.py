@@ -128,15 +128,29 @@ class MapSpec:
     thresholds: RegimeThresholds = field(default_factory=RegimeThresholds)
 
     def __post_init__(self):
-        require(0.0 <= self.lam_min < self.lam_max, "lam_min, lam_max", (self.lam_min, self.lam_max),
-                "0 <= lam_min < lam_max", "regime map grid (lambda >= 0, eq. 6)")
-        require(0.0 <= self.A_min < self.A_max, "A_min, A_max", (self.A_min, self.A_max),
-                "0 <= A_min < A_max", "regime map grid (A >= 0, eq. 6)")
-        require(self.n_lam >= 2 and self.n_A >= 2, "n_lam, n_A", (self.n_lam, self.n_A), ">= 2 each",
-                "regime map grid")
+        require(
+            0.0 <= self.lam_min < self.lam_max,
+            "lam_min, lam_max",
+            (self.lam_min, self.lam_max),
+            "0 <= lam_min < lam_max",
+            "regime map grid (lambda >= 0, eq. 6)",
+        )
+        require(
+            0.0 <= self.A_min < self.A_max,
+            "A_min, A_max",
+            (self.A_min, self.A_max),
+            "0 <= A_min < A_max",
+            "regime map grid (A >= 0, eq. 6)",
+        )
+        require(self.n_lam >= 2 and self.n_A >= 2, "n_lam, n_A", (self.n_lam, self.n_A), ">= 2 each", "regime map grid")
         require(self.n_random >= 0, "n_random", self.n_random, ">= 0", "regime map initial states")
-        require(len(self.ic_box) == 4 and all(b >= 0 for b in self.ic_box), "ic_box", self.ic_box,
-                "four half-widths >= 0 for (u0, v0, du0, dv0)", "regime map initial states")
+        require(
+            len(self.ic_box) == 4 and all(b >= 0 for b in self.ic_box),
+            "ic_box",
+            self.ic_box,
+            "four half-widths >= 0 for (u0, v0, du0, dv0)",
+            "regime map initial states",
+        )
 
 
 def map_spec_from_config(name: str, section: dict, common: dict) -> MapSpec:
@@ -144,10 +158,16 @@ def map_spec_from_config(name: str, section: dict, common: dict) -> MapSpec:
     ``regimes:`` (horizon, solver, thresholds, initial states shared by all maps)."""
     base = Params.from_mapping(section, lam=section["lam_min"], A=section["A_min"])
     return MapSpec(
-        name=name, base=base,
-        lam_min=section["lam_min"], lam_max=section["lam_max"], n_lam=section["n_lam"],
-        A_min=section["A_min"], A_max=section["A_max"], n_A=section["n_A"],
-        n_random=common["initial_states"]["n_random"], seed=common["initial_states"]["seed"],
+        name=name,
+        base=base,
+        lam_min=section["lam_min"],
+        lam_max=section["lam_max"],
+        n_lam=section["n_lam"],
+        A_min=section["A_min"],
+        A_max=section["A_max"],
+        n_A=section["n_A"],
+        n_random=common["initial_states"]["n_random"],
+        seed=common["initial_states"]["seed"],
         ic_box=tuple(common["initial_states"]["box"]),
         fixed_point_ics=common["initial_states"]["fixed_points"],
         attraction_balls=common.get("attraction_balls", True),
@@ -236,13 +256,21 @@ class Progress:
         if now - self.last >= self.every or self.done >= self.total:
             elapsed = now - self.t0
             eta = elapsed * (self.total - self.done) / self.done if self.done else math.nan
-            log.info("%s: %d/%d points (%.0f %%), %.0f s elapsed, ETA %.0f s", self.label, self.done, self.total,
-                     100.0 * self.done / max(self.total, 1), elapsed, eta)
+            log.info(
+                "%s: %d/%d points (%.0f %%), %.0f s elapsed, ETA %.0f s",
+                self.label,
+                self.done,
+                self.total,
+                100.0 * self.done / max(self.total, 1),
+                elapsed,
+                eta,
+            )
             self.last = now
 
 
-def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress: Progress | None = None,
-                 ball_mode: int = 1) -> pd.DataFrame:
+def compute_tile(
+    spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress: Progress | None = None, ball_mode: int = 1
+) -> pd.DataFrame:
     """Every trajectory of the λ columns of ``tile``: one row per (grid point, initial state).
 
     Columns: i, j, lam, A, ic (index at the point), kind, u0, v0, du0, dv0, the prediction of
@@ -270,27 +298,52 @@ def compute_tile(spec: MapSpec, tile: int = 0, n_tiles: int = 1, progress: Progr
             pred = analytic_prediction(p, fps)
             pred.update(floquet_prediction(p, orbits=[o for _, o in orbits if o is not None]))
             # the attraction balls of the point's stable orbits, tagged with the fixed point each came from
-            here = [(n, b) for n, b in ((n, attraction_ball(p, o, spec.options, spec.thresholds.periodic_depth))
-                                        for n, o in orbits if o is not None and o.stable) if b is not None] \
-                if spec.attraction_balls else []
+            here = (
+                [
+                    (n, b)
+                    for n, b in (
+                        (n, attraction_ball(p, o, spec.options, spec.thresholds.periodic_depth))
+                        for n, o in orbits
+                        if o is not None and o.stable
+                    )
+                    if b is not None
+                ]
+                if spec.attraction_balls
+                else []
+            )
             phi = np.array([f.phi2 for f in fps])
             for ic, (kind, y0) in enumerate(initial_conditions(spec, p, i, j, fps, orbits)):
-                rows.append({"i": i, "j": j, "lam": p.lam, "A": p.A, "ic": ic, "kind": kind,
-                             "u0": y0[0], "v0": y0[1], "du0": y0[2], "dv0": y0[3], **pred})
+                rows.append(
+                    {
+                        "i": i,
+                        "j": j,
+                        "lam": p.lam,
+                        "A": p.A,
+                        "ic": ic,
+                        "kind": kind,
+                        "u0": y0[0],
+                        "v0": y0[1],
+                        "du0": y0[2],
+                        "dv0": y0[3],
+                        **pred,
+                    }
+                )
                 P.append((p.eps, p.sigma, p.beta, p.k, p.lam, p.A))
                 Y0.append(y0)
                 fp_phi.append(phi)
                 balls.append(here)
-        res = regime_statistics_many(np.array(P), np.array(Y0), spec.horizon, spec.options, spec.thresholds,
-                                     KnownOrbits.build(balls), ball_mode)
+        res = regime_statistics_many(
+            np.array(P), np.array(Y0), spec.horizon, spec.options, spec.thresholds, KnownOrbits.build(balls), ball_mode
+        )
         df = pd.concat([pd.DataFrame(rows), res], axis=1)
         # a trajectory that escaped (softening k < 0) ends at no finite state: no φ₂, no nearest fixed point
         # (NaN, fp_match -1), rather than the NaN of inf arithmetic and the index 0 that argmin gives it
         finite = np.isfinite(df[["u", "v", "du", "dv"]].to_numpy()).all(axis=1)
         phi2 = np.full(len(df), np.nan + 1j * np.nan)
         phi2[finite] = (df["du"] - df["dv"]).to_numpy()[finite] + 1j * (df["u"] - df["v"]).to_numpy()[finite]
-        match = np.array([int(np.argmin(np.abs(f - z))) if ok else -1 for f, z, ok in zip(fp_phi, phi2, finite)],
-                         dtype=int)
+        match = np.array(
+            [int(np.argmin(np.abs(f - z))) if ok else -1 for f, z, ok in zip(fp_phi, phi2, finite)], dtype=int
+        )
         df["phi2_re"], df["phi2_im"] = phi2.real, phi2.imag
         df["fp_match"] = match
         df["fp_dist"] = [float(np.abs(f[m] - z)) if m >= 0 else np.nan for f, m, z in zip(fp_phi, match, phi2)]
@@ -321,8 +374,20 @@ def summarize_points(traj: pd.DataFrame, state_tol: float) -> pd.DataFrame:
     phi2 = (t["phi2_re"] + 1j * t["phi2_im"]).to_numpy()
     settled = t["settled"].astype(bool).to_numpy()
     periods = t["periods_total"].to_numpy()
-    first_cols = ["lam", "A", "n_fixed", "n_stable", "n_oscillatory_unstable", "predicted", "n_orbits",
-                  "n_stable_orbits", "floquet_predicted", "max_multiplier", "a_smr", "smr_possible"]
+    first_cols = [
+        "lam",
+        "A",
+        "n_fixed",
+        "n_stable",
+        "n_oscillatory_unstable",
+        "predicted",
+        "n_orbits",
+        "n_stable_orbits",
+        "floquet_predicted",
+        "max_multiplier",
+        "a_smr",
+        "smr_possible",
+    ]
     firsts = t[first_cols].iloc[starts].to_dict("records")
     out = []
     for a, b, first in zip(starts, ends, firsts):
@@ -333,26 +398,40 @@ def summarize_points(traj: pd.DataFrame, state_tol: float) -> pd.DataFrame:
         found = "M" if n_per == 0 else f"{n_per}P" + ("+M" if modulated else "")
         if n_per == 0 and not modulated:
             found = "E"  # every trajectory escaped (unbounded response, softening k < 0)
-        out.append({
-            "i": ij[a, 0], "j": ij[a, 1], "lam": first["lam"], "A": first["A"],
-            "n_fixed": first["n_fixed"], "n_stable": first["n_stable"],
-            "n_oscillatory_unstable": first["n_oscillatory_unstable"], "predicted": first["predicted"],
-            "n_orbits": first["n_orbits"], "n_stable_orbits": first["n_stable_orbits"],
-            "floquet_predicted": first["floquet_predicted"], "max_multiplier": first["max_multiplier"],
-            "a_smr": first["a_smr"], "smr_possible": first["smr_possible"],
-            "n_trajectories": int(b - a), "n_periodic_found": n_per,
-            "modulated_found": "+".join(modulated) if modulated else "none",
-            "smr_found": "smr" in modulated, "found": found, "agree": found == first["predicted"],
-            "agree_floquet": found == first["floquet_predicted"],
-            "n_unsettled": int((~settled[a:b]).sum()),
-            "n_escaped": int(escaped.sum()),
-            "max_periods": int(periods[a:b].max()),
-        })
+        out.append(
+            {
+                "i": ij[a, 0],
+                "j": ij[a, 1],
+                "lam": first["lam"],
+                "A": first["A"],
+                "n_fixed": first["n_fixed"],
+                "n_stable": first["n_stable"],
+                "n_oscillatory_unstable": first["n_oscillatory_unstable"],
+                "predicted": first["predicted"],
+                "n_orbits": first["n_orbits"],
+                "n_stable_orbits": first["n_stable_orbits"],
+                "floquet_predicted": first["floquet_predicted"],
+                "max_multiplier": first["max_multiplier"],
+                "a_smr": first["a_smr"],
+                "smr_possible": first["smr_possible"],
+                "n_trajectories": int(b - a),
+                "n_periodic_found": n_per,
+                "modulated_found": "+".join(modulated) if modulated else "none",
+                "smr_found": "smr" in modulated,
+                "found": found,
+                "agree": found == first["predicted"],
+                "agree_floquet": found == first["floquet_predicted"],
+                "n_unsettled": int((~settled[a:b]).sum()),
+                "n_escaped": int(escaped.sum()),
+                "max_periods": int(periods[a:b].max()),
+            }
+        )
     return pd.DataFrame(out)
 
 
 def agreement_scores(points: pd.DataFrame) -> dict:
     """The scores of the module docstring, each with its numerator and denominator."""
+
     def share(mask, among=None):
         among = np.ones(len(points), dtype=bool) if among is None else np.asarray(among, dtype=bool)
         n = int(among.sum())
@@ -420,13 +499,24 @@ def full_model_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
     spec = _job_spec(prm)
     fm = prm["regimes"]["full_model"]
     t0 = time.perf_counter()
-    curves = full_bifurcation_curves(spec.base, (max(spec.lam_min, 1e-3), spec.lam_max), spec.A_max, spec.options,
-                                     ds_max=fm["ds_max"])
+    curves = full_bifurcation_curves(
+        spec.base, (max(spec.lam_min, 1e-3), spec.lam_max), spec.A_max, spec.options, ds_max=fm["ds_max"]
+    )
     # a set may have no such curve in the range (an empty table, as the softening map's folds)
-    rows = [(name, float(lam), float(A)) for name, df in (("fold_full", curves.fold), ("ns_full", curves.ns))
-            if len(df) for lam, A in zip(df["lam"], df["A"]) if A >= spec.A_min]
-    log.info("full model %s: %d fold and %d Neimark-Sacker points in %.0f s", spec.name, len(curves.fold),
-             len(curves.ns), time.perf_counter() - t0)
+    rows = [
+        (name, float(lam), float(A))
+        for name, df in (("fold_full", curves.fold), ("ns_full", curves.ns))
+        if len(df)
+        for lam, A in zip(df["lam"], df["A"])
+        if A >= spec.A_min
+    ]
+    log.info(
+        "full model %s: %d fold and %d Neimark-Sacker points in %.0f s",
+        spec.name,
+        len(curves.fold),
+        len(curves.ns),
+        time.perf_counter() - t0,
+    )
     return pd.DataFrame(rows, columns=["curve", "lam", "A"])
 
 

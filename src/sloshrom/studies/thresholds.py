@@ -32,12 +32,18 @@ from ..full.periodic_orbits import full_model_critical_damping as crit
 from ..full.simulation import SolverOptions
 from ..model.params import Params
 
-__all__ = ["lambda_where_empty", "lambda_sn_critical_numeric", "lambda_hopf_critical_numeric", "report",
-           "thresholds_job"]
+__all__ = [
+    "lambda_where_empty",
+    "lambda_sn_critical_numeric",
+    "lambda_hopf_critical_numeric",
+    "report",
+    "thresholds_job",
+]
 
 
-def lambda_where_empty(locus: Callable[[Params], np.ndarray], p: Params, lam_lo: float = 1e-3,
-                       xtol: float = 1e-7) -> float:
+def lambda_where_empty(
+    locus: Callable[[Params], np.ndarray], p: Params, lam_lo: float = 1e-3, xtol: float = 1e-7
+) -> float:
     """Bisection for the damping λ at which ``locus(p.replace(lam=λ))`` becomes empty.
 
     Assumes the locus is non-empty at ``lam_lo`` and empty for all large λ
@@ -74,7 +80,14 @@ def report(sets) -> str:
     a, b = sets["fig6_8"], sets["fig13"]
     rows = [
         ("lambda_cr,SN", "(17)", 0.577, lambda_sn_critical(a), lambda_sn_critical_numeric(a), "bisection on sn_locus"),
-        ("lambda_cr,H", "(25)", 0.268, lambda_hopf_critical(a), lambda_hopf_critical_numeric(a), "bisection on hopf_locus"),
+        (
+            "lambda_cr,H",
+            "(25)",
+            0.268,
+            lambda_hopf_critical(a),
+            lambda_hopf_critical_numeric(a),
+            "bisection on hopf_locus",
+        ),
         ("A_cr,SMR", "(45)", 0.176, a_smr_critical(b), a_smr_critical_numeric(b), "min A solving (43)"),
     ]
     lines = [f"{'threshold':<14}{'eq.':<6}{'paper':>7}{'closed form':>14}{'numerical':>14}  numerical route"]
@@ -99,26 +112,40 @@ def thresholds_job(prm: dict, inputs: list[str]) -> dict:
     curves8 = full_bifurcation_curves(p8, (m8["lam_min"], m8["lam_max"]), m8["A_max"], opts)
     curves13 = full_bifurcation_curves(p13, (max(m13["lam_min"], fm["lam_min"]), m13["lam_max"]), m13["A_max"], opts)
     out = {
-        "lambda_sn": {"closed": lambda_sn_critical(p8), "numerical_11": lambda_sn_critical_numeric(p8),
-                      "full_model": curves8.lam_max_fold,
-                      "full_model_bisection": crit(p8, "fold", m8["A_max"], m8["lam_min"], m8["lam_max"], fm["xtol"],
-                                                   opts)},
-        "lambda_hopf": {"closed": lambda_hopf_critical(p8), "numerical_11": lambda_hopf_critical_numeric(p8),
-                        "full_model": curves8.lam_max_ns,
-                        "full_model_bisection": crit(p8, "ns", m8["A_max"], m8["lam_min"], m8["lam_max"], fm["xtol"],
-                                                     opts)},
+        "lambda_sn": {
+            "closed": lambda_sn_critical(p8),
+            "numerical_11": lambda_sn_critical_numeric(p8),
+            "full_model": curves8.lam_max_fold,
+            "full_model_bisection": crit(p8, "fold", m8["A_max"], m8["lam_min"], m8["lam_max"], fm["xtol"], opts),
+        },
+        "lambda_hopf": {
+            "closed": lambda_hopf_critical(p8),
+            "numerical_11": lambda_hopf_critical_numeric(p8),
+            "full_model": curves8.lam_max_ns,
+            "full_model_bisection": crit(p8, "ns", m8["A_max"], m8["lam_min"], m8["lam_max"], fm["xtol"], opts),
+        },
         "lambda_hopf_smr_set": {
-            "closed": lambda_hopf_critical(p13), "numerical_11": lambda_hopf_critical_numeric(p13),
+            "closed": lambda_hopf_critical(p13),
+            "numerical_11": lambda_hopf_critical_numeric(p13),
             "full_model": curves13.lam_max_ns,
-            "full_model_bisection": crit(p13, "ns", m13["A_max"], max(m13["lam_min"], fm["lam_min"]), m13["lam_max"],
-                                         fm["xtol"], opts)},
+            "full_model_bisection": crit(
+                p13, "ns", m13["A_max"], max(m13["lam_min"], fm["lam_min"]), m13["lam_max"], fm["xtol"], opts
+            ),
+        },
         "a_smr": {"closed": a_smr_critical(p13), "numerical": a_smr_critical_numeric(p13), "lam": p13.lam},
-        "params_fig8": p8.as_dict(), "params_fig13": p13.as_dict(), "xtol_full_model": fm["xtol"],
+        "params_fig8": p8.as_dict(),
+        "params_fig13": p13.as_dict(),
+        "xtol_full_model": fm["xtol"],
     }
     # the first Neimark-Sacker point of the Fig. 8c branch, located on its defining system (not between
     # continuation steps), and the frequency of its critical Floquet pair e^{±iθ}: θ/2π per forcing period
     p8c = p8.replace(lam=f8["lams"][2])
     ns = neimark_sacker_points(p8c, m8["A_max"], opts, criticality=False)[0]
-    out["hopf_frequency"] = {"lam": p8c.lam, "A_ns_full": ns.A, "derived": hopf_frequency(p8c),
-                             "printed": paper_hopf_frequency(p8c), "full_model_floquet": ns.frequency}
+    out["hopf_frequency"] = {
+        "lam": p8c.lam,
+        "A_ns_full": ns.A,
+        "derived": hopf_frequency(p8c),
+        "printed": paper_hopf_frequency(p8c),
+        "full_model_floquet": ns.frequency,
+    }
     return out

@@ -33,15 +33,33 @@ from dataclasses import dataclass
 from ..averaged.slow_flow import coefficients
 from ..model.params import Params
 
-__all__ = ["INSTALL_HINT", "AutoUnavailable", "missing_tools", "require_auto", "AutoPoint",
-           "averaged_rhs_auto", "oscillator_rhs", "oscillator_cycle", "full_rhs_auto",
-           "averaged_one_parameter", "averaged_two_parameter", "full_one_parameter"]
+__all__ = [
+    "INSTALL_HINT",
+    "AutoUnavailable",
+    "missing_tools",
+    "require_auto",
+    "AutoPoint",
+    "averaged_rhs_auto",
+    "oscillator_rhs",
+    "oscillator_cycle",
+    "full_rhs_auto",
+    "averaged_one_parameter",
+    "averaged_two_parameter",
+    "full_one_parameter",
+]
 
 INSTALL_HINT = 'apt-get install gfortran, then pip install -e ".[validation]" (which installs bifpy)'
 
 #: AUTO's point types -> the kinds of the comparison table
-_KINDS = {"FOLD": "fold", "HOPF_BIFURCATION": "hopf", "TORUS": "torus", "CUSP": "cusp",
-          "GENERALIZED_HOPF": "bautin", "ZERO_HOPF": "fold-hopf", "BOGDANOV_TAKENS": "bogdanov-takens"}
+_KINDS = {
+    "FOLD": "fold",
+    "HOPF_BIFURCATION": "hopf",
+    "TORUS": "torus",
+    "CUSP": "cusp",
+    "GENERALIZED_HOPF": "bautin",
+    "ZERO_HOPF": "fold-hopf",
+    "BOGDANOV_TAKENS": "bogdanov-takens",
+}
 
 
 class AutoUnavailable(RuntimeError):
@@ -62,8 +80,9 @@ def require_auto():
     """``bifpy.auto``, or :class:`AutoUnavailable` with a message naming what is missing and the install."""
     missing = missing_tools()
     if missing:
-        raise AutoUnavailable("the AUTO-07p cross-check needs " + " and ".join(missing)
-                              + " — missing here. Install: " + INSTALL_HINT)
+        raise AutoUnavailable(
+            "the AUTO-07p cross-check needs " + " and ".join(missing) + " — missing here. Install: " + INSTALL_HINT
+        )
     return importlib.import_module("bifpy.auto")
 
 
@@ -82,6 +101,7 @@ class AutoPoint:
 # the models, in plain arithmetic (traced by bifpy into AUTO equation files)
 # --------------------------------------------------------------------------------------------------
 
+
 def averaged_rhs_auto(u, par, p: Params):
     """(11) in real form for AUTO: u = (Re φ₁, Im φ₁, Re φ₂, Im φ₂), par[0] = A, par[1] = λ; ε, σ, β, k from
     ``p``. The coefficients of Appendix B are purely imaginary but c₂₂ = λ(1+ε)/2, which is real."""
@@ -92,10 +112,12 @@ def averaged_rhs_auto(u, par, p: Params):
     f = 0.5 * p.eps * A
     r22 = 0.5 * lam * (1.0 + p.eps)
     R = x * x + y * y
-    return [q11 * b - q12 * y + f,
-            -q11 * a + q12 * x,
-            -q21 * b - r22 * x + q23 * y - q24 * R * y + f,
-            q21 * a - r22 * y - q23 * x + q24 * R * x]
+    return [
+        q11 * b - q12 * y + f,
+        -q11 * a + q12 * x,
+        -q21 * b - r22 * x + q23 * y - q24 * R * y + f,
+        q21 * a - r22 * y - q23 * x + q24 * R * x,
+    ]
 
 
 def oscillator_rhs(x, y):
@@ -128,10 +150,32 @@ def full_rhs_auto(s, par, p: Params):
 # runs
 # --------------------------------------------------------------------------------------------------
 
+
 def _equilibrium_settings(auto, A_max: float) -> dict:
-    return dict(ips=auto.IPS_EQUILIBRIUM, ndim=4, npar=2, nmx=4000, ilp=1, isp=1, iad=3, itmx=9, itnw=7,
-                nwtn=3, jac=1, ds=0.005, dsmin=1e-7, dsmax=0.005, rl0=-0.1, rl1=A_max, a0=-1e300, a1=1e300,
-                epsl=1e-10, epsu=1e-10, epss=1e-8, npr=100000)
+    return dict(
+        ips=auto.IPS_EQUILIBRIUM,
+        ndim=4,
+        npar=2,
+        nmx=4000,
+        ilp=1,
+        isp=1,
+        iad=3,
+        itmx=9,
+        itnw=7,
+        nwtn=3,
+        jac=1,
+        ds=0.005,
+        dsmin=1e-7,
+        dsmax=0.005,
+        rl0=-0.1,
+        rl1=A_max,
+        a0=-1e300,
+        a1=1e300,
+        epsl=1e-10,
+        epsu=1e-10,
+        epss=1e-8,
+        npr=100000,
+    )
 
 
 def _kind(point) -> str | None:
@@ -139,8 +183,12 @@ def _kind(point) -> str | None:
 
 
 def _special(result, system: str, kinds) -> list:
-    return [(pt, AutoPoint(system, _kind(pt), float(pt.all_parameters[1]), float(pt.all_parameters[0])))
-            for b in result.branches for pt in b.points if _kind(pt) in kinds]
+    return [
+        (pt, AutoPoint(system, _kind(pt), float(pt.all_parameters[1]), float(pt.all_parameters[0])))
+        for b in result.branches
+        for pt in b.points
+        if _kind(pt) in kinds
+    ]
 
 
 def _averaged_run(auto, p: Params, lam: float, A_max: float):
@@ -152,8 +200,7 @@ def _averaged_run(auto, p: Params, lam: float, A_max: float):
             u[i] = 0.0
         par[0], par[1] = 0.0, lam
 
-    return auto.run(func, stpnt, _equilibrium_settings(auto, A_max), icu=[1], transpile=True,
-                    jac=auto.AUTO_JACOBIAN)
+    return auto.run(func, stpnt, _equilibrium_settings(auto, A_max), icu=[1], transpile=True, jac=auto.AUTO_JACOBIAN)
 
 
 def averaged_one_parameter(p: Params, lams, A_max: float) -> list[AutoPoint]:
@@ -166,8 +213,9 @@ def averaged_one_parameter(p: Params, lams, A_max: float) -> list[AutoPoint]:
     return out
 
 
-def averaged_two_parameter(p: Params, lam_start: float, A_max: float, lam_min: float, lam_max: float,
-                           ds: float = 0.005) -> list[AutoPoint]:
+def averaged_two_parameter(
+    p: Params, lam_start: float, A_max: float, lam_min: float, lam_max: float, ds: float = 0.005
+) -> list[AutoPoint]:
     """AUTO's codimension-two points of (11) in (λ, A): every LP and HB of the A-continuation at λ = ``lam_start``
     is continued as a fold or Hopf curve in (A, λ), both ways (from one fold only, AUTO may step over the
     cusp), until λ leaves [lam_min, lam_max] (λ = 0 is degenerate for (11)) or A leaves [−0.1, A_max]; their
@@ -185,12 +233,22 @@ def averaged_two_parameter(p: Params, lam_start: float, A_max: float, lam_min: f
     for pt in starts:
         for sign in (1.0, -1.0):
             settings = dict(_equilibrium_settings(auto, A_max), ds=sign * ds, dsmax=0.02, isp=2)
-            res = auto.restart(func, settings, restart_point=pt, icu=[1, 2], transpile=True,
-                               jac=auto.AUTO_JACOBIAN, uzstop={2: [lam_min, lam_max]})
+            res = auto.restart(
+                func,
+                settings,
+                restart_point=pt,
+                icu=[1, 2],
+                transpile=True,
+                jac=auto.AUTO_JACOBIAN,
+                uzstop={2: [lam_min, lam_max]},
+            )
             for _, a in _special(res, "averaged", ("cusp", "bautin", "fold-hopf", "bogdanov-takens")):
                 if lam_min < a.lam < lam_max and not any(
-                        b.kind == a.kind and abs(b.lam - a.lam) < 1e-6 * (1 + abs(a.lam))
-                        and abs(b.A - a.A) < 1e-6 * (1 + abs(a.A)) for b in found):
+                    b.kind == a.kind
+                    and abs(b.lam - a.lam) < 1e-6 * (1 + abs(a.lam))
+                    and abs(b.A - a.A) < 1e-6 * (1 + abs(a.A))
+                    for b in found
+                ):
                     found.append(a)
     return sorted(found, key=lambda a: (a.kind, a.lam))
 
@@ -214,9 +272,32 @@ def full_one_parameter(p: Params, lams, A_max: float, ntst: int = 40) -> list[Au
             par[0], par[1] = 0.0, lam
             par[auto.PERIOD_INDEX - 1] = 2.0 * math.pi
 
-        settings = dict(ips=auto.IPS_PERIODIC_ORBIT, ndim=6, npar=2, nmx=4000, ntst=ntst, ncol=4, iad=3, ilp=1,
-                        isp=2, itmx=9, itnw=7, nwtn=3, jac=1, ds=0.01, dsmin=1e-7, dsmax=0.02, rl0=-0.1,
-                        rl1=A_max, a0=-1e300, a1=1e300, epsl=1e-10, epsu=1e-10, epss=1e-8, npr=100000)
+        settings = dict(
+            ips=auto.IPS_PERIODIC_ORBIT,
+            ndim=6,
+            npar=2,
+            nmx=4000,
+            ntst=ntst,
+            ncol=4,
+            iad=3,
+            ilp=1,
+            isp=2,
+            itmx=9,
+            itnw=7,
+            nwtn=3,
+            jac=1,
+            ds=0.01,
+            dsmin=1e-7,
+            dsmax=0.02,
+            rl0=-0.1,
+            rl1=A_max,
+            a0=-1e300,
+            a1=1e300,
+            epsl=1e-10,
+            epsu=1e-10,
+            epss=1e-8,
+            npr=100000,
+        )
         res = auto.run(func, stpnt, settings, icu=[1, auto.PERIOD_INDEX], transpile=True, jac=auto.AUTO_JACOBIAN)
         out += [a for _, a in _special(res, "full", ("fold", "torus"))]
     return out

@@ -12,7 +12,8 @@ sloshrom's values:
   :func:`~sloshrom.averaged.hopf.hopf_points_closed` ((24), corrected Appendix C);
 * (11), codimension two: :func:`sloshrom.averaged.continuation.codim2_points`;
 * (5): folds and Neimark–Sacker points of the 2π-periodic orbits on their defining systems
-  (:func:`~sloshrom.full.bifurcation_curves.fold_points`, :func:`~sloshrom.full.bifurcation_curves.neimark_sacker_points`);
+  (:func:`~sloshrom.full.bifurcation_curves.fold_points`,
+  :func:`~sloshrom.full.bifurcation_curves.neimark_sacker_points`);
   the values interpolated between continuation steps, which miss 1e-4, are reported in ``note``.
 """
 
@@ -25,19 +26,47 @@ import pandas as pd
 
 from ..model.params import Params
 
-__all__ = ["TOLERANCES", "COLUMNS", "rel_diff", "verdict", "pair_nearest", "point_rows", "codim2_rows",
-           "table", "failures", "summary_markdown", "auto07p_job"]
+__all__ = [
+    "TOLERANCES",
+    "COLUMNS",
+    "rel_diff",
+    "verdict",
+    "pair_nearest",
+    "point_rows",
+    "codim2_rows",
+    "table",
+    "failures",
+    "summary_markdown",
+    "auto07p_job",
+]
 
 #: relative tolerance of each (system, kind)
 TOLERANCES = {
-    ("averaged", "fold"): 1e-6, ("averaged", "hopf"): 1e-6,
-    ("averaged", "cusp"): 1e-5, ("averaged", "bautin"): 1e-5, ("averaged", "fold-hopf"): 1e-5,
+    ("averaged", "fold"): 1e-6,
+    ("averaged", "hopf"): 1e-6,
+    ("averaged", "cusp"): 1e-5,
+    ("averaged", "bautin"): 1e-5,
+    ("averaged", "fold-hopf"): 1e-5,
     ("averaged", "bogdanov-takens"): 1e-5,
-    ("full", "fold"): 1e-4, ("full", "torus"): 1e-4,
+    ("full", "fold"): 1e-4,
+    ("full", "torus"): 1e-4,
 }
 
-COLUMNS = ["system", "parameter_set", "kind", "lam", "A_sloshrom", "A_auto", "lam_sloshrom", "lam_auto",
-           "rel_diff", "tolerance", "verdict", "sloshrom_method", "note"]
+COLUMNS = [
+    "system",
+    "parameter_set",
+    "kind",
+    "lam",
+    "A_sloshrom",
+    "A_auto",
+    "lam_sloshrom",
+    "lam_auto",
+    "rel_diff",
+    "tolerance",
+    "verdict",
+    "sloshrom_method",
+    "note",
+]
 
 
 def rel_diff(a: float, b: float) -> float:
@@ -49,7 +78,7 @@ def rel_diff(a: float, b: float) -> float:
 
 
 def verdict(rel: float, tol: float) -> str:
-    """"pass" if rel ≤ tol, else "fail" (a missing point, rel = NaN, fails)."""
+    """ "pass" if rel ≤ tol, else "fail" (a missing point, rel = NaN, fails)."""
     return "pass" if math.isfinite(rel) and rel <= tol else "fail"
 
 
@@ -69,8 +98,9 @@ def pair_nearest(ours, theirs, distance=lambda a, b: abs(a - b)) -> list[tuple]:
     return pairs
 
 
-def point_rows(system: str, parameter_set: str, kind: str, lam: float, ours, theirs, method: str,
-               notes=None) -> list[dict]:
+def point_rows(
+    system: str, parameter_set: str, kind: str, lam: float, ours, theirs, method: str, notes=None
+) -> list[dict]:
     """Rows of one kind of point at one λ: sloshrom's A values ``ours`` against AUTO's ``theirs``; ``notes``
     (optional, per value of ``ours``) go to the note column."""
     tol = TOLERANCES[(system, kind)]
@@ -79,14 +109,28 @@ def point_rows(system: str, parameter_set: str, kind: str, lam: float, ours, the
         a = float(ours[i]) if i is not None else math.nan
         b = float(theirs[j]) if j is not None else math.nan
         r = rel_diff(a, b)
-        note = (notes[i] if notes is not None and i is not None else "")
+        note = notes[i] if notes is not None and i is not None else ""
         if i is None:
             note = "found by AUTO only"
         elif j is None:
             note = (note + "; " if note else "") + "found by sloshrom only"
-        rows.append(dict(system=system, parameter_set=parameter_set, kind=kind, lam=float(lam), A_sloshrom=a,
-                         A_auto=b, lam_sloshrom=float(lam), lam_auto=float(lam), rel_diff=r, tolerance=tol,
-                         verdict=verdict(r, tol), sloshrom_method=method, note=note))
+        rows.append(
+            dict(
+                system=system,
+                parameter_set=parameter_set,
+                kind=kind,
+                lam=float(lam),
+                A_sloshrom=a,
+                A_auto=b,
+                lam_sloshrom=float(lam),
+                lam_auto=float(lam),
+                rel_diff=r,
+                tolerance=tol,
+                verdict=verdict(r, tol),
+                sloshrom_method=method,
+                note=note,
+            )
+        )
     return sorted(rows, key=lambda d: d["A_auto"] if math.isfinite(d["A_auto"]) else d["A_sloshrom"])
 
 
@@ -112,9 +156,23 @@ def codim2_rows(parameter_set: str, ours, theirs, method: str, explain=None) -> 
                     v, note = "n/a", f"{note}: {why}"
             elif j is None:
                 note = "found by sloshrom only"
-            rows.append(dict(system="averaged", parameter_set=parameter_set, kind=kind,
-                             lam=la if math.isfinite(la) else lo, A_sloshrom=ao, A_auto=aa, lam_sloshrom=lo,
-                             lam_auto=la, rel_diff=r, tolerance=tol, verdict=v, sloshrom_method=method, note=note))
+            rows.append(
+                dict(
+                    system="averaged",
+                    parameter_set=parameter_set,
+                    kind=kind,
+                    lam=la if math.isfinite(la) else lo,
+                    A_sloshrom=ao,
+                    A_auto=aa,
+                    lam_sloshrom=lo,
+                    lam_auto=la,
+                    rel_diff=r,
+                    tolerance=tol,
+                    verdict=v,
+                    sloshrom_method=method,
+                    note=note,
+                )
+            )
     return rows
 
 
@@ -135,20 +193,32 @@ def _fmt(x, digits=10):
 def summary_markdown(df: pd.DataFrame, meta: dict) -> str:
     """results/validation/AUTO07P.md: the verdict counts, the table, and the notes of ``meta``."""
     n = df["verdict"].value_counts().to_dict()
-    lines = ["# sloshrom against AUTO-07p", "",
-             f"AUTO-07p {meta.get('bifpy', '')} through bifpy; {len(df)} points: "
-             f"{n.get('pass', 0)} pass, {n.get('fail', 0)} fail, {n.get('n/a', 0)} n/a. "
-             f"Run time {meta.get('seconds', float('nan')):.1f} s. "
-             "Tolerances (relative): folds and Hopf points of (11) 1e-6, codimension-two points 1e-5, folds and "
-             "torus (Neimark-Sacker) points of the full model (5) 1e-4.", ""]
+    lines = [
+        "# sloshrom against AUTO-07p",
+        "",
+        f"AUTO-07p {meta.get('bifpy', '')} through bifpy; {len(df)} points: "
+        f"{n.get('pass', 0)} pass, {n.get('fail', 0)} fail, {n.get('n/a', 0)} n/a. "
+        f"Run time {meta.get('seconds', float('nan')):.1f} s. "
+        "Tolerances (relative): folds and Hopf points of (11) 1e-6, codimension-two points 1e-5, folds and "
+        "torus (Neimark-Sacker) points of the full model (5) 1e-4.",
+        "",
+    ]
     lines += [f"- {m}" for m in meta.get("notes", [])]
-    lines += ["", "| system | set | kind | λ | A sloshrom | A AUTO | rel. diff | tol | verdict | note |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines += [
+        "",
+        "| system | set | kind | λ | A sloshrom | A AUTO | rel. diff | tol | verdict | note |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
     for r in df.itertuples():
-        lam = _fmt(r.lam, 8) if r.kind in ("fold", "hopf", "torus") else \
-            f"{_fmt(r.lam_sloshrom, 10)} / {_fmt(r.lam_auto, 10)}"
-        lines.append(f"| {r.system} | {r.parameter_set} | {r.kind} | {lam} | {_fmt(r.A_sloshrom)} | "
-                     f"{_fmt(r.A_auto)} | {_fmt(r.rel_diff, 2)} | {r.tolerance:g} | {r.verdict} | {r.note} |")
+        lam = (
+            _fmt(r.lam, 8)
+            if r.kind in ("fold", "hopf", "torus")
+            else f"{_fmt(r.lam_sloshrom, 10)} / {_fmt(r.lam_auto, 10)}"
+        )
+        lines.append(
+            f"| {r.system} | {r.parameter_set} | {r.kind} | {lam} | {_fmt(r.A_sloshrom)} | "
+            f"{_fmt(r.A_auto)} | {_fmt(r.rel_diff, 2)} | {r.tolerance:g} | {r.verdict} | {r.note} |"
+        )
     return "\n".join(lines) + "\n"
 
 
@@ -156,14 +226,17 @@ def summary_markdown(df: pd.DataFrame, meta: dict) -> str:
 # the job (workflow/rules/validation.smk)
 # --------------------------------------------------------------------------------------------------
 
+
 def _sloshrom_codim2(p: Params, lam_min: float, lam_max: float, A_max: float):
     """sloshrom's codimension-two points (kind, λ, A) of (11) and the method used."""
     from ..averaged.continuation import codim2_points
 
     pts = codim2_points(p, lam_min=lam_min, lam_max=lam_max, A_max=A_max)
     keep = ("cusp", "bautin", "fold-hopf", "bogdanov-takens")
-    return ([(q.kind, float(q.lam), float(q.A)) for q in pts if q.kind in keep],
-            "sloshrom.averaged.continuation.codim2_points")
+    return (
+        [(q.kind, float(q.lam), float(q.A)) for q in pts if q.kind in keep],
+        "sloshrom.averaged.continuation.codim2_points",
+    )
 
 
 def _bautin_explainer(p: Params, auto_points):
@@ -181,8 +254,10 @@ def _bautin_explainer(p: Params, auto_points):
             return None
         h = min(hs, key=lambda h: abs(h.A - A))
         if abs(h.A - A) < 1e-3 and abs(h.l1) > 1.0:
-            return (f"next to the fold-Hopf point, where l1 has a pole; sloshrom's l1 there is {h.l1:.3g}, not 0 "
-                    "(AUTO's GH test function changes sign across the pole)")
+            return (
+                f"next to the fold-Hopf point, where l1 has a pole; sloshrom's l1 there is {h.l1:.3g}, not 0 "
+                "(AUTO's GH test function changes sign across the pole)"
+            )
         return None
 
     return explain
@@ -210,14 +285,26 @@ def auto07p_job(prm: dict, inputs: list[str]):
             got = auto07p.averaged_one_parameter(q, [lam], av["A_max"])
             sn, hb = sn_points(q)[0], hopf_points_closed(q)
             sn, hb = sn[sn <= av["A_max"]], hb[hb <= av["A_max"]]
-            rows += point_rows("averaged", name, "fold", lam, sn, [a.A for a in got if a.kind == "fold"],
-                               "saddle_node.sn_points")
-            rows += point_rows("averaged", name, "hopf", lam, hb, [a.A for a in got if a.kind == "hopf"],
-                               "hopf.hopf_points_closed (24)")
+            rows += point_rows(
+                "averaged", name, "fold", lam, sn, [a.A for a in got if a.kind == "fold"], "saddle_node.sn_points"
+            )
+            rows += point_rows(
+                "averaged",
+                name,
+                "hopf",
+                lam,
+                hb,
+                [a.A for a in got if a.kind == "hopf"],
+                "hopf.hopf_points_closed (24)",
+            )
         # (11), codimension two
-        got = auto07p.averaged_two_parameter(p.replace(lam=float(av["codim2_lam_start"])),
-                                             float(av["codim2_lam_start"]), av["A_max"], av["lam_min"],
-                                             av["lam_max"])
+        got = auto07p.averaged_two_parameter(
+            p.replace(lam=float(av["codim2_lam_start"])),
+            float(av["codim2_lam_start"]),
+            av["A_max"],
+            av["lam_min"],
+            av["lam_max"],
+        )
         mine, method = _sloshrom_codim2(p, av["lam_min"], av["lam_max"], av["A_max"])
         rows += codim2_rows(name, mine, [(a.kind, a.lam, a.A) for a in got], method, _bautin_explainer(p, got))
         # (5)
@@ -226,21 +313,37 @@ def auto07p_job(prm: dict, inputs: list[str]):
             got = auto07p.full_one_parameter(q, [lam], fu["A_max"], ntst=fu["ntst"])
             # sloshrom's points on their defining systems (full.bifurcation_curves), and the values interpolated
             # between continuation steps that they replace (A_guess), for the note column
-            found = {"fold": [s for s in fold_points(q, fu["A_max"]) if s.converged],
-                     "torus": [s for s in neimark_sacker_points(q, fu["A_max"], criticality=False)
-                               if s.converged and s.complex_pair]}
+            found = {
+                "fold": [s for s in fold_points(q, fu["A_max"]) if s.converged],
+                "torus": [
+                    s
+                    for s in neimark_sacker_points(q, fu["A_max"], criticality=False)
+                    if s.converged and s.complex_pair
+                ],
+            }
             for kind, pts in found.items():
                 nts = [f"interpolated between continuation steps: {s.A_guess:.6f}" for s in pts]
-                rows += point_rows("full", name, kind, lam, [s.A for s in pts], [a.A for a in got if a.kind == kind],
-                                   "full.bifurcation_curves (defining systems)", nts)
+                rows += point_rows(
+                    "full",
+                    name,
+                    kind,
+                    lam,
+                    [s.A for s in pts],
+                    [a.A for a in got if a.kind == kind],
+                    "full.bifurcation_curves (defining systems)",
+                    nts,
+                )
     df = table(rows)
     try:
         from importlib.metadata import version
+
         bv = f"(bifpy {version('bifpy')})"
     except Exception:  # pragma: no cover
         bv = ""
-    notes.append("sloshrom's full-model values solve the fold / Neimark-Sacker defining systems by Newton "
-                 "(sloshrom.full.bifurcation_curves: bordered det(M - I), bialternate product); the values "
-                 "interpolated between continuation steps that they replace are in the note column.")
+    notes.append(
+        "sloshrom's full-model values solve the fold / Neimark-Sacker defining systems by Newton "
+        "(sloshrom.full.bifurcation_curves: bordered det(M - I), bialternate product); the values "
+        "interpolated between continuation steps that they replace are in the note column."
+    )
     md = summary_markdown(df, {"bifpy": bv, "seconds": time.time() - t0, "notes": notes})
     return [df, md]

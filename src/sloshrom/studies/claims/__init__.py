@@ -29,10 +29,36 @@ from .registry import CLAIMS, Claim, claim
 from .render import evaluate, ledger, render
 from .results import MissingResult, Results
 from .table import MissingClaimsTable, VerdictTable, claims_frame, read_claims, verdict, verdict_rows
-from .tolerances import (CONVERGENCE_DEPTH_ATOL, CONVERGENCE_LABELS, CONVERGENCE_STATS, MAP_AGREEMENT,
-                         SENSITIVITY, THRESHOLD_DIGITS, VERDICTS)
+from .tolerances import (
+    CONVERGENCE_DEPTH_ATOL,
+    CONVERGENCE_LABELS,
+    CONVERGENCE_STATS,
+    MAP_AGREEMENT,
+    SENSITIVITY,
+    THRESHOLD_DIGITS,
+    VERDICTS,
+)
 
-__all__ = ["Claim", "CLAIMS", "claim", "evaluate", "render", "ledger", "Results", "MissingResult", "VERDICTS",
-           "MAP_AGREEMENT", "THRESHOLD_DIGITS", "SENSITIVITY", "CONVERGENCE_LABELS", "CONVERGENCE_STATS",
-           "CONVERGENCE_DEPTH_ATOL", "verdict", "verdict_rows", "read_claims", "claims_frame", "VerdictTable",
-           "MissingClaimsTable"]
+__all__ = [
+    "Claim",
+    "CLAIMS",
+    "claim",
+    "evaluate",
+    "render",
+    "ledger",
+    "Results",
+    "MissingResult",
+    "VERDICTS",
+    "MAP_AGREEMENT",
+    "THRESHOLD_DIGITS",
+    "SENSITIVITY",
+    "CONVERGENCE_LABELS",
+    "CONVERGENCE_STATS",
+    "CONVERGENCE_DEPTH_ATOL",
+    "verdict",
+    "verdict_rows",
+    "read_claims",
+    "claims_frame",
+    "VerdictTable",
+    "MissingClaimsTable",
+]

@@ -47,15 +47,26 @@ def periodic_solutions_are_fixed_points(R):
     for m in R.hardening_maps():
         pts = m.points
         k, n, sh = share(pts["n_periodic_found"] == pts["n_stable"], np.ones(len(pts)))
-        out.append(Claim(
-            f"M1-{m.name}", "section 3.1", "periodic solutions of (8) correspond to (stable) fixed points of (11)",
-            f"{m.name} map: number of distinct periodic responses found (rest, random, fixed-point and orbit initial "
-            "states) = number of stable fixed points of (11)",
-            verdict(sh >= MAP_AGREEMENT), f"{k}/{n} points ({sh:.1%})", m.figure,
-            paper="as many periodic responses of (8) as stable fixed points of (11), at every point",
-            computed=f"{sh:.1%} of the points ({k}/{n})", tolerance=f"≥ {MAP_AGREEMENT:.0%} of the points",
-            why="" if sh >= MAP_AGREEMENT else "see the Hopf-boundary rows: where (11) has no stable fixed point "
-                "the full model may still have a stable periodic response, and conversely"))
+        out.append(
+            Claim(
+                f"M1-{m.name}",
+                "section 3.1",
+                "periodic solutions of (8) correspond to (stable) fixed points of (11)",
+                f"{m.name} map: number of distinct periodic responses found (rest, random, fixed-point and orbit "
+                "initial "
+                "states) = number of stable fixed points of (11)",
+                verdict(sh >= MAP_AGREEMENT),
+                f"{k}/{n} points ({sh:.1%})",
+                m.figure,
+                paper="as many periodic responses of (8) as stable fixed points of (11), at every point",
+                computed=f"{sh:.1%} of the points ({k}/{n})",
+                tolerance=f"≥ {MAP_AGREEMENT:.0%} of the points",
+                why=""
+                if sh >= MAP_AGREEMENT
+                else "see the Hopf-boundary rows: where (11) has no stable fixed point "
+                "the full model may still have a stable periodic response, and conversely",
+            )
+        )
     return out
 
 
@@ -70,14 +81,18 @@ def amplitude_jump_inside_the_sn_contour(R):
     k, n, sh = share(pts["n_periodic_found"] >= 2, pts["n_stable"] == 2)
     k2, n2, sh2 = share(pts["n_periodic_found"] >= 2, pts["n_stable"] < 2)
     return Claim(
-        "M2", "section 3.1.1, Figs. 4, 6", "inside the SN contour (16) there are three periodic solutions "
-        "(two stable: amplitude jump), outside one", f"{m.name} map: among points where (11) has two stable fixed "
+        "M2",
+        "section 3.1.1, Figs. 4, 6",
+        "inside the SN contour (16) there are three periodic solutions (two stable: amplitude jump), outside one",
+        f"{m.name} map: among points where (11) has two stable fixed "
         "points, share with two periodic responses found; and outside, share with two found",
         verdict(sh >= MAP_AGREEMENT and sh2 <= 1 - MAP_AGREEMENT),
-        f"inside: {k}/{n} ({sh:.1%}); outside: {k2}/{n2} ({sh2:.1%}) — full-model folds on the figure", m.figure,
+        f"inside: {k}/{n} ({sh:.1%}); outside: {k2}/{n2} ({sh2:.1%}) — full-model folds on the figure",
+        m.figure,
         paper="two periodic responses inside the SN contour (16), one outside",
         computed=f"two found at {sh:.1%} of the points inside, {sh2:.1%} outside",
-        tolerance=f"≥ {MAP_AGREEMENT:.0%} inside, ≤ {1 - MAP_AGREEMENT:.0%} outside")
+        tolerance=f"≥ {MAP_AGREEMENT:.0%} inside, ≤ {1 - MAP_AGREEMENT:.0%} outside",
+    )
 
 
 @claim("M3", family=True)
@@ -97,24 +112,41 @@ def hopf_gives_quasi_periodic_response(R):
         why = ""
         if not ok:
             # the full model's own Floquet analysis tells a displaced Hopf curve from a subcritical bifurcation
-            why = (f"on the {m.name} map, of the {n} points where (11) predicts a modulated response, the full "
-                   f"model's own periodic orbit is oscillatory-unstable at {kf} ({shf:.0%}; the rest: the Hopf curve "
-                   "of (11) is displaced, see the full-model Neimark–Sacker points on the figure), yet a modulated "
-                   f"response is reached at only {k}: where the orbit is unstable, trajectories jump to the other "
-                   "periodic branch — the bifurcation is subcritical (no stable torus nearby): "
-                   + (f"the Hopf curve of (11) and the NS curve of (8) are supercritical off the saddle branch only on "
-                      f"{crit} (rows B1, B1f), and elsewhere subcritical (l₁ > 0, d > 0) or on the saddle branch"
-                      if crit else "no criticality was computed at this set"))
-        out.append(Claim(
-            f"M3-{m.name}", "section 3.2.1, Figs. 6, 8", "past a Hopf point the periodic solution loses stability "
-            "and a (weakly) quasi-periodic response forms",
-            f"{m.name} map: among points where (11) has an unstable focus or no stable fixed point, share where a "
-            "modulated response (weak-qp, smr or irregular) is found", verdict(ok),
-            f"{k}/{n} points ({sh:.1%}); weak-qp at {kq}; full-model orbits oscillatory-unstable at {kf}/{nf}"
-            + (f"; supercritical off the saddle branch: {crit}" if crit else ""), m.figure, why=why,
-            paper="a modulated response wherever (11) has an unstable focus or no stable fixed point",
-            computed=f"{sh:.1%} of these points ({k}/{n})", tolerance=f"≥ {MAP_AGREEMENT:.0%} of the points",
-            figures=("fig06", "fig08") if m.has_set(R.prm["fig08"]) else ("fig13",) if m.has_set(R.prm["fig13"]) else ()))
+            why = (
+                f"on the {m.name} map, of the {n} points where (11) predicts a modulated response, the full "
+                f"model's own periodic orbit is oscillatory-unstable at {kf} ({shf:.0%}; the rest: the Hopf curve "
+                "of (11) is displaced, see the full-model Neimark–Sacker points on the figure), yet a modulated "
+                f"response is reached at only {k}: where the orbit is unstable, trajectories jump to the other "
+                "periodic branch — the bifurcation is subcritical (no stable torus nearby): "
+                + (
+                    f"the Hopf curve of (11) and the NS curve of (8) are supercritical off the saddle branch only on "
+                    f"{crit} (rows B1, B1f), and elsewhere subcritical (l₁ > 0, d > 0) or on the saddle branch"
+                    if crit
+                    else "no criticality was computed at this set"
+                )
+            )
+        out.append(
+            Claim(
+                f"M3-{m.name}",
+                "section 3.2.1, Figs. 6, 8",
+                "past a Hopf point the periodic solution loses stability and a (weakly) quasi-periodic response forms",
+                f"{m.name} map: among points where (11) has an unstable focus or no stable fixed point, share where a "
+                "modulated response (weak-qp, smr or irregular) is found",
+                verdict(ok),
+                f"{k}/{n} points ({sh:.1%}); weak-qp at {kq}; full-model orbits oscillatory-unstable at {kf}/{nf}"
+                + (f"; supercritical off the saddle branch: {crit}" if crit else ""),
+                m.figure,
+                why=why,
+                paper="a modulated response wherever (11) has an unstable focus or no stable fixed point",
+                computed=f"{sh:.1%} of these points ({k}/{n})",
+                tolerance=f"≥ {MAP_AGREEMENT:.0%} of the points",
+                figures=("fig06", "fig08")
+                if m.has_set(R.prm["fig08"])
+                else ("fig13",)
+                if m.has_set(R.prm["fig13"])
+                else (),
+            )
+        )
     return out
 
 
@@ -131,13 +163,19 @@ def smr_needs_a_above_a_crit(R):
     col = pts[pts["lam"] == nearest(pts["lam"], R.thresholds["a_smr"]["lam"])]
     a_first = col[col["smr_found"]]["A"].min() if col["smr_found"].any() else math.nan
     return Claim(
-        "S1", "section 3.2.2, eq. (45)", "in order to observe SMR, A > A_crit,SMR(λ, k) must hold",
+        "S1",
+        "section 3.2.2, eq. (45)",
+        "in order to observe SMR, A > A_crit,SMR(λ, k) must hold",
         f"{m.name} map: share of the points where SMR is found that lie above A_crit,SMR(λ) (45)",
         verdict(k == n) if n > 0 else NOT_CHECKABLE,
         f"{k}/{n} SMR points above the curve; A > A_crit,SMR is not sufficient: SMR found at {ks}/{ns_} points above "
         f"it ({shs:.0%}); at λ = {col['lam'].iloc[0]:.3f} the smallest A with SMR is {fmt(a_first)} vs A_crit,SMR = "
-        f"{col['a_smr'].iloc[0]:.3f}", m.figure, paper="SMR only where A > A_crit,SMR(λ, k) (45)",
-        computed=f"{k}/{n} SMR points above (45)", tolerance="all of them")
+        f"{col['a_smr'].iloc[0]:.3f}",
+        m.figure,
+        paper="SMR only where A > A_crit,SMR(λ, k) (45)",
+        computed=f"{k}/{n} SMR points above (45)",
+        tolerance="all of them",
+    )
 
 
 @claim("S2", figures=("fig09",))
@@ -148,10 +186,17 @@ def smr_only_below_lambda_sim(R):
     pts = m.points
     k, n, _ = share(pts["smr_found"], pts["lam"] >= 1 / math.sqrt(3))
     return Claim(
-        "S2", "section 3.2.2, eq. (32)", "the SIM folds (relaxation, SMR) exist only for λ < 1/√3",
-        f"{m.name} map: SMR found at λ ≥ 1/√3?", (verdict(k == 0) if n else NOT_CHECKABLE),
-        f"SMR at {k}/{n} points with λ ≥ 1/√3", m.figure, paper=f"no SMR at λ ≥ 1/√3 = {1 / math.sqrt(3):.4f}",
-        computed=f"SMR at {k}/{n} points with λ ≥ 1/√3", tolerance="none")
+        "S2",
+        "section 3.2.2, eq. (32)",
+        "the SIM folds (relaxation, SMR) exist only for λ < 1/√3",
+        f"{m.name} map: SMR found at λ ≥ 1/√3?",
+        (verdict(k == 0) if n else NOT_CHECKABLE),
+        f"SMR at {k}/{n} points with λ ≥ 1/√3",
+        m.figure,
+        paper=f"no SMR at λ ≥ 1/√3 = {1 / math.sqrt(3):.4f}",
+        computed=f"SMR at {k}/{n} points with λ ≥ 1/√3",
+        tolerance="none",
+    )
 
 
 @claim("S3", figures=("fig09",))
@@ -162,12 +207,20 @@ def smr_only_for_hardening(R):
     soft = m.points
     k = int(soft["smr_found"].sum())
     return Claim(
-        "S3", "section 3.2.2 after (32)", "relaxation motion (SMR) exists only for hardening nonlinearity k > 0",
-        f"{m.name} map (the SMR set with k = {number(m.spec['k'])}): any SMR found?", verdict(k == 0),
-        f"SMR at {k}/{len(soft)} points; modulated responses of any kind at {int(soft['found'].str.contains('M').sum())}; "
+        "S3",
+        "section 3.2.2 after (32)",
+        "relaxation motion (SMR) exists only for hardening nonlinearity k > 0",
+        f"{m.name} map (the SMR set with k = {number(m.spec['k'])}): any SMR found?",
+        verdict(k == 0),
+        f"SMR at {k}/{len(soft)} points; modulated responses of any kind at "
+        f"{int(soft['found'].str.contains('M').sum())}; "
         f"points where every trajectory escaped (unbounded: the softening potential has a barrier) "
-        f"{int((soft['found'] == 'E').sum())}, where some did {int((soft['n_escaped'] > 0).sum())}", m.figure,
-        paper=f"no SMR at k = {number(m.spec['k'])} < 0", computed=f"SMR at {k}/{len(soft)} points", tolerance="none")
+        f"{int((soft['found'] == 'E').sum())}, where some did {int((soft['n_escaped'] > 0).sum())}",
+        m.figure,
+        paper=f"no SMR at k = {number(m.spec['k'])} < 0",
+        computed=f"SMR at {k}/{len(soft)} points",
+        tolerance="none",
+    )
 
 
 # ----------------------------------------------------------------------------- the marked points of Fig. 6b
@@ -187,14 +240,26 @@ def _fig6b_point(R, number_: int, A: float, text: str, want: frozenset, only: bo
     at that A shows along which λ the combination is found at all."""
     cid, f6, reg = f"P{number_}", R.prm["fig06"], R.prm["regimes"]
     statement = f"point {number_} (A = {A}): {text}"
-    point = {"eps": f6["eps"], "k": f6["k"], "sigma": f6["sigma"], "beta": f6["beta_points"],
-             "lam": f6["lam_points"], "A": A}
+    point = {
+        "eps": f6["eps"],
+        "k": f6["k"],
+        "sigma": f6["sigma"],
+        "beta": f6["beta_points"],
+        "lam": f6["lam_points"],
+        "A": A,
+    }
     sh = R.basins_at(point)
     if sh is None:
         # the config moved or dropped this point: the paper's statement is about A = A only
-        return Claim(cid, "Fig. 6b", statement, "basins of attraction at the point", NOT_CHECKABLE,
-                     f"no basins computed at λ = {f6['lam_points']}, A = {A} (config fig06.A_points, lam_points)",
-                     "paper_figures/basins.png")
+        return Claim(
+            cid,
+            "Fig. 6b",
+            statement,
+            "basins of attraction at the point",
+            NOT_CHECKABLE,
+            f"no basins computed at λ = {f6['lam_points']}, A = {A} (config fig06.A_points, lam_points)",
+            "paper_figures/basins.png",
+        )
     m = R.fig6b_map
     lam, A_b = sh["lam"].iloc[0], sh["A"].iloc[0]
     found = set(basin_attractors(sh))
@@ -202,23 +267,37 @@ def _fig6b_point(R, number_: int, A: float, text: str, want: frozenset, only: bo
     pts = m.points
     row = pts[pts["A"] == nearest(pts["A"], A_b)]
     modulated = want - {"periodic"}
-    lam_ok = sorted(row[row["modulated_found"].apply(lambda s: all(w in s.split("+") for w in modulated))
-                        & ((row["n_periodic_found"] > 0) | ("periodic" not in want))]["lam"].round(3))
+    lam_ok = sorted(
+        row[
+            row["modulated_found"].apply(lambda s: all(w in s.split("+") for w in modulated))
+            & ((row["n_periodic_found"] > 0) | ("periodic" not in want))
+        ]["lam"].round(3)
+    )
     return Claim(
-        cid, "Fig. 6b", statement,
+        cid,
+        "Fig. 6b",
+        statement,
         f"basins of attraction at A = {A_b}, λ = {lam} (λ not stated in the paper: config fig06.lam_points, "
         f"CHOICE) on a {reg['basins']['n']}² plane of ({', '.join(reg['basins']['axes'])}); and the {m.name} map row "
-        f"A = {row['A'].iloc[0]:.3f}, all λ", verdict(ok),
+        f"A = {row['A'].iloc[0]:.3f}, all λ",
+        verdict(ok),
         f"attractors: {describe_basins(sh)}; map row: λ with {'+'.join(sorted(want))} found: "
         f"{lam_ok[:8] if lam_ok else 'none'}" + (f"; {criticality_text(R, point, lam)}" if modulated else ""),
-        "paper_figures/basins.png", paper=" and ".join(sorted(want)) + (" only" if only else ""),
+        "paper_figures/basins.png",
+        paper=" and ".join(sorted(want)) + (" only" if only else ""),
         computed=f"attractors: {describe_basins(sh)}",
-        tolerance="each of these kinds is reached from the plane of initial states" + (", and no other" if only else ""),
-        why="" if ok else (f"no modulated response reaches the plane of initial states at this point, and along the "
-                           f"whole map row A = {row['A'].iloc[0]:.3f} {'none' if not lam_ok else 'only few'} of the "
-                           "λ values shows the claimed combination; the zones of Fig. 6b are read from the SN/Hopf "
-                           f"curves of (11), but {local_reason(R, point, lam)}: no small stable modulation is born "
-                           "there (rows M3, B1)"))
+        tolerance="each of these kinds is reached from the plane of initial states"
+        + (", and no other" if only else ""),
+        why=""
+        if ok
+        else (
+            f"no modulated response reaches the plane of initial states at this point, and along the "
+            f"whole map row A = {row['A'].iloc[0]:.3f} {'none' if not lam_ok else 'only few'} of the "
+            "λ values shows the claimed combination; the zones of Fig. 6b are read from the SN/Hopf "
+            f"curves of (11), but {local_reason(R, point, lam)}: no small stable modulation is born "
+            "there (rows M3, B1)"
+        ),
+    )
 
 
 def _register_fig6b_point(n: int, A: float, text: str, want: frozenset, only: bool) -> None:
@@ -246,7 +325,9 @@ def _fig8_panel(R, letter: str, lam: float, loci) -> Claim:
     pts = m.points
     col = pts[pts["lam"] == nearest(pts["lam"], lam)]
     lam_c = col["lam"].iloc[0]
-    sn, hopf, folds, ns = ([round(float(a), 3) for a in loci.get(c, [])] for c in ("SN", "Hopf", "fold_full", "ns_full"))
+    sn, hopf, folds, ns = (
+        [round(float(a), 3) for a in loci.get(c, [])] for c in ("SN", "Hopf", "fold_full", "ns_full")
+    )
     full = f"full model (continuation) at λ = {lam}: folds {folds or 'none'}, NS {ns or 'none'}"
     k, n, sh = share(col["found"] == col["predicted"], np.ones(len(col)))
     if lam > th["lambda_sn"]["closed"]:
@@ -254,32 +335,58 @@ def _fig8_panel(R, letter: str, lam: float, loci) -> Claim:
         n1 = int((col["found"] == "1P").sum())
         ok = not sn and not hopf and n1 == len(col)
         ev = f"(11): SN {sn or 'none'}, Hopf {hopf or 'none'}; map column λ = {lam_c:.3f}: '1P' at {n1}/{len(col)}"
-        got, tol = f"(11): SN {sn or 'none'}, Hopf {hopf or 'none'}; one periodic response at {n1}/{len(col)}", \
-            "no SN or Hopf point; one periodic response at every point of the column"
+        got, tol = (
+            f"(11): SN {sn or 'none'}, Hopf {hopf or 'none'}; one periodic response at {n1}/{len(col)}",
+            "no SN or Hopf point; one periodic response at every point of the column",
+        )
         why = "" if ok else f"the full model finds other than one periodic response at {len(col) - n1} points"
     elif lam > th["lambda_hopf"]["closed"]:
         stmt = f"λ_cr,H < λ = {lam} < λ_cr,SN: saddle-nodes, no Hopf point; two stable periodic solutions between them"
         ok = bool(sn) and not hopf and sh >= MAP_AGREEMENT
-        ev = (f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; map column "
-              f"λ = {lam_c:.3f}: found = predicted at {k}/{n} ({sh:.0%})")
-        got, tol = (f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; found = predicted at {sh:.0%}",
-                    f"SN points, no Hopf point; found = predicted at ≥ {MAP_AGREEMENT:.0%} of the column")
+        ev = (
+            f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; map column "
+            f"λ = {lam_c:.3f}: found = predicted at {k}/{n} ({sh:.0%})"
+        )
+        got, tol = (
+            f"(11): SN at A = {sn}, Hopf {hopf or 'none'}; found = predicted at {sh:.0%}",
+            f"SN points, no Hopf point; found = predicted at ≥ {MAP_AGREEMENT:.0%} of the column",
+        )
         why = "" if ok else "the bistable interval of the full model differs from the SN interval of (11)"
     else:
         stmt = f"λ = {lam} < λ_cr,H: Hopf points on the lower branch, which is unstable between them"
         km, nm, shm = share(col["found"].str.contains("M"), col["predicted"].str.contains("M"))
         ok = bool(hopf) and shm >= MAP_AGREEMENT
-        ev = (f"(11): Hopf at A = {hopf}; map column λ = {lam_c:.3f}: modulated response found "
-              f"at {km}/{nm} points between them; {criticality_text(R, R.prm['fig08'], lam)}")
-        got, tol = (f"(11): Hopf at A = {hopf}; modulated response at {km}/{nm} points between them",
-                    f"Hopf points; a modulated response at ≥ {MAP_AGREEMENT:.0%} of the points between them")
-        why = "" if ok else ("in the full model the lower branch loses stability later (its NS points differ from the "
-                             "Hopf points of (11)) and no stable modulated response exists where it is unstable: "
-                             f"trajectories leave for the upper periodic branch — {local_reason(R, R.prm['fig08'], lam)} "
-                             "(rows M3, F12, B1)")
-    return Claim(f"F8{letter}", f"Fig. 8{letter}", stmt, "SN/Hopf loci of (11) at that λ, the full model's "
-                 "branch (continuation), and the full model on the nearest map column", verdict(ok),
-                 ev + "; " + full, m.figure, why=why, computed=got, tolerance=tol)
+        ev = (
+            f"(11): Hopf at A = {hopf}; map column λ = {lam_c:.3f}: modulated response found "
+            f"at {km}/{nm} points between them; {criticality_text(R, R.prm['fig08'], lam)}"
+        )
+        got, tol = (
+            f"(11): Hopf at A = {hopf}; modulated response at {km}/{nm} points between them",
+            f"Hopf points; a modulated response at ≥ {MAP_AGREEMENT:.0%} of the points between them",
+        )
+        why = (
+            ""
+            if ok
+            else (
+                "in the full model the lower branch loses stability later (its NS points differ from the "
+                "Hopf points of (11)) and no stable modulated response exists where it is unstable: "
+                f"trajectories leave for the upper periodic branch — {local_reason(R, R.prm['fig08'], lam)} "
+                "(rows M3, F12, B1)"
+            )
+        )
+    return Claim(
+        f"F8{letter}",
+        f"Fig. 8{letter}",
+        stmt,
+        "SN/Hopf loci of (11) at that λ, the full model's "
+        "branch (continuation), and the full model on the nearest map column",
+        verdict(ok),
+        ev + "; " + full,
+        m.figure,
+        why=why,
+        computed=got,
+        tolerance=tol,
+    )
 
 
 @claim("F8", family=True, figures=("fig08",))
@@ -293,4 +400,3 @@ def fig8_panels(R):
         loci = {c: sorted(g["A"]) for c, g in rows.groupby("curve")}
         out.append(_fig8_panel(R, letter, lam, loci))
     return out
-

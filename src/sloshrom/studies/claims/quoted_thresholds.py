@@ -16,11 +16,19 @@ def quoted_threshold(cid, where, name, quoted, closed, numerical, eq, figure) ->
     """A quoted threshold holds when its closed form ``eq`` and the independent numerical route on (11)
     both round to the quoted value at :data:`THRESHOLD_DIGITS` decimals."""
     ok = round(closed, THRESHOLD_DIGITS) == quoted and round(numerical, THRESHOLD_DIGITS) == quoted
-    return Claim(cid, where, f"{name} = {quoted}", f"closed form {eq} and an independent numerical route on the "
-                 "averaged system (11) (sloshrom.studies.thresholds)", verdict(ok),
-                 f"closed form {closed:.6f}, numerical {numerical:.6f}", figure, paper=f"{quoted}",
-                 computed=f"{closed:.6f} (closed form {eq}); {numerical:.6f} (numerical, on (11))",
-                 tolerance=f"both round to {quoted} at {THRESHOLD_DIGITS} decimals")
+    return Claim(
+        cid,
+        where,
+        f"{name} = {quoted}",
+        f"closed form {eq} and an independent numerical route on the "
+        "averaged system (11) (sloshrom.studies.thresholds)",
+        verdict(ok),
+        f"closed form {closed:.6f}, numerical {numerical:.6f}",
+        figure,
+        paper=f"{quoted}",
+        computed=f"{closed:.6f} (closed form {eq}); {numerical:.6f} (numerical, on (11))",
+        tolerance=f"both round to {quoted} at {THRESHOLD_DIGITS} decimals",
+    )
 
 
 @claim("T1", figures=("fig07", "fig08"))
@@ -28,8 +36,16 @@ def lambda_hopf_quoted(R):
     """Figs. 7, 8 captions: λ_cr,H = 0.268 at k = 4/3, σ = 5, ε = 0.05, β = 5 — the damping above which (11)
     has no Hopf point, closed form (25) and the damping where the Hopf locus (24) of (11) empties."""
     th = R.thresholds["lambda_hopf"]
-    return quoted_threshold("T1", "Figs. 7, 8 captions; eq. (25)", "λ_cr,H", 0.268, th["closed"], th["numerical_11"],
-                            "(25)", R.fig8_map.figure)
+    return quoted_threshold(
+        "T1",
+        "Figs. 7, 8 captions; eq. (25)",
+        "λ_cr,H",
+        0.268,
+        th["closed"],
+        th["numerical_11"],
+        "(25)",
+        R.fig8_map.figure,
+    )
 
 
 @claim("T2", figures=("fig04", "fig08"))
@@ -37,8 +53,9 @@ def lambda_sn_quoted(R):
     """Fig. 8 caption: λ_cr,SN = 0.577 — the damping above which (11) has no saddle-node, closed form (17)
     (the cusp of the SN contour (16)) and the damping where the SN locus of (11) empties."""
     th = R.thresholds["lambda_sn"]
-    return quoted_threshold("T2", "Fig. 8 caption; eq. (17)", "λ_cr,SN", 0.577, th["closed"], th["numerical_11"],
-                            "(17)", R.fig8_map.figure)
+    return quoted_threshold(
+        "T2", "Fig. 8 caption; eq. (17)", "λ_cr,SN", 0.577, th["closed"], th["numerical_11"], "(17)", R.fig8_map.figure
+    )
 
 
 @claim("T3", figures=("fig13", "fig15c"))
@@ -47,8 +64,16 @@ def a_smr_quoted(R):
     responses, closed form (45) and the least A at which (43) has folded singularities."""
     th = R.thresholds["a_smr"]
     k = R.prm["fig13"]["k"]
-    return quoted_threshold("T3", "Fig. 13 caption; eq. (45)", f"A_cr,SMR (λ = {number(th['lam'])}, k = {number(k)})",
-                            0.176, th["closed"], th["numerical"], "(45)", R.smr_map.figure)
+    return quoted_threshold(
+        "T3",
+        "Fig. 13 caption; eq. (45)",
+        f"A_cr,SMR (λ = {number(th['lam'])}, k = {number(k)})",
+        0.176,
+        th["closed"],
+        th["numerical"],
+        "(45)",
+        R.smr_map.figure,
+    )
 
 
 def _full_model_threshold(R, cid, key, name, quoted, eq, kind) -> Claim:
@@ -62,19 +87,31 @@ def _full_model_threshold(R, cid, key, name, quoted, eq, kind) -> Claim:
     curve = "Neimark–Sacker" if kind == "Hopf" else "fold"
     f8 = R.prm["fig08"]
     second = th[key].get("full_model_bisection")
-    also = (f"; second route, bisection on λ of \"the branch has {what}\" to {th['xtol_full_model']}: "
-            f"{second:.4f}" if second is not None else "")
+    also = (
+        f'; second route, bisection on λ of "the branch has {what}" to {th["xtol_full_model"]}: {second:.4f}'
+        if second is not None
+        else ""
+    )
     return Claim(
-        cid, f"sections 3.1.1, 3.2.1; eq. {eq}",
+        cid,
+        f"sections 3.1.1, 3.2.1; eq. {eq}",
         f"{name} = {quoted} is where the {kind} bifurcations of the system end",
         f"largest λ of the full model's {curve} curve of 2π-periodic orbits of (8), continued in (λ, A) on its "
         f"defining system (Floquet multipliers; no averaging) through its turning point in λ",
-        verdict(ok), f"full model: {full:.4f} vs {quoted} (tolerance {tol}){also}", R.fig8_map.figure,
-        paper=f"{quoted} (last {kind} point, from (11))", computed=f"{full:.4f} (full model (8))"
-        + (f"; {second:.4f} (bisection)" if second is not None else ""), tolerance=f"|difference| ≤ {tol}",
-        why=("" if ok else f"the full model still has {what} at λ = {full:.3f} > {quoted}: the averaged "
-             f"system (11) misplaces the bifurcation set by O(εβ, εσ) = ({f8['eps'] * f8['beta']:.2f}, "
-             f"{f8['eps'] * f8['sigma']:.2f}), which are not small at the Fig. 6/8 set"))
+        verdict(ok),
+        f"full model: {full:.4f} vs {quoted} (tolerance {tol}){also}",
+        R.fig8_map.figure,
+        paper=f"{quoted} (last {kind} point, from (11))",
+        computed=f"{full:.4f} (full model (8))" + (f"; {second:.4f} (bisection)" if second is not None else ""),
+        tolerance=f"|difference| ≤ {tol}",
+        why=(
+            ""
+            if ok
+            else f"the full model still has {what} at λ = {full:.3f} > {quoted}: the averaged "
+            f"system (11) misplaces the bifurcation set by O(εβ, εσ) = ({f8['eps'] * f8['beta']:.2f}, "
+            f"{f8['eps'] * f8['sigma']:.2f}), which are not small at the Fig. 6/8 set"
+        ),
+    )
 
 
 @claim("T1f", figures=("fig08", "atlas"))

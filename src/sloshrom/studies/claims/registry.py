@@ -74,11 +74,13 @@ def claim(id: str, family: bool = False, figures: tuple = ()):
     """Register the decorated ``f(results) -> Claim`` (``family``: ``-> list[Claim]``) as claim ``id``;
     ``figures``: the keys of the figures (``fig08``, ``atlas``; names of the config sections and of the
     paper_figures/ files) whose notebooks show the claim in their verdict table, besides its evidence figure."""
+
     def register(func):
         if any(c.id == id for c in CLAIMS):
             raise ValueError(f"claim id {id} is registered twice")
         CLAIMS.append(ClaimFunction(id, func, family, tuple(figures)))
         return func
+
     return register
 
 

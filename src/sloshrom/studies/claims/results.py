@@ -4,8 +4,8 @@ The files come as a mapping name → path (the names the rule ``claims`` lists, 
 ``workflow/rules/jobs.smk``): ``thresholds`` (JSON), ``figure_cases``, ``avf_summary``, ``avf_series``,
 ``convergence``, ``fig8_branches``, ``case_sensitivity`` (CSV), ``bifurcation_structure`` (JSON) and
 ``hopf_criticality`` (CSV) (:func:`sloshrom.studies.claim_inputs.bifurcation_structure`), ``points_<map>`` for
-every regime map and ``shares_<case>`` for every basin computation. Map and basin names are only keys: a claim never picks
-a result by its name. Which map holds the parameter set of a figure is found by the map's parameters
+every regime map and ``shares_<case>`` for every basin computation. Map and basin names are only keys: a claim
+never picks a result by its name. Which map holds the parameter set of a figure is found by the map's parameters
 (``prm["regimes"]["maps"]``, the config passed to the job), which basins belong to a point by the
 parameters written in the basins file.
 """
@@ -26,8 +26,17 @@ SET_KEYS = ("eps", "sigma", "beta", "k")
 #: the parameters of one point (a basin computation, a figure case)
 POINT_KEYS = ("eps", "sigma", "beta", "k", "lam", "A")
 
-_SINGLE = {"thresholds", "figure_cases", "avf_summary", "avf_series", "convergence", "fig8_branches",
-           "case_sensitivity", "bifurcation_structure", "hopf_criticality"}
+_SINGLE = {
+    "thresholds",
+    "figure_cases",
+    "avf_summary",
+    "avf_series",
+    "convergence",
+    "fig8_branches",
+    "case_sensitivity",
+    "bifurcation_structure",
+    "hopf_criticality",
+}
 _INDEXED = {"figure_cases": "case", "avf_summary": "case"}
 
 
@@ -79,7 +88,7 @@ class Results:
                     data = data.set_index(_INDEXED[name])
                 setattr(self, name, data)
             elif name.startswith("points_"):
-                m = name[len("points_"):]
+                m = name[len("points_") :]
                 self.maps[m] = RegimeMap(m, prm["regimes"]["maps"][m], pd.read_csv(path))
             elif name.startswith("shares_"):
                 self.basins.append(pd.read_csv(path))

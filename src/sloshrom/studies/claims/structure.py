@@ -21,39 +21,61 @@ import numpy as np
 from .registry import Claim, claim, fmt, number, verdict
 from .tolerances import BIFURCATION_LAMBDA_TOL
 
-__all__ = ["ATLAS", "set_figures", "set_label", "segments_text", "covered", "criticality_text", "stable_side_point",
-           "structure_text"]
+__all__ = [
+    "ATLAS",
+    "set_figures",
+    "set_label",
+    "segments_text",
+    "covered",
+    "criticality_text",
+    "stable_side_point",
+    "structure_text",
+]
 
 #: the evidence figure of the bifurcation structure (fold, Hopf and NS curves with their codim-2 points)
 ATLAS = "paper_figures/atlas.png"
 
 #: what a codim-2 point on the Hopf curve does (row B2)
-_MEANS = {"bautin": "changes its criticality (a Bautin point, l₁ = 0)",
-          "fold-hopf": "meets the fold curve (a fold–Hopf point: it passes onto the saddle branch)"}
+_MEANS = {
+    "bautin": "changes its criticality (a Bautin point, l₁ = 0)",
+    "fold-hopf": "meets the fold curve (a fold–Hopf point: it passes onto the saddle branch)",
+}
 
-_KINDS = {"bautin": "Bautin", "fold-hopf": "fold–Hopf", "degenerate-ns": "degenerate NS (d = 0)",
-          "fold-ns": "fold–NS", "end": "end of the box", "cusp": "cusp", "bogdanov-takens": "Bogdanov–Takens"}
+_KINDS = {
+    "bautin": "Bautin",
+    "fold-hopf": "fold–Hopf",
+    "degenerate-ns": "degenerate NS (d = 0)",
+    "fold-ns": "fold–NS",
+    "end": "end of the box",
+    "cusp": "cusp",
+    "bogdanov-takens": "Bogdanov–Takens",
+}
 
 
 def set_figures(R, s: dict) -> tuple:
     """The figures of the paper drawn at the set ``s`` whose notebooks show its rows: Figs. 6 and 8 at the set of
     config ``fig08``, Fig. 13 at that of ``fig13`` (compared by value, as the maps are)."""
     for section, figures in (("fig08", ("fig06", "fig08")), ("fig13", ("fig13",))):
-        if all(math.isclose(s[key], R.prm[section][key], rel_tol=1e-12, abs_tol=1e-12)
-               for key in ("eps", "sigma", "beta", "k")):
+        if all(
+            math.isclose(s[key], R.prm[section][key], rel_tol=1e-12, abs_tol=1e-12)
+            for key in ("eps", "sigma", "beta", "k")
+        ):
             return figures
     return ()
 
 
 def set_label(s: dict) -> str:
-    return (f"(ε, σ, β, k) = ({number(s['eps'])}, {number(s['sigma'])}, {number(s['beta'])}, {number(s['k'])})")
+    return f"(ε, σ, β, k) = ({number(s['eps'])}, {number(s['sigma'])}, {number(s['beta'])}, {number(s['k'])})"
 
 
 def segments_text(segs: list[dict]) -> str:
     if not segs:
         return "none"
-    return "; ".join(f"λ ∈ [{s['lam_lo']:.4f}, {s['lam_hi']:.4f}] (A {s['A_lo']:.3f}–{s['A_hi']:.3f}, from "
-                     f"{_KINDS.get(s['start'], s['start'])} to {_KINDS.get(s['end'], s['end'])})" for s in segs)
+    return "; ".join(
+        f"λ ∈ [{s['lam_lo']:.4f}, {s['lam_hi']:.4f}] (A {s['A_lo']:.3f}–{s['A_hi']:.3f}, from "
+        f"{_KINDS.get(s['start'], s['start'])} to {_KINDS.get(s['end'], s['end'])})"
+        for s in segs
+    )
 
 
 def covered(segs: list[dict], lo: float, hi: float, tol: float = BIFURCATION_LAMBDA_TOL) -> bool:
@@ -70,8 +92,7 @@ def _point_text(r, model: str) -> str:
     coef = "l₁" if model == "averaged" else "d"
     if r["kind"] not in ("subcritical", "supercritical"):
         return f"not computed ({r['note']})"
-    return (f"A = {r['A']:.3f}: {coef} = {r['l1']:+.3g}, {r['kind']}"
-            + (" (saddle branch)" if bool(r["saddle"]) else ""))
+    return f"A = {r['A']:.3f}: {coef} = {r['l1']:+.3g}, {r['kind']}" + (" (saddle branch)" if bool(r["saddle"]) else "")
 
 
 def criticality_text(R, values: dict, lam: float) -> str:
@@ -79,8 +100,10 @@ def criticality_text(R, values: dict, lam: float) -> str:
     out = []
     for model, what in (("averaged", "(11) Hopf"), ("full", "(8) NS")):
         pts = R.hopf_points_at(values, lam, model)
-        out.append(f"{what} at λ = {number(lam)}: " + ("; ".join(_point_text(r, model) for _, r in pts.iterrows())
-                                                     if len(pts) else "none"))
+        out.append(
+            f"{what} at λ = {number(lam)}: "
+            + ("; ".join(_point_text(r, model) for _, r in pts.iterrows()) if len(pts) else "none")
+        )
     return "criticality: " + "; ".join(out)
 
 
@@ -100,8 +123,9 @@ def local_reason(R, values: dict, lam: float) -> str:
         return f"no Hopf or NS point off the saddle branch was computed at λ = {number(lam)}"
     parts = []
     if h is not None:
-        parts.append(f"the Hopf point of (11) off the saddle branch (A = {h['A']:.3f}) is {h['kind']} "
-                     f"(l₁ = {h['l1']:+.3g})")
+        parts.append(
+            f"the Hopf point of (11) off the saddle branch (A = {h['A']:.3f}) is {h['kind']} (l₁ = {h['l1']:+.3g})"
+        )
     if n is not None:
         parts.append(f"the full model's NS point (A = {n['A']:.3f}) is {n['kind']} (d = {n['l1']:+.3g})")
     return f"at λ = {number(lam)} " + " and ".join(parts)
@@ -114,13 +138,15 @@ def structure_text(R, values: dict) -> str:
     if s is None:
         return ""
     a, f = s["averaged"], s["full"]
-    full = (segments_text(f["supercritical_segments"]) if not f.get("error") else f"not computed ({f['error']})")
+    full = segments_text(f["supercritical_segments"]) if not f.get("error") else f"not computed ({f['error']})"
     return f"(11) {segments_text(a['supercritical_segments'])}; (8) {full}"
 
 
 # ----------------------------------------------------------------------------- B1, B1f: can the scenario happen?
-_SCENARIO = ("weak quasiperiodic response, which corresponds to loss of stability of the periodic regime and "
-             "formation of the limit cycle through Hopf bifurcation")
+_SCENARIO = (
+    "weak quasiperiodic response, which corresponds to loss of stability of the periodic regime and "
+    "formation of the limit cycle through Hopf bifurcation"
+)
 
 
 def _figure_lams(R, s: dict) -> list[float]:
@@ -137,37 +163,57 @@ def _scenario_row(R, s: dict, cid: str, model: str) -> Claim:
     if model == "averaged":
         lo, hi = data["hopf_lam_min"], data["hopf_lambda_max"]["lam"] if data["hopf_lambda_max"] else math.nan
         curve, coef, pt = "Hopf curve of (11)", "l₁", "Hopf point of (11)"
-        how = ("Hopf curve of (11) continued in (λ, A) (extended system), l₁ along it (Kuznetsov's formula), "
-               "saddle branch = a positive non-critical eigenvalue")
+        how = (
+            "Hopf curve of (11) continued in (λ, A) (extended system), l₁ along it (Kuznetsov's formula), "
+            "saddle branch = a positive non-critical eigenvalue"
+        )
     else:
         lo, hi = data["ns_lam_min"], data["lam_max_ns"]
         curve, coef, pt = "Neimark–Sacker curve of the full model (8)", "d", "NS point of (8)"
-        how = ("NS curve of the periodic orbits of (8) continued in (λ, A) (defining system of the period map), NS "
-               "coefficient d along it (Kuznetsov (5.75)–(5.77)), saddle = a non-critical multiplier |μ| > 1; "
-               f"ends interpolated between continuation points (λ-step ≤ {data['max_step_lam']:.3f})")
+        how = (
+            "NS curve of the periodic orbits of (8) continued in (λ, A) (defining system of the period map), NS "
+            "coefficient d along it (Kuznetsov (5.75)–(5.77)), saddle = a non-critical multiplier |μ| > 1; "
+            f"ends interpolated between continuation points (λ-step ≤ {data['max_step_lam']:.3f})"
+        )
     segs = data["supercritical_segments"]
     ok = covered(segs, lo, hi)
     at = []
     for lam in _figure_lams(R, s):
         inside = any(x["lam_lo"] - BIFURCATION_LAMBDA_TOL <= lam <= x["lam_hi"] + BIFURCATION_LAMBDA_TOL for x in segs)
         at.append(f"λ = {number(lam)} {'inside' if inside else 'outside'}")
-    ev = (f"{set_label(s)}: the {curve} spans λ ∈ [{lo:.4f}, {hi:.4f}] (box λ ≥ {data['lam_range'][0]:g}); "
-          f"supercritical ({coef} < 0) off the saddle branch: {segments_text(segs)}"
-          + (f"; the figures' dampings: {', '.join(at)}" if at else ""))
-    why = "" if ok else (
-        f"at this set the {curve} is subcritical ({coef} > 0) or on the saddle branch except on "
-        f"{segments_text(segs)}: elsewhere the periodic response loses stability with no small stable "
-        f"modulation born (the cycle of a subcritical point is unstable, one on the saddle branch changes no stable "
-        f"response); the weakly quasi-periodic response of the paper can be born at a {pt} only in those "
-        "intervals")
-    return Claim(cid, "section 3.2, 3.2.1", f"(at {s['name']}) {_SCENARIO}, at every damping with Hopf points",
-                 f"{how}; the λ-intervals where it is supercritical and off the saddle branch (the only points "
-                 "where a stable periodic response gives way to a small stable modulation) must cover its λ-range "
-                 f"(tolerance {BIFURCATION_LAMBDA_TOL:g})", verdict(ok), ev, ATLAS, why=why,
-                 paper=f"the scenario at every λ of the {curve}: λ ∈ [{lo:.4f}, {hi:.4f}]",
-                 computed=f"supercritical off the saddle branch: {segments_text(segs)}",
-                 tolerance=f"these intervals cover the λ-range within {BIFURCATION_LAMBDA_TOL:g}",
-                 figures=set_figures(R, s))
+    ev = (
+        f"{set_label(s)}: the {curve} spans λ ∈ [{lo:.4f}, {hi:.4f}] (box λ ≥ {data['lam_range'][0]:g}); "
+        f"supercritical ({coef} < 0) off the saddle branch: {segments_text(segs)}"
+        + (f"; the figures' dampings: {', '.join(at)}" if at else "")
+    )
+    why = (
+        ""
+        if ok
+        else (
+            f"at this set the {curve} is subcritical ({coef} > 0) or on the saddle branch except on "
+            f"{segments_text(segs)}: elsewhere the periodic response loses stability with no small stable "
+            f"modulation born (the cycle of a subcritical point is unstable, one on the saddle branch changes no "
+            "stable "
+            f"response); the weakly quasi-periodic response of the paper can be born at a {pt} only in those "
+            "intervals"
+        )
+    )
+    return Claim(
+        cid,
+        "section 3.2, 3.2.1",
+        f"(at {s['name']}) {_SCENARIO}, at every damping with Hopf points",
+        f"{how}; the λ-intervals where it is supercritical and off the saddle branch (the only points "
+        "where a stable periodic response gives way to a small stable modulation) must cover its λ-range "
+        f"(tolerance {BIFURCATION_LAMBDA_TOL:g})",
+        verdict(ok),
+        ev,
+        ATLAS,
+        why=why,
+        paper=f"the scenario at every λ of the {curve}: λ ∈ [{lo:.4f}, {hi:.4f}]",
+        computed=f"supercritical off the saddle branch: {segments_text(segs)}",
+        tolerance=f"these intervals cover the λ-range within {BIFURCATION_LAMBDA_TOL:g}",
+        figures=set_figures(R, s),
+    )
 
 
 @claim("B1", family=True)
@@ -196,24 +242,41 @@ def codim2_points_below_lambda_hopf(R):
         pts = s["averaged"]["codim2"]
         below = [q for q in pts if q["kind"] in ("bautin", "fold-hopf") and q["lam"] < lh - BIFURCATION_LAMBDA_TOL]
         ok = not below
-        listed = "; ".join(f"{_KINDS.get(q['kind'], q['kind'])} at (λ, A) = ({q['lam']:.4f}, {q['A']:.4f})"
-                           + (f", λ_cr,H − λ = {lh - q['lam']:.4f}" if q["kind"] in ("bautin", "fold-hopf") else "")
-                           for q in pts) or "none"
+        listed = (
+            "; ".join(
+                f"{_KINDS.get(q['kind'], q['kind'])} at (λ, A) = ({q['lam']:.4f}, {q['A']:.4f})"
+                + (f", λ_cr,H − λ = {lh - q['lam']:.4f}" if q["kind"] in ("bautin", "fold-hopf") else "")
+                for q in pts
+            )
+            or "none"
+        )
         bt = "" if any(q["kind"] == "bogdanov-takens" for q in pts) else "; Bogdanov–Takens: none"
         does = " and ".join(sorted({_MEANS[q["kind"]] for q in below}))
-        out.append(Claim(
-            f"B2-{s['name']}", "section 3.2.1, eq. (25) (addition)",
-            f"(at {s['name']}; addition: the paper locates no codimension-two point) the Hopf points below "
-            "λ_cr,H (25) are of one kind (one scenario): no Bautin (l₁ = 0) or fold–Hopf point below λ_cr,H",
-            "codimension-two points of (11) on its continued fold and Hopf curves, each solved by Newton on its own "
-            f"defining system, against λ_cr,H (25) = {lh:.4f}", verdict(ok),
-            f"{set_label(s)}: {listed}{bt}", ATLAS,
-            paper=f"no Bautin or fold–Hopf point below λ_cr,H (25) = {lh:.4f}",
-            computed=("; ".join(f"{_KINDS[q['kind']]} at λ = {q['lam']:.4f}" for q in below) or "none below it"),
-            tolerance=f"λ < λ_cr,H − {BIFURCATION_LAMBDA_TOL:g}", figures=set_figures(R, s),
-            why="" if ok else (f"below λ_cr,H the Hopf curve of (11) {does}, so the Hopf points below λ_cr,H are not "
-                               "all alike: the supercritical part off the saddle branch is bounded by these points "
-                               "(rows B1)")))
+        out.append(
+            Claim(
+                f"B2-{s['name']}",
+                "section 3.2.1, eq. (25) (addition)",
+                f"(at {s['name']}; addition: the paper locates no codimension-two point) the Hopf points below "
+                "λ_cr,H (25) are of one kind (one scenario): no Bautin (l₁ = 0) or fold–Hopf point below λ_cr,H",
+                "codimension-two points of (11) on its continued fold and Hopf curves, each solved by Newton on its "
+                "own "
+                f"defining system, against λ_cr,H (25) = {lh:.4f}",
+                verdict(ok),
+                f"{set_label(s)}: {listed}{bt}",
+                ATLAS,
+                paper=f"no Bautin or fold–Hopf point below λ_cr,H (25) = {lh:.4f}",
+                computed=("; ".join(f"{_KINDS[q['kind']]} at λ = {q['lam']:.4f}" for q in below) or "none below it"),
+                tolerance=f"λ < λ_cr,H − {BIFURCATION_LAMBDA_TOL:g}",
+                figures=set_figures(R, s),
+                why=""
+                if ok
+                else (
+                    f"below λ_cr,H the Hopf curve of (11) {does}, so the Hopf points below λ_cr,H are not "
+                    "all alike: the supercritical part off the saddle branch is bounded by these points "
+                    "(rows B1)"
+                ),
+            )
+        )
     return out
 
 
@@ -228,20 +291,40 @@ def lambda_hopf_is_the_largest_hopf_damping(R):
         lh, top, full = s["lambda_hopf_closed"], s["averaged"]["hopf_lambda_max"], s["full"]
         lm = top["lam"] if top else math.nan
         ok = top is not None and abs(lm - lh) <= BIFURCATION_LAMBDA_TOL
-        t1f = " (row T1f)" if all(math.isclose(s[key], R.prm["fig08"][key], rel_tol=1e-12, abs_tol=1e-12)
-                                  for key in ("eps", "sigma", "beta", "k")) else ""
-        fm = (f"; the full model's NS curve turns at λ = {fmt(full['lam_max_ns'], 4)}{t1f}"
-              if not full.get("error") else "")
-        out.append(Claim(
-            f"B3-{s['name']}", "section 3.2.1, eq. (25)",
-            f"(at {s['name']}) \"Critical damping value for existence of Hopf bifurcation λ_H,cr is obtained by "
-            "equating both of them\" (the two roots of (24)): λ_H,cr (25) is the largest λ of the Hopf set",
-            "largest λ of the Hopf set of (11): the λ-turning point of its continued Hopf curve (Newton on the "
-            f"extended system with t_λ = 0), against (25); tolerance {BIFURCATION_LAMBDA_TOL:g}", verdict(ok),
-            (f"{set_label(s)}: turning point λ = {lm:.10f} (A = {top['A']:.4f}), (25) {lh:.10f}, difference "
-             f"{abs(lm - lh):.1e}" if top else f"{set_label(s)}: no turning point of a Hopf curve in the box") + fm,
-            ATLAS, why="" if ok else "the Hopf set of (11) reaches another damping than (25)",
-            paper=f"λ_cr,H (25) = {lh:.10f}",
-            computed=(f"{lm:.10f} (turning point in λ of the Hopf curve of (11))" if top else "no turning point"),
-            tolerance=f"|difference| ≤ {BIFURCATION_LAMBDA_TOL:g}"))
+        t1f = (
+            " (row T1f)"
+            if all(
+                math.isclose(s[key], R.prm["fig08"][key], rel_tol=1e-12, abs_tol=1e-12)
+                for key in ("eps", "sigma", "beta", "k")
+            )
+            else ""
+        )
+        fm = (
+            f"; the full model's NS curve turns at λ = {fmt(full['lam_max_ns'], 4)}{t1f}"
+            if not full.get("error")
+            else ""
+        )
+        out.append(
+            Claim(
+                f"B3-{s['name']}",
+                "section 3.2.1, eq. (25)",
+                f'(at {s["name"]}) "Critical damping value for existence of Hopf bifurcation λ_H,cr is obtained by '
+                'equating both of them" (the two roots of (24)): λ_H,cr (25) is the largest λ of the Hopf set',
+                "largest λ of the Hopf set of (11): the λ-turning point of its continued Hopf curve (Newton on the "
+                f"extended system with t_λ = 0), against (25); tolerance {BIFURCATION_LAMBDA_TOL:g}",
+                verdict(ok),
+                (
+                    f"{set_label(s)}: turning point λ = {lm:.10f} (A = {top['A']:.4f}), (25) {lh:.10f}, difference "
+                    f"{abs(lm - lh):.1e}"
+                    if top
+                    else f"{set_label(s)}: no turning point of a Hopf curve in the box"
+                )
+                + fm,
+                ATLAS,
+                why="" if ok else "the Hopf set of (11) reaches another damping than (25)",
+                paper=f"λ_cr,H (25) = {lh:.10f}",
+                computed=(f"{lm:.10f} (turning point in λ of the Hopf curve of (11))" if top else "no turning point"),
+                tolerance=f"|difference| ≤ {BIFURCATION_LAMBDA_TOL:g}",
+            )
+        )
     return out

@@ -10,8 +10,8 @@ formatted by the claim functions.
 
 A notebook's last cell calls :func:`verdict` with its output stem (``paper_figures/fig08`` → key ``fig08``):
 the rows of its figure as a table (:func:`verdict_rows`), or a clear statement when CLAIMS.md has no row on
-it. The rules ``notebook_verdicts_*`` (workflow/rules/notebooks.smk, :mod:`sloshrom.pipeline.verdicts`) execute that cell once
-the claim table exists; before that (when the figure rule runs the notebook) the cell says where the
+it. The rules ``notebook_verdicts_*`` (workflow/rules/notebooks.smk, :mod:`sloshrom.pipeline.verdicts`) execute
+that cell once the claim table exists; before that (when the figure rule runs the notebook) the cell says where the
 verdict will come from. This module reads the CSV only: it imports nothing of the ledger, so that a change
 of a claim does not rerun the figures whose notebooks import it.
 """
@@ -24,12 +24,36 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["COLUMNS", "TABLE_COLUMNS", "DEFAULT_TABLE", "TABLE_ENV", "MissingClaimsTable", "figure_key",
-           "claims_frame", "claims_table_path", "read_claims", "verdict_rows", "VerdictTable", "verdict"]
+__all__ = [
+    "COLUMNS",
+    "TABLE_COLUMNS",
+    "DEFAULT_TABLE",
+    "TABLE_ENV",
+    "MissingClaimsTable",
+    "figure_key",
+    "claims_frame",
+    "claims_table_path",
+    "read_claims",
+    "verdict_rows",
+    "VerdictTable",
+    "verdict",
+]
 
 #: the columns of results/claims.csv, in order
-COLUMNS = ("id", "figures", "where", "statement", "paper", "computed", "tolerance", "verdict", "check", "evidence",
-           "evidence_figure", "why")
+COLUMNS = (
+    "id",
+    "figures",
+    "where",
+    "statement",
+    "paper",
+    "computed",
+    "tolerance",
+    "verdict",
+    "check",
+    "evidence",
+    "evidence_figure",
+    "why",
+)
 #: the columns of a notebook's verdict table (from the CSV's id, statement, paper, computed, tolerance, verdict)
 TABLE_COLUMNS = ("claim", "the paper says", "paper value", "computed", "tolerance", "verdict")
 #: where the rule ``claims`` writes the table, relative to the checkout
@@ -62,10 +86,23 @@ def claims_frame(claims) -> pd.DataFrame:
     """results/claims.csv: one row per claim (objects with the fields of :class:`~.registry.Claim`), in the
     order of the ledger. An empty ``paper`` / ``computed`` is the statement / the evidence, an empty
     tolerance "—" (the check says what decides)."""
-    rows = [{"id": c.id, "figures": _figures(c), "where": c.where, "statement": c.statement,
-             "paper": c.paper or c.statement, "computed": c.computed or c.evidence, "tolerance": c.tolerance or "—",
-             "verdict": c.verdict, "check": c.check, "evidence": c.evidence, "evidence_figure": c.figure,
-             "why": c.why} for c in claims]
+    rows = [
+        {
+            "id": c.id,
+            "figures": _figures(c),
+            "where": c.where,
+            "statement": c.statement,
+            "paper": c.paper or c.statement,
+            "computed": c.computed or c.evidence,
+            "tolerance": c.tolerance or "—",
+            "verdict": c.verdict,
+            "check": c.check,
+            "evidence": c.evidence,
+            "evidence_figure": c.figure,
+            "why": c.why,
+        }
+        for c in claims
+    ]
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
@@ -91,12 +128,15 @@ def read_claims(path=None) -> pd.DataFrame:
     if not p.is_file():
         raise MissingClaimsTable(
             f"claim table {p} does not exist: it is written with CLAIMS.md by the rule `claims` "
-            f"(`snakemake -c2 {DEFAULT_TABLE}`, after the regime stage)")
+            f"(`snakemake -c2 {DEFAULT_TABLE}`, after the regime stage)"
+        )
     df = pd.read_csv(p, dtype=str, keep_default_na=False)
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:
-        raise ValueError(f"claim table {p} lacks the columns {missing} (sloshrom.studies.claims.table.COLUMNS); "
-                         "rebuild it with `snakemake -c2 results/claims.csv`")
+        raise ValueError(
+            f"claim table {p} lacks the columns {missing} (sloshrom.studies.claims.table.COLUMNS); "
+            "rebuild it with `snakemake -c2 results/claims.csv`"
+        )
     return df
 
 
@@ -126,18 +166,24 @@ class VerdictTable:
 
     def summary(self) -> str:
         if self.status == "pending":
-            return (f"Verdict pending: the claim table {self.path} does not exist yet. It is written with CLAIMS.md "
-                    f"by the rule `claims`; the rules `notebook_verdicts_*` then execute this cell again "
-                    f"(`snakemake -c2 results/notebooks/<notebook>.ipynb`).")
+            return (
+                f"Verdict pending: the claim table {self.path} does not exist yet. It is written with CLAIMS.md "
+                f"by the rule `claims`; the rules `notebook_verdicts_*` then execute this cell again "
+                f"(`snakemake -c2 results/notebooks/<notebook>.ipynb`)."
+            )
         if self.status == "none":
-            return (f"CLAIMS.md has no row on `{self.figure}`: the paper states no number or regime for this figure "
-                    "that the ledger tests beyond what the figure draws; the notebook's own checks above (its second "
-                    "routes, which stop the notebook on a disagreement) are its verification.")
+            return (
+                f"CLAIMS.md has no row on `{self.figure}`: the paper states no number or regime for this figure "
+                "that the ledger tests beyond what the figure draws; the notebook's own checks above (its second "
+                "routes, which stop the notebook on a disagreement) are its verification."
+            )
         counts = self.rows["verdict"].value_counts()
         told = ", ".join(f"{n} {v}" for v, n in counts.items())
-        return (f"{len(self.rows)} claim(s) of CLAIMS.md on `{self.figure}`: {told} (from {self.path.name}, written with "
-                "CLAIMS.md by the rule `claims` from the same evaluation; the verdicts are those of config.yaml's "
-                "parameters, not of a run with other ones).")
+        return (
+            f"{len(self.rows)} claim(s) of CLAIMS.md on `{self.figure}`: {told} (from {self.path.name}, written with "
+            "CLAIMS.md by the rule `claims` from the same evaluation; the verdicts are those of config.yaml's "
+            "parameters, not of a run with other ones)."
+        )
 
     def to_markdown(self) -> str:
         lines = [f"**Verdict — `{self.figure}`.** {self.summary()}"]
@@ -160,7 +206,9 @@ class VerdictTable:
             return self.summary()
         body = "\n".join(
             f"{r['claim']}: {r['verdict']} — the paper: {r['paper value']}; computed: {r['computed']}; "
-            f"tolerance: {r['tolerance']}" for _, r in self.rows.iterrows())
+            f"tolerance: {r['tolerance']}"
+            for _, r in self.rows.iterrows()
+        )
         return f"{self.summary()}\n{body}"
 
     __repr__ = __str__
