@@ -4,14 +4,30 @@ builds of the workflow that the end-to-end tests share."""
 import fcntl
 import json
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
 
-from sloshrom.pipeline.config import paper_params, read_config
+# One compilation of each numba kernel and one sympy derivation per test session, however many fresh
+# checkouts its builds make: every such checkout would otherwise compile every kernel again (its cache lives
+# beside its sources) and derive again (in its results/). Both caches are keyed by the hash of every source
+# that can reach them (sloshrom.full.jit.KERNEL_SOURCES_KEY, sloshrom.derivation.cache.cache_key), so a
+# checkout of other sources misses and computes its own: the outputs are the same bits. Set here, before
+# numba is imported, in the process that starts the session; the xdist workers and every Snakemake run
+# inherit it. A user's own NUMBA_CACHE_DIR or SLOSHROM_DERIVATION_CACHE is kept.
+if "SLOSHROM_TEST_CACHES" not in os.environ:
+    os.environ["SLOSHROM_TEST_CACHES"] = _CACHES = tempfile.mkdtemp(prefix="sloshrom-test-caches-")
+    os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(_CACHES, "numba"))
+    os.environ.setdefault("SLOSHROM_DERIVATION_CACHE", os.path.join(_CACHES, "derivation"))
+else:
+    _CACHES = None  # an xdist worker: the session's process made them
+
+from sloshrom.pipeline.config import paper_params, read_config  # noqa: E402
 
 # the tests run on every core (pytest-xdist), beside each other's builds: a slow example is no failure
 settings.register_profile("sloshrom", deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -193,3 +209,9 @@ def pytest_collectstart(collector):
         fcntl.flock(fh, fcntl.LOCK_EX)
         cached_derivation()
     _DERIVED.append(True)
+
+
+def pytest_unconfigure(config):
+    """The session's caches go with it (only the process that made them removes them)."""
+    if _CACHES:
+        shutil.rmtree(_CACHES, ignore_errors=True)
