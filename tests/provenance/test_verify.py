@@ -41,10 +41,23 @@ SNAKEFILE = textwrap.dedent("""
 """)
 
 
+@pytest.fixture(scope="module")
+def built_once(tmp_path_factory):
+    """The miniature workflow built once for this file's tests (each gets its own copy: :func:`built`)."""
+    return _build_miniature(tmp_path_factory.mktemp("miniature") / "repo")
+
+
 @pytest.fixture
-def built(tmp_path):
-    """A built miniature workflow with its manifest, as the real pipeline leaves it."""
+def built(built_once, tmp_path):
+    """A built miniature workflow with its manifest, as the real pipeline leaves it: a ``cp -a`` copy of the
+    one build (file times kept, so Snakemake finds it up to date), for this test alone to change."""
+    template, m = built_once
     repo = tmp_path / "repo"
+    subprocess.run(["cp", "-a", str(template), str(repo)], check=True)
+    return repo, json.loads(json.dumps(m))
+
+
+def _build_miniature(repo):
     repo.mkdir()
     (repo / "Snakefile").write_text(SNAKEFILE)
     (repo / "config.yaml").write_text("secA:\n  v: 1.5\nsecB:\n  w: 2.0\n")
