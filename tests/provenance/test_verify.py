@@ -275,6 +275,22 @@ def test_missing_output_is_reported_without_a_traceback(built):
     ) in text
 
 
+@pytest.mark.parametrize("where", ["absolute", "relative"])
+def test_a_manifest_outside_the_checkout_is_refused_in_one_line(built, tmp_path, capsys, where):
+    """A manifest outside --repo would have verify search for strays from its folder up (``/`` for an absolute
+    path): refused before anything is read, naming the path, exit status 2, no traceback."""
+    repo, _ = built
+    outside = tmp_path / "elsewhere" / "MANIFEST.json"
+    outside.parent.mkdir()
+    shutil.copy(repo / "out" / "MANIFEST.json", outside)
+    given = str(outside) if where == "absolute" else os.path.relpath(outside, repo)
+    rc = main(["--repo", str(repo), "--manifest", given, "--rebuilt", str(reference(repo, tmp_path))])
+    err = capsys.readouterr().err
+    assert rc == 2 and "Traceback" not in err
+    assert f"--manifest {given} is outside the checkout {repo.resolve()}: it must be a path inside --repo" in err
+    assert len(err.strip().splitlines()) == 1, err
+
+
 @pytest.mark.slow
 def test_stray_output_is_reported(built, tmp_path):
     repo, _ = built

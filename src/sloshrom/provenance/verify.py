@@ -378,6 +378,12 @@ def verify(
     """Run the verification; print one line per finding and a last verdict line; return the exit status
     (0 = all verified, 1 = something reported, 2 = cannot verify; see the module docstring)."""
     repo = Path(repo).resolve()
+    # the manifest names the checkout's files relative to it, and verify reads and writes inside it only
+    if not (repo / manifest).resolve().is_relative_to(repo):
+        raise VerifyError(
+            f"--manifest {manifest} is outside the checkout {repo}: it must be a path inside --repo, relative "
+            "to it (verify reads and writes in the checkout only)"
+        )
     try:
         m = load_manifest(repo / manifest)
     except ManifestError as exc:
