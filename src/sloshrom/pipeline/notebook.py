@@ -166,10 +166,7 @@ def main(argv=None) -> int:
 
     def execute():
         # the kernel is stopped at once when the last cell is done (every output has arrived, and the
-        # history is in memory): a graceful shutdown only waited ~0.2 s for it. The executed notebook is
-        # written once, at the end, not after every cell (papermill's request_save_on_cell_execute): the
-        # cells' outputs reach the log as they come, and a failed job's notebook is removed anyway
-        # (fig09's job: 2.78 s -> 2.60 s, median of 3 on a quiet machine)
+        # history is in memory): a graceful shutdown only waited ~0.2 s for it
         return papermill.execute_notebook(
             args.input,
             args.output,
@@ -177,7 +174,6 @@ def main(argv=None) -> int:
             kernel_name=args.kernel,
             log_output=True,
             progress_bar=False,
-            request_save_on_cell_execute=False,
             extra_arguments=list(KERNEL_ARGUMENTS),
             shutdown_kernel="immediate",
         )
