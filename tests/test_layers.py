@@ -140,3 +140,40 @@ def test_the_checks_can_fail():
     tree = ast.parse("from ..full.simulation import simulate")
     mods = [m for m, _, _ in _imports(tree, "sloshrom.averaged.hopf")]
     assert mods == ["sloshrom.full.simulation"] and _layer(mods[0]) > _layer("sloshrom.averaged.hopf")
+
+
+#: the limits of issue 22 on a function of the numerical layers (numerics, averaged, full): its length in
+#: lines (as ruff formats it) and its positional parameters; options beyond travel in a small dataclass
+MAX_LINES, MAX_POSITIONAL = 80, 8
+NUMERICAL_LAYERS = ("numerics", "averaged", "full")
+
+
+def oversized_functions(tree) -> list[str]:
+    """``name (lines, positional)`` of every function of ``tree`` past :data:`MAX_LINES` or
+    :data:`MAX_POSITIONAL`."""
+    out = []
+    for n in ast.walk(tree):
+        if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            lines = n.end_lineno - n.lineno + 1
+            positional = len(n.args.posonlyargs) + len(n.args.args)
+            if lines > MAX_LINES or positional > MAX_POSITIONAL:
+                out.append(f"{n.name} ({lines} lines, {positional} positional)")
+    return out
+
+
+def test_no_function_of_the_numerical_layers_is_long_or_takes_many_positional_parameters():
+    bad = {}
+    for layer in NUMERICAL_LAYERS:
+        for f in sorted((PKG / layer).glob("*.py")):
+            found = oversized_functions(ast.parse(f.read_text()))
+            if found:
+                bad[str(f.relative_to(ROOT))] = found
+    assert not bad, bad
+
+
+def test_the_size_check_can_fail():
+    body = "\n".join(f"    x{i} = {i}" for i in range(MAX_LINES))
+    assert oversized_functions(ast.parse(f"def f():\n{body}\n")) == [f"f ({MAX_LINES + 1} lines, 0 positional)"]
+    params = ", ".join(f"a{i}" for i in range(MAX_POSITIONAL + 1))
+    assert oversized_functions(ast.parse(f"def g({params}):\n    pass\n")) == ["g (2 lines, 9 positional)"]
+    assert oversized_functions(ast.parse(f"def h({params[: params.rindex(',')]}, *, opt=1):\n    pass\n")) == []
