@@ -8,6 +8,7 @@ that the comparison can fail, and the main findings by routes independent of the
 
 import ast
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -185,3 +186,23 @@ def test_errata_is_deterministic_and_lists_every_record(recs):
     for r in recs:
         assert f"### {r.eq}\n" in a
     assert "misprint that changes a result" in a and "GENERATED" in a
+    assert sympy_internal_names(a) == []
+
+
+#: what sympy prints for a name the paper does not use: a bar over a word (a symbol named ``\bar{beta}``
+#: rather than ``\bar{\beta}``), a multi-letter function name set upright (``\operatorname{fc}``: φ̄₂
+#: under its code name), the code's ``f(…)`` for φ₂ (the paper's u(t), v(t) are functions too, and fine), and the
+#: names sympy makes up (``Dummy``, ``_123``)
+_INTERNAL = re.compile(r"\\bar\{[A-Za-z]{2,}\}|\\operatorname\{[^}]*\}|(?<![A-Za-z\\])f\{\\left\(|Dummy|_\{?\d{3,}")
+
+
+def sympy_internal_names(text: str) -> list[str]:
+    """The sympy-internal names in the LaTeX of ``text`` (see :data:`_INTERNAL`), in order."""
+    return [m.group(0) for m in _INTERNAL.finditer(text)]
+
+
+def test_the_internal_name_check_can_fail():
+    bad = r"$\bar{beta} + \operatorname{fc}{\left(T_{0} \right)} f{\left(T_{0},T_{1} \right)} x_{1234}$"
+    assert sympy_internal_names(bad) == [r"\bar{beta}", r"\operatorname{fc}", r"f{\left(", "_{1234"]
+    good = r"$\bar{\beta} + \bar{\varphi}_2{\left(T_{0} \right)} \varphi_{2}{\left(T_{0},T_{1} \right)} c_{1}$"
+    assert sympy_internal_names(good) == []

@@ -71,7 +71,7 @@ def hierarchy(cb: dict, expansion: str = "paper"):
     ``expansion="paper"``: c̄ᵢ Taylor-expanded in ε at fixed σ, β, λ, k, A.
     ``expansion="uniform"``: c̄₁, c̄₂ kept whole at O(1); c̄₃/ε, c̄₄/ε, c̄₅ whole at O(ε).
     """
-    f, fc = sp.Function("f")(T0, T1), sp.Function("fc")(T0, T1)
+    f, fc = sp.Function(S.PHI2)(T0, T1), sp.Function(S.PHI2C)(T0, T1)
     if expansion == "paper":
         c1 = taylor(cb["cb1"], S.eps, 1)
         c2 = taylor(cb["cb2"], S.eps, 1)
@@ -112,7 +112,7 @@ def derive(D: dict) -> None:
     D["eq26.functions"] = (p2, p2c)
 
     # the exact ε-dependence: the full equation (26) with d/dτ = D₀ + εD₁, expanded in ε
-    f, fc = sp.Function("f")(T0, T1), sp.Function("fc")(T0, T1)
+    f, fc = sp.Function(S.PHI2)(T0, T1), sp.Function(S.PHI2C)(T0, T1)
     Dt = lambda g: sp.diff(g, T0) + S.eps * sp.diff(g, T1)  # noqa: E731
     full = (
         Dt(Dt(f))
@@ -131,7 +131,7 @@ def derive(D: dict) -> None:
     inner = sp.diff(f, T0) + co["o1_lin"] * f + co["o1_cub"] * f**2 * fc
     D["eq29.inner"] = sp.expand(inner)
     D["eq29.is_T0_derivative"] = sp.expand(sp.diff(inner, T0) - o1) == 0
-    Phi, Phic = sp.symbols("Phi \\bar{Phi}")
+    Phi, Phic = sp.symbols("Phi \\bar{\\Phi}")
     D["eq30"] = sp.expand((co["o1_lin"] * Phi + co["o1_cub"] * Phi**2 * Phic))  # = C(T₁)
     D["eq30.uniform"] = sp.expand((uco["o1_lin"] * Phi + uco["o1_cub"] * Phi**2 * Phic))
     D["eq30.Phi"] = (Phi, Phic)

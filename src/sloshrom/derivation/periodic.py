@@ -97,7 +97,7 @@ def derive(D: dict) -> None:
 
     # (19): SN exists for small λ iff Z* > 0 (three positive roots merge there), i.e. A_SN,cr² > 0;
     # the sign of Z* is that of −k s = −k S/(1−σ), i.e. of −k(1−σ)S, a quadratic in σ
-    bb = sp.Symbol("\\bar{beta}", nonnegative=True)
+    bb = sp.Symbol("\\bar{\\beta}", nonnegative=True)
     S_ = S.sigma + S.eps * S.beta * (1 - S.sigma)
     D["eq19.Zcusp_sign_check"] = sp.factor(sp.cancel(Zc * (1 - S.sigma) ** 2 / (-(1 - S.sigma) * S_ / S.k)))
     poly19 = sp.expand((S.k * (1 - S.sigma) * S_).subs(S.eps * S.beta, bb))

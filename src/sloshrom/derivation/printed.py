@@ -29,7 +29,7 @@ half, I = sp.Rational(1, 2), sp.I
 eps, sig, bet, k, lam, A = S.PARAMS
 N, Z, E = S.N, S.Z, S.E
 p1, p1c, p2, p2c = S.phi1, S.phi1c, S.phi2, S.phi2c
-bb = sp.Symbol("\\bar{beta}", nonnegative=True)  # β̄ = εβ as printed in (19)–(20)
+bb = sp.Symbol("\\bar{\\beta}", nonnegative=True)  # β̄ = εβ as printed in (19)–(20)
 q = sp.Symbol("q", positive=True)  # √(1 − 3λ²) in (44)–(45)
 
 
@@ -288,7 +288,7 @@ printed(
     cb4=cs["c11"] * cs["c24"],
     cb5=cs["c11"] + cs["c21"],
 )
-_F, _Fc = sp.Function("f")(T0, T1), sp.Function("fc")(T0, T1)
+_F, _Fc = sp.Function(S.PHI2)(T0, T1), sp.Function(S.PHI2C)(T0, T1)
 _D0 = lambda g: sp.diff(g, T0)  # noqa: E731
 _D1 = lambda g: sp.diff(g, T1)  # noqa: E731
 _o1 = (lam / 2 + I / 2) * _F - 3 * k * I / 8 * _F**2 * _Fc
@@ -304,7 +304,7 @@ printed(
 )
 _C = sp.Symbol("C")
 printed("(29)", "section 3.2.2", equation=_D0(_F) + _o1 - _C)
-Phi, Phic = sp.symbols("Phi \\bar{Phi}")
+Phi, Phic = sp.symbols("Phi \\bar{\\Phi}")
 printed("(30)", "section 3.2.2", C_value=(lam / 2 + I / 2) * Phi - 3 * k * I / 8 * Phi**2 * Phic, Phi=(Phi, Phic))
 printed("(31)", "section 3.2.2", sim=Z * (lam**2 + (1 - 3 * k / 4 * Z) ** 2) - 4 * C2)
 printed(
@@ -319,7 +319,7 @@ printed(
     "corresponds to lambda = 1/sqrt(3)'; 'SN bifurcation can take place only for positive value of k'",
     lambda_value=1 / sp.sqrt(3),
 )
-_P, _Pc = sp.Function("Phi")(T1), sp.Function("Phic")(T1)
+_P, _Pc = sp.Function("Phi")(T1), sp.Function(S.PHIC)(T1)
 printed(
     "(33)",
     "section 3.2.2",

@@ -151,7 +151,7 @@ class Context:
     def sim_functions(self) -> dict:
         """f(T₀, T₁), f̄(T₀, T₁) of the derivation → the printed Φ, Φ̄ of (28) (used by (28), (29))."""
         F, Fc = self.P["(28)"]["functions"]
-        return {sp.Function("f")(T0, T1): F, sp.Function("fc")(T0, T1): Fc}
+        return {sp.Function(S.PHI2)(T0, T1): F, sp.Function(S.PHI2C)(T0, T1): Fc}
 
 
 @dataclass(frozen=True)
@@ -1048,7 +1048,7 @@ def _eq33(ctx):
             _eq(
                 "O(eps) on the SIM",
                 p33["equation"],
-                D["eq33"].subs({sp.Function("Phi")(T1): Pf, sp.Function("Phic")(T1): Pcf}),
+                D["eq33"].subs({sp.Function("Phi")(T1): Pf, sp.Function(S.PHIC)(T1): Pcf}),
             )
         ],
         p33["equation"],

@@ -64,7 +64,7 @@ def slow_flow(co: dict, cb: dict, expansion: str):
     paper's order).
     """
     _, oe, _, (f, fc) = hierarchy(cb, expansion)
-    Phi, Phic = sp.Function("Phi")(T1), sp.Function("Phic")(T1)
+    Phi, Phic = sp.Function("Phi")(T1), sp.Function(S.PHIC)(T1)
     on_sim = sp.expand(oe.subs({f: Phi, fc: Phic}).doit())
     d, dc, x, xc = sp.symbols("d dc x xc")
     e = on_sim.subs({sp.diff(Phi, T1): d, sp.diff(Phic, T1): dc}).subs({Phi: x, Phic: xc})

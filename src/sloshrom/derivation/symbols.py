@@ -13,6 +13,9 @@ from __future__ import annotations
 import sympy as sp
 
 __all__ = [
+    "PHI2",
+    "PHI2C",
+    "PHIC",
     "eps",
     "sigma",
     "beta",
@@ -61,6 +64,10 @@ E = sp.Symbol("E")
 
 #: complex amplitudes (9) and their conjugates, as independent symbols
 phi1, phi1c, phi2, phi2c = sp.symbols("varphi_1 \\bar{\\varphi}_1 varphi_2 \\bar{\\varphi}_2")
+
+#: the names of φ₂, φ̄₂ as functions of the time scales (T₀, T₁) of the multiple-scale expansion (27)–(28)
+#: and of Φ̄(T₁) of (31)–(33), in LaTeX, so that ERRATA.md prints them as the paper writes them
+PHI2, PHI2C, PHIC = "varphi_2", "\\bar{\\varphi}_2", "\\bar{\\Phi}"
 
 PARAMS = (eps, sigma, beta, k, lam, A)
 
