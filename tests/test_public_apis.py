@@ -16,25 +16,12 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-PKG = ROOT / "src" / "sloshrom"
+# a module's dotted name and a relative import's target, as the layering test reads them (one definition)
+from test_layers import PKG, ROOT, _library_modules, _resolve
 
 
 def _is_private(name: str) -> bool:
     return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
-
-
-def _module_name(f: Path) -> str:
-    parts = f.relative_to(PKG.parent).with_suffix("").parts
-    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
-
-
-def _resolve(module: str, is_package: bool, node: ast.ImportFrom) -> str:
-    if not node.level:
-        return node.module or ""
-    package = module if is_package else module.rpartition(".")[0]
-    base = package.split(".")[: len(package.split(".")) - (node.level - 1)]
-    return ".".join(base + ([node.module] if node.module else []))
 
 
 def _type_checking_nodes(tree) -> set[int]:
@@ -99,10 +86,6 @@ def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
         if v not in index:
             visit(v)
     return out
-
-
-def _library_modules() -> dict[str, Path]:
-    return {_module_name(f): f for f in sorted(PKG.rglob("*.py"))}
 
 
 def test_no_import_circle_in_the_library():
