@@ -31,16 +31,18 @@ LEDGER_ORDER = [
     "T3",
     "T1f",
     "T2f",
-    "B1",
-    "B1f",
     "B2",
+    "SN2",
     "B3",
+    "A1",
     "M1",
     "M2",
     "M3",
     "S1",
+    "S4",
     "S2",
     "S3",
+    "K1",
     "P1",
     "P2",
     "P3",
@@ -49,13 +51,16 @@ LEDGER_ORDER = [
     "F11",
     "F12",
     "F13",
-    "F15c",
     "F14d",
     "AV",
     "H1",
+    "F2",
     "X1",
     "X2",
+    "X3",
 ]
+#: the rows that are not checkable whatever the results
+NOT_CHECKABLE_ROWS = {"X1", "X2", "X3"}
 
 
 # ----------------------------------------------------------------------------- a small fake results set
@@ -135,6 +140,7 @@ def _structure_set(name, lam_h, A_h):
             "hopf_lam_min": 0.001,
             "hopf_lambda_max": {"lam": lam_h, "A": A_h, "N": 0.6, "residual": 1e-15},
             "codim2": [{"kind": "cusp", "lam": 0.5774, "A": 2.18, "N": 0.82, "residual": 1e-16}],
+            "sn_closed": {"lam": 0.5774, "A": 2.18},
             "supercritical_segments": [_segment(0.001, lam_h)],
         },
         "full": {
@@ -149,6 +155,10 @@ def _structure_set(name, lam_h, A_h):
             "ends": {},
             "supercritical_segments": [_segment(0.05, lam_h + 0.02)],
         },
+        "distance": [
+            {"lam": 0.1, "kind": "fold", "A_full": 0.3977, "A_averaged": 0.3995, "dA": -0.0018, "dA_rel": -0.0046},
+            {"lam": 0.1, "kind": "ns", "A_full": 1.3962, "A_averaged": 1.3688, "dA": 0.0274, "dA_rel": 0.02},
+        ],
     }
 
 
@@ -206,7 +216,7 @@ def fake_data():
     smr.loc[
         on, ["n_stable", "n_periodic_found", "predicted", "found", "floquet_predicted", "modulated_found", "smr_found"]
     ] = [0, 0, "M", "M", "M", "smr", True]
-    soft = _grid([0.1, 0.4], [0.1, 0.5], found="E", n_escaped=1, n_periodic_found=0, n_stable=0)
+    soft = _grid([0.1, 0.4], [0.1, 0.5])
     cases = pd.DataFrame(
         [
             {
@@ -250,12 +260,18 @@ def fake_data():
         "avf_summary": pd.DataFrame(
             {
                 "case": cases["case"],
-                "part_period": math.nan,
-                "max_error_before_part": 0.05,
-                "final_error": 0.01,
+                "transient_periods": 50,
+                "window_periods": 950,
+                "rel_l2_error": 0.01,
+                "mod_period_full": math.nan,
+                "mod_period_avg": math.nan,
+                "mod_period_error": 0.0,
+                "l2_tol": 0.1,
+                "period_tol": 0.1,
+                "describes": True,
+                "describes_half": True,
+                "describes_double": True,
                 "median_ripple": 0.02,
-                "part_tol": 0.1,
-                "persist": 20,
             }
         ),
         "avf_series": pd.DataFrame({"case": "fig12", "period": range(300), "N_avg": 1.0}),
@@ -304,6 +320,14 @@ def fake_data():
             "sets": [_structure_set("fig6_8", 0.268055, 1.648), _structure_set("fig13", 0.520990, 0.647)]
         },
         "hopf_criticality": _hopf_rows(),
+        "modal_masses": {
+            "h_over_R": [0.02, 4.0],
+            "n_points": 400,
+            "m1_mF": [0.27, 0.83],
+            "m2_m1_max": 0.087,
+            "m3_m2_max": 0.38,
+            "m1_share_min": 0.89,
+        },
         "points_fig8_set": fig8,
         "points_smr_set": smr,
         "points_softening": soft,
@@ -393,7 +417,7 @@ def test_claims_read_only_files():
 
 def test_fake_results_confirm_every_checkable_claim(tmp_path, fake):
     v = verdicts(tmp_path / "a", *fake)
-    assert {i for i, x in v.items() if x != "confirmed"} == {"X1", "X2"}
+    assert {i for i, x in v.items() if x != "confirmed"} == NOT_CHECKABLE_ROWS
     assert all(x in VERDICTS for x in v.values())
 
 
@@ -403,7 +427,8 @@ def _flip_threshold(d, p):
 
 
 def _flip_full_model(d, p):
-    d["thresholds"]["lambda_hopf"]["full_model"] = 0.2909
+    # 16% off (25): beyond ε = 5% and beyond the doubled 10% (0.2909, 8.5% off, is fragile: test below)
+    d["thresholds"]["lambda_hopf"]["full_model"] = 0.31
 
 
 def _flip_m1(d, p):
@@ -417,6 +442,15 @@ def _flip_m3(d, p):
 
 def _flip_s3(d, p):
     d["points_softening"].loc[0, "smr_found"] = True
+
+
+def _flip_s4(d, p):
+    pts = d["points_smr_set"]
+    pts.loc[pts["smr_found"] & (pts["A"] == 0.3), ["smr_found", "found", "modulated_found"]] = [False, "1P", "none"]
+
+
+def _flip_k1(d, p):
+    d["points_softening"]["found"] = "E"
 
 
 def _flip_p2(d, p):
@@ -434,7 +468,7 @@ def _flip_s1(d, p):
 
 def _flip_f8c(d, p):
     b = d["fig8_branches"]
-    d["fig8_branches"] = b[~((b["lam"] == 0.1) & (b["curve"] == "Hopf"))]
+    d["fig8_branches"] = b[~((b["lam"] == 0.1) & (b["curve"].isin(["Hopf", "ns_full"])))]
 
 
 def _flip_f10(d, p):
@@ -443,11 +477,30 @@ def _flip_f10(d, p):
 
 def _flip_f12(d, p):
     d["figure_cases"].loc[d["figure_cases"]["case"] == "fig12", "regime"] = "periodic"
+    # the same label with the thresholds moved (else the row is fragile: test_a_label_that_depends_…)
+    d["case_sensitivity"].loc[d["case_sensitivity"]["case"] == "fig12", "regime"] = "periodic"
 
 
 def _flip_av(d, p):
     s = d["avf_summary"]
-    s.loc[s["case"] == "fig13", ["part_period", "final_error"]] = [103.0, 0.219]
+    s.loc[s["case"] == "fig13", ["rel_l2_error", "describes", "describes_half", "describes_double"]] = [
+        0.5,
+        False,
+        False,
+        False,
+    ]
+
+
+def _flip_f2(d, p):
+    d["modal_masses"]["m2_m1_max"] = 0.3
+
+
+def _flip_sn2(d, p):
+    _structure(d)["averaged"]["sn_closed"]["A"] = 2.1773
+
+
+def _flip_a1(d, p):
+    _structure(d)["distance"][1]["dA_rel"] = 0.2
 
 
 def _flip_h1(d, p):
@@ -461,10 +514,6 @@ def _structure(d, name="fig6_8"):
 def _flip_b1(d, p):
     # the Hopf curve of (11) supercritical off the saddle branch only between a fold–Hopf and a Bautin point
     _structure(d)["averaged"]["supercritical_segments"] = [_segment(0.2495, 0.268055, start="fold-hopf", end="bautin")]
-
-
-def _flip_b1f(d, p):
-    _structure(d)["full"]["supercritical_segments"] = []
 
 
 def _flip_b2(d, p):
@@ -482,20 +531,23 @@ def _flip_b3(d, p):
     [
         ("T1", _flip_threshold, "refuted"),
         ("T1f", _flip_full_model, "refuted"),
-        ("B1-fig6_8", _flip_b1, "refuted"),
-        ("B1f-fig6_8", _flip_b1f, "refuted"),
-        ("B2-fig13", _flip_b2, "refuted"),
-        ("B3-fig6_8", _flip_b3, "refuted"),
-        ("M1-fig8_set", _flip_m1, "refuted"),
-        ("M3-smr_set", _flip_m3, "refuted"),
+        ("B2", _flip_b2, "refuted"),
+        ("B3", _flip_b3, "refuted"),
+        ("A1", _flip_a1, "refuted"),
+        ("F2", _flip_f2, "refuted"),
+        ("SN2", _flip_sn2, "refuted"),
+        ("M1", _flip_m1, "refuted"),
+        ("M3", _flip_m3, "refuted"),
         ("S1", _flip_s1, "refuted"),
+        ("S4", _flip_s4, "refuted"),
         ("S3", _flip_s3, "refuted"),
+        ("K1", _flip_k1, "refuted"),
         ("P1", _flip_p1, "refuted"),
         ("P2", _flip_p2, "refuted"),
         ("F8c", _flip_f8c, "refuted"),
         ("F10", _flip_f10, "refuted"),
         ("F12", _flip_f12, "depends on initial conditions"),
-        ("AV-fig13", _flip_av, "refuted"),
+        ("AV", _flip_av, "refuted"),
         ("H1", _flip_h1, "refuted"),
     ],
 )
@@ -506,23 +558,53 @@ def test_a_claim_follows_its_result_file(tmp_path, fake, cid, flip, verdict):
     after = verdicts(tmp_path / "b", data, prm)
     assert after[cid] == verdict
     # only the claim whose file changed (and the rows that read the same numbers) changes its verdict
-    assert sum(x != "confirmed" for i, x in after.items() if i not in ("X1", "X2")) <= 2
+    assert sum(x != "confirmed" for i, x in after.items() if i not in NOT_CHECKABLE_ROWS) <= 2
 
 
-def test_b1_reads_the_dampings_of_the_figures(tmp_path, fake):
-    """B1 says whether the figures' damping (λ = 0.1 of Figs. 6b, 8c, 12) lies in a supercritical interval, from
-    the files; a set whose full model was not computed has no B1f row, and B1 says so."""
+def test_m3_states_where_the_hopf_curves_are_supercritical(tmp_path, fake):
+    """M3 says where the Hopf curve of (11) and the NS curve of (8) are supercritical off the saddle branch, from
+    the files, at both sets in one row; a set whose full model was not computed says so."""
     data, prm = fake
-    ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
-    assert "λ = 0.1 inside" in ledger["B1-fig6_8"].evidence
     _flip_b1(data, prm)
     _structure(data, "fig13")["full"] = {"lam_range": [0.05, 0.7], "A_max": 2.5, "error": "LinAlgError: NaN"}
+    ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
+    assert "from fold–Hopf to Bautin" in ledger["M3"].evidence
+    assert "fig8_set:" in ledger["M3"].evidence and "smr_set:" in ledger["M3"].evidence
+    assert "not computed (LinAlgError: NaN)" in ledger["M3"].evidence
+
+
+def test_a_verdict_that_moves_with_its_tolerance_is_fragile(tmp_path, fake):
+    """T1f at 8.5% from (25): refuted at ε (5%) and ε/2, confirmed at 2ε — fragile, and the row says so."""
+    data, prm = fake
+    data["thresholds"]["lambda_hopf"]["full_model"] = 0.2909
+    row = {c.id: c for c in evaluate(write(tmp_path, data), prm)}["T1f"]
+    assert row.verdict == "fragile" and row.cause == ""
+    assert "as stated: refuted" in row.sensitivity and "tolerances ×2: confirmed" in row.sensitivity
+
+
+def test_map_labels_under_moved_thresholds_make_a_row_fragile(tmp_path, fake):
+    """With map_sensitivity.csv, a map row whose verdict flips when the classifier's thresholds move is fragile;
+    with the same labels at every factor nothing changes."""
+    data, prm = fake
+    rows = []
+    for name in ("fig8_set", "smr_set", "softening"):
+        pts = data[f"points_{name}"].copy()
+        pts["i"], pts["j"] = range(len(pts)), 0
+        data[f"points_{name}"] = pts
+        for f in (0.8, 1.2):
+            rows.append(
+                pts[["i", "j", "lam", "A", "n_periodic_found", "modulated_found", "smr_found", "found"]].assign(
+                    map=name, factor=f
+                )
+            )
+    data["map_sensitivity"] = pd.concat(rows, ignore_index=True)
+    assert verdicts(tmp_path / "a", data, prm)["S1"] == "confirmed"
+    ms = data["map_sensitivity"]
+    low = (ms["map"] == "smr_set") & (ms["factor"] == 0.8) & (ms["A"] == 0.1) & (ms["lam"] == 0.1)
+    ms.loc[low, "smr_found"] = True
     (tmp_path / "b").mkdir()
-    ledger = {c.id: c for c in evaluate(write(tmp_path / "b", data), prm)}
-    assert "λ = 0.1 outside" in ledger["B1-fig6_8"].evidence
-    assert "from fold–Hopf to Bautin" in ledger["B1-fig6_8"].evidence
-    assert "B1f-fig13" not in ledger and "B1f-fig6_8" in ledger
-    assert "not computed (LinAlgError: NaN)" in ledger["M3-smr_set"].evidence
+    row = {c.id: c for c in evaluate(write(tmp_path / "b", data), prm)}["S1"]
+    assert row.verdict == "fragile" and "map thresholds ×0.8: refuted" in row.sensitivity
 
 
 def test_hopf_rows_state_the_criticality_from_the_file(tmp_path, fake):
@@ -533,11 +615,11 @@ def test_hopf_rows_state_the_criticality_from_the_file(tmp_path, fake):
     text = render(write(tmp_path, data), prm)
     assert "which a local analysis cannot tell" not in text
     ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
-    for cid in ("F8c", "F12", "P2", "P3"):
+    for cid in ("F12", "P2", "P3"):
         assert "(11) Hopf at λ = 0.1: A = 1.370: l₁ = +3.87, subcritical" in ledger[cid].evidence, cid
         assert "(8) NS at λ = 0.1: A = 1.400: d = +13.4, subcritical" in ledger[cid].evidence, cid
-    assert "A = 1.500: l₁ = +0.58, subcritical (saddle branch)" in ledger["F8c"].evidence
-    assert "from fold–Hopf to Bautin" in ledger["M3-fig8_set"].evidence
+    assert "A = 1.500: l₁ = +0.58, subcritical (saddle branch)" in ledger["P2"].evidence
+    assert "from fold–Hopf to Bautin" in ledger["M3"].evidence
     data["hopf_criticality"] = _hopf_rows("supercritical", l1=-3.87, d=-13.4)
     (tmp_path / "b").mkdir()
     ledger = {c.id: c for c in evaluate(write(tmp_path / "b", data), prm)}
@@ -557,6 +639,7 @@ def test_a_label_that_depends_on_the_thresholds_is_reported(tmp_path, fake):
     s.loc[(s["case"] == "fig14d") & (s["factor"] == 0.8), "regime"] = "smr"
     row = {c.id: c for c in evaluate(write(tmp_path, data), prm)}["F14d"]
     assert "label changes under ±20% thresholds: ['smr', 'weak-qp']" in row.evidence
+    assert row.verdict == "fragile" and "fig14d takes smr, weak-qp" in row.sensitivity
 
 
 # ----------------------------------------------------------------------------- no text tied to names or positions
@@ -586,7 +669,7 @@ def test_fig8_statements_follow_the_damping_not_the_panel(tmp_path, fake):
     data, prm = fake
     prm["fig08"]["lams"] = [0.1, 0.4, 0.6]
     ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
-    assert ledger["F8a"].statement.startswith("λ = 0.1 < λ_cr,H: Hopf points")
+    assert ledger["F8a"].statement.startswith("λ = 0.1 < λ_cr,H: Hopf points (stars)")
     assert ledger["F8c"].statement.startswith("λ = 0.6 > λ_cr,SN")
     assert all(ledger[f"F8{x}"].verdict == "confirmed" for x in "abc")
 
@@ -730,8 +813,9 @@ def test_bifurcation_structure_job():
 
 @pytest.mark.slow
 def test_claims_md_from_the_ci_workflow(full_build):
-    """CLAIMS.md built in a fresh copy with the CI overlay (conftest.py: full_build); every claim has one of the
-    four verdicts, and the quoted thresholds are confirmed against the closed forms (17), (25), (45) computed here."""
+    """CLAIMS.md built in a fresh copy with the CI overlay (conftest.py: full_build); every row has one of the
+    verdicts, the quoted thresholds are confirmed against the closed forms (17), (25), (45) computed here, the
+    summary counts the paper's rows, and every row that did not hold is explained."""
     repo = full_build
     text = (repo / "CLAIMS.md").read_text()
     rows = [line for line in text.splitlines() if re.match(r"\| [A-Z]", line) and not line.startswith("| #")]
@@ -743,14 +827,13 @@ def test_claims_md_from_the_ci_workflow(full_build):
     assert f"{lambda_hopf_critical(FIG8):.6f}" in row["T1"] and "**confirmed**" in row["T1"]
     assert f"{lambda_sn_critical(FIG8):.6f}" in row["T2"] and "**confirmed**" in row["T2"]
     assert f"{a_smr_critical(FIG13):.6f}" in row["T3"] and "**confirmed**" in row["T3"]
-    summary = re.search(
-        r"Summary: (\d+) confirmed, (\d+) refuted, (\d+) depends on initial conditions, "
-        r"(\d+) not checkable \((\d+) claims\)",
-        text,
-    )
-    assert summary and sum(map(int, summary.groups()[:4])) == int(summary.group(5)) == len(rows)
-    n_bad = int(summary.group(2)) + int(summary.group(3))
-    assert text.count("\n- **") == n_bad  # each claim that did not hold is explained
+    paper = text.split("## The paper's statements")[1].split("## Beyond the paper")[0]
+    n_paper = sum(1 for line in paper.splitlines() if re.match(r"\| [A-Z]", line) and not line.startswith("| #"))
+    summary = re.search(r"Of the paper's (\d+) statements tested here", text)
+    assert summary and int(summary.group(1)) == n_paper < len(rows)
+    bad = ("refuted", "depends on initial conditions", "fragile")
+    n_bad = sum(re.findall(r"\*\*(.+?)\*\*", line)[0] in bad for line in rows)
+    assert text.count("\n- **") == n_bad  # each row that did not hold is explained
 
 
 def test_bifurcation_structure_job_tabulates_the_full_model_against_11():

@@ -32,6 +32,7 @@ __all__ = [
     "sn_existence_polynomial",
     "sn_existence_sigma_roots",
     "lambda_sn_critical",
+    "sn_possible",
     "a_sn_critical",
     "paper_a_sn_critical",
     "sn_locus",
@@ -78,6 +79,11 @@ def sn_existence_sigma_roots(beta_bar: float) -> tuple[float, float]:
             "beta_bar = 1 is not allowed: need beta_bar != 1 (eq. (20): sigma_2 = beta_bar/(beta_bar - 1))"
         )
     return 1.0, beta_bar / (beta_bar - 1.0)
+
+
+def sn_possible(p: Params) -> bool:
+    """Whether (11) has saddle-node points at some damping: k ≠ 0, σ ≠ 1 and k·s < 0 (19), s = σ/(1−σ) + εβ."""
+    return p.k != 0.0 and p.sigma != 1.0 and p.k * _s(p) < 0.0
 
 
 def sn_exists(p: Params) -> bool:

@@ -155,6 +155,16 @@ JOBS: dict[str, Job] = {
     "claim_case_sensitivity": Job(
         "sloshrom.studies.claim_inputs:case_sensitivity", (Read("thresholds", ("regimes", "thresholds")),)
     ),
+    # the map of each tile file it reads: the names of its data inputs (sloshrom.pipeline.rules.map_tiles)
+    "claim_map_sensitivity": Job(
+        "sloshrom.studies.claim_inputs:map_sensitivity",
+        (
+            Read("thresholds", ("regimes", "thresholds")),
+            Read("state_tol", ("regimes", "state_tol")),
+            DataNames("input_maps"),
+        ),
+    ),
+    "claim_modal_masses": Job("sloshrom.studies.claim_inputs:modal_masses", (Read("fig02", ("fig02",)),)),
     "claim_bifurcation_structure": Job(
         "sloshrom.studies.claim_inputs:bifurcation_structure",
         (

@@ -25,6 +25,7 @@ __all__ = [
     "regime_maps",
     "basin_cases",
     "claim_inputs",
+    "map_tiles",
     "job_rules",
     "job_parameters_function",
     "figure_parameters",
@@ -72,11 +73,23 @@ def claim_inputs(resolved: Mapping) -> dict[str, tuple[str, str]]:
         "convergence": ("results/regimes/convergence.csv", "regime_convergence"),
         "fig8_branches": ("results/regimes/claims/fig8_branches.csv", "claim_fig8_branches"),
         "case_sensitivity": ("results/regimes/claims/case_sensitivity.csv", "claim_case_sensitivity"),
+        "map_sensitivity": ("results/regimes/claims/map_sensitivity.csv", "claim_map_sensitivity"),
+        "modal_masses": ("results/regimes/claims/modal_masses.json", "claim_modal_masses"),
         "bifurcation_structure": ("results/regimes/claims/bifurcation_structure.json", "claim_bifurcation_structure"),
         "hopf_criticality": ("results/regimes/claims/hopf_criticality.csv", "claim_bifurcation_structure"),
         **{f"points_{m}": (f"results/regimes/maps/{m}/points.csv", "regime_map_merge") for m in regime_maps(resolved)},
         **{f"shares_{c}": (f"results/regimes/basins/{c}_shares.csv", "regime_basins") for c in basin_cases(resolved)},
     }
+
+
+def map_tiles(resolved: Mapping) -> list[tuple[str, str]]:
+    """(map, tile file) of every tile of every regime map, maps in config order, tiles in order (rule
+    regime_map_tile writes them; rule claim_map_sensitivity reads them, its data names being the maps)."""
+    return [
+        (m, f"results/regimes/maps/{m}/tile_{t}.csv")
+        for m in regime_maps(resolved)
+        for t in range(resolved["regimes"]["tiles"])
+    ]
 
 
 def claim_evidence_figures(resolved: Mapping) -> list[str]:
@@ -145,6 +158,14 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
             "results/logs/claims/case_sensitivity.log",
             data=["results/regimes/figure_cases.csv"],
         ),
+        "claim_map_sensitivity": _job_rule(
+            ["results/regimes/claims/map_sensitivity.csv"],
+            "results/logs/claims/map_sensitivity.log",
+            data=[path for _, path in map_tiles(resolved)],
+        ),
+        "claim_modal_masses": _job_rule(
+            ["results/regimes/claims/modal_masses.json"], "results/logs/claims/modal_masses.log"
+        ),
         "claim_bifurcation_structure": _job_rule(
             ["results/regimes/claims/bifurcation_structure.json", "results/regimes/claims/hopf_criticality.csv"],
             "results/logs/claims/bifurcation_structure.log",
@@ -166,8 +187,13 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
 
 def job_parameters_function(name: str, resolved: Mapping, raw: Mapping):
     """The params function of job rule ``name``: its JSON parameter at the job's wildcards
-    (:func:`sloshrom.pipeline.jobs.job_parameters`)."""
-    names = list(claim_inputs(resolved)) if name == "claims" else []
+    (:func:`sloshrom.pipeline.jobs.job_parameters`), with the names of its data inputs (the ledger's: those of
+    :func:`claim_inputs`; claim_map_sensitivity's: the map of each tile, :func:`map_tiles`)."""
+    names = []
+    if name == "claims":
+        names = list(claim_inputs(resolved))
+    elif name == "claim_map_sensitivity":
+        names = [m for m, _ in map_tiles(resolved)]
 
     def parameters(wildcards):
         return job_parameters(name, resolved, raw, dict(wildcards.items()), names)

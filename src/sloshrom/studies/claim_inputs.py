@@ -10,6 +10,10 @@ by jobs of :mod:`sloshrom.pipeline.jobs` (rules of ``workflow/rules/jobs.smk``, 
 * :func:`case_sensitivity` — the regime label of every figure case re-decided with the SMR and
   regularity thresholds changed by ±:data:`SENSITIVITY` (the figure-case claims F10–F15c say when a
   label depends on that choice);
+* :func:`map_sensitivity` — the per-point findings of every regime map (periodic responses, modulated kinds,
+  SMR) re-decided with the same changed thresholds (a map claim whose share moves with them is fragile);
+* :func:`modal_masses` — the modal masses of Fig. 2 over its depths: how fast they fall with the mode number
+  (claim F2);
 * :func:`bifurcation_structure` — the two-parameter bifurcation structure of (11) (codimension-two
   points, the largest λ of the Hopf set, the λ-intervals where the Hopf curve is supercritical and off
   the saddle branch) and of the full model's Neimark–Sacker curve, at the paper's parameter sets, and
@@ -31,15 +35,23 @@ import pandas as pd
 from ..averaged.continuation import bifurcation_curves, codim2_points, hopf_turning_points
 from ..averaged.criticality import hopf_criticality
 from ..averaged.hopf import lambda_hopf_critical
-from ..full.regimes import RegimeThresholds, classify_statistics
-from ..model.params import Params
+from ..averaged.saddle_node import a_sn_critical, lambda_sn_critical, sn_possible
+from ..full.regimes import ESCAPE_LABEL, RegimeThresholds, classify_statistics
+from ..model.linear_sloshing import modal_mass_ratios
+from ..model.params import Params, require
+from .regime_maps import read_tiles, summarize_points
 from .claims.tolerances import SENSITIVITY
 
 __all__ = [
     "SENSITIVITY",
     "FIG8_CURVES",
     "fig8_branches",
+    "SCALED_THRESHOLDS",
+    "sensitivity_thresholds",
+    "relabel",
     "case_sensitivity",
+    "MAP_SENSITIVITY_COLUMNS",
+    "map_sensitivity",
     "bifurcation_structure",
     "supercritical_segments",
     "HOPF_POINT_SECTIONS",
@@ -80,31 +92,124 @@ def fig8_branches(prm: dict, inputs: list[str]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["lam", "curve", "A"])
 
 
+#: the thresholds of :class:`~sloshrom.full.regimes.RegimeThresholds` that the sensitivity jobs scale: the SMR
+#: depth and slope ratio (rule 2 of :func:`~sloshrom.full.regimes.classify_statistics`) and the regularity limits
+#: on the cycle lengths and maxima (rule 3); the periodic rule 1, the cycle count and the Lyapunov limit stay
+SCALED_THRESHOLDS = ("smr_depth", "smr_slope_ratio", "max_period_cv", "max_peak_cv")
+
+
+def sensitivity_thresholds(thresholds: RegimeThresholds) -> list[tuple[float, RegimeThresholds]]:
+    """(factor, thresholds) for factor = 1 − :data:`SENSITIVITY`, 1 + :data:`SENSITIVITY`: ``thresholds`` with
+    those of :data:`SCALED_THRESHOLDS` multiplied by the factor (both sensitivity jobs scale them here)."""
+    return [
+        (
+            f,
+            RegimeThresholds.from_mapping(
+                {**thresholds.as_dict(), **{k: getattr(thresholds, k) * f for k in SCALED_THRESHOLDS}}
+            ),
+        )
+        for f in (1 - SENSITIVITY, 1 + SENSITIVITY)
+    ]
+
+
+def relabel(traj: pd.DataFrame, thresholds: RegimeThresholds) -> np.ndarray:
+    """The regime label of every trajectory (row) of ``traj`` (a regime map tile,
+    :func:`~sloshrom.studies.regime_maps.compute_tile`) decided again from its stored statistics with
+    ``thresholds``: *escape* where it escaped, else :func:`~sloshrom.full.regimes.classify_statistics` of its
+    depth D, D₁, D₂, cycles, period_cv, peak_cv, slope_ratio, ``converged`` and ``lle`` — as
+    :func:`~sloshrom.full.regimes.regime_statistics_many` labelled it."""
+    escaped = traj["escaped"].astype(bool).to_numpy() if "escaped" in traj else np.zeros(len(traj), dtype=bool)
+    stats = ["depth", "depth_first", "depth_second", "cycles", "period_cv", "peak_cv", "slope_ratio"]
+    rows = traj[[*stats, "converged", "lle"]].to_dict("records")
+    return np.array(
+        [
+            ESCAPE_LABEL if e else classify_statistics(r, bool(r["converged"]), r["lle"], thresholds)
+            for r, e in zip(rows, escaped)
+        ],
+        dtype=object,
+    )
+
+
 def case_sensitivity(prm: dict, inputs: list[str]) -> pd.DataFrame:
     """The label of every figure case (``inputs[0]``: figure_cases.csv) with the thresholds
     ``prm["thresholds"]`` (config ``regimes.thresholds``) whose SMR depth and slope ratio and regularity
-    limits (cycle-length and cycle-maximum variation) are scaled by 1 ∓ :data:`SENSITIVITY`.
+    limits (cycle-length and cycle-maximum variation) are scaled by 1 ∓ :data:`SENSITIVITY`
+    (:func:`sensitivity_thresholds`).
 
     Rows (case, factor, regime), two per case. The envelope statistics are those of the file: only the
     decision rule of :func:`~sloshrom.full.regimes.classify_statistics` is re-applied, no simulation.
     """
     cases = pd.read_csv(inputs[0])
-    thr = RegimeThresholds.from_mapping(prm["thresholds"])
+    scaled = sensitivity_thresholds(RegimeThresholds.from_mapping(prm["thresholds"]))
     rows = []
     for _, case in cases.iterrows():
         st = case.to_dict()
-        for factor in (1 - SENSITIVITY, 1 + SENSITIVITY):
-            t = RegimeThresholds.from_mapping(
-                {
-                    **thr.as_dict(),
-                    "smr_depth": thr.smr_depth * factor,
-                    "smr_slope_ratio": thr.smr_slope_ratio * factor,
-                    "max_period_cv": thr.max_period_cv * factor,
-                    "max_peak_cv": thr.max_peak_cv * factor,
-                }
-            )
+        for factor, t in scaled:
             rows.append((st["case"], factor, classify_statistics(st, bool(st["converged"]), st["lle"], t)))
     return pd.DataFrame(rows, columns=["case", "factor", "regime"])
+
+
+#: the columns of :func:`map_sensitivity`: the map, the factor, and those of points.csv
+#: (:func:`~sloshrom.studies.regime_maps.summarize_points`) that the labels decide
+MAP_SENSITIVITY_COLUMNS = [
+    "map",
+    "factor",
+    "i",
+    "j",
+    "lam",
+    "A",
+    "n_periodic_found",
+    "modulated_found",
+    "smr_found",
+    "found",
+]
+
+
+def map_sensitivity(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """What every regime map finds at each grid point (λ, A) when its trajectories are labelled with the
+    thresholds ``prm["thresholds"]`` (config ``regimes.thresholds``) scaled by 1 ∓ :data:`SENSITIVITY` as in
+    :func:`case_sensitivity` (:func:`sensitivity_thresholds`).
+
+    ``inputs``: the tiles of the maps (results/regimes/maps/<map>/tile_<t>.csv), ``prm["input_maps"]`` the map
+    of each. Each trajectory's label is decided again from its stored envelope statistics (:func:`relabel`:
+    the decision rule of :func:`~sloshrom.full.regimes.classify_statistics`, no simulation) and the points
+    are merged from them as the map stage merges them (:func:`~sloshrom.studies.regime_maps.read_tiles`,
+    :func:`~sloshrom.studies.regime_maps.summarize_points` with ``prm["state_tol"]``). Only the modulated
+    labels move (weak-qp, SMR, irregular: rule 1 of periodic responses is not scaled), so ``n_periodic_found``
+    and ``found`` stay those of points.csv and ``modulated_found``, ``smr_found`` may change.
+
+    Rows (:data:`MAP_SENSITIVITY_COLUMNS`): one per map, factor and point, the maps in the order of the
+    inputs, the factors ascending, the points in (i, j) order; the columns as in points.csv.
+    """
+    maps = list(prm["input_maps"])
+    require(len(maps) == len(inputs), "input_maps", maps, f"one map name per input ({len(inputs)})", "map_sensitivity")
+    scaled = sensitivity_thresholds(RegimeThresholds.from_mapping(prm["thresholds"]))
+    parts = []
+    for name in dict.fromkeys(maps):
+        traj = read_tiles([f for f, m in zip(inputs, maps) if m == name])
+        for factor, t in scaled:
+            pts = summarize_points(traj.assign(regime=relabel(traj, t)), prm["state_tol"])
+            parts.append(pts.assign(map=name, factor=factor)[MAP_SENSITIVITY_COLUMNS])
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=MAP_SENSITIVITY_COLUMNS)
+
+
+# ----------------------------------------------------------------------------- Fig. 2 (claim F2)
+def modal_masses(prm: dict, inputs: list[str]) -> dict:
+    """Fig. 2: the first three antisymmetric modal masses m_n/m_F = 2 tanh(ξ_n h/R)/(ξ_n(ξ_n² − 1) h/R) (Dodge,
+    :func:`~sloshrom.model.linear_sloshing.modal_mass_ratios`) on the depths Fig. 2 draws (config ``fig02``:
+    ``n_points`` values of h/R from ``h_over_R_min`` to ``h_over_R_max``), and how fast they fall: the largest
+    m₂/m₁ and m₃/m₂ over those depths, and the smallest share of the first mode in the three."""
+    f = prm["fig02"]
+    h = np.linspace(f["h_over_R_min"], f["h_over_R_max"], f["n_points"])
+    m = modal_mass_ratios(h, 3)
+    return {
+        "h_over_R": [float(h[0]), float(h[-1])],
+        "n_points": int(f["n_points"]),
+        "m1_mF": [float(m[0].min()), float(m[0].max())],
+        "m2_m1_max": float((m[1] / m[0]).max()),
+        "m3_m2_max": float((m[2] / m[1]).max()),
+        "m1_share_min": float((m[0] / m.sum(axis=0)).min()),
+    }
 
 
 # ----------------------------------------------------------------------------- bifurcation structure (claims B*)
@@ -242,7 +347,10 @@ def _averaged_structure(p) -> dict:
             turns=[(t.lam, t.A) for t in turns],
         )
     top = max(turns, key=lambda t: t.lam) if turns else None
+    # the closed forms (17), (18) of the cusp of the SN contour (16), where saddle-nodes exist (19)
+    sn = {"lam": lambda_sn_critical(p), "A": a_sn_critical(p)} if sn_possible(p) else None
     return {
+        "sn_closed": sn,
         "lam_range": list(curves.lam_range),
         "A_max": curves.A_max,
         "hopf_curves": len(curves.hopf_curves),

@@ -78,6 +78,7 @@ __all__ = [
     "Progress",
     "compute_tile",
     "summarize_points",
+    "read_tiles",
     "agreement_scores",
     "analytic_boundaries",
     "LAMBDA_SMR_MAX",
@@ -472,11 +473,18 @@ def tile_job(prm: dict, inputs: list[str]) -> pd.DataFrame:
     return compute_tile(_job_spec(prm), prm["tile"], prm["n_tiles"])
 
 
+def read_tiles(paths: list[str]) -> pd.DataFrame:
+    """The trajectories of the tile files ``paths`` (:func:`tile_job`) in one table, in (i, j, ic) order: the
+    order in which :func:`summarize_points` meets the trajectories of a point (it counts distinct periodic
+    responses in that order)."""
+    return pd.concat([pd.read_csv(f) for f in paths], ignore_index=True).sort_values(["i", "j", "ic"])
+
+
 def merge_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, dict]:
-    """The tiles ``inputs`` merged: the points (:func:`summarize_points`) and the agreement scores with the
-    trajectory counts."""
+    """The tiles ``inputs`` merged (:func:`read_tiles`): the points (:func:`summarize_points`) and the agreement
+    scores with the trajectory counts."""
     spec = _job_spec(prm)
-    traj = pd.concat([pd.read_csv(f) for f in inputs], ignore_index=True).sort_values(["i", "j", "ic"])
+    traj = read_tiles(inputs)
     pts = summarize_points(traj, spec.state_tol)
     scores = agreement_scores(pts)
     scores["trajectories"] = int(len(traj))

@@ -9,19 +9,20 @@ here. No text depends on the name of a regime map or on a position in a config l
 their parameter set, the marked points of Fig. 6b by their (λ, A), the statement of a Fig. 8 panel by
 where its λ lies. Verdicts:
 
-* ``confirmed`` — the computation finds what the paper says;
-* ``refuted`` — it finds something else (the row says what, and the last section of CLAIMS.md
-  says why, from the computed evidence);
-* ``depends on initial conditions`` — what the paper says is one of several coexisting responses:
-  its initial state reaches it, others do not (or the converse);
-* ``not checkable`` — nothing in the model can test it (comparisons with experiments).
+the verdicts and their meanings are :data:`.tolerances.VERDICT_MEANINGS` (confirmed, confirmed for (11) only,
+depends on initial conditions, fragile, refuted — with a cause of :data:`.tolerances.CAUSES` —, not checkable).
+Rows are of two kinds: a statement of the paper, quoted verbatim with its place (registered with the claim
+function, :func:`.registry.claim`, and checked against the paper's text by a test), or a test the replication
+adds ("Beyond the paper"), counted separately.
 
-Tolerances of the verdicts are the constants of :mod:`.tolerances`, stated in CLAIMS.md. Modules:
-:mod:`.quoted_thresholds` (T*), :mod:`.structure` (B*: the bifurcation structure behind the Hopf scenario, and
-the criticality the Hopf rows state), :mod:`.maps` (M*, S*, P*, F8*), :mod:`.time_histories` (F10–F15c, AV-*, H1),
-:mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`, :func:`render`, the job :func:`ledger`, which
-also writes the claim table results/claims.csv), :mod:`.table` (the claim table and the verdict table that ends
-every notebook: :func:`verdict`). The rules ``notebook_verdicts_*`` execute every notebook's verdict cells
+Tolerances of the verdicts are the constants of :mod:`.tolerances`, stated in CLAIMS.md; those that are choices
+are halved and doubled in a sensitivity run (:func:`.render.evaluate`), and a verdict that changes there is
+fragile. Modules: :mod:`.quoted_thresholds` (T*), :mod:`.structure` (B*, A1: the bifurcation structure behind
+the Hopf scenario, and the criticality the Hopf rows state), :mod:`.maps` (M*, S*, K1, P*, F8*),
+:mod:`.time_histories` (F10–F14d, AV, H1), :mod:`.experiments` (X*), :mod:`.render` (:func:`evaluate`,
+:func:`render`, the job :func:`ledger`, which also writes the claim table results/claims.csv), :mod:`.table`
+(the claim table and the verdict table that ends every notebook: :func:`verdict`). The rules
+``notebook_verdicts_*`` execute every notebook's verdict cells
 against the claim table (:mod:`sloshrom.pipeline.verdicts`).
 """
 
@@ -30,12 +31,14 @@ from .render import evaluate, ledger, render
 from .results import MissingResult, Results
 from .table import MissingClaimsTable, VerdictTable, claims_frame, read_claims, verdict, verdict_rows
 from .tolerances import (
+    CAUSES,
     CONVERGENCE_DEPTH_ATOL,
     CONVERGENCE_LABELS,
     CONVERGENCE_STATS,
-    MAP_AGREEMENT,
+    MAP_DISAGREEMENT,
     SENSITIVITY,
     THRESHOLD_DIGITS,
+    VERDICT_MEANINGS,
     VERDICTS,
 )
 
@@ -49,7 +52,9 @@ __all__ = [
     "Results",
     "MissingResult",
     "VERDICTS",
-    "MAP_AGREEMENT",
+    "VERDICT_MEANINGS",
+    "CAUSES",
+    "MAP_DISAGREEMENT",
     "THRESHOLD_DIGITS",
     "SENSITIVITY",
     "CONVERGENCE_LABELS",

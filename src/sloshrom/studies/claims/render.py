@@ -13,30 +13,72 @@ from .registry import CLAIMS, Claim, fmt
 from .results import Results
 from .table import claims_frame
 from .tolerances import (
+    BEYOND,
+    CAUSES,
     CONVERGENCE_DEPTH_ATOL,
     CONVERGENCE_LABELS,
     CONVERGENCE_STATS,
+    CONFIRMED,
     DEPENDS,
-    MAP_AGREEMENT,
+    FRAGILE,
+    MAP_DISAGREEMENT,
+    BIFURCATION_LAMBDA_TOL,
+    NOT_CHECKABLE,
+    PAPER,
     REFUTED,
     SENSITIVITY,
     THRESHOLD_DIGITS,
+    TOLERANCE_FACTORS,
+    VERDICT_MEANINGS,
     VERDICTS,
+    AVERAGING_RTOL_PER_EPS,
+    tolerance_scale,
 )
 
 __all__ = ["evaluate", "render", "ledger"]
 
 
-def evaluate(files: dict, prm: dict) -> list[Claim]:
-    """All claims, in the order of the ledger, evaluated on the result files ``files`` (name → path, as
-    listed by the rule; see :mod:`.results`) with the config values ``prm`` passed to the job."""
-    R = files if isinstance(files, Results) else Results(files, prm)
+def _evaluate_once(R) -> list[Claim]:
     out = [c for entry in CLAIMS for c in entry(R)]
     ids = [c.id for c in out]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         raise ValueError(f"claim ids {dup} occur twice in the ledger")
     return out
+
+
+def evaluate(files: dict, prm: dict) -> list[Claim]:
+    """All claims, in the order of the ledger, evaluated on the result files ``files`` (name → path, as
+    listed by the rule; see :mod:`.results`) with the config values ``prm`` passed to the job.
+
+    The sensitivity run: every claim is evaluated again with each choice-tolerance (:func:`.tolerances.scaled`)
+    halved and doubled, and with the regime maps' labels re-decided with the classifier's SMR and regularity
+    thresholds moved ±20% (:meth:`.results.Results.label_variant`, when the results hold them). A verdict that
+    is not the same in every run becomes *fragile*, and its row says what it is in each (``sensitivity``);
+    claims on figure cases re-decide their own labels (case_sensitivity.csv) and mark themselves fragile the
+    same way."""
+    R = files if isinstance(files, Results) else Results(files, prm)
+    base = _evaluate_once(R)
+    runs = {}
+    for factor in TOLERANCE_FACTORS[1:]:
+        with tolerance_scale(factor):
+            runs[f"tolerances ×{factor:g}"] = _evaluate_once(R)
+    for factor in R.label_factors():
+        with R.label_variant(factor):
+            runs[f"map thresholds ×{factor:g}"] = _evaluate_once(R)
+    for i, c in enumerate(base):
+        if c.verdict == NOT_CHECKABLE:
+            continue
+        others = {name: run[i].verdict for name, run in runs.items()}
+        if any(v != c.verdict for v in others.values()):
+            told = "; ".join(f"{name}: {v}" for name, v in others.items() if v != c.verdict)
+            c.sensitivity = f"as stated: {c.verdict}; {told}" + (f"; {c.sensitivity}" if c.sensitivity else "")
+            c.verdict, c.cause = FRAGILE, ""
+        elif not c.sensitivity:
+            c.sensitivity = "same verdict with the tolerances halved and doubled" + (
+                f" and the map thresholds ±{SENSITIVITY:.0%}" if R.label_factors() else ""
+            )
+    return base
 
 
 def _convergence_section(conv: pd.DataFrame) -> list[str]:
@@ -120,43 +162,166 @@ def _curve_distance_section(R) -> list[str]:
     return lines + [""] + notes
 
 
+def _cell(x: str) -> str:
+    return str(x).replace("|", "\\|").replace("\n", " ")
+
+
+def figure_link(figure: str) -> str:
+    """The evidence figure as a link relative to docs/, where CLAIMS.md is published (its figures are copied
+    to docs/figures/); "—" if the row has none."""
+    if figure in ("", "—"):
+        return "—"
+    name = figure.rsplit("/", 1)[-1]
+    return f"[{name}](figures/{name})"
+
+
+def quoted(c: Claim) -> str:
+    """The row's quote as the paper prints it (LaTeX in $…$, which GitHub renders), in quotation marks."""
+    return f"“{c.quote}”" if c.quote else c.statement
+
+
+def counts_text(rows: list[Claim]) -> str:
+    """ "n verdict, …" over :data:`VERDICTS` (the verdicts that occur), and the causes of the refuted rows."""
+    told = ", ".join(f"{n} {v}" for v in VERDICTS if (n := sum(c.verdict == v for c in rows)))
+    return told or "none"
+
+
+def cause_table(rows: list[Claim]) -> list[str]:
+    """The refuted rows counted by cause: | cause | rows | what it means |."""
+    bad = [c for c in rows if c.verdict == REFUTED]
+    if not bad:
+        return ["No row is refuted."]
+    lines = ["| cause | refuted rows | what it means |", "|---|---|---|"]
+    for key, meaning in CAUSES.items():
+        ids = [c.id for c in bad if c.cause == key]
+        if ids:
+            lines.append(f"| {key} | {len(ids)}: {', '.join(ids)} | {_cell(meaning)} |")
+    return lines
+
+
+def summary_sentence(paper: list[Claim]) -> str:
+    """One sentence on the paper as a whole, from its rows: how many statements hold, and why the others fail."""
+    n = len(paper)
+    ok = sum(c.verdict == CONFIRMED for c in paper)
+    bad = [c for c in paper if c.verdict == REFUTED]
+    causes = [k for k in CAUSES if any(c.cause == k for c in bad)]
+    return (
+        f"Of the paper's {n} statements tested here, {ok} are confirmed on the model they are about"
+        + (f" and {len(bad)} refuted, for {len(causes)} cause(s): {', '.join(causes)}" if bad else "")
+        + f" ({counts_text(paper)})."
+    )
+
+
+def _criteria() -> list[str]:
+    return [
+        "## Verdicts and criteria",
+        "",
+        "Verdicts, one per row:",
+        "",
+        *(f"* **{v}** — {VERDICT_MEANINGS[v]}." for v in VERDICTS),
+        "",
+        "Criteria, one per kind of statement, with the reason for each tolerance:",
+        "",
+        f"* *A number the paper quotes* holds when its closed form and an independent numerical route on (11) "
+        f"both round to it at the {THRESHOLD_DIGITS} decimals the paper prints. This tolerance is the paper's "
+        "printing, not a choice: it is not scaled in the sensitivity run.",
+        "* *The bifurcation structure of (11)* (where its Hopf set ends, what a panel of Fig. 8 draws): Newton on "
+        f"the defining systems solves to ~1e-13; two dampings agree within {BIFURCATION_LAMBDA_TOL:g}.",
+        f"* *The full model (8) against (11)* (its folds, Neimark–Sacker points, critical dampings, SMR onset): "
+        "first-order averaging drops terms O(ε) relative to those it keeps, so (11) can promise a relative "
+        f"accuracy O(ε); with the constant taken as {AVERAGING_RTOL_PER_EPS:g}, they agree when the relative "
+        "difference is at most ε (ε = 0.05 at the paper's sets). Whether that holds here is row A1.",
+        f"* *A statement about the (λ, A) plane* holds when at most {MAP_DISAGREEMENT:.0%} of the relevant grid "
+        "points of the regime map disagree: the labels change at up to 1% of the points under step halving or "
+        "horizon doubling (section below), and an O(ε) displacement of a boundary moves a few per cent of a "
+        "100 × 100 map.",
+        "* *A regime in a time history* (Figs. 10–14d) is the label of `sloshrom.full.regimes` with the thresholds "
+        f"of `config.yaml` (`regimes: thresholds`), re-decided with the SMR and regularity thresholds moved "
+        f"±{SENSITIVITY:.0%}: a label that changes makes the row *fragile*.",
+        "* *The envelope of (11) against (8)* (row AV): from the same state, after the transient (its length is "
+        "reported, not counted against the claim), the relative L2 error of the period means of N and the "
+        "relative error of the modulation period must be within the tolerances of `config.yaml` "
+        "(`regimes: averaged_vs_full`), which are tied to ε there.",
+        "",
+        "The sensitivity run: every row is evaluated again with every tolerance that is a choice halved and "
+        f"doubled ({', '.join(f'×{f:g}' for f in TOLERANCE_FACTORS[1:])}), and with the regime maps' labels "
+        f"re-decided with the classifier's SMR and regularity thresholds moved ±{SENSITIVITY:.0%} "
+        "(`results/regimes/claims/map_sensitivity.csv`). A verdict that is not the same in every run is "
+        "*fragile*; the *sensitivity* column says what it is in each.",
+    ]
+
+
+def _table(rows: list[Claim], paper: bool) -> list[str]:
+    if paper:
+        head = "| # | place | the paper says | read as | check | evidence | sensitivity | verdict | cause |"
+    else:
+        head = "| # | the replication tests | check | evidence | sensitivity | verdict | cause |"
+    lines = [head, "|" + "---|" * (9 if paper else 7)]
+    for c in rows:
+        ev = f"{c.evidence} ({figure_link(c.figure)})" if c.figure not in ("", "—") else c.evidence
+        cells = (
+            [c.id, c.where, quoted(c), c.reading or "as written", c.check]
+            if paper
+            else [c.id, f"{c.statement} ({c.where})", c.check]
+        )
+        cells += [ev, c.sensitivity or "—", f"**{c.verdict}**", c.cause or "—"]
+        lines.append("| " + " | ".join(_cell(x) for x in cells) + " |")
+    return lines
+
+
 def render(files: dict, prm: dict, claims: list[Claim] | None = None) -> str:
-    """CLAIMS.md: summary, the ledger table, the tolerances, the convergence check, and the claims that did not
-    hold and why; ``claims``: the claims already evaluated on these results (default: evaluated here)."""
+    """CLAIMS.md: the verdict on the paper (by verdict and cause), the verdicts and criteria, the table of the
+    paper's statements, the table of the tests the replication adds, the convergence check, the full model's
+    bifurcation points against those of (11), and the rows that did not hold and why; ``claims``: the claims
+    already evaluated on these results (default: evaluated here)."""
     R = files if isinstance(files, Results) else Results(files, prm)
     cl = evaluate(R, prm) if claims is None else claims
-    counts = {v: sum(c.verdict == v for c in cl) for v in VERDICTS}
+    paper = [c for c in cl if c.kind == PAPER]
+    beyond = [c for c in cl if c.kind == BEYOND]
     lines = [
-        "# CLAIMS — the paper's claims tested on the full model",
+        "# CLAIMS — the paper's statements, tested",
         "",
-        "Generated by `snakemake -c2` (rule `claims`, `sloshrom.studies.claims`); do not edit. "
-        "Every verdict is computed "
-        "from the workflow's results (`results/regimes/`); the evidence figures are in `paper_figures/`.",
+        "Generated by `snakemake -c2` (rule `claims`, `sloshrom.studies.claims`); do not edit. Every verdict is "
+        "computed from the workflow's results (`results/regimes/`); every quote is checked against the paper's text "
+        "by `tests/studies/test_claim_quotes.py`. Links are relative to `docs/`, where this file is published with "
+        "its figures.",
         "",
-        "Summary: " + ", ".join(f"{n} {v}" for v, n in counts.items()) + f" ({len(cl)} claims).",
+        "## The verdict",
         "",
-        f"Tolerances: a map-wide claim holds when ≥ {MAP_AGREEMENT:.0%} of the relevant grid points agree; "
-        f"a quoted threshold when the computed value rounds to it at {THRESHOLD_DIGITS} decimals; "
-        "a full-model threshold when it "
-        f"is within {10 ** -(THRESHOLD_DIGITS - 1)}. Regime labels: `sloshrom.full.regimes` with the thresholds of "
-        "`config.yaml` (`regimes: thresholds`); figure-case labels are re-checked with the SMR/regularity thresholds "
-        f"changed by ±{SENSITIVITY:.0%}.",
+        summary_sentence(paper),
         "",
-        "| # | where | the paper says | check | verdict | evidence | figure |",
-        "|---|---|---|---|---|---|---|",
+        *cause_table(paper),
+        "",
+        f"The replication's own tests (second table, counted separately): {counts_text(beyond)}.",
+        "",
+        *cause_table(beyond),
+        "",
+        *_criteria(),
+        "",
+        "## The paper's statements",
+        "",
+        "One row per statement, quoted verbatim (the paper's LaTeX as its text prints it), with its place and how "
+        "it is read where the reading is a choice. A computation that serves several figures stands once.",
+        "",
+        *_table(paper, True),
+        "",
+        "## Beyond the paper",
+        "",
+        "Tests the replication adds: full-model counterparts of statements the paper makes for (11), the "
+        "codimension-two points it does not locate, the accuracy of averaging itself.",
+        "",
+        *_table(beyond, False),
     ]
-    for c in cl:
-        cells = [c.id, c.where, c.statement, c.check, f"**{c.verdict}**", c.evidence, f"`{c.figure}`"]
-        lines.append("| " + " | ".join(x.replace("|", "\\|").replace("\n", " ") for x in cells) + " |")
     # the convergence table is evidence for every map claim, not a claim of the paper: it follows the ledger
     lines += _convergence_section(R.convergence)
     lines += _curve_distance_section(R)
-    lines += ["", "## Claims that did not hold, and why", ""]
-    bad = [c for c in cl if c.verdict in (REFUTED, DEPENDS)]
+    lines += ["", "## Rows that did not hold, and why", ""]
+    bad = [c for c in cl if c.verdict in (REFUTED, DEPENDS, FRAGILE)]
     if not bad:
         lines.append("None.")
     for c in bad:
-        lines.append(f"- **{c.id}** ({c.where}) — *{c.statement}*: {c.verdict}. {c.why or c.evidence}")
+        told = f"{c.verdict}" + (f" ({c.cause})" if c.cause else "")
+        lines.append(f"- **{c.id}** ({c.where}) — {quoted(c)}: {told}. {c.why or c.evidence}")
     return "\n".join(lines) + "\n"
 
 

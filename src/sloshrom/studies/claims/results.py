@@ -4,7 +4,11 @@ The files come as a mapping name → path (the names the rule ``claims`` lists, 
 ``workflow/rules/jobs.smk``): ``thresholds`` (JSON), ``figure_cases``, ``avf_summary``, ``avf_series``,
 ``convergence``, ``fig8_branches``, ``case_sensitivity`` (CSV), ``bifurcation_structure`` (JSON) and
 ``hopf_criticality`` (CSV) (:func:`sloshrom.studies.claim_inputs.bifurcation_structure`), ``points_<map>`` for
-every regime map and ``shares_<case>`` for every basin computation. Map and basin names are only keys: a claim
+every regime map, ``shares_<case>`` for every basin computation, ``modal_masses`` (JSON, Fig. 2:
+:func:`sloshrom.studies.claim_inputs.modal_masses`), and (optional) ``map_sensitivity`` (CSV: the
+per-point columns of every map re-decided with the classifier's thresholds moved ±20%,
+:func:`sloshrom.studies.claim_inputs.map_sensitivity`; :meth:`Results.label_variant` puts them in place of the
+map's own for the sensitivity run). Map and basin names are only keys: a claim
 never picks a result by its name. Which map holds the parameter set of a figure is found by the map's parameters
 (``prm["regimes"]["maps"]``, the config passed to the job), which basins belong to a point by the
 parameters written in the basins file.
@@ -14,6 +18,7 @@ from __future__ import annotations
 
 import json
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,8 +41,11 @@ _SINGLE = {
     "case_sensitivity",
     "bifurcation_structure",
     "hopf_criticality",
+    "modal_masses",
 }
 _INDEXED = {"figure_cases": "case", "avf_summary": "case"}
+#: the per-point columns of a map that its label variants replace (:meth:`Results.label_variant`)
+VARIANT_COLUMNS = ("n_periodic_found", "modulated_found", "smr_found", "found")
 
 
 class MissingResult(LookupError):
@@ -92,11 +100,42 @@ class Results:
                 self.maps[m] = RegimeMap(m, prm["regimes"]["maps"][m], pd.read_csv(path))
             elif name.startswith("shares_"):
                 self.basins.append(pd.read_csv(path))
+            elif name == "map_sensitivity":
+                self.map_sensitivity = pd.read_csv(path, keep_default_na=False, na_values=[""])
             else:
                 raise ValueError(f"the claim ledger reads no result named {name!r} ({path})")
         missing = sorted(_SINGLE - set(vars(self)))
         if missing:
             raise MissingResult(f"the claim ledger needs the result files {missing}")
+
+    # ---- the classifier's thresholds moved: the maps' labels re-decided
+    def label_factors(self) -> list[float]:
+        """The factors of the classifier's thresholds whose map labels the results hold (none without the file)."""
+        ms = getattr(self, "map_sensitivity", None)
+        return [] if ms is None else sorted(float(f) for f in ms["factor"].unique())
+
+    @contextmanager
+    def label_variant(self, factor: float):
+        """Within the block, every map's per-point labels (:data:`VARIANT_COLUMNS`) are those re-decided with the
+        classifier's SMR and regularity thresholds scaled by ``factor`` (map_sensitivity.csv)."""
+        ms = self.map_sensitivity
+        saved = {name: m.points for name, m in self.maps.items()}
+        try:
+            for name, m in self.maps.items():
+                v = ms[(ms["map"] == name) & np.isclose(ms["factor"].astype(float), factor)]
+                if len(v) != len(m.points):
+                    raise MissingResult(
+                        f"map_sensitivity.csv has {len(v)} points of map {name} at factor {factor:g}, "
+                        f"its points.csv {len(m.points)}"
+                    )
+                v = v.set_index(["i", "j"])[list(VARIANT_COLUMNS)]
+                base = m.points.set_index(["i", "j"])
+                base = base.assign(**{c: v[c].reindex(base.index).to_numpy() for c in VARIANT_COLUMNS})
+                m.points = base.reset_index()[saved[name].columns]
+            yield self
+        finally:
+            for name, m in self.maps.items():
+                m.points = saved[name]
 
     # ---- regime maps, found by their parameter set
     def map_at(self, section: dict, what: str, k_sign: float = 1.0) -> RegimeMap:

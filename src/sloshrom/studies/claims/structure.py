@@ -1,5 +1,5 @@
-"""Claims B1, B1f, B2, B3: the bifurcation structure behind the paper's Hopf scenario, and the criticality text
-of the Hopf rows (M3, F8c, F12, P2, P3).
+"""Claims B2, B3: the bifurcation structure behind the paper's Hopf scenario, and the criticality text of the
+Hopf rows (M3, F12, P2, P3).
 
 The paper's weakly quasi-periodic response is "loss of stability of the periodic regime and formation of the
 limit cycle through Hopf bifurcation" (section 3.2). Whether a Hopf point gives that is a local question,
@@ -16,10 +16,9 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 
 from .registry import Claim, claim, fmt, number, verdict
-from .tolerances import BIFURCATION_LAMBDA_TOL
+from .tolerances import BEYOND, averaging_rtol, bifurcation_lambda_tol
 
 __all__ = [
     "ATLAS",
@@ -78,8 +77,10 @@ def segments_text(segs: list[dict]) -> str:
     )
 
 
-def covered(segs: list[dict], lo: float, hi: float, tol: float = BIFURCATION_LAMBDA_TOL) -> bool:
-    """Whether the union of the segments' λ-intervals covers [lo, hi] (within ``tol``)."""
+def covered(segs: list[dict], lo: float, hi: float, tol: float | None = None) -> bool:
+    """Whether the union of the segments' λ-intervals covers [lo, hi] (within ``tol``; default
+    :func:`~.tolerances.bifurcation_lambda_tol`)."""
+    tol = bifurcation_lambda_tol() if tol is None else tol
     x = lo
     for s in sorted(segs, key=lambda s: s["lam_lo"]):
         if s["lam_lo"] > x + tol:
@@ -117,7 +118,7 @@ def stable_side_point(R, values: dict, lam: float, model: str):
 
 def local_reason(R, values: dict, lam: float) -> str:
     """One clause: the kind of the Hopf point of (11) and NS point of (8) where the periodic response loses
-    stability at λ (rows B1, B1f)."""
+    stability at λ (row M3)."""
     h, n = stable_side_point(R, values, lam, "averaged"), stable_side_point(R, values, lam, "full")
     if h is None and n is None:
         return f"no Hopf or NS point off the saddle branch was computed at λ = {number(lam)}"
@@ -133,7 +134,7 @@ def local_reason(R, values: dict, lam: float) -> str:
 
 def structure_text(R, values: dict) -> str:
     """Where the Hopf curve of (11) and the NS curve of (8) are supercritical off the saddle branch, at the set
-    of ``values`` (rows B1, B1f), as "(11) <intervals>; (8) <intervals>"; empty if the set is not in the file."""
+    of ``values`` (row M3), as "(11) <intervals>; (8) <intervals>"; empty if the set is not in the file."""
     s = R.structure_at(values)
     if s is None:
         return ""
@@ -142,105 +143,17 @@ def structure_text(R, values: dict) -> str:
     return f"(11) {segments_text(a['supercritical_segments'])}; (8) {full}"
 
 
-# ----------------------------------------------------------------------------- B1, B1f: can the scenario happen?
-_SCENARIO = (
-    "weak quasiperiodic response, which corresponds to loss of stability of the periodic regime and "
-    "formation of the limit cycle through Hopf bifurcation"
-)
-
-
-def _figure_lams(R, s: dict) -> list[float]:
-    """The dampings of the figure rows (hopf_criticality.csv) at the set ``s``."""
-    h = R.hopf_criticality
-    keep = np.ones(len(h), dtype=bool)
-    for key in ("eps", "sigma", "beta", "k"):
-        keep &= np.isclose(h[key].to_numpy(float), s[key], rtol=1e-12, atol=1e-12)
-    return sorted(set(float(x) for x in h["lam"][keep]))
-
-
-def _scenario_row(R, s: dict, cid: str, model: str) -> Claim:
-    data = s[model]
-    if model == "averaged":
-        lo, hi = data["hopf_lam_min"], data["hopf_lambda_max"]["lam"] if data["hopf_lambda_max"] else math.nan
-        curve, coef, pt = "Hopf curve of (11)", "l₁", "Hopf point of (11)"
-        how = (
-            "Hopf curve of (11) continued in (λ, A) (extended system), l₁ along it (Kuznetsov's formula), "
-            "saddle branch = a positive non-critical eigenvalue"
-        )
-    else:
-        lo, hi = data["ns_lam_min"], data["lam_max_ns"]
-        curve, coef, pt = "Neimark–Sacker curve of the full model (8)", "d", "NS point of (8)"
-        how = (
-            "NS curve of the periodic orbits of (8) continued in (λ, A) (defining system of the period map), NS "
-            "coefficient d along it (Kuznetsov (5.75)–(5.77)), saddle = a non-critical multiplier |μ| > 1; "
-            f"ends interpolated between continuation points (λ-step ≤ {data['max_step_lam']:.3f})"
-        )
-    segs = data["supercritical_segments"]
-    ok = covered(segs, lo, hi)
-    at = []
-    for lam in _figure_lams(R, s):
-        inside = any(x["lam_lo"] - BIFURCATION_LAMBDA_TOL <= lam <= x["lam_hi"] + BIFURCATION_LAMBDA_TOL for x in segs)
-        at.append(f"λ = {number(lam)} {'inside' if inside else 'outside'}")
-    ev = (
-        f"{set_label(s)}: the {curve} spans λ ∈ [{lo:.4f}, {hi:.4f}] (box λ ≥ {data['lam_range'][0]:g}); "
-        f"supercritical ({coef} < 0) off the saddle branch: {segments_text(segs)}"
-        + (f"; the figures' dampings: {', '.join(at)}" if at else "")
-    )
-    why = (
-        ""
-        if ok
-        else (
-            f"at this set the {curve} is subcritical ({coef} > 0) or on the saddle branch except on "
-            f"{segments_text(segs)}: elsewhere the periodic response loses stability with no small stable "
-            f"modulation born (the cycle of a subcritical point is unstable, one on the saddle branch changes no "
-            "stable "
-            f"response); the weakly quasi-periodic response of the paper can be born at a {pt} only in those "
-            "intervals"
-        )
-    )
-    return Claim(
-        cid,
-        "section 3.2, 3.2.1",
-        f"(at {s['name']}) {_SCENARIO}, at every damping with Hopf points",
-        f"{how}; the λ-intervals where it is supercritical and off the saddle branch (the only points "
-        "where a stable periodic response gives way to a small stable modulation) must cover its λ-range "
-        f"(tolerance {BIFURCATION_LAMBDA_TOL:g})",
-        verdict(ok),
-        ev,
-        ATLAS,
-        why=why,
-        paper=f"the scenario at every λ of the {curve}: λ ∈ [{lo:.4f}, {hi:.4f}]",
-        computed=f"supercritical off the saddle branch: {segments_text(segs)}",
-        tolerance=f"these intervals cover the λ-range within {BIFURCATION_LAMBDA_TOL:g}",
-        figures=set_figures(R, s),
-    )
-
-
-@claim("B1", family=True)
-def hopf_scenario_in_the_averaged_system(R):
-    """Section 3.2: a weakly quasi-periodic response forms through the Hopf bifurcation of (11) — at each
-    parameter set of the structure file, the λ-intervals of the Hopf curve of (11) where it is supercritical
-    (l₁ < 0) and off the saddle branch must cover the λ-range of the Hopf set."""
-    return [_scenario_row(R, s, f"B1-{s['name']}", "averaged") for s in R.structure_sets()]
-
-
-@claim("B1f", family=True)
-def hopf_scenario_in_the_full_model(R):
-    """Section 3.2 on the full model (8): the λ-intervals of its Neimark–Sacker curve where it is supercritical
-    (d < 0) and off the saddle branch must cover the λ-range of the NS set (sets where it was computed)."""
-    return [_scenario_row(R, s, f"B1f-{s['name']}", "full") for s in R.structure_sets() if not s["full"].get("error")]
-
-
 # ----------------------------------------------------------------------------- B2: codim-2 points vs λ_cr,H
-@claim("B2", family=True)
+@claim("B2", family=True, kind=BEYOND)
 def codim2_points_below_lambda_hopf(R):
-    """Addition (the paper locates no codimension-two point): one kind of Hopf point below λ_cr,H (25), as the
+    """Beyond the paper (it locates no codimension-two point): one kind of Hopf point below λ_cr,H (25), as the
     paper's single scenario reads them, needs no Bautin or fold–Hopf point of (11) with λ < λ_cr,H."""
     out = []
+    tol = bifurcation_lambda_tol()
     for s in R.structure_sets():
         lh = s["lambda_hopf_closed"]
         pts = s["averaged"]["codim2"]
-        below = [q for q in pts if q["kind"] in ("bautin", "fold-hopf") and q["lam"] < lh - BIFURCATION_LAMBDA_TOL]
+        below = [q for q in pts if q["kind"] in ("bautin", "fold-hopf") and q["lam"] < lh - tol]
         ok = not below
         listed = (
             "; ".join(
@@ -255,9 +168,9 @@ def codim2_points_below_lambda_hopf(R):
         out.append(
             Claim(
                 f"B2-{s['name']}",
-                "section 3.2.1, eq. (25) (addition)",
-                f"(at {s['name']}; addition: the paper locates no codimension-two point) the Hopf points below "
-                "λ_cr,H (25) are of one kind (one scenario): no Bautin (l₁ = 0) or fold–Hopf point below λ_cr,H",
+                "section 3.2.1, eq. (25)",
+                "the Hopf points of (11) below λ_cr,H (25) are of one kind (the paper's one scenario): no Bautin "
+                "(l₁ = 0) or fold–Hopf point below λ_cr,H",
                 "codimension-two points of (11) on its continued fold and Hopf curves, each solved by Newton on its "
                 "own "
                 f"defining system, against λ_cr,H (25) = {lh:.4f}",
@@ -266,31 +179,92 @@ def codim2_points_below_lambda_hopf(R):
                 ATLAS,
                 paper=f"no Bautin or fold–Hopf point below λ_cr,H (25) = {lh:.4f}",
                 computed=("; ".join(f"{_KINDS[q['kind']]} at λ = {q['lam']:.4f}" for q in below) or "none below it"),
-                tolerance=f"λ < λ_cr,H − {BIFURCATION_LAMBDA_TOL:g}",
+                tolerance=f"λ < λ_cr,H − {tol:g}",
                 figures=set_figures(R, s),
                 why=""
                 if ok
                 else (
                     f"below λ_cr,H the Hopf curve of (11) {does}, so the Hopf points below λ_cr,H are not "
                     "all alike: the supercritical part off the saddle branch is bounded by these points "
-                    "(rows B1)"
+                    "(row M3)"
                 ),
+                cause="" if ok else "codim2",
+            )
+        )
+    return out
+
+
+# ----------------------------------------------------------------------------- SN2: A_SN,cr, the cusp
+@claim(
+    "SN2",
+    family=True,
+    figures=("fig04", "fig05"),
+    quote="The maximum value of A is calculated by eliminating the discriminant of equation (16) as a polynomial in "
+    "λ , and taking the higher value obtained",
+    place="section 3.1.1, eq. (18)",
+    reading="A_SN,cr (18) (with its absolute value restored, ERRATA.md) and λ_SN,cr (17) are the cusp of the SN "
+    "contour (16) of (11): the codimension-two cusp point of its continued fold curve, at every parameter set "
+    "of the paper with saddle-nodes",
+)
+def a_sn_is_the_cusp(R):
+    """Eqs. (17), (18): the largest A (and λ) of the SN contour — the cusp of the continued fold curve of (11),
+    solved by Newton on its own defining system, must equal (18), (17) within the bifurcation tolerance
+    (relative for A)."""
+    out = []
+    tol = bifurcation_lambda_tol()
+    for s in R.structure_sets():
+        sn = s["averaged"].get("sn_closed")
+        if not sn:
+            continue
+        cusps = [q for q in s["averaged"]["codim2"] if q["kind"] == "cusp"]
+        c = min(cusps, key=lambda q: abs(q["A"] - sn["A"])) if cusps else None
+        ok = c is not None and abs(c["A"] - sn["A"]) <= tol * sn["A"] and abs(c["lam"] - sn["lam"]) <= tol
+        out.append(
+            Claim(
+                f"SN2-{s['name']}",
+                "section 3.1.1, eq. (18)",
+                "A_SN,cr (18) and λ_SN,cr (17) are the cusp of the SN contour (16)",
+                "the cusp of the continued fold curve of (11) (Newton on its defining system) against (17), (18)",
+                verdict(ok),
+                (
+                    f"{set_label(s)}: cusp at (λ, A) = ({c['lam']:.10f}, {c['A']:.10f}); (17), (18): "
+                    f"({sn['lam']:.10f}, {sn['A']:.10f})"
+                    if c
+                    else f"{set_label(s)}: no cusp on the fold curve of (11) in the box"
+                ),
+                ATLAS,
+                paper=f"A_SN,cr (18) = {sn['A']:.6f}, λ_SN,cr (17) = {sn['lam']:.6f}",
+                computed=f"cusp at A = {c['A']:.6f}, λ = {c['lam']:.6f}" if c else "no cusp",
+                tolerance=f"|Δλ| ≤ {tol:g}, |ΔA|/A ≤ {tol:g}",
+                why="" if ok else "the cusp of the SN contour of (11) is not at (17), (18)",
+                cause="" if ok else "misprint",
+                figures=set_figures(R, s),
             )
         )
     return out
 
 
 # ----------------------------------------------------------------------------- B3: λ_cr,H, the largest Hopf λ
-@claim("B3", family=True, figures=("fig07",))
+@claim(
+    "B3",
+    family=True,
+    figures=("fig07",),
+    quote=r"Critical damping value for existence of Hopf bifurcation $\lambda_{H,cr}$ is obtained by equating both "
+    "of them",
+    place="section 3.2.1, eq. (25)",
+    reading="λ_H,cr (25) is the largest λ at which (11) has a Hopf point (where the two roots N² of (24) merge); "
+    "checked on (11) at both parameter sets of the paper; the full model's counterpart is row T1f",
+)
 def lambda_hopf_is_the_largest_hopf_damping(R):
     """Eq. (25): "Critical damping value for existence of Hopf bifurcation λ_H,cr is obtained by equating both
     of them" — the turning point in λ of the continued Hopf curve of (11) must equal (25) within
     BIFURCATION_LAMBDA_TOL."""
     out = []
+    tol = bifurcation_lambda_tol()
     for s in R.structure_sets():
         lh, top, full = s["lambda_hopf_closed"], s["averaged"]["hopf_lambda_max"], s["full"]
         lm = top["lam"] if top else math.nan
-        ok = top is not None and abs(lm - lh) <= BIFURCATION_LAMBDA_TOL
+        ok = top is not None and abs(lm - lh) <= tol
         t1f = (
             " (row T1f)"
             if all(
@@ -308,10 +282,9 @@ def lambda_hopf_is_the_largest_hopf_damping(R):
             Claim(
                 f"B3-{s['name']}",
                 "section 3.2.1, eq. (25)",
-                f'(at {s["name"]}) "Critical damping value for existence of Hopf bifurcation λ_H,cr is obtained by '
-                'equating both of them" (the two roots of (24)): λ_H,cr (25) is the largest λ of the Hopf set',
+                "λ_H,cr (25) is the largest λ of the Hopf set of (11)",
                 "largest λ of the Hopf set of (11): the λ-turning point of its continued Hopf curve (Newton on the "
-                f"extended system with t_λ = 0), against (25); tolerance {BIFURCATION_LAMBDA_TOL:g}",
+                f"extended system with t_λ = 0), against (25); tolerance {tol:g}",
                 verdict(ok),
                 (
                     f"{set_label(s)}: turning point λ = {lm:.10f} (A = {top['A']:.4f}), (25) {lh:.10f}, difference "
@@ -322,9 +295,52 @@ def lambda_hopf_is_the_largest_hopf_damping(R):
                 + fm,
                 ATLAS,
                 why="" if ok else "the Hopf set of (11) reaches another damping than (25)",
+                cause="" if ok else "misprint",
                 paper=f"λ_cr,H (25) = {lh:.10f}",
                 computed=(f"{lm:.10f} (turning point in λ of the Hopf curve of (11))" if top else "no turning point"),
-                tolerance=f"|difference| ≤ {BIFURCATION_LAMBDA_TOL:g}",
+                tolerance=f"|difference| ≤ {tol:g}",
+            )
+        )
+    return out
+
+
+# ----------------------------------------------------------------------------- A1: is averaging O(ε) accurate here?
+@claim("A1", family=True, figures=("fig08", "fig13"), kind=BEYOND)
+def averaging_accuracy_at_the_bifurcation_points(R):
+    """Beyond the paper: first-order averaging promises a relative accuracy O(ε) — the folds and Neimark–Sacker
+    points of (8) at the dampings the paper draws lie within :func:`~.tolerances.averaging_rtol` of the SN and
+    Hopf points of (11) they pair with (bifurcation_structure.json, the table of CLAIMS.md)."""
+    out = []
+    for s in R.structure_sets():
+        rows = [r for r in s.get("distance", []) if r["dA_rel"] is not None and r["dA_rel"] == r["dA_rel"]]
+        if not rows:
+            continue
+        tol = averaging_rtol(s["eps"])
+        worst = max(rows, key=lambda r: abs(r["dA_rel"]))
+        k = sum(abs(r["dA_rel"]) <= tol for r in rows)
+        ok = k == len(rows)
+        kind = "NS / Hopf" if worst["kind"] != "fold" else "fold / SN"
+        out.append(
+            Claim(
+                f"A1-{s['name']}",
+                "section 3.1 (averaging)",
+                "the bifurcation points of the full model (8) lie within the accuracy of first-order averaging, "
+                "relative ε, of those of (11)",
+                "folds and NS points of (8) on their defining systems, paired with the SN and Hopf points of (11) in "
+                "order of A, at the dampings the paper draws; relative difference in A",
+                verdict(ok),
+                f"{set_label(s)}: {k}/{len(rows)} pairs within {tol:.3g}; the largest |ΔA/A| is "
+                f"{abs(worst['dA_rel']):.2%} ({kind} at λ = {worst['lam']:g})",
+                ATLAS,
+                paper="|ΔA/A| ≤ ε",
+                computed=f"largest |ΔA/A| {abs(worst['dA_rel']):.2%}",
+                tolerance=f"|ΔA/A| ≤ ε = {tol:.3g} (scaled)",
+                figures=set_figures(R, s),
+                why=""
+                if ok
+                else f"at this set the full model's {kind} point is {abs(worst['dA_rel']):.1%} away from that of (11): "
+                "more than first-order averaging promises",
+                cause="" if ok else "averaging",
             )
         )
     return out

@@ -42,8 +42,11 @@ __all__ = [
 #: the columns of results/claims.csv, in order
 COLUMNS = (
     "id",
+    "kind",
     "figures",
     "where",
+    "quote",
+    "reading",
     "statement",
     "paper",
     "computed",
@@ -53,6 +56,8 @@ COLUMNS = (
     "evidence",
     "evidence_figure",
     "why",
+    "cause",
+    "sensitivity",
 )
 #: the columns of a notebook's verdict table (from the CSV's id, statement, paper, computed, tolerance, verdict)
 TABLE_COLUMNS = ("claim", "the paper says", "paper value", "computed", "tolerance", "verdict")
@@ -89,8 +94,11 @@ def claims_frame(claims) -> pd.DataFrame:
     rows = [
         {
             "id": c.id,
+            "kind": c.kind,
             "figures": _figures(c),
             "where": c.where,
+            "quote": c.quote,
+            "reading": c.reading,
             "statement": c.statement,
             "paper": c.paper or c.statement,
             "computed": c.computed or c.evidence,
@@ -100,6 +108,8 @@ def claims_frame(claims) -> pd.DataFrame:
             "evidence": c.evidence,
             "evidence_figure": c.figure,
             "why": c.why,
+            "cause": c.cause,
+            "sensitivity": c.sensitivity,
         }
         for c in claims
     ]
@@ -147,6 +157,10 @@ def verdict_rows(figure, path=None) -> pd.DataFrame:
     df = read_claims(path)
     mine = df[df["figures"].str.split().apply(lambda keys: key in keys)]
     out = mine[["id", "statement", "paper", "computed", "tolerance", "verdict"]].copy()
+    # a refuted row names its cause; a row the replication adds says so
+    cause = mine["cause"].where(mine["cause"] == "", " (" + mine["cause"] + ")")
+    out["verdict"] = out["verdict"] + cause
+    out["id"] = out["id"].where(mine["kind"] != "beyond", out["id"] + " (beyond the paper)")
     out.columns = list(TABLE_COLUMNS)
     return out.reset_index(drop=True)
 
