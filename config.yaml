@@ -292,6 +292,13 @@ regimes:
     periods: 1000           # NUM
     part_tol: 0.1           # CHOICE: they part where the period-mean N differs by > 0.1 ...
     persist: 20             # CHOICE: ... for >= 20 consecutive periods
+    # The envelope criterion (module docstring): after the measured transient, (11) describes (8) when the
+    # relative L2 error of the period means of N is at most l2_tol and their modulation periods differ by at
+    # most period_tol (relative); the summary repeats the verdict with both halved and doubled.
+    l2_tol: 0.1             # CHOICE: 2 eps at eps 0.05, as first-order averaging is accurate to O(eps) over times O(1/eps)
+    period_tol: 0.1         # CHOICE: 2 eps, the same O(eps) promise for the modulation frequency
+    settle_tol: 0.025       # CHOICE: transient over once running mean and range of N are within this times rms of their final-half band
+    stationary_tol: 0.01    # CHOICE: an envelope with range at most this times its rms does not modulate (far below l2_tol)
   convergence:              # the map classification repeated with the step halved and the horizon doubled
     n: 25                   # NUM: n x n points of each map set for this check
 

@@ -442,11 +442,15 @@ properties:
       averaged_vs_full:
         type: object
         additionalProperties: false
-        required: [periods, part_tol, persist]
+        required: [periods, part_tol, persist, l2_tol, period_tol, settle_tol, stationary_tol]
         properties:
-          periods: {type: integer, minimum: 1}
+          periods: {type: integer, minimum: 4, description: "forcing periods; the criterion needs a few"}
           part_tol: {$ref: "#/$defs/positive"}
           persist: {type: integer, minimum: 1}
+          l2_tol: {type: number, exclusiveMinimum: 0, maximum: 1, description: "relative L2 error of the envelope"}
+          period_tol: {type: number, exclusiveMinimum: 0, maximum: 1, description: "relative modulation-period error"}
+          settle_tol: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "transient band widening x rms"}
+          stationary_tol: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "relative range of a stationary envelope"}
       convergence:
         type: object
         additionalProperties: false
