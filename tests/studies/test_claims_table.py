@@ -16,6 +16,7 @@ from sloshrom.studies.claims.table import (
     MissingClaimsTable,
     claims_frame,
     figure_key,
+    figure_sentence,
     read_claims,
     verdict,
     verdict_rows,
@@ -60,20 +61,46 @@ def test_verdict_rows_are_the_claims_on_the_figure_in_ledger_order(tmp_path):
             ),
             _claim("F10", "paper_figures/fig10.png"),
             _claim("X1", "—", ("fig14d",), verdict="not checkable"),
-            _claim("F8a", "paper_figures/regime_map_fig8_set.png", ("fig08",), verdict="refuted"),
+            _claim("F8a", "paper_figures/regime_map_fig8_set.png", ("fig08",), verdict="refuted", cause="averaging"),
+            _claim("A1", "paper_figures/atlas.png", ("fig08",), kind="beyond"),
         ],
     )
     rows = verdict_rows("paper_figures/fig08", path)  # an output stem, as the notebooks pass it
     assert list(rows.columns) == list(TABLE_COLUMNS)
-    assert list(rows["claim"]) == ["T1", "F8a"]
-    assert rows.iloc[0].tolist() == ["T1", "statement T1", "0.268", "0.268055", "3 decimals", "confirmed"]
+    assert list(rows["claim"]) == ["T1", "F8a", "A1"]
+    assert rows.iloc[0].tolist() == ["T1", "statement T1", "0.268", "0.268055", "3 decimals", "confirmed", "", "the paper"]
     # an empty paper value / computed value stands for the statement / the evidence, an empty tolerance for "—"
-    assert rows.iloc[1].tolist() == ["F8a", "statement F8a", "statement F8a", "evidence F8a", "—", "refuted"]
+    assert rows.iloc[1].tolist() == [
+        "F8a",
+        "statement F8a",
+        "statement F8a",
+        "evidence F8a",
+        "—",
+        "refuted",
+        "averaging",
+        "the paper",
+    ]
+    assert rows.iloc[2]["table"] == "beyond the paper"
+    # the sentence on the figure is written from these rows
+    assert figure_sentence(rows) == (
+        "Reproduces the paper in part: 1 of its 2 statements here confirmed (T1); refuted: F8a (averaging). "
+        "The replication's own rows here: 1 confirmed."
+    )
+    assert figure_sentence(rows.iloc[:1]) == "Reproduces the paper: 1 of its 1 statements here confirmed (T1)."
     assert list(verdict_rows("regime_map_fig8_set", path)["claim"]) == ["T1", "F8a"]  # by the evidence figure
     assert list(verdict_rows("paper_figures/fig10.png", path)["claim"]) == ["F10"]
     assert list(verdict_rows("fig14d", path)["claim"]) == ["X1"]
     assert verdict_rows("fig1", path).empty  # a key, not a prefix: fig1 is not fig10 nor fig14d
     assert figure_key("paper_figures/fig15c.pdf") == figure_key("fig15c") == "fig15c"
+
+
+def test_the_table_module_names_the_verdicts_of_the_ledger():
+    """table.py spells the verdict and kind names as literals (it imports nothing of the ledger, so that the figure
+    notebooks depend on it alone): they must be those of .tolerances."""
+    from sloshrom.studies.claims import table, tolerances
+
+    for name in ("PAPER", "BEYOND", "CONFIRMED", "REFUTED", "NOT_CHECKABLE"):
+        assert getattr(table, name) == getattr(tolerances, name), name
 
 
 def test_registration_figures_follow_those_a_claim_names_itself():
@@ -119,7 +146,7 @@ def test_a_missing_claim_table_is_an_error_naming_it(tmp_path):
     # a table of another layout is refused, naming the missing columns
     bad = tmp_path / "old.csv"
     pd.DataFrame({"id": ["T1"], "verdict": ["confirmed"]}).to_csv(bad, index=False)
-    with pytest.raises(ValueError, match=r"lacks the columns \['figures'"):
+    with pytest.raises(ValueError, match=r"lacks the columns \['kind', 'figures'"):
         read_claims(bad)
 
 
@@ -142,29 +169,44 @@ def ledger_files(tmp_path):
 
 
 def _claims_md_rows(text: str) -> dict:
-    """id -> (statement, verdict, evidence, figure) of the ledger table of CLAIMS.md."""
+    """id -> (the paper's words or the replication's statement, verdict, evidence, cause) of the two ledger tables
+    of CLAIMS.md (the paper's statements: 9 cells; beyond the paper: 7)."""
     rows = {}
     for line in text.splitlines():
-        if not re.match(r"\| [A-Z][A-Za-z0-9_-]* \|", line):
+        if not re.match(r"\| [A-Z][A-Za-z0-9_+-]* \|", line):
             continue
         cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line)[1:-1]]
-        if len(cells) == 7:
-            rows[cells[0]] = (cells[2], cells[4].strip("*"), cells[5], cells[6].strip("`"))
+        if len(cells) == 9:
+            rows[cells[0]] = (cells[2], cells[7].strip("*"), cells[5], cells[8])
+        elif len(cells) == 7:
+            rows[cells[0]] = (cells[1], cells[5].strip("*"), cells[3], cells[6])
     return rows
+
+
+def _md_evidence(r) -> str:
+    """The evidence cell CLAIMS.md shows for the claim-table row ``r`` (its evidence, then its figure's link)."""
+    fig = r["evidence_figure"]
+    if fig in ("", "—"):
+        return r["evidence"]
+    name = fig.rsplit("/", 1)[-1]
+    return f"{r['evidence']} ([{name}](figures/{name}))"
 
 
 def _assert_same_rows(claims_md: Path, table: Path):
     md = _claims_md_rows(claims_md.read_text())
     csv = read_claims(table)
-    assert list(csv["id"]) == list(md)  # the same claims, in the same order
+    # the same rows: the paper's table first, then the replication's, each in ledger order
+    order = list(csv[csv["kind"] == "paper"]["id"]) + list(csv[csv["kind"] == "beyond"]["id"])
+    assert order == list(md)
     for _, r in csv.iterrows():
-        assert (r["statement"], r["verdict"], r["evidence"], r["evidence_figure"]) == md[r["id"]], r["id"]
+        words = f"“{r['quote']}”" if r["kind"] == "paper" else f"{r['statement']} ({r['where']})"
+        assert (words, r["verdict"], _md_evidence(r), r["cause"] or "—") == md[r["id"]], r["id"]
     keys = {k for f in csv["figures"] for k in f.split()}
     assert {"fig08", "fig10", "atlas", "basins", "averaged_vs_full"} <= keys
     for key in keys:  # every notebook's rows, against CLAIMS.md
         for _, row in verdict_rows(key, table).iterrows():
-            statement, v, _, _ = md[row["claim"]]
-            assert (row["the paper says"], row["verdict"]) == (statement, v), (key, row["claim"])
+            _, v, _, cause = md[row["claim"]]
+            assert (row["verdict"], row["cause"] or "—") == (v, cause), (key, row["claim"])
 
 
 def test_verdict_rows_are_the_rows_of_claims_md(ledger_files):

@@ -15,10 +15,10 @@ from .table import claims_frame
 from .tolerances import (
     BEYOND,
     CAUSES,
+    CONFIRMED,
     CONVERGENCE_DEPTH_ATOL,
     CONVERGENCE_LABELS,
     CONVERGENCE_STATS,
-    CONFIRMED,
     DEPENDS,
     FRAGILE,
     MAP_DISAGREEMENT,
@@ -180,36 +180,57 @@ def quoted(c: Claim) -> str:
     return f"“{c.quote}”" if c.quote else c.statement
 
 
-def counts_text(rows: list[Claim]) -> str:
-    """ "n verdict, …" over :data:`VERDICTS` (the verdicts that occur), and the causes of the refuted rows."""
-    told = ", ".join(f"{n} {v}" for v in VERDICTS if (n := sum(c.verdict == v for c in rows)))
+# ----------------------------------------------------------------------------- the verdict on the paper
+# (CLAIMS.md, the gallery and the README's first screen say it in these words, from the same rows: objects with
+# the attributes id, kind, verdict, cause — Claim objects, or the rows of the claim table as namedtuples)
+def counts_text(rows) -> str:
+    """ "n verdict, …" over :data:`~.tolerances.VERDICTS` (those that occur)."""
+    rows = list(rows)
+    told = ", ".join(f"{n} {v}" for v in VERDICTS if (n := sum(r.verdict == v for r in rows)))
     return told or "none"
 
 
-def cause_table(rows: list[Claim]) -> list[str]:
-    """The refuted rows counted by cause: | cause | rows | what it means |."""
-    bad = [c for c in rows if c.verdict == REFUTED]
+def cause_table(rows) -> list[str]:
+    """The refuted rows counted by cause: | cause | refuted rows | what it means | (Markdown lines)."""
+    bad = [r for r in rows if r.verdict == REFUTED]
     if not bad:
         return ["No row is refuted."]
     lines = ["| cause | refuted rows | what it means |", "|---|---|---|"]
     for key, meaning in CAUSES.items():
-        ids = [c.id for c in bad if c.cause == key]
+        ids = [r.id for r in bad if r.cause == key]
         if ids:
             lines.append(f"| {key} | {len(ids)}: {', '.join(ids)} | {_cell(meaning)} |")
     return lines
 
 
-def summary_sentence(paper: list[Claim]) -> str:
+def summary_sentence(paper) -> str:
     """One sentence on the paper as a whole, from its rows: how many statements hold, and why the others fail."""
-    n = len(paper)
-    ok = sum(c.verdict == CONFIRMED for c in paper)
-    bad = [c for c in paper if c.verdict == REFUTED]
-    causes = [k for k in CAUSES if any(c.cause == k for c in bad)]
+    paper = list(paper)
+    ok = sum(r.verdict == CONFIRMED for r in paper)
+    bad = [r for r in paper if r.verdict == REFUTED]
+    causes = [k for k in CAUSES if any(r.cause == k for r in bad)]
     return (
-        f"Of the paper's {n} statements tested here, {ok} are confirmed on the model they are about"
+        f"Of the paper's {len(paper)} statements tested here, {ok} are confirmed on the model they are about"
         + (f" and {len(bad)} refuted, for {len(causes)} cause(s): {', '.join(causes)}" if bad else "")
         + f" ({counts_text(paper)})."
     )
+
+
+def verdict_summary(rows) -> list[str]:
+    """The verdict on the paper in Markdown: the sentence, the table of the refuted statements by cause, and the
+    same for the tests the replication adds, counted separately."""
+    rows = list(rows)
+    paper = [r for r in rows if r.kind == PAPER]
+    beyond = [r for r in rows if r.kind == BEYOND]
+    return [
+        summary_sentence(paper),
+        "",
+        *cause_table(paper),
+        "",
+        f'The replication\'s own tests ("Beyond the paper", counted separately): {counts_text(beyond)}.',
+        "",
+        *cause_table(beyond),
+    ]
 
 
 def _criteria() -> list[str]:
@@ -288,13 +309,7 @@ def render(files: dict, prm: dict, claims: list[Claim] | None = None) -> str:
         "",
         "## The verdict",
         "",
-        summary_sentence(paper),
-        "",
-        *cause_table(paper),
-        "",
-        f"The replication's own tests (second table, counted separately): {counts_text(beyond)}.",
-        "",
-        *cause_table(beyond),
+        *verdict_summary(cl),
         "",
         *_criteria(),
         "",

@@ -24,6 +24,11 @@ from pathlib import Path
 
 import pandas as pd
 
+# the names of .tolerances, as literals: the figure notebooks depend on this module alone, so it imports nothing of
+# the ledger (tests/studies/test_claims_table.py holds them equal to those of .tolerances)
+PAPER, BEYOND = "paper", "beyond"
+CONFIRMED, REFUTED, NOT_CHECKABLE = "confirmed", "refuted", "not checkable"
+
 __all__ = [
     "COLUMNS",
     "TABLE_COLUMNS",
@@ -37,6 +42,7 @@ __all__ = [
     "verdict_rows",
     "VerdictTable",
     "verdict",
+    "figure_sentence",
 ]
 
 #: the columns of results/claims.csv, in order
@@ -59,8 +65,9 @@ COLUMNS = (
     "cause",
     "sensitivity",
 )
-#: the columns of a notebook's verdict table (from the CSV's id, statement, paper, computed, tolerance, verdict)
-TABLE_COLUMNS = ("claim", "the paper says", "paper value", "computed", "tolerance", "verdict")
+#: the columns of a notebook's verdict table (from the CSV's id, statement, paper, computed, tolerance, verdict,
+#: cause, kind: a statement of the paper or a test the replication adds)
+TABLE_COLUMNS = ("claim", "the paper says", "paper value", "computed", "tolerance", "verdict", "cause", "table")
 #: where the rule ``claims`` writes the table, relative to the checkout
 DEFAULT_TABLE = "results/claims.csv"
 #: environment variable naming the table (set by the rules ``notebook_verdicts_*`` for the cell it executes)
@@ -156,11 +163,8 @@ def verdict_rows(figure, path=None) -> pd.DataFrame:
     key = figure_key(figure)
     df = read_claims(path)
     mine = df[df["figures"].str.split().apply(lambda keys: key in keys)]
-    out = mine[["id", "statement", "paper", "computed", "tolerance", "verdict"]].copy()
-    # a refuted row names its cause; a row the replication adds says so
-    cause = mine["cause"].where(mine["cause"] == "", " (" + mine["cause"] + ")")
-    out["verdict"] = out["verdict"] + cause
-    out["id"] = out["id"].where(mine["kind"] != "beyond", out["id"] + " (beyond the paper)")
+    out = mine[["id", "statement", "paper", "computed", "tolerance", "verdict", "cause", "kind"]].copy()
+    out["kind"] = out["kind"].map({PAPER: "the paper", BEYOND: "beyond the paper"})
     out.columns = list(TABLE_COLUMNS)
     return out.reset_index(drop=True)
 
@@ -191,12 +195,10 @@ class VerdictTable:
                 "that the ledger tests beyond what the figure draws; the notebook's own checks above (its second "
                 "routes, which stop the notebook on a disagreement) are its verification."
             )
-        counts = self.rows["verdict"].value_counts()
-        told = ", ".join(f"{n} {v}" for v, n in counts.items())
         return (
-            f"{len(self.rows)} claim(s) of CLAIMS.md on `{self.figure}`: {told} (from {self.path.name}, written with "
-            "CLAIMS.md by the rule `claims` from the same evaluation; the verdicts are those of config.yaml's "
-            "parameters, not of a run with other ones)."
+            f"{figure_sentence(self.rows)} ({len(self.rows)} row(s) of CLAIMS.md on `{self.figure}`, from "
+            f"{self.path.name}, written with CLAIMS.md by the rule `claims` from the same evaluation; the verdicts are "
+            "those of config.yaml's parameters, not of a run with other ones.)"
         )
 
     def to_markdown(self) -> str:
@@ -243,3 +245,30 @@ def verdict(figure, path=None, required: bool = False) -> VerdictTable:
             raise
         return VerdictTable(figure, None, p, "pending")
     return VerdictTable(figure, rows, p, "table" if len(rows) else "none")
+
+
+def figure_sentence(rows: pd.DataFrame) -> str:
+    """The sentence that says whether a figure reproduces the paper, written from its verdict rows (the frame of
+    :func:`verdict_rows`): the gallery's and the notebook's, never typed by hand."""
+    paper = rows[rows["table"] == "the paper"]
+    beyond = rows[rows["table"] == "beyond the paper"]
+    told = ", ".join(f"{n} {v}" for v, n in beyond["verdict"].value_counts(sort=False).items())
+    extra = f" The replication's own rows here: {told}." if len(beyond) else ""
+    checkable = paper[paper["verdict"] != NOT_CHECKABLE]
+    if checkable.empty:
+        return "The ledger tests no statement of the paper on this figure beyond what it draws." + extra
+    ok = list(checkable[checkable["verdict"] == CONFIRMED]["claim"])
+    bad = [f"{c} ({k})" if k else c for c, k, v in checkable[["claim", "cause", "verdict"]].values if v == REFUTED]
+    other = [f"{c} ({v})" for c, v in checkable[["claim", "verdict"]].values if v not in (CONFIRMED, REFUTED)]
+    n = len(checkable)
+    head = (
+        "Reproduces the paper"
+        if len(ok) == n
+        else ("Does not reproduce the paper" if not ok else "Reproduces the paper in part")
+    )
+    parts = [f"{len(ok)} of its {n} statements here confirmed" + (f" ({', '.join(ok)})" if ok else "")]
+    if bad:
+        parts.append(f"refuted: {', '.join(bad)}")
+    if other:
+        parts.append(", ".join(other))
+    return f"{head}: " + "; ".join(parts) + "." + extra
