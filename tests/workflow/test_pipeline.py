@@ -500,7 +500,8 @@ def test_report_holds_every_figure_with_its_caption(built, tmp_path):
     html = (tmp_path / "report.html").read_text(encoding="utf-8")
     for fig in FIGURES:
         assert f"{fig}.png" in html
-    assert "Not reproduced" in html and "strongly modulated response" in html
+    # caption text (the captions type no verdict: the gallery writes it from the claim ledger)
+    assert "Paper: point 1 has periodic solutions" in html and "strongly modulated response" in html
 
 
 @pytest.mark.slow
