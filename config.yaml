@@ -46,7 +46,7 @@ fig02:
   h_over_R_min: 0.02        # NUM: smallest fill depth h/R drawn
   h_over_R_max: 4.0         # CHOICE: largest h/R drawn (h/d = 2); the paper shows no axis range
   n_points: 400             # NUM: samples of h/R
-  n_modes_sum: 2000         # NUM: modes summed in m0/mF = 1 - sum m_n/mF (tail < 1.1e-4, checked)
+  n_modes_sum: 2000         # NUM: modes summed in m0/mF = 1 - sum m_n/mF (the fig02 notebook prints the bound of the tail)
 
 # Fig. 4 — SN contour (16) on (A, lambda) with the one- and three-solution zones.
 fig04:
@@ -158,7 +158,7 @@ fig13:
   lam: 0.2
   A: 0.3
   y0: [0.29, -0.5, 0.9, -0.15]
-  periods: 400              # about 20 relaxation cycles
+  periods: 400              # NUM: forcing periods drawn (several relaxation cycles)
   steps_per_period: 128
   samples_per_period: 16
   slow_samples_per_period: 4
@@ -169,7 +169,7 @@ fig14d:
   lam: 0.4
   A: 0.3
   y0: [0.0, 0.0, 0.0, 0.0]  # CHOICE: initial conditions not stated (at rest)
-  periods: 300              # the beats have a period of about 7 forcing periods
+  periods: 300              # NUM: forcing periods drawn (several beats)
   steps_per_period: 128
   samples_per_period: 16
   slow_samples_per_period: 4
@@ -180,7 +180,7 @@ fig15c:
   lam: 0.2
   A: 0.3
   y0: [0.29, -0.5, 0.9, -0.15]  # CHOICE: not stated for Fig. 15c; Fig. 13's initial conditions
-  periods: 2000             # five times Fig. 13's run: the relaxation cycles persist
+  periods: 2000             # NUM: five times the periods of Fig. 13, to show that the SMR persists
   steps_per_period: 128
   samples_per_period: 16
   slow_samples_per_period: 4
