@@ -313,6 +313,7 @@ errata:
     # CHOICE: the case of [48] cited after (20) (eps*beta = 0, sigma < 0, k > 0), where (18) as printed is not real
     sn_negative_base: {eps: 0.05, sigma: -1.0, beta: 0.0, k: 1.3333333333333333, lam: 0.1, A: 0.1}
   softening_beta_bar: 2.0   # CHOICE: beta_bar > 1 at which the stated k < 0 region after (20) is compared
+  small_beta_bar: 0.5       # CHOICE: 0 < beta_bar < 1 at which the regions stated after (20) are compared (ledger row SN3)
   figure:                   # notebooks/errata_comparison.ipynb -> paper_figures/errata_comparison.*
     lam_min: 0.01           # NUM: lambda range of panels a (Hopf loci) and d (A_cr,SMR)
     lam_max: 0.6

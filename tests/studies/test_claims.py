@@ -33,6 +33,7 @@ LEDGER_ORDER = [
     "T2f",
     "B2",
     "SN2",
+    "SN3",
     "B3",
     "A1",
     "M1",
@@ -320,6 +321,13 @@ def fake_data():
             "sets": [_structure_set("fig6_8", 0.268055, 1.648), _structure_set("fig13", 0.520990, 0.647)]
         },
         "hopf_criticality": _hopf_rows(),
+        "sn_regions": pd.DataFrame(
+            [
+                (1, "beta_bar>1", 2.0, "1 < σ < β̄/(β̄−1)", 800, 0, math.nan, math.nan),
+                (-1, "beta_bar>1", 2.0, "σ < 0 or σ > β̄/(β̄−1)", 800, 0, math.nan, math.nan),
+            ],
+            columns=["k_sign", "case", "beta_bar", "stated", "n_sigma", "n_disagree", "sigma_lo", "sigma_hi"],
+        ),
         "modal_masses": {
             "h_over_R": [0.02, 4.0],
             "n_points": 400,
@@ -499,6 +507,10 @@ def _flip_sn2(d, p):
     _structure(d)["averaged"]["sn_closed"]["A"] = 2.1773
 
 
+def _flip_sn3(d, p):
+    d["sn_regions"].loc[1, ["n_disagree", "sigma_lo", "sigma_hi"]] = [100, 0.0, 0.99]
+
+
 def _flip_a1(d, p):
     _structure(d)["distance"][1]["dA_rel"] = 0.2
 
@@ -536,6 +548,7 @@ def _flip_b3(d, p):
         ("A1", _flip_a1, "refuted"),
         ("F2", _flip_f2, "refuted"),
         ("SN2", _flip_sn2, "refuted"),
+        ("SN3", _flip_sn3, "refuted"),
         ("M1", _flip_m1, "refuted"),
         ("M3", _flip_m3, "refuted"),
         ("S1", _flip_s1, "refuted"),
@@ -690,6 +703,23 @@ def test_fig6b_points_are_found_by_lambda_and_a(tmp_path, fake):
 
 
 # ----------------------------------------------------------------------------- helpers and the claim-input jobs
+def test_sn_regions_job_finds_the_misstated_softening_region():
+    """The job holds each region the text after (20) states against (19): with β̄ = 2 the k < 0 region misses
+    0 ≤ σ < 1 (ERRATA.md), the other stated regions hold."""
+    prm = {
+        "errata": {
+            "softening_beta_bar": 2.0,
+            "small_beta_bar": 0.5,
+            "figure": {"sigma_min": -4.0, "sigma_max": 4.0, "n_sigma": 801},
+        },
+        "fig08": {"eps": 0.05, "k": 4 / 3},
+    }
+    t = claim_inputs.sn_regions(prm, []).set_index(["k_sign", "case"])
+    wrong = t[t["n_disagree"] > 0]
+    assert list(wrong.index) == [(-1, "beta_bar>1")]
+    assert wrong["sigma_lo"].iloc[0] >= 0.0 and wrong["sigma_hi"].iloc[0] < 1.0
+
+
 def test_quoted_threshold_verdicts():
     ok = quoted_threshold("T", "w", "x", 0.268, 0.268055, 0.2680549, "(25)", "f")
     bad = quoted_threshold("T", "w", "x", 0.268, 0.2712, 0.2712, "(25)", "f")

@@ -464,7 +464,7 @@ properties:
       against derived forms at these parameter sets (workflow/rules/errata.smk).
     type: object
     additionalProperties: false
-    required: [parameter_sets, softening_beta_bar, figure]
+    required: [parameter_sets, softening_beta_bar, small_beta_bar, figure]
     properties:
       parameter_sets:
         type: object
@@ -490,6 +490,11 @@ properties:
         description: "beta_bar > 1 at which the k < 0 region stated after (20) is compared"
         type: number
         exclusiveMinimum: 1
+      small_beta_bar:
+        description: "0 < beta_bar < 1 at which the regions stated after (20) are compared (claim SN3)"
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
       figure:
         type: object
         additionalProperties: false

@@ -165,6 +165,13 @@ JOBS: dict[str, Job] = {
         ),
     ),
     "claim_modal_masses": Job("sloshrom.studies.claim_inputs:modal_masses", (Read("fig02", ("fig02",)),)),
+    "claim_sn_regions": Job(
+        "sloshrom.studies.claim_inputs:sn_regions",
+        (
+            Read("errata", ("errata",), ("softening_beta_bar", "small_beta_bar", "figure")),
+            Read("fig08", ("fig08",), ("eps", "k")),
+        ),
+    ),
     "claim_bifurcation_structure": Job(
         "sloshrom.studies.claim_inputs:bifurcation_structure",
         (

@@ -75,6 +75,7 @@ def claim_inputs(resolved: Mapping) -> dict[str, tuple[str, str]]:
         "case_sensitivity": ("results/regimes/claims/case_sensitivity.csv", "claim_case_sensitivity"),
         "map_sensitivity": ("results/regimes/claims/map_sensitivity.csv", "claim_map_sensitivity"),
         "modal_masses": ("results/regimes/claims/modal_masses.json", "claim_modal_masses"),
+        "sn_regions": ("results/regimes/claims/sn_regions.csv", "claim_sn_regions"),
         "bifurcation_structure": ("results/regimes/claims/bifurcation_structure.json", "claim_bifurcation_structure"),
         "hopf_criticality": ("results/regimes/claims/hopf_criticality.csv", "claim_bifurcation_structure"),
         **{f"points_{m}": (f"results/regimes/maps/{m}/points.csv", "regime_map_merge") for m in regime_maps(resolved)},
@@ -166,6 +167,7 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
         "claim_modal_masses": _job_rule(
             ["results/regimes/claims/modal_masses.json"], "results/logs/claims/modal_masses.log"
         ),
+        "claim_sn_regions": _job_rule(["results/regimes/claims/sn_regions.csv"], "results/logs/claims/sn_regions.log"),
         "claim_bifurcation_structure": _job_rule(
             ["results/regimes/claims/bifurcation_structure.json", "results/regimes/claims/hopf_criticality.csv"],
             "results/logs/claims/bifurcation_structure.log",

@@ -212,6 +212,52 @@ def modal_masses(prm: dict, inputs: list[str]) -> dict:
     }
 
 
+# ----------------------------------------------------------------------------- the regions after (20) (claim SN3)
+#: the regions of σ with saddle-nodes as the text after (20) states them: (sign of k, β̄ range) -> the predicate of
+#: σ (σ₂ = β̄/(β̄ − 1)), with the paper's words
+SN_REGIONS_STATED = {
+    (1, "beta_bar>1"): ("1 < σ < β̄/(β̄−1)", lambda s, s2: (1 < s) & (s < s2)),
+    (1, "0<beta_bar<1"): ("σ < β̄/(β̄−1) or σ > 1", lambda s, s2: (s < s2) | (s > 1)),
+    (-1, "0<beta_bar<1"): ("β̄/(β̄−1) < σ < 1", lambda s, s2: (s2 < s) & (s < 1)),
+    (-1, "beta_bar>1"): ("σ < 0 or σ > β̄/(β̄−1)", lambda s, s2: (s < 0) | (s > s2)),
+    (1, "beta_bar=0"): ("σ < 0 or σ > 1", lambda s, s2: (s < 0) | (s > 1)),
+}
+
+
+def sn_regions(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """The text after (20): where (11) has saddle-nodes in σ, for k > 0 and k < 0 and β̄ above and below 1 (and
+    the special case β̄ = 0, k > 0 of [48]) — the stated region against (19) itself (:func:`~sloshrom.averaged.
+    saddle_node.sn_possible`: k·(σ/(1−σ) + β̄) < 0) on the σ grid of the errata figure (config ``errata``:
+    ``figure.sigma_min``, ``sigma_max``, ``n_sigma``; β̄ = ``small_beta_bar``, ``softening_beta_bar``; |k| and ε
+    of ``fig08``). One row per case: the stated region, the grid points where it and (19) disagree, and their
+    σ-range."""
+    e, f8 = prm["errata"], prm["fig08"]
+    sig = np.linspace(e["figure"]["sigma_min"], e["figure"]["sigma_max"], e["figure"]["n_sigma"])
+    sig = sig[sig != 1.0]
+    bars = {"beta_bar>1": e["softening_beta_bar"], "0<beta_bar<1": e["small_beta_bar"], "beta_bar=0": 0.0}
+    rows = []
+    for (sign, which), (words, stated) in SN_REGIONS_STATED.items():
+        bb, k = bars[which], sign * abs(f8["k"])
+        s2 = bb / (bb - 1.0)
+        derived = np.array(
+            [sn_possible(Params(eps=f8["eps"], k=k, sigma=float(x), beta=bb / f8["eps"], lam=0.1, A=1.0)) for x in sig]
+        )
+        off = sig[stated(sig, s2) != derived]
+        rows.append(
+            {
+                "k_sign": sign,
+                "case": which,
+                "beta_bar": bb,
+                "stated": words,
+                "n_sigma": len(sig),
+                "n_disagree": len(off),
+                "sigma_lo": float(off.min()) if len(off) else math.nan,
+                "sigma_hi": float(off.max()) if len(off) else math.nan,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
 # ----------------------------------------------------------------------------- bifurcation structure (claims B*)
 #: the config sections whose dampings the criticality rows are computed at: section -> (the key of its
 #: β, the key of its damping or list of dampings) — Fig. 6b's points (β = beta_points, λ = lam_points),

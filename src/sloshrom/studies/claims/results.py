@@ -5,7 +5,8 @@ The files come as a mapping name → path (the names the rule ``claims`` lists, 
 ``convergence``, ``fig8_branches``, ``case_sensitivity`` (CSV), ``bifurcation_structure`` (JSON) and
 ``hopf_criticality`` (CSV) (:func:`sloshrom.studies.claim_inputs.bifurcation_structure`), ``points_<map>`` for
 every regime map, ``shares_<case>`` for every basin computation, ``modal_masses`` (JSON, Fig. 2:
-:func:`sloshrom.studies.claim_inputs.modal_masses`), and (optional) ``map_sensitivity`` (CSV: the
+:func:`sloshrom.studies.claim_inputs.modal_masses`), ``sn_regions`` (CSV, the regions after (20):
+:func:`sloshrom.studies.claim_inputs.sn_regions`), and (optional) ``map_sensitivity`` (CSV: the
 per-point columns of every map re-decided with the classifier's thresholds moved ±20%,
 :func:`sloshrom.studies.claim_inputs.map_sensitivity`; :meth:`Results.label_variant` puts them in place of the
 map's own for the sensitivity run). Map and basin names are only keys: a claim
@@ -42,6 +43,7 @@ _SINGLE = {
     "bifurcation_structure",
     "hopf_criticality",
     "modal_masses",
+    "sn_regions",
 }
 _INDEXED = {"figure_cases": "case", "avf_summary": "case"}
 #: the per-point columns of a map that its label variants replace (:meth:`Results.label_variant`)

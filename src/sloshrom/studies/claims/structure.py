@@ -244,6 +244,57 @@ def a_sn_is_the_cusp(R):
     return out
 
 
+# ----------------------------------------------------------------------------- SN3: the regions after (20)
+@claim(
+    "SN3",
+    figures=("fig05",),
+    quote=r"For negative values of k , SN bifurcations are obtained for $\bar{\beta}/(\bar{\beta}-1) < \sigma < 1$ if "
+    r"$0 < \bar{\beta} < 1$, and for $\sigma < 0$ or $\sigma > \bar{\beta}/(\bar{\beta}-1)$ if $\bar{\beta} > 1$",
+    place="section 3.1.1, after (20) (with the k > 0 cases and β̄ = 0 of the same paragraph)",
+    reading="each σ-region the paragraph states (k > 0 and k < 0, β̄ above and below 1, and β̄ = 0 with k > 0) is "
+    "where (19) holds, k·(σ/(1−σ) + β̄) < 0, at one β̄ of each range (config errata: small_beta_bar, "
+    "softening_beta_bar) on a σ grid",
+)
+def sn_regions_after_20(R):
+    """The text after (20): the σ-regions with saddle-nodes — each stated region must be where (19) holds, at every
+    point of the σ grid (sn_regions.csv)."""
+    t = R.sn_regions
+    bad = t[t["n_disagree"] > 0]
+    ok = bad.empty
+    told = "; ".join(
+        f"k {'>' if r['k_sign'] > 0 else '<'} 0, β̄ = {r['beta_bar']:g}: stated {r['stated']}"
+        + (
+            f" — differs from (19) at {int(r['n_disagree'])}/{int(r['n_sigma'])} σ in [{r['sigma_lo']:.2f}, "
+            f"{r['sigma_hi']:.2f}]"
+            if r["n_disagree"]
+            else " — as (19)"
+        )
+        for _, r in t.iterrows()
+    )
+    return Claim(
+        "SN3",
+        "section 3.1.1, after (20)",
+        "the σ-regions with saddle-nodes, for k > 0 and k < 0",
+        "each stated region against (19) on the σ grid of the errata figure",
+        verdict(ok),
+        told,
+        "paper_figures/fig05.png",
+        paper="the four stated regions (and β̄ = 0)",
+        computed=f"{len(t) - len(bad)} of {len(t)} regions as (19)",
+        tolerance="every σ of the grid",
+        why=""
+        if ok
+        else "the paragraph misstates where (19) holds: "
+        + "; ".join(
+            f"k {'>' if r['k_sign'] > 0 else '<'} 0, β̄ = {r['beta_bar']:g}: the stated {r['stated']} is wrong for σ "
+            f"in [{r['sigma_lo']:.2f}, {r['sigma_hi']:.2f}]"
+            for _, r in bad.iterrows()
+        )
+        + " (ERRATA.md, text after (20))",
+        cause="" if ok else "misprint",
+    )
+
+
 # ----------------------------------------------------------------------------- B3: λ_cr,H, the largest Hopf λ
 @claim(
     "B3",
