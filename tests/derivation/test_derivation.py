@@ -23,7 +23,7 @@ from sloshrom.derivation.algebra import Check, compare
 from sloshrom.derivation.cache import cache_key, cached_derivation
 from sloshrom.derivation.printed_vs_derived import HOLDS, VERDICTS, Record, records
 from sloshrom.derivation.effects import sim_thresholds
-from sloshrom.derivation.errata import parameter_sets, render
+from sloshrom.derivation.errata import display_latex, parameter_sets, render
 from sloshrom.averaged.hopf import hopf_points
 from sloshrom.averaged.slow_flow import averaged_rhs_complex
 
@@ -189,11 +189,15 @@ def test_errata_is_deterministic_and_lists_every_record(recs):
     assert sympy_internal_names(a) == []
 
 
-#: what sympy prints for a name the paper does not use: a bar over a word (a symbol named ``\bar{beta}``
+#: what sympy prints for a name the paper does not use: a bar (or dot) over a word (a symbol named ``\bar{beta}``
 #: rather than ``\bar{\beta}``), a multi-letter function name set upright (``\operatorname{fc}``: φ̄₂
-#: under its code name), the code's ``f(…)`` for φ₂ (the paper's u(t), v(t) are functions too, and fine), and the
-#: names sympy makes up (``Dummy``, ``_123``)
-_INTERNAL = re.compile(r"\\bar\{[A-Za-z]{2,}\}|\\operatorname\{[^}]*\}|(?<![A-Za-z\\])f\{\\left\(|Dummy|_\{?\d{3,}")
+#: under its code name), the code's ``f(…)`` for φ₂ (the paper's u(t), v(t), f₁(N, θ) are functions too, and fine),
+#: the code's names of conjugates and of e^{iθ} printed as symbols (``fc``, ``xc``, ``dc``, ``Phic``, ``e_{\theta}``),
+#: and the names sympy makes up (``Dummy``, ``_Dummy_12``, ``_123``)
+_INTERNAL = re.compile(
+    r"\\(?:bar|dot|ddot|hat|tilde)\{[A-Za-z]{2,}\}|\\operatorname\{[^}]*\}|(?<![A-Za-z\\_])f(?:\{\\left)?\("
+    r"|(?<![A-Za-z\\])(?:fc|xc|dc|Phic|e_\{?\\?theta\}?)(?![A-Za-z])|Dummy|_\{?\d{3,}"
+)
 
 
 def sympy_internal_names(text: str) -> list[str]:
@@ -204,5 +208,49 @@ def sympy_internal_names(text: str) -> list[str]:
 def test_the_internal_name_check_can_fail():
     bad = r"$\bar{beta} + \operatorname{fc}{\left(T_{0} \right)} f{\left(T_{0},T_{1} \right)} x_{1234}$"
     assert sympy_internal_names(bad) == [r"\bar{beta}", r"\operatorname{fc}", r"f{\left(", "_{1234"]
+    bad = r"$\dot{phi} + 3 fc xc^{2} + f(T_0) + \bar{Phi} e_{\theta} + _Dummy_42 + Phic$"
+    assert sympy_internal_names(bad) == [r"\dot{phi}", "fc", "xc", "f(", r"\bar{Phi}", r"e_{\theta}", "Dummy", "Phic"]
     good = r"$\bar{\beta} + \bar{\varphi}_2{\left(T_{0} \right)} \varphi_{2}{\left(T_{0},T_{1} \right)} c_{1}$"
     assert sympy_internal_names(good) == []
+    good = r"$\frac{f_1(N, \theta)}{g(N)} + e^{i\theta} + D_{1}\bar{\Phi}$ of (14), \dot{u}(t), the fact(s)"
+    assert sympy_internal_names(good) == []
+
+
+def test_the_printed_latex_uses_the_papers_names():
+    """The LaTeX copied from the paper (ERRATA.md's printed forms) has no sympy-internal name; nor has the
+    LaTeX of the derived forms' names as ERRATA.md prints them (the code's Φ, Φ̄, D₁Φ, e^{iθ} renamed)."""
+    from sloshrom.derivation.printed_latex import PRINTED_LATEX
+
+    for eq, entry in PRINTED_LATEX.items():
+        assert sympy_internal_names(" ".join(entry.pieces)) == [], eq
+    d, dc, x, xc = PR.PRINTED["(35)"].forms["symbols"]
+    from sloshrom.derivation.slow_invariant_manifold import ETH
+
+    shown = display_latex(x**2 * xc + d + dc / ETH)
+    assert sympy_internal_names(shown) == [] and sympy_internal_names(sp.latex(x**2 * xc + d + dc / ETH)) != []
+
+
+#: where other documents cite ERRATA.md (docs/ is a published copy of these, refreshed by the build)
+_CITING = ["workflow/report/*.rst", "notebooks/*.ipynb", "src/**/*.py", "README.md", "CONTRIBUTING.md"]
+#: how the documents name an erratum's equation besides its label in ERRATA.md
+_LABEL_ALIASES = {"App. C γ₂": ("Appendix C's γ₂", "Appendix C's γ2"), "App. E ρ₂": ("Appendix E's ρ₂",)}
+
+
+def test_errata_are_cited_by_their_e_number_and_equation(recs):
+    """Every citation of an erratum (``ERRATA E5``, ``Erratum E8``) names a row that is an erratum under that
+    number (errata_numbers), with the row's equation next to it; the hand-started table's ``#n`` is gone."""
+    from sloshrom.derivation.errata import errata_numbers
+
+    label = {n: eq for eq, n in errata_numbers(recs).items()}
+    found = 0
+    for pattern in _CITING:
+        for f in sorted(ROOT.glob(pattern)):
+            text = f.read_text(encoding="utf-8")
+            assert not re.search(r"(?:ERRATA|[Ee]rratum)\s*#\d", text), f"{f}: an old-style ERRATA #n citation"
+            for m in re.finditer(r"(?:ERRATA|Erratum)\s+(E\d+)\b", text):
+                found += 1
+                eq = label.get(m.group(1))
+                assert eq is not None, f"{f}: {m.group(0)} is no erratum"
+                near = text[max(0, m.start() - 100) : m.end() + 40]
+                assert any(a in near for a in (eq, *_LABEL_ALIASES.get(eq, ()))), f"{f}: {m.group(0)} is {eq}: {near!r}"
+    assert found > 0  # the figure captions and notebooks of Figs. 5–8 cite errata

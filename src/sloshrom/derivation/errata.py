@@ -7,7 +7,12 @@ Usage (what the Snakemake rule ``errata`` runs)::
 ``--parameters`` is the ``errata`` section of config.yaml as JSON (``parameter_sets``,
 ``softening_beta_bar``) plus the ``fig05`` section (the Fig. 5 grid, for the effect of (18)).
 Every verdict, form and number in the file is computed; the only prose is the per-record
-summary written next to its checks in :mod:`.compare`. The output is deterministic.
+summary written next to its checks in :mod:`.printed_vs_derived`. The output is deterministic.
+
+The printed forms are shown as the paper prints them (:mod:`.printed_latex`, its LaTeX copied
+verbatim), beside the derived form (sympy's LaTeX, in the paper's symbols). Every row whose
+verdict is not *holds* is an erratum, numbered E1, E2, … in the order of the table
+(:func:`errata_numbers`): the one numbering by which other documents cite ERRATA.md.
 """
 
 from __future__ import annotations
@@ -23,12 +28,14 @@ import sympy as sp
 
 from ..model.params import Params
 from .cache import cached_derivation, cache_key
-from .printed_vs_derived import CHANGES, VERDICTS, records
+from .printed import PRINTED
+from .printed_latex import PRINTED_LATEX
+from .printed_vs_derived import CHANGES, HOLDS, VERDICTS, records
 from .effects import effects_for
 from . import symbols as S
 from .slow_invariant_manifold import ETH
 
-__all__ = ["parameter_sets", "render", "main"]
+__all__ = ["parameter_sets", "errata_numbers", "display_latex", "render", "main"]
 
 _FIELDS = ("eps", "sigma", "beta", "k", "lam", "A")
 _MAX_TEX = 2500
@@ -37,6 +44,19 @@ _MAX_TEX = 2500
 def parameter_sets(cfg: dict) -> dict:
     """name → :class:`Params` from the ``parameter_sets`` of the errata config."""
     return {name: Params(**{f: float(v[f]) for f in _FIELDS}) for name, v in cfg["parameter_sets"].items()}
+
+
+def errata_numbers(recs: list | None = None, sets: dict | None = None) -> dict[str, str]:
+    """Row of ERRATA.md → its erratum number, ``{"(1)": "E1", ..., "(18)": "E5", ...}``.
+
+    Every row whose verdict is not *holds* is an erratum; they are numbered E1, E2, … in the order of
+    the table (the paper's order, :data:`~.printed_vs_derived.RECORDS`), so the numbers follow from the
+    verdicts and are never typed by hand. ``recs``: the records (default: those of the cached
+    derivation, with the quoted numbers of ``sets``, the ``errata`` parameter sets, if given; they come
+    last in the table, so they never renumber the others)."""
+    recs = records(cached_derivation(), sets) if recs is None else recs
+    errata = [r.eq for r in recs if r.verdict != HOLDS]
+    return {eq: f"E{n}" for n, eq in enumerate(errata, 1)}
 
 
 def _tex(obj) -> str:
@@ -52,6 +72,18 @@ def _tex(obj) -> str:
 
 _COLLECT = (S.E, ETH, S.N, S.Z, S.mu)
 
+_d1, _d1c, _x, _xc = PRINTED["(35)"].forms["symbols"]
+#: the code's names of the paper's symbols → the paper's (for display only): Φ, Φ̄, D₁Φ, D₁Φ̄ of (34)–(35), e^{iτ}
+#: (the paper's e^{it} of (9)–(10)) and e^{iθ}
+_PAPER_NAMES = {
+    _x: sp.Symbol("\\Phi"),
+    _xc: sp.Symbol("\\bar{\\Phi}"),
+    _d1: sp.Symbol("D_{1}\\Phi"),
+    _d1c: sp.Symbol("D_{1}\\bar{\\Phi}"),
+    S.E: sp.Symbol("e^{i\\tau}"),
+    ETH: sp.Symbol("e^{i\\theta}"),
+}
+
 
 def _display(obj):
     """A readable form: the shortest of the expression, its factored form (real expressions of
@@ -60,7 +92,7 @@ def _display(obj):
     if isinstance(obj, (list, tuple)):
         return [_display(o) for o in obj]
     if isinstance(obj, sp.MatrixBase) or not isinstance(obj, sp.Expr):
-        return obj
+        return obj.xreplace(_PAPER_NAMES) if isinstance(obj, sp.Basic) else obj
     cands = [obj]
     if not obj.has(sp.I) and sp.count_ops(obj) <= 400:
         try:
@@ -75,16 +107,41 @@ def _display(obj):
             except (sp.PolynomialError, TypeError, ValueError):
                 pass
             break
-    return min(cands, key=lambda e: len(sp.latex(e)))
+    return min(cands, key=lambda e: len(sp.latex(e))).xreplace(_PAPER_NAMES)
+
+
+def display_latex(obj) -> str:
+    """The LaTeX ERRATA.md prints for a derived form (or a difference): its shortest readable form, in the
+    paper's symbols (:data:`_PAPER_NAMES`), safe inside a Markdown table."""
+    return _tex(_display(obj))
 
 
 def _block(label, obj) -> list[str]:
     if obj is None:
         return []
-    t = _tex(_display(obj))
+    t = display_latex(obj)
     if len(t) > _MAX_TEX:
         return [f"*{label}:* (too long to print: {len(t)} characters of LaTeX; `sloshrom.derivation`)", ""]
     return [f"*{label}:*", "", "$$", t, "$$", ""]
+
+
+def _math(piece: str) -> str:
+    """A display of the paper's LaTeX (a row of an ``aligned`` block keeps its ``&``: wrapped in one)."""
+    if ("&" in piece or "\\\\" in piece) and "\\begin{" not in piece:
+        return "\\begin{aligned}" + piece + "\\end{aligned}"
+    return piece
+
+
+def _printed_block(eq: str) -> list[str]:
+    """The printed form as the paper prints it: its LaTeX (or its sentence) copied verbatim (every row has one)."""
+    entry = PRINTED_LATEX[eq]
+    note = f"; {entry.note}" if entry.note else ""
+    if entry.words:
+        return [f"*printed (the paper's words{note}):*", "", "\n>\n".join(f"> {p}" for p in entry.pieces), ""]
+    out = [f"*printed (the paper's LaTeX, verbatim{note}):*", ""]
+    for p in entry.pieces:
+        out += ["$$", _math(p), "$$", ""]
+    return out
 
 
 def _cell(text: str) -> str:
@@ -114,12 +171,18 @@ def _anchor(eq: str) -> str:
 
 def render(cfg: dict) -> str:
     """The whole of ERRATA.md as a string."""
+    return render_with_numbers(cfg)[0]
+
+
+def render_with_numbers(cfg: dict) -> tuple[str, dict[str, str]]:
+    """ERRATA.md as a string, and the erratum numbers of its rows (:func:`errata_numbers`) from the same records."""
     sets = parameter_sets(cfg)
     ecfg = {"softening_beta_bar": cfg["softening_beta_bar"], "fig05": cfg.get("fig05")}
     D = cached_derivation()
     recs = records(D, sets)
     effs = {id(r): effects_for(r, sets, ecfg, D) for r in recs}
     counts = {v: sum(r.verdict == v for r in recs) for v in VERDICTS}
+    numbers = errata_numbers(recs)
 
     L = [
         "# Errata: Farid & Gendelman, *Response regimes in equivalent mechanical model of moderately "
@@ -129,8 +192,8 @@ def render(cfg: dict) -> str:
         "src/sloshrom/derivation; do not edit by hand. -->",
         "",
         "Every equation of sections 2–3 and Appendices A–E is derived with sympy from the energies (1)–(3) on "
-        "(`sloshrom.derivation`, no step uses a printed form), compared with its printed form (transcribed once, "
-        "`sloshrom.derivation.printed`), and given one verdict:",
+        "(`sloshrom.derivation`, no step uses a printed form), compared with its printed form (transcribed once as "
+        "sympy, `sloshrom.derivation.printed`), and given one verdict:",
         "",
         "* **holds** — printed and derived agree identically;",
         "* **misprint without effect** — they differ, but nothing the paper computes from it (later equations, "
@@ -147,6 +210,21 @@ def render(cfg: dict) -> str:
         "is strong, not certain, evidence of identity). A verdict must follow from its checks, or the generator "
         "stops. `sloshrom` follows the derivation; printed forms a figure needs are kept under `paper_…` names.",
         "",
+        "How the forms are shown (*Details*): *printed* is the paper's LaTeX (or its sentence) copied verbatim from "
+        "its text (`sloshrom.derivation.printed_latex`), to be held against the paper by eye; "
+        "`tests/derivation/test_printed_transcription.py` checks that every copy occurs in the paper and that it "
+        "is, read as sympy, the transcription the checks use. *derived* is the sympy form, in the paper's symbols "
+        "(sympy orders and collects its terms).",
+        "",
+        f"**E-numbers.** Every row whose verdict is not *holds* is an erratum. The {len(numbers)} errata are "
+        "numbered E1, E2, … in the order of the table, which is the order of the paper (column *Erratum*; rows "
+        "that hold have no number). The numbers are computed from the verdicts "
+        "(`sloshrom.derivation.errata.errata_numbers()`), never typed: an erratum found earlier in the paper "
+        "renumbers the later ones, so cite an erratum by its number and its equation, e.g. "
+        f'"ERRATA {numbers.get("(18)", "E?")} (18)". Errata: '
+        + ", ".join(f"[{n} {eq}](#{_anchor(eq)})" for eq, n in numbers.items())
+        + ".",
+        "",
         f"Verdicts: {', '.join(f'{counts[v]} {v}' for v in VERDICTS if counts[v])}. Derivation cache key "
         f"`{cache_key()}`.",
         "",
@@ -161,12 +239,15 @@ def render(cfg: dict) -> str:
     for r in recs:
         if r.verdict == CHANGES:
             e = effs[id(r)]
-            L.append(f"* [{r.eq}](#{_anchor(r.eq)}): {r.summary}" + (f" *Effect:* {_effect_cell(e)}." if e else ""))
+            L.append(
+                f"* {numbers[r.eq]} [{r.eq}](#{_anchor(r.eq)}): {r.summary}"
+                + (f" *Effect:* {_effect_cell(e)}." if e else "")
+            )
     L += [
         "",
         "## Table",
         "",
-        "| Eq. | # | § | Verdict | What differs / what holds | Checks | Numeric effect | Tests |",
+        "| Eq. | Erratum | § | Verdict | What differs / what holds | Checks | Numeric effect | Tests |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for r in recs:
@@ -175,35 +256,27 @@ def render(cfg: dict) -> str:
         )
         tests = "<br>".join(f"`{t}`" for t in r.tests) or "—"
         L.append(
-            f"| [{_cell(r.eq)}](#{_anchor(r.eq)}) | {r.hand_entry or ''} | {r.section} | {r.verdict} | "
+            f"| [{_cell(r.eq)}](#{_anchor(r.eq)}) | {numbers.get(r.eq, '')} | {r.section} | {r.verdict} | "
             f"{_cell(r.summary)} | "
             f"{_cell(checks)} | {_effect_cell(effs[id(r)])} | {tests} |"
         )
-    hand = sorted((r.hand_entry, r.eq) for r in recs if r.hand_entry)
-    L += [
-        "",
-        "Column #: the number of the entry in the hand-started table of the model-library issue (cited as "
-        "ERRATA #n elsewhere); all 14 are folded in: " + ", ".join(f"#{n} → {eq}" for n, eq in hand) + ".",
-        "",
-        "## Details",
-        "",
-    ]
+    L += ["", "## Details", ""]
     for r in recs:
         L += [
             f"### {r.eq}",
             "",
             f'<a id="{_anchor(r.eq)}"></a>',
             "",
-            f"**{r.verdict}** (§ {r.section}). {r.summary}",
+            f"**{numbers[r.eq] + ' · ' if r.eq in numbers else ''}{r.verdict}** (§ {r.section}). {r.summary}",
             "",
         ]
-        L += _block("printed", r.printed)
-        L += _block("derived", r.derived)
+        L += _printed_block(r.eq)
+        L += _block("derived (sympy)", r.derived)
         for w, c in r.checks:
             mark = "✓" if c.equal else ("✗" if c.equal is False else "?")
             L.append(f"* {mark} {w} — {c.method}" + (f", max residual {c.max_residual:.3g}" if c.max_residual else ""))
             if c.equal is False and c.difference is not None and c.difference != 0:
-                t = _tex(_display(c.difference))
+                t = display_latex(c.difference)
                 if len(t) <= _MAX_TEX:
                     L += ["", f"  printed − derived (or the ratio): ${t}$"]
         L.append("")
@@ -217,17 +290,21 @@ def render(cfg: dict) -> str:
             L.append("")
         if r.tests:
             L += ["Tests: " + ", ".join(f"`{t}`" for t in r.tests), ""]
-    return "\n".join(L).rstrip() + "\n"
+    return "\n".join(L).rstrip() + "\n", numbers
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parameters", required=True, help="JSON: the errata config section plus fig05")
     ap.add_argument("--output", required=True, type=Path)
+    ap.add_argument("--numbers", type=Path, help="also write {row: erratum number} as JSON (read by the ledger)")
     a = ap.parse_args(argv)
     t0 = time.perf_counter()
-    text = render(json.loads(a.parameters))
+    text, numbers = render_with_numbers(json.loads(a.parameters))
     a.output.write_text(text, encoding="utf-8", newline="\n")
+    if a.numbers:
+        a.numbers.parent.mkdir(parents=True, exist_ok=True)
+        a.numbers.write_text(json.dumps(numbers, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     print(f"wrote {a.output} in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     return 0
 
