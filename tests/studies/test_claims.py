@@ -328,6 +328,7 @@ def fake_data():
             ],
             columns=["k_sign", "case", "beta_bar", "stated", "n_sigma", "n_disagree", "sigma_lo", "sigma_hi"],
         ),
+        "errata_numbers": {"(24b)": "E10", "text after (20)": "E7"},
         "modal_masses": {
             "h_over_R": [0.02, 4.0],
             "n_points": 400,
@@ -703,6 +704,17 @@ def test_fig6b_points_are_found_by_lambda_and_a(tmp_path, fake):
 
 
 # ----------------------------------------------------------------------------- helpers and the claim-input jobs
+def test_a_misprint_row_cites_the_erratum_by_its_number(tmp_path, fake):
+    """H1 and SN3 cite the erratum with the number ERRATA.md gives it (results/errata_numbers.json), not typed."""
+    data, prm = fake
+    _flip_h1(data, prm)
+    _flip_sn3(data, prm)
+    data["errata_numbers"] = {"(24b)": "E11", "text after (20)": "E8"}
+    ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
+    assert "ERRATA.md E11, (24b)" in ledger["H1"].why and ledger["H1"].cause == "misprint"
+    assert "ERRATA.md E8, text after (20)" in ledger["SN3"].why
+
+
 def test_sn_regions_job_finds_the_misstated_softening_region():
     """The job holds each region the text after (20) states against (19): with β̄ = 2 the k < 0 region misses
     0 ≤ σ < 1 (ERRATA.md), the other stated regions hold."""

@@ -3,7 +3,8 @@
 #
 #   rule derivation          results/.derivation_cache/derivation-<key>.pickle
 #                            (python -m sloshrom.derivation: the sympy derivation, once)
-#   rule errata              ERRATA.md  (python -m sloshrom.derivation.errata)
+#   rule errata              ERRATA.md and results/errata_numbers.json, the E-number of each erratum, which
+#                            the ledger cites (python -m sloshrom.derivation.errata)
 #   rule errata_comparison   paper_figures/errata_comparison.{png,pdf,csv}  (notebooks/errata_comparison.ipynb)
 #
 # Both read config section `errata` (ERRATA.md also the Fig. 5 grid, config `fig05`, for the effect
@@ -42,7 +43,8 @@ rule errata:
         library=ERRATA_SOURCES,
         derivation=DERIVATION,
     output:
-        "ERRATA.md",
+        errata="ERRATA.md",
+        numbers=pipeline_rules.ERRATA_NUMBERS,
     log:
         "results/logs/errata.log",
     conda:
@@ -52,7 +54,7 @@ rule errata:
     shell:
         module_shell(
             "sloshrom.derivation.errata",
-            "--parameters {params.parameters:q} --output {output:q}",
+            "--parameters {params.parameters:q} --output {output.errata:q} --numbers {output.numbers:q}",
         )
 
 

@@ -75,6 +75,8 @@ def claim_inputs(resolved: Mapping) -> dict[str, tuple[str, str]]:
         "case_sensitivity": ("results/regimes/claims/case_sensitivity.csv", "claim_case_sensitivity"),
         "map_sensitivity": ("results/regimes/claims/map_sensitivity.csv", "claim_map_sensitivity"),
         "modal_masses": ("results/regimes/claims/modal_masses.json", "claim_modal_masses"),
+        # written with ERRATA.md by rule errata (not a job of sloshrom.pipeline.jobs: its sections are ERRATA_SECTIONS)
+        "errata_numbers": (ERRATA_NUMBERS, None),
         "sn_regions": ("results/regimes/claims/sn_regions.csv", "claim_sn_regions"),
         "bifurcation_structure": ("results/regimes/claims/bifurcation_structure.json", "claim_bifurcation_structure"),
         "hopf_criticality": ("results/regimes/claims/hopf_criticality.csv", "claim_bifurcation_structure"),
@@ -312,8 +314,15 @@ def all_targets(figures: Mapping[str, str], resolved: Mapping) -> list[str]:
     ]
 
 
-def _job_sections(*jobs: str) -> list[str]:
-    return [s for j in jobs for s in JOBS[j].sections()]
+#: the erratum numbers of ERRATA.md's rows ({row: "E<n>"}), written by rule errata with it, read by the ledger
+ERRATA_NUMBERS = "results/errata_numbers.json"
+#: the config sections ERRATA.md (and its numbers) are made from (:func:`errata_parameters`)
+ERRATA_SECTIONS = ("errata", "fig05")
+
+
+def _job_sections(*jobs: str | None) -> list[str]:
+    """The config sections the jobs read; ``None``: the rule errata (:data:`ERRATA_SECTIONS`)."""
+    return [s for j in jobs for s in (ERRATA_SECTIONS if j is None else JOBS[j].sections())]
 
 
 def manifest_entries(figures: Mapping[str, str], resolved: Mapping, raw: Mapping) -> list[dict]:
@@ -355,7 +364,7 @@ def manifest_entries(figures: Mapping[str, str], resolved: Mapping, raw: Mapping
         {
             "path": "ERRATA.md",
             "notebook": "python -m sloshrom.derivation.errata",
-            "sections": sections_of(["errata", "fig05"]),
+            "sections": sections_of(list(ERRATA_SECTIONS)),
         }
     ]
     out += entries("errata_comparison", "notebooks/errata_comparison.ipynb", "errata", "figure_output")

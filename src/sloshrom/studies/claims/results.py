@@ -6,7 +6,8 @@ The files come as a mapping name → path (the names the rule ``claims`` lists, 
 ``hopf_criticality`` (CSV) (:func:`sloshrom.studies.claim_inputs.bifurcation_structure`), ``points_<map>`` for
 every regime map, ``shares_<case>`` for every basin computation, ``modal_masses`` (JSON, Fig. 2:
 :func:`sloshrom.studies.claim_inputs.modal_masses`), ``sn_regions`` (CSV, the regions after (20):
-:func:`sloshrom.studies.claim_inputs.sn_regions`), and (optional) ``map_sensitivity`` (CSV: the
+:func:`sloshrom.studies.claim_inputs.sn_regions`), ``errata_numbers`` (JSON, {row of ERRATA.md: its E-number},
+written with ERRATA.md: :meth:`Results.erratum`), and (optional) ``map_sensitivity`` (CSV: the
 per-point columns of every map re-decided with the classifier's thresholds moved ±20%,
 :func:`sloshrom.studies.claim_inputs.map_sensitivity`; :meth:`Results.label_variant` puts them in place of the
 map's own for the sensitivity run). Map and basin names are only keys: a claim
@@ -44,6 +45,7 @@ _SINGLE = {
     "hopf_criticality",
     "modal_masses",
     "sn_regions",
+    "errata_numbers",
 }
 _INDEXED = {"figure_cases": "case", "avf_summary": "case"}
 #: the per-point columns of a map that its label variants replace (:meth:`Results.label_variant`)
@@ -109,6 +111,14 @@ class Results:
         missing = sorted(_SINGLE - set(vars(self)))
         if missing:
             raise MissingResult(f"the claim ledger needs the result files {missing}")
+
+    def erratum(self, row: str) -> str:
+        """How the ledger cites the erratum of ERRATA.md's ``row`` ("(24b)"): "ERRATA.md E10, (24b)" — the number
+        ERRATA.md gives it, with its equation."""
+        n = self.errata_numbers.get(row)
+        if n is None:
+            raise MissingResult(f"ERRATA.md has no erratum at {row!r} (results/errata_numbers.json)")
+        return f"ERRATA.md {n}, {row}"
 
     # ---- the classifier's thresholds moved: the maps' labels re-decided
     def label_factors(self) -> list[float]:

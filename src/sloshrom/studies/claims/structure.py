@@ -290,7 +290,7 @@ def sn_regions_after_20(R):
             f"in [{r['sigma_lo']:.2f}, {r['sigma_hi']:.2f}]"
             for _, r in bad.iterrows()
         )
-        + " (ERRATA.md, text after (20))",
+        + f" ({R.erratum('text after (20)')})",
         cause="" if ok else "misprint",
     )
 

@@ -364,6 +364,8 @@ def hopf_frequency(R):
         paper=f"{hf['printed']:.4f} (printed (24))",
         computed=f"{hf['full_model_floquet']:.4f} (full model, Floquet)",
         tolerance=f"nearer the printed form than the derived {hf['derived']:.4f}",
-        why="" if d_pr < d_der else "(24) as printed has εσ where the derivation from Appendix C gives εσ² (ERRATA.md)",
+        why=""
+        if d_pr < d_der
+        else f"(24) as printed has εσ where the derivation from Appendix C gives εσ² ({R.erratum('(24b)')})",
         cause="" if d_pr < d_der else "misprint",
     )

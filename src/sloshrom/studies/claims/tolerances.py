@@ -72,13 +72,16 @@ CAUSES = {
     "subcritical": "the Hopf point of (11) and the Neimark–Sacker point of (8) where the stable periodic response "
     "loses stability are subcritical (and the other one lies on the saddle branch) at the Fig. 6/8 set, "
     "λ = 0.1: no small stable modulation is born, trajectories jump to the other periodic branch",
-    "averaging": "the O(εσ, εβ) terms first-order averaging drops are not small at the Fig. 6/8 set "
-    "(εσ = εβ = 0.25): the full model's bifurcation set or modulation lies away from that of (11)",
+    "averaging": "first-order averaging promises (11) to be within O(ε) of the full model, over times O(1/ε): "
+    "here the full model's bifurcation set or modulation lies farther away (at the Fig. 6/8 set the dropped terms are "
+    "O(εσ, εβ) = 0.25; a modulation of (11) at a slightly other period drifts out of phase over a long window)",
     "necessary": "a condition the paper derives is necessary, not sufficient: the regime starts at larger "
     "forcing in the full model",
     "escape": "softening (k < 0): the potential of (5) has a barrier; the full model escapes over it, "
     "which the averaged system (11) cannot show",
-    "misprint": "a misprint of the paper: the printed formula differs from its derivation (ERRATA.md)",
+    "misprint": "a misprint of the paper: the printed formula or statement differs from its derivation; the row "
+    "cites the erratum by the number ERRATA.md gives it (E1, E2, … in the paper's order: every row of ERRATA.md "
+    "whose verdict is not 'holds')",
     "codim2": "the replication's own hypothesis fails: the paper locates no codimension-two point, and (11) "
     "has some below λ_cr,H",
 }
