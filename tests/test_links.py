@@ -1,7 +1,8 @@
 """Every relative link of the committed Markdown a reader opens on the repository host (README.md,
-CONTRIBUTING.md, paper_figures/README.md and the published copy docs/) resolves to a committed file or folder:
-generated files that are not committed (ERRATA.md and CLAIMS.md at the top, paper_figures/*.png) are dead
-links there."""
+CONTRIBUTING.md, paper_figures/README.md and the published copy docs/, AUTO07P.md included) resolves to a
+committed file or folder: generated files that are not committed (ERRATA.md and CLAIMS.md at the top,
+paper_figures/*.png) are dead links there. And every page of docs/ is reached: linked from the gallery
+(docs/README.md) and from README.md."""
 
 import os
 import re
@@ -75,3 +76,33 @@ def test_a_link_to_a_file_that_is_not_committed_is_dead(tmp_path):
 def test_every_relative_link_resolves_to_a_committed_file():
     dead = dead_links(ROOT, _tracked())
     assert not dead, "links to files that are not committed:\n" + "\n".join(dead)
+
+
+def unlinked_pages(root: Path, files: list[str]) -> list[str]:
+    """``"doc -> page"`` for each Markdown page of docs/ among ``files`` (docs/*.md but the gallery
+    docs/README.md) that the gallery or README.md does not link to."""
+    pages = [f for f in files if f.startswith("docs/") and f.endswith(".md") and f != "docs/README.md"]
+    missing = []
+    for doc in ("docs/README.md", "README.md"):
+        if doc not in files:
+            continue
+        linked = {
+            os.path.normpath(Path(doc).parent / t) for t in relative_links((root / doc).read_text(encoding="utf-8"))
+        }
+        missing += [f"{doc} -> {page}" for page in pages if page not in linked]
+    return missing
+
+
+def test_a_page_of_docs_that_nothing_links_to_is_found(tmp_path):
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "README.md").write_text("[gallery](docs/README.md), [errata](docs/ERRATA.md)")
+    (tmp_path / "docs" / "README.md").write_text("[errata](ERRATA.md) [auto](AUTO07P.md)")
+    files = ["README.md", "docs/README.md", "docs/ERRATA.md", "docs/AUTO07P.md"]
+    for f in files[2:]:
+        (tmp_path / f).write_text("# a page\n")
+    assert unlinked_pages(tmp_path, files) == ["README.md -> docs/AUTO07P.md"]
+
+
+def test_every_page_of_docs_is_linked_from_the_gallery_and_the_readme():
+    missing = unlinked_pages(ROOT, _tracked())
+    assert not missing, "pages of docs/ that are not linked:\n" + "\n".join(missing)

@@ -1,8 +1,10 @@
 """sloshrom.provenance.publish: the gallery, the published copy docs/ and its check, on a miniature build.
 
 The miniature build in tmp_path has what the workflow's gallery rule reads (two figures, their executed
-notebooks, captions, the claim table results/claims.csv, CLAIMS.md, ERRATA.md, MANIFEST.json); every
-expected value below is typed from that tree, not from the code's output.
+notebooks, captions, the claim table results/claims.csv, CLAIMS.md, ERRATA.md, MANIFEST.json) and the page
+of the optional validation stage (results/validation/AUTO07P.md); every expected value below is typed from
+that tree, not from the code's output. The rule of the published manifest (a clean build of HEAD's sources)
+is tested in a git checkout made of that tree (:func:`_git_build`).
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import re
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pandas as pd
 import pytest
@@ -63,6 +66,7 @@ CLAIMS = [
         "computed": "0.268055",
         "tolerance": "3 decimals",
         "verdict": "confirmed",
+        "kind": "paper",
     },
     {
         "id": "M3-m1",
@@ -72,8 +76,10 @@ CLAIMS = [
         "computed": "2.1%",
         "tolerance": "≥ 90%",
         "verdict": "refuted",
+        "cause": "subcritical",
+        "kind": "paper",
     },
-    {"id": "X9", "figures": "", "statement": "on no figure", "verdict": "not checkable"},
+    {"id": "X9", "figures": "", "statement": "on no figure", "verdict": "not checkable", "kind": "paper"},
 ]
 
 SPEC = {
@@ -141,8 +147,13 @@ def _build(root: Path, stamp="2026-01-01T00:00:00", version="3.11.7") -> Path:
         (nbdir / f"{nb}.ipynb").write_text(json.dumps(_notebook(stamp, version)))
         (nbdir / f"{nb}.html").write_text(f"<html>{nb}</html>")
     _claims_table(CLAIMS).to_csv(root / "results" / "claims.csv", index=False)
-    (root / "CLAIMS.md").write_text("# CLAIMS\n")
+    (root / "CLAIMS.md").write_text(
+        "# CLAIMS\n\n## The verdict\n\nOf the paper's 3 statements tested here, 1 ...\n\n## Rows\n"
+    )
+    (root / "README.md").write_text(f"# x\n\n{pub.README_BEGIN}\n\n{pub.README_END}\n")
     (root / "ERRATA.md").write_text("# Errata\n\n| Eq. | Verdict |\n|---|---|\n| (1) | holds |\n")
+    (root / "results" / "validation").mkdir()
+    (root / "results" / "validation" / "AUTO07P.md").write_text("# sloshrom against AUTO-07p\n")
     pub.write_gallery(SPEC, root)
     return root
 
@@ -169,15 +180,23 @@ def test_gallery_shows_each_figure_with_caption_verdicts_and_links(build):
     assert "[`alpha_nb.ipynb`](notebooks/alpha_nb.ipynb) ([HTML](notebooks/alpha_nb.html))" in alpha
     assert "**Map m1 (not in the paper).** λ up to 0.6." in map_m1
     # the verdicts: the claims on each figure, as rows (a "|" in a cell escaped), none of another figure's
-    assert "| T1 | λ_cr,H = 0.268 | 0.268 | 0.268055 | 3 decimals | **confirmed** |" in alpha
-    assert "| M3-m1 | a weak \\| modulation | weak-qp | 2.1% | ≥ 90% | **refuted** |" in alpha
-    assert "**Verdicts** (1 confirmed, 1 refuted)" in alpha
-    assert "M3-m1" in map_m1 and "T1 |" not in map_m1 and "X9" not in text
-    # contents: every figure with its verdict counts, in sections by category; the ledger's total
-    assert "| [Fig. A — the alpha figure](#alpha) | 1 confirmed, 1 refuted |" in text
-    assert "| [Map m1 (not in the paper)](#map_m1) | 1 refuted |" in text
+    assert "| T1 | λ_cr,H = 0.268 | 0.268 | 0.268055 | 3 decimals | **confirmed** |  | the paper |" in alpha
+    assert "| M3-m1 | a weak \\| modulation | weak-qp | 2.1% | ≥ 90% | **refuted** | subcritical | the paper |" in alpha
+    # the figure's sentence is written from its rows, never typed
+    sentence = "Reproduces the paper in part: 1 of its 2 statements here confirmed (T1); refuted: M3-m1 (subcritical)."
+    assert f"**Verdict** (written from the rows below): {sentence}" in alpha
+    assert "M3-m1" in map_m1 and "T1 |" not in map_m1 and "| X9 |" not in text
+    # contents: every figure with its sentence, in sections by category; the verdict on the paper, by cause
+    assert f"| [Fig. A — the alpha figure](#alpha) | {sentence} |" in text
+    assert "| [Map m1 (not in the paper)](#map_m1) | Does not reproduce the paper: 0 of its 1 statements" in text
     assert text.index("## Paper figures") < text.index("alpha.png") < text.index("## Beyond the paper")
-    assert "(3 claims: 1 confirmed, 1 refuted, 1 not checkable)" in text
+    assert "(3 statements: 1 confirmed, 1 refuted, 1 not checkable)" in text
+    assert "## The verdict on the paper" in text and "| subcritical | 1: M3-m1 |" in text
+    # the ledgers and the AUTO-07p cross-check, linked from the top of the page
+    top = text[: text.index("| figure |")]
+    assert "* [`CLAIMS.md`](CLAIMS.md)" in top and "* [`ERRATA.md`](ERRATA.md)" in top
+    assert "* [`AUTO07P.md`](AUTO07P.md) — the cross-check against AUTO-07p" in top
+    assert "`snakemake -c2 validation`" in top
 
 
 def test_a_figure_without_claims_says_so(tmp_path):
@@ -212,6 +231,7 @@ def test_index_lists_every_published_file_once(build):
         "CLAIMS.md": ("CLAIMS.md", "bytes"),
         "ERRATA.md": ("ERRATA.md", "bytes"),
         "MANIFEST.json": ("paper_figures/MANIFEST.json", "manifest"),
+        "AUTO07P.md": ("results/validation/AUTO07P.md", "bytes"),
         "figures/alpha.png": ("paper_figures/alpha.png", "bytes"),
         "figures/map_m1.png": ("paper_figures/map_m1.png", "bytes"),
         "notebooks/alpha_nb.html": ("results/notebooks/alpha_nb.html", "bytes"),
@@ -219,6 +239,8 @@ def test_index_lists_every_published_file_once(build):
         "notebooks/map_m1.html": ("results/notebooks/map_m1.html", "bytes"),
         "notebooks/map_m1.ipynb": ("results/notebooks/map_m1.ipynb", "notebook"),
     }
+    (auto,) = (e for e in index if e["docs"] == "AUTO07P.md")
+    assert auto["stage"] == "validation" and auto["command"] == "snakemake -c2 validation"
     clash = {**SPEC, "figures": SPEC["figures"] + [{**SPEC["figures"][0], "png": "elsewhere/alpha.png"}]}
     with pytest.raises(ValueError, match="docs/figures/alpha.png would come from both"):
         pub.published_index(clash)
@@ -234,9 +256,10 @@ def test_publish_copies_the_build_and_the_check_passes(build):
     written = pub.publish(build)
     assert not (docs / "figures" / "old.png").exists()
     assert sorted(p.relative_to(docs).as_posix() for p in docs.rglob("*") if p.is_file()) == written
-    assert len(written) == 10
+    assert len(written) == 11
     for rel, src in [
         ("figures/alpha.png", "paper_figures/alpha.png"),
+        ("AUTO07P.md", "results/validation/AUTO07P.md"),
         ("README.md", pub.GALLERY),
         ("MANIFEST.json", "paper_figures/MANIFEST.json"),
         ("CLAIMS.md", "CLAIMS.md"),
@@ -325,9 +348,9 @@ def test_publish_refuses_a_build_with_another_config(build, config_files):
 
 def test_main_publishes_checks_and_exits_1_when_stale(build, capsys):
     assert pub.main(["--root", str(build), "--check"]) == 1  # nothing published yet: every file missing
-    assert capsys.readouterr().out.count("missing docs/") == 10
+    assert capsys.readouterr().out.count("missing docs/") == 11
     assert pub.main(["--root", str(build)]) == 0
-    assert "published 10 files" in capsys.readouterr().out
+    assert "published 11 files" in capsys.readouterr().out
     assert pub.main(["--root", str(build), "--check"]) == 0
     assert "up to date" in capsys.readouterr().out
     (build / "CLAIMS.md").write_text("# CLAIMS, changed\n")
@@ -346,7 +369,7 @@ def test_ledger_as_html_keeps_its_tables(tmp_path):
 
 def test_publish_is_not_part_of_the_default_target():
     """`snakemake -c2` builds the gallery (in results/) but never writes docs/: rule publish runs only when
-    asked for (`snakemake -c2 publish`)."""
+    asked for (`snakemake -c2 publish`), and then after the validation stage."""
 
     def jobs(*args):
         proc = subprocess.run(
@@ -361,7 +384,9 @@ def test_publish_is_not_part_of_the_default_target():
 
     default = jobs()
     assert {"gallery", "report_ledgers"} <= default and "publish" not in default
-    assert "publish" in jobs("publish")
+    # and publishing builds the optional stage whose page it publishes (docs/AUTO07P.md), which `all` does not
+    assert "validation_auto07p" not in default
+    assert {"publish", "validation_auto07p"} <= jobs("publish")
 
 
 def test_sloshrom_verify_published_checks_docs_against_the_build(build, capsys):
@@ -371,10 +396,171 @@ def test_sloshrom_verify_published_checks_docs_against_the_build(build, capsys):
 
     assert sloshrom_main(["verify", "--repo", str(build), "--published"]) == 1
     out = capsys.readouterr().out
-    assert out.count("missing docs/") == 10 and "verify: FAILED (published copy" in out
+    assert out.count("missing docs/") == 11 and "verify: FAILED (published copy" in out
     pub.publish(build)
     assert sloshrom_main(["verify", "--repo", str(build), "--published"]) == 0
     assert "verify: OK (published copy" in capsys.readouterr().out
     (build / "paper_figures" / "alpha.png").write_bytes(b"PNG-alpha, rebuilt differently")
     assert sloshrom_main(["verify", "--repo", str(build), "--published", str(build / "docs")]) == 1
     assert "stale docs/figures/alpha.png" in capsys.readouterr().out
+
+
+# ------------------------------------------------------------------ the optional stage's page (docs/AUTO07P.md)
+
+
+def test_a_stage_page_not_built_here_is_reported_not_passed(build, capsys):
+    # a checkout that has not built the validation stage cannot check docs/AUTO07P.md: the check says so
+    # (a note naming the command), and it is a problem when every stage must be checked (CI: --all-stages)
+    from sloshrom.cli import main as sloshrom_main
+
+    pub.publish(build)
+    (build / "results" / "validation" / "AUTO07P.md").unlink()
+    notes = []
+    assert pub.check_published(build, notes=notes) == []
+    (note,) = (n for n in notes if "AUTO07P" in n)
+    assert note.startswith("not built here: docs/AUTO07P.md") and "`snakemake -c2 validation`" in note
+    (problem,) = pub.check_published(build, all_stages=True)
+    assert problem.startswith("build incomplete: results/validation/AUTO07P.md")
+    assert "snakemake -c2 validation" in problem
+    # the two commands
+    assert pub.main(["--root", str(build), "--check"]) == 0
+    assert "note: not built here: docs/AUTO07P.md" in capsys.readouterr().out
+    assert pub.main(["--root", str(build), "--check", "--all-stages"]) == 1
+    assert "build incomplete: results/validation/AUTO07P.md" in capsys.readouterr().out
+    assert sloshrom_main(["verify", "--repo", str(build), "--published"]) == 0
+    out = capsys.readouterr().out
+    assert "note: not built here: docs/AUTO07P.md" in out and "1 page of an optional stage not built here" in out
+    assert sloshrom_main(["verify", "--repo", str(build), "--published", "--all-stages"]) == 1
+    assert "verify: FAILED" in capsys.readouterr().out
+    # where it is built, a page that differs is stale like any other
+    (build / "results" / "validation" / "AUTO07P.md").write_text("# sloshrom against AUTO-07p, other numbers\n")
+    (problem,) = pub.check_published(build)
+    assert problem.startswith("stale docs/AUTO07P.md")
+
+
+def test_publish_refuses_a_build_without_the_stage_page(build):
+    (build / "results" / "validation" / "AUTO07P.md").unlink()
+    with pytest.raises(FileNotFoundError, match=r"AUTO07P\.md.*`snakemake -c2 validation`"):
+        pub.publish(build)
+    assert not (build / "docs").exists()
+
+
+# ------------------------------------------------------------------ docs/MANIFEST.json: a clean build of HEAD's sources
+
+
+def _git(root: Path, *args: str) -> str:
+    out = subprocess.run(
+        ["git", "-c", "user.name=t", "-c", "user.email=t@example.org", "-c", "commit.gpgsign=false", *args],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return out.stdout.strip()
+
+
+def _set_published_software(root: Path, **software) -> None:
+    """Rewrite docs/MANIFEST.json's record of the build's git state (what the file compare leaves out)."""
+    path = root / "docs" / "MANIFEST.json"
+    m = json.loads(path.read_text())
+    m["software"].update(software)
+    path.write_text(json.dumps(m, indent=2))
+
+
+@pytest.fixture
+def repo(tmp_path):
+    """The miniature build as a git checkout, published as a publisher does it: the sources committed
+    (commit ``c1``; the build's outputs untracked), built with its commit in the manifest, published, and
+    docs/ committed on top (HEAD)."""
+    root = _build(tmp_path / "repo")
+    (root / "src.py").write_text("X = 1\n")
+    # the build's outputs are not tracked, as in the project
+    (root / ".gitignore").write_text("results/\npaper_figures/\n/CLAIMS.md\n/ERRATA.md\n")
+    _git(root, "init", "-q")
+    _git(root, "add", "-A")
+    _git(root, "commit", "-q", "-m", "sources")
+    c1 = _git(root, "rev-parse", "HEAD")
+    (root / "paper_figures" / "MANIFEST.json").write_text(json.dumps(_manifest(commit=c1), indent=2))
+    pub.publish(root)
+    _git(root, "add", "docs")
+    _git(root, "commit", "-q", "-m", "docs: the build of c1")
+    return SimpleNamespace(root=root, c1=c1)
+
+
+def test_a_clean_build_of_heads_sources_passes(repo):
+    notes = []
+    assert pub.check_published(repo.root, notes=notes) == []
+    assert any(f"clean build of commit {repo.c1[:12]}" in n for n in notes), notes
+    # a commit that touches docs/ only does not need a new publish
+    (repo.root / "docs" / "ERRATA.md").write_text("# Errata\n\n| Eq. | Verdict |\n|---|---|\n| (1) | holds |\n")
+    _git(repo.root, "commit", "-q", "--allow-empty", "-m", "docs only")
+    assert pub.check_published(repo.root) == []
+
+
+def test_a_dirty_build_is_refused_naming_the_commit_and_the_rule(repo, capsys):
+    _set_published_software(repo.root, dirty=True)
+    (problem,) = pub.check_published(repo.root)
+    assert problem.startswith(f"docs/MANIFEST.json is from a dirty build of commit {repo.c1[:12]}")
+    assert pub.SOURCE_RULE in problem and "\n" not in problem
+    assert pub.main(["--root", str(repo.root), "--check"]) == 1
+    assert "dirty build" in capsys.readouterr().out
+    # the publisher is told at once
+    (repo.root / "paper_figures" / "MANIFEST.json").write_text(json.dumps(_manifest(commit=repo.c1, dirty=True)))
+    assert pub.main(["--root", str(repo.root)]) == 0
+    out = capsys.readouterr().out
+    assert "warning: the check will refuse this copy: docs/MANIFEST.json is from a dirty build" in out
+
+
+def test_a_build_of_a_commit_that_is_not_an_ancestor_is_refused(repo):
+    # another branch's commit with the very same sources: only its ancestry tells it apart
+    head = _git(repo.root, "rev-parse", "HEAD")
+    _git(repo.root, "checkout", "-q", "-b", "side", repo.c1)
+    _git(repo.root, "commit", "-q", "--allow-empty", "-m", "elsewhere")
+    side = _git(repo.root, "rev-parse", "HEAD")
+    _git(repo.root, "checkout", "-q", head)
+    _set_published_software(repo.root, commit=side)
+    (problem,) = pub.check_published(repo.root)
+    assert problem.startswith(f"docs/MANIFEST.json is from commit {side[:12]}, which is not an ancestor of HEAD")
+    assert pub.SOURCE_RULE in problem
+
+
+def test_a_build_of_older_sources_is_refused_naming_what_changed(repo):
+    (repo.root / "src.py").write_text("X = 2\n")
+    _git(repo.root, "commit", "-q", "-am", "a source changes after the publish")
+    (problem,) = pub.check_published(repo.root)
+    assert problem.startswith(f"docs/MANIFEST.json is from commit {repo.c1[:12]}, whose sources differ")
+    assert "in 1 file(s): src.py;" in problem and pub.SOURCE_RULE in problem
+
+
+@pytest.mark.parametrize(
+    "software, says",
+    [
+        ({"commit": "0" * 40}, "which this clone does not hold"),
+        ({"commit": None, "dirty": None}, "records no git commit"),
+    ],
+)
+def test_a_commit_that_cannot_be_judged_is_refused(repo, software, says):
+    _set_published_software(repo.root, **software)
+    (problem,) = pub.check_published(repo.root)
+    assert says in problem and pub.SOURCE_RULE in problem
+
+
+def test_outside_a_git_checkout_the_rule_is_skipped_with_a_note(build, capsys):
+    pub.publish(build)
+    _set_published_software(build, dirty=True)  # would be refused in a checkout
+    notes = []
+    assert pub.check_published(build, notes=notes) == []
+    (note,) = (n for n in notes if n.startswith("not checked"))
+    assert note.startswith("not checked: the commit of docs/MANIFEST.json") and "not a git checkout" in note
+    assert pub.main(["--root", str(build), "--check"]) == 0
+    assert "note: not checked" in capsys.readouterr().out
+
+
+def test_publish_writes_the_readmes_verdict_and_the_check_sees_it_stale(build):
+    docs = build / "docs"
+    pub.publish(build, docs)
+    readme = (build / "README.md").read_text()
+    assert "Of the paper's 3 statements tested here, 1 ..." in readme
+    assert not [p for p in pub.check_published(build, docs) if "README" in p]
+    (build / "README.md").write_text(readme.replace("3 statements", "4 statements"))
+    assert any(p.startswith("stale README.md: its verdict block") for p in pub.check_published(build, docs))

@@ -8,11 +8,15 @@
 #   rule publish          docs/ (NOT part of `all`): `snakemake -c2 publish` copies what the index lists
 #                         into docs/ and removes anything else there; the only rule writing outside
 #                         paper_figures/ and results/. Refuses a build made with any config but
-#                         config.yaml alone.
+#                         config.yaml alone. Builds the pages of the optional stages first
+#                         (publish_library.STAGE_PAGES: results/validation/AUTO07P.md, rule validation,
+#                         validation.smk, which needs gfortran and bifpy) -> docs/AUTO07P.md.
 #
-# The check: `python -m sloshrom.provenance.publish --check` (docs/ against the build, by sha256).
-# Library: sloshrom.provenance.publish. Uses FIGURES (figures.smk), module_shell, dependencies
-# (common.smk).
+# The check: `python -m sloshrom.provenance.publish --check` (docs/ against the build, by sha256; the
+# published manifest from a clean build of HEAD's sources). Library: sloshrom.provenance.publish. Uses
+# FIGURES (figures.smk), module_shell, dependencies (common.smk).
+
+from sloshrom.provenance import publish as publish_library
 
 #: the gallery's library files (rule inputs: a change rewrites the gallery)
 PUBLISH_SOURCES = dependencies.module_sources(ROOT, ["sloshrom.provenance.publish"])
@@ -84,6 +88,8 @@ rule report_ledgers:
 rule publish:
     input:
         rules.gallery.output,
+        # the optional stages' pages (docs/AUTO07P.md): made by rule validation (validation.smk)
+        stages=[page["build"] for page in publish_library.STAGE_PAGES],
     log:
         "results/logs/publish/publish.log",
     localrule: True

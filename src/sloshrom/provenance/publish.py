@@ -11,7 +11,9 @@ build byte for byte:
   of the default target) copies those files into ``docs/`` and removes any other file there
   (:func:`publish`);
 * ``python -m sloshrom.provenance.publish --check`` (:func:`check_published`) compares every file of
-  ``docs/`` with what the build in the checkout made, and reports each stale, missing or extra file.
+  ``docs/`` with what the build in the checkout made, and reports each stale, missing or extra file;
+  and checks that ``docs/MANIFEST.json`` comes from a clean build of these sources
+  (:func:`source_problems`, the rule below).
 
 ``docs/`` holds:
 
@@ -23,15 +25,29 @@ build byte for byte:
 ``notebooks/<nb>.html``      ``results/notebooks/<nb>.html``       sha256 of the bytes
 ``notebooks/<nb>.ipynb``     ``results/notebooks/<nb>.ipynb``      sha256 of :func:`normalize_notebook`
 ``CLAIMS.md``, ``ERRATA.md`` ``CLAIMS.md``, ``ERRATA.md``          sha256 of the bytes
+``AUTO07P.md``               ``results/validation/AUTO07P.md``     sha256 of the bytes (optional stage:
+                             (``snakemake -c2 validation``)        "not built here" without it)
 ``MANIFEST.json``            ``paper_figures/MANIFEST.json``       :func:`manifest_record` (all but the
                                                                    build environment and git state)
 ===========================  ====================================  ==================================
 
+``AUTO07P.md`` is the page of an optional stage (:data:`STAGE_PAGES`: the AUTO-07p cross-check needs
+gfortran and bifpy, so it is not part of ``snakemake -c2``). ``snakemake -c2 publish`` builds it; the
+check compares it where the stage was built and otherwise reports it as *not built here* (a note, not a
+problem, unless ``--all-stages``, which CI passes after building the stage).
+
+The rule of the published manifest: ``docs/MANIFEST.json`` must record a clean build (``dirty`` false)
+of a commit that is an ancestor of ``HEAD`` and whose tracked files, everything but ``docs/``, are
+``HEAD``'s (``git diff --quiet <commit> HEAD -- . ':!docs'``). So ``docs/`` cannot come from a dirty tree,
+from another branch, or from sources that have changed since (a commit after the publish that changes
+anything but ``docs/`` needs a new publish). Outside a git checkout this is skipped, with a note.
+
 What the check does not cover, by design: an executed notebook's timings and kernel version (papermill
 stamps them; :func:`normalize_notebook` removes them, and the HTML renderings carry none), and the
-manifest's record of the machine, packages and git commit that built it (``MANIFEST.json`` in ``docs/``
-is published as the publisher's build wrote it; it describes that build, whose commit is necessarily
-the one before the commit that holds ``docs/``).
+manifest's record of the machine and packages that built it and its git state (``MANIFEST.json`` in
+``docs/`` is published as the publisher's build wrote it; it describes that build, whose commit is
+necessarily the one before the commit that holds ``docs/``: the rule above, not a comparison with the
+checking build, judges its commit and ``dirty`` flag).
 """
 
 from __future__ import annotations
@@ -40,6 +56,7 @@ import argparse
 import hashlib
 import json
 import re
+import subprocess
 import sys
 from pathlib import Path
 from types import SimpleNamespace
@@ -61,6 +78,7 @@ __all__ = [
     "manifest_record",
     "published_bytes",
     "publish",
+    "source_problems",
     "check_published",
     "markdown_html",
     "main",
@@ -81,6 +99,22 @@ MANIFEST_SOFTWARE_BUILD_KEYS = ("commit", "dirty")
 NOTEBOOK_STAMPS = ("start_time", "end_time", "duration")
 
 REFRESH = "snakemake -c2 publish"
+
+#: the pages of docs/ that optional stages make (not part of `snakemake -c2`; rule publish builds them):
+#: docs path, build path, the stage and the command that builds it
+STAGE_PAGES = (
+    {
+        "docs": "AUTO07P.md",
+        "build": "results/validation/AUTO07P.md",
+        "stage": "validation",
+        "command": "snakemake -c2 validation",
+    },
+)
+#: the rule of the published manifest (:func:`source_problems`), as its messages state it
+SOURCE_RULE = (
+    "docs/ must be published from a clean build of a commit whose sources (all but docs/) are HEAD's: "
+    f"commit, `snakemake -c2`, then `{REFRESH}`"
+)
 
 
 # ------------------------------------------------------------------ the verdicts: the claim table
@@ -138,7 +172,9 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
     :func:`sloshrom.studies.claims.read_claims`) on it - the table its notebook's verdict cell shows,
     from the evaluation that wrote CLAIMS.md - and links to its executed notebook and to CLAIMS.md.
     Links are relative to docs/. A claim on a figure the gallery does not show is an error."""
-    from ..studies.claims.table import TABLE_COLUMNS
+    from ..studies.claims.render import verdict_summary
+    from ..studies.claims.table import TABLE_COLUMNS, figure_sentence
+    from ..studies.claims.table import verdict_frame as _verdict_frame
 
     keys = claims["figures"].str.split()
     names = [f["name"] for f in spec["figures"]]
@@ -147,7 +183,8 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
         raise ValueError(f"the claim table names figure(s) {unknown} that the gallery does not show")
     rows = {n: claims[keys.apply(lambda ks, n=n: n in ks)] for n in names}
     titles = {n: caption_title(captions[n], n) for n in names}
-    total = _verdict_counts(claims["verdict"])
+    paper = claims[claims["kind"] == "paper"]
+    total = _verdict_counts(paper["verdict"])
 
     out = [
         "# Published results",
@@ -158,9 +195,15 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
         f"`{REFRESH}` (`sloshrom.provenance.publish`); do not edit: CI rebuilds from scratch and fails "
         "when a file here differs from what the build makes (`python -m sloshrom.provenance.publish --check`).",
         "",
-        f"* [`CLAIMS.md`](CLAIMS.md) — every claim of the paper tested on the full model ({len(claims)} claims: "
-        f"{total}), how it is checked, the evidence, and why the refuted ones fail;",
+        f"* [`CLAIMS.md`](CLAIMS.md) — one row per statement of the paper, quoted ({len(paper)} statements: "
+        f"{total}), each tested on the model it is about (the averaged system (11) or the full model (8)), with "
+        f"the evidence, the sensitivity run and the cause of each refutation; and {len(claims) - len(paper)} "
+        'tests the replication adds ("Beyond the paper");',
         "* [`ERRATA.md`](ERRATA.md) — every printed equation against its derivation;",
+        "* [`AUTO07P.md`](AUTO07P.md) — the cross-check against AUTO-07p: sloshrom's folds, Hopf, torus and "
+        "codimension-two points of the averaged system (11) and the full model (5), each against AUTO-07p's "
+        "independent continuation, with a tolerance and a verdict (the optional stage "
+        "`snakemake -c2 validation`);",
         "* [`MANIFEST.json`](MANIFEST.json) — the sha256, notebook and config sections of every output of "
         "that build, and the software that made it;",
         "* `notebooks/` — each figure's executed notebook, ending with its verdict table: `.ipynb` (GitHub "
@@ -168,11 +211,18 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
         "",
         "Each figure's plotted data is `paper_figures/<figure>.csv` of a build (not copied here).",
         "",
-        "| figure | verdicts of the claims on it |",
+        "## The verdict on the paper",
+        "",
+        "From the rows of CLAIMS.md (the same words open it):",
+        "",
+        *verdict_summary(claims.itertuples(index=False)),
+        "",
+        "| figure | the paper on it (written from its rows of CLAIMS.md) |",
         "|---|---|",
     ]
+    sentences = {n: figure_sentence(_verdict_frame(rows[n])) if len(rows[n]) else "—" for n in names}
     for n in names:
-        out.append(f"| [{_md_cell(titles[n])}](#{n}) | {_verdict_counts(rows[n]['verdict']) or '—'} |")
+        out.append(f"| [{_md_cell(titles[n])}](#{n}) | {_md_cell(sentences[n])} |")
     out.append("")
     for cat in dict.fromkeys(f["category"] for f in spec["figures"]):
         out += [f"## {cat}", ""]
@@ -182,14 +232,16 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
             mine = rows[n]
             if len(mine):
                 out += [
-                    f"**Verdicts** ({_verdict_counts(mine['verdict'])}): the claims of CLAIMS.md on this "
-                    "figure, as its notebook's verdict table shows them.",
+                    f"**Verdict** (written from the rows below): {sentences[n]}",
+                    "",
+                    "The rows of CLAIMS.md on this figure, as its notebook's verdict table shows them:",
                     "",
                     "| " + " | ".join(TABLE_COLUMNS) + " |",
                     "|" + "---|" * len(TABLE_COLUMNS),
                 ]
-                for _, r in mine.iterrows():
-                    cells = [r["id"], r["statement"], r["paper"], r["computed"], r["tolerance"], f"**{r['verdict']}**"]
+                for r in _verdict_frame(mine).itertuples(index=False):
+                    cells = list(r)
+                    cells[TABLE_COLUMNS.index("verdict")] = f"**{cells[TABLE_COLUMNS.index('verdict')]}**"
                     out.append("| " + " | ".join(_md_cell(c) for c in cells) + " |")
                 out.append("")
             else:
@@ -205,12 +257,14 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
 def published_index(spec: dict) -> list[dict]:
     """What docs/ holds: ``{"docs": path in docs/, "build": path in the build, "compare": "bytes" |
     "notebook" | "manifest"}`` for the gallery, every figure and its executed notebook (``.ipynb`` and
-    ``.html``), the two ledgers and the manifest, sorted by docs path."""
+    ``.html``), the two ledgers, the manifest and the pages of the optional stages (:data:`STAGE_PAGES`,
+    with their ``stage`` and ``command``), sorted by docs path."""
     entries = [
         {"docs": "README.md", "build": GALLERY, "compare": "bytes"},
         {"docs": "CLAIMS.md", "build": spec["claims"], "compare": "bytes"},
         {"docs": "ERRATA.md", "build": spec["errata"], "compare": "bytes"},
         {"docs": "MANIFEST.json", "build": spec["manifest"], "compare": "manifest"},
+        *({**page, "compare": "bytes"} for page in STAGE_PAGES),
     ]
     for f in spec["figures"]:
         entries.append({"docs": _docs_figure(f), "build": f["png"], "compare": "bytes"})
@@ -339,6 +393,38 @@ def _config_sources(config_files) -> list[str]:
     return out
 
 
+# ------------------------------------------------------------------ the README's first screen: the verdict
+#: the markers of the README's verdict block, which publish writes from docs/CLAIMS.md and the check compares
+README = "README.md"
+README_BEGIN = (
+    "<!-- verdict: written by `snakemake -c2 publish` from docs/CLAIMS.md (its section The verdict); do not edit -->"
+)
+README_END = "<!-- /verdict -->"
+
+
+def verdict_section(claims_md: str) -> str:
+    """The body of CLAIMS.md's section "## The verdict" (the sentence and the tables by cause), stripped."""
+    m = re.search(r"^## The verdict\n(.*?)(?=^## )", claims_md, re.S | re.M)
+    if not m:
+        raise ValueError("CLAIMS.md has no section '## The verdict': rebuild it with `snakemake -c2 CLAIMS.md`")
+    return m.group(1).strip()
+
+
+def _without_verdict(readme: str) -> str:
+    """``readme`` with its verdict block emptied (what publish writes there is not a source of the build)."""
+    a, b = readme.find(README_BEGIN), readme.find(README_END)
+    return readme if a < 0 or b < a else readme[: a + len(README_BEGIN)] + readme[b:]
+
+
+def readme_with_verdict(readme: str, claims_md: str) -> str:
+    """``readme`` with the text between :data:`README_BEGIN` and :data:`README_END` replaced by the verdict section
+    of ``claims_md``; a README without the two markers is an error naming them."""
+    a, b = readme.find(README_BEGIN), readme.find(README_END)
+    if a < 0 or b < a:
+        raise ValueError(f"{README} lacks the verdict block: the lines {README_BEGIN!r} ... {README_END!r}")
+    return readme[: a + len(README_BEGIN)] + "\n\n" + verdict_section(claims_md) + "\n\n" + readme[b:]
+
+
 def publish(root, docs=None) -> list[str]:
     """Copy the build of ``root`` into ``docs`` (default ``root/docs``) as its index lists it, and remove
     every other file of ``docs``; returns the docs paths written. Refuses a build made with any config
@@ -356,7 +442,8 @@ def publish(root, docs=None) -> list[str]:
         )
     missing = [e["build"] for e in index if not (root / e["build"]).is_file()]
     if missing:
-        raise FileNotFoundError(f"the build lacks {missing}: run `snakemake -c2` first")
+        commands = dict.fromkeys(e.get("command", "snakemake -c2") for e in index if e["build"] in missing)
+        raise FileNotFoundError(f"the build lacks {missing}: run {' and '.join(f'`{c}`' for c in commands)} first")
     content = {e["docs"]: published_bytes(root, e) for e in index}  # everything read before docs/ changes
     for rel in sorted(_docs_files(docs) - set(content)):
         (docs / rel).unlink()
@@ -370,6 +457,14 @@ def publish(root, docs=None) -> list[str]:
     for d in sorted((p for p in docs.rglob("*") if p.is_dir()), reverse=True):
         if not any(d.iterdir()):
             d.rmdir()
+    # the README's first screen says the verdict in the words of the published ledger
+    readme = root / README
+    text = readme.read_text(encoding="utf-8")
+    new = readme_with_verdict(text, (docs / "CLAIMS.md").read_text(encoding="utf-8"))
+    if new != text:
+        tmp = readme.with_name(readme.name + ".tmp")
+        tmp.write_text(new, encoding="utf-8")
+        tmp.replace(readme)
     return sorted(content)
 
 
@@ -391,14 +486,84 @@ def _manifest_difference(published: dict, built: dict) -> str:
     return "; ".join(parts)
 
 
-def check_published(root, docs=None) -> list[str]:
+def _git(root: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True)
+
+
+def source_problems(root, manifest: dict, where: str = f"{DOCS}/MANIFEST.json") -> tuple[list[str], list[str]]:
+    """The rule of the published manifest (module docstring) in the git checkout ``root``: ``manifest``
+    (``where``, parsed) must record a clean build (``software.dirty`` false) of a commit that is an
+    ancestor of ``HEAD`` and whose tracked files outside docs/ are ``HEAD``'s. Returns ``(problems,
+    notes)``: one line per breach, naming the commit and the rule (:data:`SOURCE_RULE`); a note instead
+    when ``root`` is not the top folder of a git checkout (then there is nothing to judge against), and a
+    note when the rule holds."""
+    root = Path(root)
+    top = _git(root, "rev-parse", "--show-toplevel")
+    if top.returncode != 0 or Path(top.stdout.strip()).resolve() != root.resolve():
+        return [], [f"not checked: the commit of {where} against the sources ({root} is not a git checkout)"]
+    head = _git(root, "rev-parse", "HEAD")
+    if head.returncode != 0:
+        return [], [f"not checked: the commit of {where} against the sources ({root} has no commit yet)"]
+    head = head.stdout.strip()[:12]
+    sw = manifest.get("software") or {}
+    commit, dirty = sw.get("commit"), sw.get("dirty")
+    if not commit:
+        return [f"{where} records no git commit (a build outside a git checkout); {SOURCE_RULE}"], []
+    short = str(commit)[:12]
+    problems = []
+    if dirty is True:
+        problems.append(
+            f"{where} is from a dirty build of commit {short} (its tracked files differed from it); {SOURCE_RULE}"
+        )
+    elif dirty is not False:
+        problems.append(
+            f"{where} does not record whether the build of {short} was clean (dirty: {dirty!r}); {SOURCE_RULE}"
+        )
+    if _git(root, "cat-file", "-e", f"{commit}^{{commit}}").returncode != 0:
+        problems.append(
+            f"{where} is from commit {short}, which this clone does not hold (a shallow clone? "
+            f"`git fetch --unshallow`); {SOURCE_RULE}"
+        )
+        return problems, []
+    ancestor = _git(root, "merge-base", "--is-ancestor", str(commit), "HEAD")
+    if ancestor.returncode != 0:
+        why = "not an ancestor of" if ancestor.returncode == 1 else f"not comparable with ({ancestor.stderr.strip()})"
+        problems.append(f"{where} is from commit {short}, which is {why} HEAD ({head}); {SOURCE_RULE}")
+        return problems, []
+    diff = _git(root, "diff", "--name-only", str(commit), "HEAD", "--", ".", f":!{DOCS}")
+    changed = diff.stdout.split() if diff.returncode == 0 else None
+    if changed and README in changed:
+        # publish itself writes the README's verdict block: only a change outside it is a change of the sources
+        then, now = (_git(root, "show", f"{ref}:{README}").stdout for ref in (commit, "HEAD"))
+        if _without_verdict(then) == _without_verdict(now):
+            changed.remove(README)
+    if changed is None or changed:
+        what = (
+            f"in {len(changed)} file(s): {', '.join(changed[:3])}{', ...' if len(changed) > 3 else ''}"
+            if changed
+            else f"(git diff failed: {diff.stderr.strip()})"
+        )
+        problems.append(
+            f"{where} is from commit {short}, whose sources differ from those of HEAD ({head}) {what}; {SOURCE_RULE}"
+        )
+    if problems:
+        return problems, []
+    same = "HEAD" if _git(root, "rev-parse", "HEAD").stdout.strip() == commit else f"an ancestor of HEAD ({head})"
+    return [], [f"{where} is from a clean build of commit {short} ({same}, the same sources outside {DOCS}/)"]
+
+
+def check_published(root, docs=None, notes: list | None = None, all_stages: bool = False) -> list[str]:
     """Every way ``docs`` (default ``root/docs``) differs from what the build in ``root`` publishes, one
     line each (empty: up to date): a *stale* file (its sha256, as :data:`published_index` compares it,
     differs from the build's; MANIFEST.json names the records that differ), a *missing* one, an *extra*
-    one (in docs/ but not published by the build), or a build output the index lists but the build
-    lacks. Each line says how to refresh."""
+    one (in docs/ but not published by the build), a build output the index lists but the build lacks,
+    or a breach of the rule of the published manifest (:func:`source_problems`). Each line says how to
+    refresh. What is not checked here, and why, is appended to ``notes`` (if given): a page of an optional
+    stage that was not built here (a problem instead with ``all_stages``), the git rule outside a git
+    checkout."""
     root = Path(root)
     docs = Path(docs) if docs is not None else root / DOCS
+    notes = notes if notes is not None else []
     try:
         index = _load_index(root)
     except FileNotFoundError as exc:
@@ -407,9 +572,16 @@ def check_published(root, docs=None) -> list[str]:
     for e in index:
         src, dst = root / e["build"], docs / e["docs"]
         if not src.is_file():
-            problems.append(
-                f"build incomplete: {e['build']} (published as docs/{e['docs']}) is not in {root}; run `snakemake -c2`"
-            )
+            command = e.get("command", "snakemake -c2")
+            if "stage" in e and not all_stages:
+                notes.append(
+                    f"not built here: docs/{e['docs']} is not checked (the optional stage {e['stage']} makes it, "
+                    f"{e['build']}, and did not run here); run `{command}`"
+                )
+            else:
+                problems.append(
+                    f"build incomplete: {e['build']} (published as docs/{e['docs']}) is not in {root}; run `{command}`"
+                )
             continue
         if not dst.is_file():
             problems.append(f"missing docs/{e['docs']}: the build makes it from {e['build']}; refresh: `{REFRESH}`")
@@ -420,6 +592,10 @@ def check_published(root, docs=None) -> list[str]:
                 diff = _manifest_difference(manifest_record(have), manifest_record(want))
             except json.JSONDecodeError as exc:
                 diff = f"docs/{e['docs']} is not JSON ({exc})"
+            else:
+                breaches, fine = source_problems(root, json.loads(have), f"docs/{e['docs']}")
+                problems += breaches
+                notes += fine
             if diff:
                 problems.append(f"stale docs/{e['docs']}: differs from {e['build']} in {diff}; refresh: `{REFRESH}`")
         elif want != have:
@@ -430,6 +606,16 @@ def check_published(root, docs=None) -> list[str]:
             )
     for rel in sorted(_docs_files(docs) - {e["docs"] for e in index}):
         problems.append(f"extra docs/{rel}: the build publishes no such file; refresh (`{REFRESH}`) removes it")
+    readme, claims = root / README, docs / "CLAIMS.md"
+    if readme.is_file() and claims.is_file():
+        try:
+            text = readme.read_text(encoding="utf-8")
+            if readme_with_verdict(text, claims.read_text(encoding="utf-8")) != text:
+                problems.append(
+                    f"stale {README}: its verdict block is not docs/CLAIMS.md's verdict; refresh: `{REFRESH}`"
+                )
+        except ValueError as exc:
+            problems.append(str(exc))
     return problems
 
 
@@ -468,6 +654,12 @@ def main(argv=None) -> int:
     )
     ap.add_argument("--root", default=".", help="the checkout holding the build (default: .)")
     ap.add_argument("--docs", default=None, help=f"the published copy (default: ROOT/{DOCS})")
+    ap.add_argument(
+        "--all-stages",
+        action="store_true",
+        help="with --check: a page of an optional stage (docs/AUTO07P.md) not built here is a problem, not a "
+        "note (CI builds every stage first)",
+    )
     mode = ap.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true", help="compare docs/ with the build; exit 1 if it differs")
     mode.add_argument(
@@ -492,9 +684,12 @@ def main(argv=None) -> int:
             Path(dst).write_text(markdown_html(Path(src).read_text(encoding="utf-8"), Path(src).name), encoding="utf-8")
         return 0
     if args.check:
-        problems = check_published(root, args.docs)
+        notes: list[str] = []
+        problems = check_published(root, args.docs, notes, all_stages=args.all_stages)
         for p in problems:
             print(p)
+        for n in notes:
+            print(f"note: {n}")
         docs = Path(args.docs) if args.docs else root / DOCS
         print(f"{docs}: {len(problems)} problem(s)" if problems else f"{docs}: up to date with the build")
         return 1 if problems else 0
@@ -509,6 +704,10 @@ def main(argv=None) -> int:
         f"published {len(written)} files into {docs} ({size / 1e6:.1f} MB); check: "
         "python -m sloshrom.provenance.publish --check"
     )
+    # what the check will say of the manifest just published (the build's git state: commit it, then publish)
+    breaches, _ = source_problems(root, json.loads((docs / "MANIFEST.json").read_text(encoding="utf-8")))
+    for b in breaches:
+        print(f"warning: the check will refuse this copy: {b}")
     return 0
 
 

@@ -512,19 +512,28 @@ def verify(
     return 0
 
 
-def published(repo, docs=None) -> int:
+def published(repo, docs=None, all_stages: bool = False) -> int:
     """``--published``: the published copy ``docs`` (default ``repo/docs``) against the build in ``repo``
     (:func:`sloshrom.provenance.publish.check_published`), with no rebuild: 0 if docs/ is exactly what the
-    build publishes, 1 naming each stale, missing or extra file."""
+    build publishes and its manifest is from a clean build of this checkout's sources (HEAD's, all but
+    docs/), 1 naming each stale, missing or extra file or the breach. What is not checked is printed as a
+    note: a page of an optional stage not built here (with ``all_stages`` a failure), the git rule outside
+    a git checkout."""
     from .publish import check_published
 
-    problems = check_published(repo, docs)
+    notes: list[str] = []
+    problems = check_published(repo, docs, notes, all_stages=all_stages)
     for line in problems:
         print(f"  {line}")
+    for line in notes:
+        print(f"  note: {line}")
     where = docs or f"{repo}/docs"
+    unbuilt = sum(n.startswith("not built here") for n in notes)
+    unchecked = f"; {unbuilt} page{'s' if unbuilt != 1 else ''} of an optional stage not built here, not checked"
     print(
         f"verify: {'FAILED' if problems else 'OK'} (published copy {where}: "
-        f"{len(problems) or 'no'} difference{'s' if len(problems) != 1 else ''} from the build)"
+        f"{len(problems) or 'no'} difference{'s' if len(problems) != 1 else ''} from the build"
+        f"{unchecked if unbuilt else ''})"
     )
     return 1 if problems else 0
 
@@ -553,9 +562,17 @@ def main(argv=None, prog: str = "python -m sloshrom.provenance.verify") -> int:
         help="instead: check the published copy DIR (default: REPO/docs) against the build in "
         "--repo, without rebuilding (CI runs it after a build from scratch)",
     )
+    ap.add_argument(
+        "--all-stages",
+        action="store_true",
+        help="with --published: a page of an optional stage (docs/AUTO07P.md, `snakemake -c2 validation`) "
+        "not built here fails the check instead of being noted (CI builds every stage first)",
+    )
     a = ap.parse_args(argv)
+    if a.all_stages and a.published is None:
+        ap.error("--all-stages goes with --published")
     if a.published is not None:
-        return published(a.repo, a.published or None)
+        return published(a.repo, a.published or None, all_stages=a.all_stages)
     try:
         return verify(a.repo, a.manifest, a.rebuilt, a.cores, a.rtol, a.keep)
     except VerifyError as exc:

@@ -20,7 +20,6 @@ sloshrom's values:
 from __future__ import annotations
 
 import math
-import time
 
 import pandas as pd
 
@@ -191,14 +190,15 @@ def _fmt(x, digits=10):
 
 
 def summary_markdown(df: pd.DataFrame, meta: dict) -> str:
-    """results/validation/AUTO07P.md: the verdict counts, the table, and the notes of ``meta``."""
+    """results/validation/AUTO07P.md: the verdict counts, the table, and the notes of ``meta``. Nothing of
+    the run that made it (no run time: the job's log has it), so that equal results give equal bytes:
+    docs/AUTO07P.md is this file, checked by sha256 (:mod:`sloshrom.provenance.publish`)."""
     n = df["verdict"].value_counts().to_dict()
     lines = [
         "# sloshrom against AUTO-07p",
         "",
         f"AUTO-07p {meta.get('bifpy', '')} through bifpy; {len(df)} points: "
         f"{n.get('pass', 0)} pass, {n.get('fail', 0)} fail, {n.get('n/a', 0)} n/a. "
-        f"Run time {meta.get('seconds', float('nan')):.1f} s. "
         "Tolerances (relative): folds and Hopf points of (11) 1e-6, codimension-two points 1e-5, folds and "
         "torus (Neimark-Sacker) points of the full model (5) 1e-4.",
         "",
@@ -273,7 +273,6 @@ def auto07p_job(prm: dict, inputs: list[str]):
     from ..averaged.saddle_node import sn_points
 
     auto07p.require_auto()
-    t0 = time.time()
     cfg = prm["validation"]
     av, fu = cfg["averaged"], cfg["full"]
     rows, notes = [], []
@@ -345,5 +344,5 @@ def auto07p_job(prm: dict, inputs: list[str]):
         "(sloshrom.full.bifurcation_curves: bordered det(M - I), bialternate product); the values "
         "interpolated between continuation steps that they replace are in the note column."
     )
-    md = summary_markdown(df, {"bifpy": bv, "seconds": time.time() - t0, "notes": notes})
+    md = summary_markdown(df, {"bifpy": bv, "notes": notes})
     return [df, md]

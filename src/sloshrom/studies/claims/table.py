@@ -40,6 +40,7 @@ __all__ = [
     "claims_table_path",
     "read_claims",
     "verdict_rows",
+    "verdict_frame",
     "VerdictTable",
     "verdict",
     "figure_sentence",
@@ -162,8 +163,13 @@ def verdict_rows(figure, path=None) -> pd.DataFrame:
     order of the ledger, as the verdict table shows them (columns :data:`TABLE_COLUMNS`, all text)."""
     key = figure_key(figure)
     df = read_claims(path)
-    mine = df[df["figures"].str.split().apply(lambda keys: key in keys)]
-    out = mine[["id", "statement", "paper", "computed", "tolerance", "verdict", "cause", "kind"]].copy()
+    return verdict_frame(df[df["figures"].str.split().apply(lambda keys: key in keys)])
+
+
+def verdict_frame(rows: pd.DataFrame) -> pd.DataFrame:
+    """Rows of the claim table as a verdict table shows them (columns :data:`TABLE_COLUMNS`; kind → the paper /
+    beyond the paper)."""
+    out = rows[["id", "statement", "paper", "computed", "tolerance", "verdict", "cause", "kind"]].copy()
     out["kind"] = out["kind"].map({PAPER: "the paper", BEYOND: "beyond the paper"})
     out.columns = list(TABLE_COLUMNS)
     return out.reset_index(drop=True)
