@@ -68,7 +68,16 @@ def test_verdict_rows_are_the_claims_on_the_figure_in_ledger_order(tmp_path):
     rows = verdict_rows("paper_figures/fig08", path)  # an output stem, as the notebooks pass it
     assert list(rows.columns) == list(TABLE_COLUMNS)
     assert list(rows["claim"]) == ["T1", "F8a", "A1"]
-    assert rows.iloc[0].tolist() == ["T1", "statement T1", "0.268", "0.268055", "3 decimals", "confirmed", "", "the paper"]
+    assert rows.iloc[0].tolist() == [
+        "T1",
+        "statement T1",
+        "0.268",
+        "0.268055",
+        "3 decimals",
+        "confirmed",
+        "",
+        "the paper",
+    ]
     # an empty paper value / computed value stands for the statement / the evidence, an empty tolerance for "—"
     assert rows.iloc[1].tolist() == [
         "F8a",
