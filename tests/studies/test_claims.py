@@ -53,6 +53,7 @@ LEDGER_ORDER = [
     "F12",
     "F13",
     "F14d",
+    "SIM1",
     "AV",
     "H1",
     "F2",
@@ -329,6 +330,15 @@ def fake_data():
             columns=["k_sign", "case", "beta_bar", "stated", "n_sigma", "n_disagree", "sigma_lo", "sigma_hi"],
         ),
         "errata_numbers": {"(24b)": "E10", "text after (20)": "E7"},
+        "sim_distance": pd.DataFrame(
+            {
+                "case": ["fig10", "fig11a", "fig11b", "fig12"],
+                "eps": 0.05,
+                "residual_sim31": 0.01,
+                "residual_sim11": 0.002,
+                "n": 500,
+            }
+        ),
         "modal_masses": {
             "h_over_R": [0.02, 4.0],
             "n_points": 400,
@@ -512,6 +522,10 @@ def _flip_sn3(d, p):
     d["sn_regions"].loc[1, ["n_disagree", "sigma_lo", "sigma_hi"]] = [100, 0.0, 0.99]
 
 
+def _flip_sim1(d, p):
+    d["sim_distance"].loc[3, "residual_sim31"] = 0.6
+
+
 def _flip_a1(d, p):
     _structure(d)["distance"][1]["dA_rel"] = 0.2
 
@@ -550,6 +564,7 @@ def _flip_b3(d, p):
         ("F2", _flip_f2, "refuted"),
         ("SN2", _flip_sn2, "refuted"),
         ("SN3", _flip_sn3, "refuted"),
+        ("SIM1", _flip_sim1, "refuted"),
         ("M1", _flip_m1, "refuted"),
         ("M3", _flip_m3, "refuted"),
         ("S1", _flip_s1, "refuted"),
@@ -713,6 +728,21 @@ def test_a_misprint_row_cites_the_erratum_by_its_number(tmp_path, fake):
     ledger = {c.id: c for c in evaluate(write(tmp_path, data), prm)}
     assert "ERRATA.md E11, (24b)" in ledger["H1"].why and ledger["H1"].cause == "misprint"
     assert "ERRATA.md E8, text after (20)" in ledger["SN3"].why
+
+
+def test_sim_distance_job_measures_the_slow_trajectory_against_both_manifolds():
+    """At the Fig. 10 point (λ = 0.6, A = 1.62 of the Fig. 6/8 set) the full model settles on its periodic response,
+    which lies on the slow manifold of (11) (a fixed point of (11) is on it exactly; the full model's within
+    averaging's O(ε)), and off the ε → 0 SIM (31) (εσ = εβ = 0.25)."""
+    prm = {
+        s: {**FIG8.as_dict(), "lam": lam, "A": 1.62, "periods": 200, "steps_per_period": 64, "samples_per_period": 8}
+        for s, lam in (("fig10", 0.6), ("fig11", 0.4), ("fig12", 0.1))
+    }
+    prm["fig10"]["y0"], prm["fig12"]["y0"] = [0.0] * 4, [0.0, 0.0, 0.5, 0.0]
+    prm["fig11"]["y0_a"], prm["fig11"]["y0_b"] = [0.0] * 4, [0.0, 0.0, 0.5, 0.0]
+    t = claim_inputs.sim_distance(prm, []).set_index("case")
+    assert list(t.index) == ["fig10", "fig11a", "fig11b", "fig12"]
+    assert t.loc["fig10", "residual_sim11"] < 0.05 < 0.3 < t.loc["fig10", "residual_sim31"]
 
 
 def test_sn_regions_job_finds_the_misstated_softening_region():

@@ -165,6 +165,9 @@ JOBS: dict[str, Job] = {
         ),
     ),
     "claim_modal_masses": Job("sloshrom.studies.claim_inputs:modal_masses", (Read("fig02", ("fig02",)),)),
+    "claim_sim_distance": Job(
+        "sloshrom.studies.claim_inputs:sim_distance", tuple(Read(s, (s,)) for s in ("fig10", "fig11", "fig12"))
+    ),
     "claim_sn_regions": Job(
         "sloshrom.studies.claim_inputs:sn_regions",
         (

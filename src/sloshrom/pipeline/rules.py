@@ -78,6 +78,7 @@ def claim_inputs(resolved: Mapping) -> dict[str, tuple[str, str]]:
         # written with ERRATA.md by rule errata (not a job of sloshrom.pipeline.jobs: its sections are ERRATA_SECTIONS)
         "errata_numbers": (ERRATA_NUMBERS, None),
         "sn_regions": ("results/regimes/claims/sn_regions.csv", "claim_sn_regions"),
+        "sim_distance": ("results/regimes/claims/sim_distance.csv", "claim_sim_distance"),
         "bifurcation_structure": ("results/regimes/claims/bifurcation_structure.json", "claim_bifurcation_structure"),
         "hopf_criticality": ("results/regimes/claims/hopf_criticality.csv", "claim_bifurcation_structure"),
         **{f"points_{m}": (f"results/regimes/maps/{m}/points.csv", "regime_map_merge") for m in regime_maps(resolved)},
@@ -170,6 +171,9 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
             ["results/regimes/claims/modal_masses.json"], "results/logs/claims/modal_masses.log"
         ),
         "claim_sn_regions": _job_rule(["results/regimes/claims/sn_regions.csv"], "results/logs/claims/sn_regions.log"),
+        "claim_sim_distance": _job_rule(
+            ["results/regimes/claims/sim_distance.csv"], "results/logs/claims/sim_distance.log"
+        ),
         "claim_bifurcation_structure": _job_rule(
             ["results/regimes/claims/bifurcation_structure.json", "results/regimes/claims/hopf_criticality.csv"],
             "results/logs/claims/bifurcation_structure.log",

@@ -212,6 +212,46 @@ def modal_masses(prm: dict, inputs: list[str]) -> dict:
     }
 
 
+# ----------------------------------------------------------------------------- Figs. 10–12 on the SIM (claim SIM1)
+#: the figures section 4 says show the "slow flow evolution on the SIM"
+SIM_FIGURES = ("fig10", "fig11", "fig12")
+
+
+def sim_distance(prm: dict, inputs: list[str]) -> pd.DataFrame:
+    """Section 4: Figs. 10–12 show the "slow flow evolution on the SIM" (31) — how far the slow trajectory of the
+    full model (the period means of φ₁, φ₂ (9) on the plane (N, 4|C|²),
+    :func:`~sloshrom.averaged.slow_invariant_manifold.trajectory_on_sim`) lies from the SIM (31) (ε → 0,
+    :func:`~sloshrom.averaged.slow_invariant_manifold.sim_curve`) and from the slow manifold of (11) at the run's ε
+    (:func:`~sloshrom.averaged.slow_invariant_manifold.sim_curve_averaged`), over the second half of each run of
+    the figure's section (its state, ``periods``, ``steps_per_period``, ``samples_per_period``). One row per run:
+    the median relative residual |4|C|² − curve(N)| / 4|C|² from each manifold."""
+    from ..averaged.slow_invariant_manifold import sim_curve, sim_curve_averaged, trajectory_on_sim
+    from ..full.simulation import SolverOptions, simulate
+    from .regime_cases import figure_cases
+
+    rows = []
+    for name, p, y0 in figure_cases(prm, SIM_FIGURES):
+        c = prm[name.rstrip("ab")]
+        spp = int(c["samples_per_period"])
+        r = simulate(
+            p, y0, int(c["periods"]), SolverOptions(steps_per_period=int(c["steps_per_period"]), samples_per_period=spp)
+        )
+        _, N, C4 = trajectory_on_sim(r, spp, spp)
+        half = slice(len(N) // 2, None)
+        N, C4 = N[half], C4[half]
+        rel = lambda curve: float(np.median(np.abs(C4 - curve) / C4))  # noqa: E731
+        rows.append(
+            {
+                "case": name,
+                "eps": p.eps,
+                "residual_sim31": rel(sim_curve(N, p.lam, p.k)),
+                "residual_sim11": rel(sim_curve_averaged(N, p)),
+                "n": int(len(N)),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
 # ----------------------------------------------------------------------------- the regions after (20) (claim SN3)
 #: the regions of σ with saddle-nodes as the text after (20) states them: (sign of k, β̄ range) -> the predicate of
 #: σ (σ₂ = β̄/(β̄ − 1)), with the paper's words

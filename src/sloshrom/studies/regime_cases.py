@@ -21,10 +21,11 @@ BASIN_SECTIONS = ("fig06", "fig11", "fig12")
 _PICK = ("eps", "k", "sigma", "beta", "lam", "A")
 
 
-def figure_cases(sections: Mapping) -> list[tuple[str, Params, list]]:
-    """(name, Params, y0) of every time-history figure, from ``sections`` (config section name -> values)."""
+def figure_cases(sections: Mapping, which: tuple = FIGURE_CASE_SECTIONS) -> list[tuple[str, Params, list]]:
+    """(name, Params, y0) of every time-history figure (of ``which``, in their order), from ``sections`` (config
+    section name -> values)."""
     out = []
-    for fig in FIGURE_CASE_SECTIONS:
+    for fig in which:
         c = sections[fig]
         p = Params.from_mapping(c)
         if fig == "fig11":

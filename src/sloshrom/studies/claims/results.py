@@ -7,7 +7,8 @@ The files come as a mapping name → path (the names the rule ``claims`` lists, 
 every regime map, ``shares_<case>`` for every basin computation, ``modal_masses`` (JSON, Fig. 2:
 :func:`sloshrom.studies.claim_inputs.modal_masses`), ``sn_regions`` (CSV, the regions after (20):
 :func:`sloshrom.studies.claim_inputs.sn_regions`), ``errata_numbers`` (JSON, {row of ERRATA.md: its E-number},
-written with ERRATA.md: :meth:`Results.erratum`), and (optional) ``map_sensitivity`` (CSV: the
+written with ERRATA.md: :meth:`Results.erratum`), ``sim_distance`` (CSV, Figs. 10–12 against the SIM:
+:func:`sloshrom.studies.claim_inputs.sim_distance`), and (optional) ``map_sensitivity`` (CSV: the
 per-point columns of every map re-decided with the classifier's thresholds moved ±20%,
 :func:`sloshrom.studies.claim_inputs.map_sensitivity`; :meth:`Results.label_variant` puts them in place of the
 map's own for the sensitivity run). Map and basin names are only keys: a claim
@@ -46,6 +47,7 @@ _SINGLE = {
     "modal_masses",
     "sn_regions",
     "errata_numbers",
+    "sim_distance",
 }
 _INDEXED = {"figure_cases": "case", "avf_summary": "case"}
 #: the per-point columns of a map that its label variants replace (:meth:`Results.label_variant`)

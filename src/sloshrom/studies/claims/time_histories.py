@@ -15,7 +15,7 @@ import numpy as np
 from .maps import basin_attractors, describe_basins
 from .registry import Claim, claim, fmt, verdict
 from .structure import criticality_text, local_reason
-from .tolerances import DEPENDS, FRAGILE, REFUTED, SENSITIVITY, current_factor
+from .tolerances import DEPENDS, FRAGILE, REFUTED, SENSITIVITY, averaging_rtol, current_factor
 
 __all__ = ["case_stats", "averaged_modulation"]
 
@@ -259,6 +259,47 @@ def fig14d_beatings(R):
         why="" if ok else "the full model's response from rest is not a regular modulation",
         cause="" if ok else "averaging",
         sensitivity=sens,
+    )
+
+
+@claim(
+    "SIM1",
+    figures=("fig10", "fig11", "fig12"),
+    quote="is shown in Figure 10 in terms of time history simulation and slow flow evolution on the SIM",
+    place="section 4 (Figs. 10–12)",
+    reading="the slow trajectory of the full model (period means on the plane (N, 4|C|²)) lies on the SIM (31) "
+    "over the second half of each run of Figs. 10–12, within the accuracy of first-order averaging (median "
+    "relative residual of 4|C|² at most ε); the slow manifold of (11) at the run's ε is the second route",
+)
+def slow_flow_on_the_sim(R):
+    """Section 4: Figs. 10–12 show the slow flow evolving on the SIM (31) — the median relative residual of the
+    full model's slow trajectory from (31) must be within :func:`~.tolerances.averaging_rtol` (sim_distance.csv),
+    for every run; the residual from the slow manifold of (11) says what the trajectory follows instead."""
+    t = R.sim_distance
+    tol = averaging_rtol(float(t["eps"].max()))
+    on = t["residual_sim31"] <= tol
+    ok = bool(on.all())
+    ev = "; ".join(
+        f"{r['case']}: {r['residual_sim31']:.1%} from (31), {r['residual_sim11']:.1%} from the slow manifold of (11)"
+        for _, r in t.iterrows()
+    )
+    return Claim(
+        "SIM1",
+        "section 4",
+        "the slow flow of Figs. 10–12 evolves on the SIM (31)",
+        f"median relative residual of 4|C|² from the SIM (31) over the second half of each run (tolerance {tol:.3g})",
+        verdict(ok),
+        ev,
+        "paper_figures/fig10.png",
+        paper="on the SIM (31)",
+        computed=f"{int(on.sum())} of {len(t)} runs within {tol:.3g} of (31)",
+        tolerance=f"median |Δ(4|C|²)|/4|C|² ≤ ε = {tol:.3g} (scaled)",
+        why=""
+        if ok
+        else "the SIM (31) is the ε → 0 limit of (28)–(29), which drops the O(ε(1 + |σ| + β)) terms of (11): at the "
+        "Fig. 6/8 set (εσ = εβ = 0.25) the full model's slow trajectory lies off (31), nearer the slow manifold of "
+        "(11) at the run's ε",
+        cause="" if ok else "averaging",
     )
 
 
