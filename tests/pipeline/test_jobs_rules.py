@@ -79,9 +79,13 @@ def test_parameter_sets_and_data_names():
 def test_every_job_has_one_rule_and_every_rule_one_job():
     table = rules.job_rules(RESOLVED)
     assert set(table) == set(jobs.JOBS)
-    # the ledger's data are the files claim_inputs names, each made by the job it names
+    # the ledger's data are the files claim_inputs names, each made by the job it names (None: rule errata, which
+    # writes the erratum numbers with ERRATA.md)
     for path, job in rules.claim_inputs(RESOLVED).values():
         assert path in table["claims"]["data"]
+        if job is None:
+            assert path == rules.ERRATA_NUMBERS
+            continue
         assert any(re.fullmatch(re.sub(r"\\\{\w+\\\}", r"[\\w.-]+", re.escape(o)), path) for o in table[job]["outputs"])
 
 

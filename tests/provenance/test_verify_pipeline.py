@@ -75,7 +75,8 @@ def test_config_change_touches_exactly_its_outputs(built):
     cfg["errata"] = {**cfg["errata"], "unused_key_for_the_test": 1}
     touched = config_changes(m, cfg)
     assert set(touched) == {"errata"}
-    assert set(touched["errata"]) == {"ERRATA.md"} | {
+    # ERRATA.md, the comparison figure, and CLAIMS.md, which cites the errata by the numbers ERRATA.md gives them
+    assert set(touched["errata"]) == {"ERRATA.md", "CLAIMS.md"} | {
         f"paper_figures/errata_comparison.{e}" for e in ("csv", "pdf", "png")
     }
 
