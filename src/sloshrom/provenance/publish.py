@@ -125,17 +125,6 @@ def _md_cell(text) -> str:
     return re.sub(r"(?<!\\)\|", r"\\|", str(text)).replace("\n", " ")
 
 
-def _verdict_counts(verdicts) -> str:
-    """``3 confirmed, 1 refuted``: how many of each verdict, in the ledger's order of verdicts."""
-    from ..studies.claims import VERDICTS
-
-    counts: dict[str, int] = {}
-    for v in verdicts:
-        counts[v] = counts.get(v, 0) + 1
-    order = [*VERDICTS, *sorted(set(counts) - set(VERDICTS))]
-    return ", ".join(f"{counts[v]} {v}" for v in order if v in counts)
-
-
 # ------------------------------------------------------------------ captions (the report's, workflow/report/*.rst)
 
 
@@ -172,7 +161,7 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
     :func:`sloshrom.studies.claims.read_claims`) on it - the table its notebook's verdict cell shows,
     from the evaluation that wrote CLAIMS.md - and links to its executed notebook and to CLAIMS.md.
     Links are relative to docs/. A claim on a figure the gallery does not show is an error."""
-    from ..studies.claims.render import verdict_summary
+    from ..studies.claims.render import counts_text, verdict_summary
     from ..studies.claims.table import TABLE_COLUMNS, figure_sentence
     from ..studies.claims.table import verdict_frame as _verdict_frame
 
@@ -184,7 +173,7 @@ def gallery_markdown(spec: dict, claims: pandas.DataFrame, captions: dict[str, s
     rows = {n: claims[keys.apply(lambda ks, n=n: n in ks)] for n in names}
     titles = {n: caption_title(captions[n], n) for n in names}
     paper = claims[claims["kind"] == "paper"]
-    total = _verdict_counts(paper["verdict"])
+    total = counts_text(paper.itertuples(index=False))
 
     out = [
         "# Published results",
