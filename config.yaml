@@ -265,6 +265,8 @@ regimes:
       A_min: 0.05
       A_max: 2.5
       n_A: 100
+      refine_levels: 2      # NUM: the drawn map refined along its boundaries to (100-1)*2^2+1 = 397 nodes per axis
+                            # (sloshrom.studies.refined_maps; the ledger counts on the 100 x 100 grid)
     smr_set:                # Figs. 9, 13, 15c: k = 4/3, sigma = 0, eps = 0.05, beta = 1
       parameter_set: fig13
       lam_min: 0.01
@@ -273,6 +275,7 @@ regimes:
       A_min: 0.01
       A_max: 1.0             # A_crit,SMR(lambda) <= 0.65 on the lambda range; above the upper Hopf curve
       n_A: 100
+      refine_levels: 2       # NUM: 397 nodes per axis, as fig8_set
     softening:              # "SMR exists only for hardening k > 0": the SMR set with k = -4/3
       parameter_set: softening
       lam_min: 0.01
@@ -281,6 +284,7 @@ regimes:
       A_min: 0.01
       A_max: 1.0
       n_A: 30
+      refine_levels: 4      # NUM: (30-1)*2^4+1 = 465 nodes per axis, past the 397 of the other maps
   basins:                   # planes of initial states for the coexistence cases
     axes: [u0, du0]         # CHOICE: the paper varies du0 (Figs. 11, 12); v0 = dv0 = 0 (tank liquid at rest)
     x_range: [-1.5, 1.5]

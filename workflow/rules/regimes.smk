@@ -1,6 +1,6 @@
 # Stage "regimes": the paper's regime claims tested on the full model (5)/(8): the figures of the stage.
 #
-#   regime maps      results/regimes/maps/<map>/{points,scores,boundaries,full_model}
+#   regime maps      results/regimes/maps/<map>/{points,scores,refined,boundaries,full_model}
 #                    -> paper_figures/regime_map_<map>.{png,pdf,csv}   (notebooks/regime_map.ipynb)
 #   basins           results/regimes/basins/<case>.csv -> paper_figures/basins.*   (notebooks/basins.ipynb)
 #   averaged vs full results/regimes/averaged_vs_full*.csv -> paper_figures/averaged_vs_full.*
@@ -20,6 +20,8 @@ rule regime_map_figure:
         scores="results/regimes/maps/{map}/scores.json",
         boundaries="results/regimes/maps/{map}/boundaries.csv",
         full_model="results/regimes/maps/{map}/full_model.csv",
+        refined="results/regimes/maps/{map}/refined.csv",
+        refined_record="results/regimes/maps/{map}/refined.json",
     output:
         png=report(
             "paper_figures/regime_map_{map}.png",

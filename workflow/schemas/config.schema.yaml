@@ -416,7 +416,7 @@ properties:
         additionalProperties:
           type: object
           additionalProperties: false
-          required: [lam_min, lam_max, n_lam, A_min, A_max, n_A]
+          required: [lam_min, lam_max, n_lam, A_min, A_max, n_A, refine_levels]
           if: {not: {required: [parameter_set]}}
           then: {required: [eps, k, sigma, beta]}
           x-compare:
@@ -434,6 +434,7 @@ properties:
             A_min: {$ref: "#/$defs/A"}
             A_max: {$ref: "#/$defs/positive"}
             n_A: {$ref: "#/$defs/count", maximum: 400, description: "A rows; at most 400 (4x), see n_lam"}
+            refine_levels: {type: integer, minimum: 0, maximum: 4, description: "halvings of the spacing of the drawn, refined map; at most 4 (16x finer): a 400 x 400 map's fine grid then has 6385 x 6385 nodes, 41 M labels of 8 bytes in each of the few images the refinement holds (0.3 GB each), and the nodes computed grow with the boundaries' length, about 2x per level"}
       basins:
         type: object
         additionalProperties: false

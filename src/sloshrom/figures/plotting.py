@@ -170,17 +170,37 @@ def series_frame(series: list[Series]) -> pd.DataFrame:
 def draw(ax, frame: pd.DataFrame, panel: str, series: list[Series]) -> None:
     """Draw the rows of ``frame`` that belong to ``panel``, one matplotlib call per segment.
 
-    Styles come from ``series`` (matched by name); a label is attached to the first segment only.
+    Styles come from ``series`` (matched by name); a label is attached to the first segment only. A style with
+    ``cells=(width, height)`` draws each point as the centre of a filled rectangle of that size in data units (a
+    map's uniform cells: exact tiles, where square markers, sized in points, leave gaps or overlap); its other keys
+    are those of :class:`matplotlib.collections.PolyCollection` (``facecolor``, ``hatch``, ``label``, ...).
     """
     styles = {s.name: s.style for s in series if s.panel == panel}
     sub = frame[frame["panel"] == panel]
     for name, style in styles.items():
         rows = sub[sub["series"] == name]
+        if "cells" in style:
+            _draw_cells(ax, rows["x"].to_numpy(), rows["y"].to_numpy(), style)
+            continue
         for j, (_, seg) in enumerate(rows.groupby("segment", sort=True)):
             kw = dict(style)
             if j > 0:
                 kw.pop("label", None)
             ax.plot(seg["x"].to_numpy(), seg["y"].to_numpy(), **kw)
+
+
+def _draw_cells(ax, x: np.ndarray, y: np.ndarray, style: dict) -> None:
+    """Rectangles of size ``style["cells"]`` centred at (x, y), as one PolyCollection (antialiasing off, so that
+    neighbouring cells meet without a seam)."""
+    from matplotlib.collections import PolyCollection
+
+    kw = dict(style)
+    w, h = kw.pop("cells")
+    dx, dy = np.array([-1, 1, 1, -1]) * w / 2, np.array([-1, -1, 1, 1]) * h / 2
+    verts = np.stack([x[:, None] + dx, y[:, None] + dy], axis=2)
+    kw.setdefault("linewidths", 0)
+    kw.setdefault("antialiased", False)
+    ax.add_collection(PolyCollection(verts, **kw))
 
 
 def use_style() -> None:

@@ -5,15 +5,19 @@ plotted data. The studies compute; this module only decides what is drawn and ho
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
+from ..numerics.quadtree import blocks
 from ..studies.basins import basin_shares
+from ..studies.refined_maps import fine_image, fine_labels
 from . import plotting as pl
 
 __all__ = [
     "CLASS_COLORS",
     "MODULATED_COLORS",
     "map_series",
+    "refined_map_series",
     "sweep_series",
     "basin_series",
     "comparison_series",
@@ -88,6 +92,12 @@ def map_series(
                 dict(ls="none", marker="s", ms=marker_size, mew=0, color=color, label=mod),
             )
         )
+    return series + _curve_series(boundaries, full_model)
+
+
+def _curve_series(boundaries: pd.DataFrame, full_model: pd.DataFrame) -> list:
+    """The SN, Hopf and A_SMR curves of the analysis and the full model's folds and NS points, on both panels."""
+    series = []
     styles = {
         "SN": dict(ls="none", marker=".", ms=2.2, color="k", label="SN of (11)"),
         "Hopf": dict(ls="none", marker=".", ms=2.2, color="#b2182b", label="Hopf of (11)"),
@@ -102,6 +112,81 @@ def map_series(
             if len(d):
                 series.append(pl.Series(panel, name, d["lam"], d["A"], dict(style)))
     return series
+
+
+def _block_series(panel, name, image, lams, As, largest, style, label):
+    """Series of the uniform squares of ``image`` (:func:`~sloshrom.numerics.quadtree.blocks`), one per label and
+    side: ``<name> <label> (side n)`` with the squares' centres, each drawn as a cell n fine spacings wide
+    (:func:`~sloshrom.figures.plotting.draw`, ``cells``). ``style(label)``: the style of a label's cells."""
+    values = sorted(set(image.ravel().tolist()), key=lambda v: (isinstance(v, str) and v not in label, str(v)))
+    codes = {v: n for n, v in enumerate(values)}
+    b = blocks(np.vectorize(codes.get, otypes=[np.int64])(image), largest)
+    dl, da = (lams[-1] - lams[0]) / (len(lams) - 1), (As[-1] - As[0]) / (len(As) - 1)
+    out = []
+    for v in values:
+        mine = b[b[:, 3] == codes[v]]
+        for n, side in enumerate(sorted(set(mine[:, 2].tolist()), reverse=True)):
+            sq = mine[mine[:, 2] == side]
+            kw = dict(style(v), cells=(side * dl, side * da))
+            if n:
+                kw.pop("label", None)
+            x = lams[0] + (sq[:, 0] + (side - 1) / 2) * dl
+            y = As[0] + (sq[:, 1] + (side - 1) / 2) * da
+            out.append(pl.Series(panel, f"{name} {v} (side {side})", x, y, kw))
+    return out
+
+
+def refined_map_series(refined: pd.DataFrame, record: dict, boundaries: pd.DataFrame, full_model: pd.DataFrame):
+    """Plotted series of a refined regime map (:mod:`sloshrom.studies.refined_maps`; ``record``: its refined.json):
+    as :func:`map_series`, on the fine grid of effective resolution ``record["effective"]``, drawn as the uniform
+    squares of each label (series ``found <class> (side n)``, ``disagrees with (11) True (side n)``, ``modulated
+    <types> (side n)``: the centres of cells n fine spacings wide, every fine node in exactly one; hatched where
+    the class found differs from (11))."""
+    levels = int(record["levels"])
+    labels = fine_labels(refined, record["grid"], levels)
+    uniform = refined[refined["level"] == 0]
+    lams = np.linspace(uniform["lam"].min(), uniform["lam"].max(), labels.shape[0])
+    As = np.linspace(uniform["A"].min(), uniform["A"].max(), labels.shape[1])
+    largest = 4 * 2**levels  # four cells of the uniform grid
+
+    def square(color, label):
+        return dict(facecolor=color, label=label)
+
+    series = _block_series(
+        "a",
+        "found",
+        fine_image(labels, "found"),
+        lams,
+        As,
+        largest,
+        lambda c: square(CLASS_COLORS.get(c, "#777777"), c),
+        CLASS_COLORS,
+    )
+    disagree = ~fine_image(labels, "agree")
+    if disagree.any():
+        crosses = _block_series(
+            "a",
+            "disagrees with (11)",
+            disagree,
+            lams,
+            As,
+            largest,
+            lambda v: dict(facecolor="none", edgecolor="k", hatch="xxxx", linewidths=0, label="found ≠ (11)"),
+            {},
+        )
+        # only the cells where it disagrees are hatched
+        series += [s for s in crosses if " True " in s.name]
+    series += _block_series(
+        "b",
+        "modulated",
+        fine_image(labels, "modulated_found"),
+        lams,
+        As,
+        largest,
+        lambda m: square(MODULATED_COLORS.get(m, "#ff7f00"), m),
+        MODULATED_COLORS,
+    )
+    return series + _curve_series(boundaries, full_model)
 
 
 def sweep_series(points: pd.DataFrame, marker_size: float = 2.0, mark: tuple | None = None):

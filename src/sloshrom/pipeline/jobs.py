@@ -58,11 +58,12 @@ REGIME_COMMON_KEYS = ("steps_per_period", "horizon", "thresholds", "initial_stat
 @dataclass(frozen=True)
 class Read:
     """``prm[key]``: the value at ``path`` of the resolved config (a part ``{w}`` is the rule's wildcard ``w``),
-    only its ``keys`` where given (in that order)."""
+    only its ``keys`` where given (in that order), without its keys ``drop``."""
 
     key: str
     path: tuple[str, ...]
     keys: tuple[str, ...] | None = None
+    drop: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -95,8 +96,9 @@ def _regimes(*keys: str) -> Read:
     return Read("regimes", ("regimes",), (*REGIME_COMMON_KEYS, *keys))
 
 
-#: the map of a job on one regime map (wildcard ``map``): its name and its section of ``regimes: maps:``
-_MAP = (Wildcard("name", "map"), Read("map", ("regimes", "maps", "{map}")))
+#: the map of a job on one regime map (wildcard ``map``): its name and its section of ``regimes: maps:``, without the
+#: refinement of the drawn map (read by regime_map_refine alone: a change of it reruns that job only)
+_MAP = (Wildcard("name", "map"), Read("map", ("regimes", "maps", "{map}"), drop=("refine_levels",)))
 
 #: the sweep's plane without estimate_cores (sloshrom.studies.regime_sweep.sweep_spec_from_config; eps, k filled in),
 #: and its grid at the rule's wildcard ``size`` (``sweep: sizes: <size>``): a changed grid reruns its own stage only
@@ -137,6 +139,10 @@ JOBS: dict[str, Job] = {
         (_regimes(), *_MAP, Wildcard("tile", "tile", int), Read("n_tiles", ("regimes", "tiles"))),
     ),
     "regime_map_merge": Job("sloshrom.studies.regime_maps:merge_job", (_regimes(), *_MAP)),
+    "regime_map_refine": Job(
+        "sloshrom.studies.refined_maps:refine_job",
+        (_regimes(), Wildcard("name", "map"), Read("map", ("regimes", "maps", "{map}"))),
+    ),
     "regime_map_boundaries": Job("sloshrom.studies.regime_maps:boundaries_job", (_regimes("boundaries_n_lam"), *_MAP)),
     "regime_map_full_model": Job("sloshrom.studies.regime_maps:full_model_job", (_regimes("full_model"), *_MAP)),
     # thresholds, figure cases, basins, averaged vs full, convergence
@@ -237,7 +243,8 @@ def job_parameters(name: str, resolved: Mapping, raw: Mapping, wildcards: Mappin
     for r in JOBS[name].reads:
         if isinstance(r, Read):
             value = _at(resolved, r.path, wildcards)
-            prm[r.key] = value if r.keys is None else {k: value[k] for k in r.keys}
+            value = value if r.keys is None else {k: value[k] for k in r.keys}
+            prm[r.key] = {k: v for k, v in value.items() if k not in r.drop} if r.drop else value
         elif isinstance(r, Wildcard):
             prm[r.key] = r.type(wildcards[r.name])
         elif isinstance(r, ParameterSets):

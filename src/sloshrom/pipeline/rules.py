@@ -156,6 +156,14 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
             "results/logs/regimes/{map}_merge.log",
             data=[f"{maps}/tile_{t}.csv" for t in tiles],
         ),
+        # the drawn map refined along its boundaries, from the uniform map (sloshrom.studies.refined_maps)
+        "regime_map_refine": _job_rule(
+            [f"{maps}/refined.csv", f"{maps}/refined.json"],
+            "results/logs/regimes/{map}_refine.log",
+            data=[f"{maps}/points.csv"],
+            console=True,
+            runtime=30,
+        ),
         "regime_map_boundaries": _job_rule([f"{maps}/boundaries.csv"], "results/logs/regimes/{map}_boundaries.log"),
         "regime_map_full_model": _job_rule([f"{maps}/full_model.csv"], "results/logs/regimes/{map}_full_model.log"),
         "regime_thresholds": _job_rule(["results/regimes/thresholds.json"], "results/logs/regimes/thresholds.log"),
@@ -300,6 +308,8 @@ def map_figure_parameters(resolved: Mapping, name: str) -> str:
             "scores_json": f"{d}/scores.json",
             "boundaries_csv": f"{d}/boundaries.csv",
             "full_model_csv": f"{d}/full_model.csv",
+            "refined_csv": f"{d}/refined.csv",
+            "refined_json": f"{d}/refined.json",
             **{k: m[k] for k in ("eps", "k", "sigma", "beta")},
             **_output(resolved, f"regime_map_{name}"),
         }

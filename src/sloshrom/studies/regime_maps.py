@@ -218,14 +218,17 @@ def tile_columns(spec: MapSpec, tile: int, n_tiles: int) -> np.ndarray:
     return np.arange(tile, spec.n_lam, n_tiles)
 
 
-def initial_conditions(spec: MapSpec, p: Params, i: int, j: int, fps=None, orbits=None) -> list[tuple[str, np.ndarray]]:
+def initial_conditions(
+    spec: MapSpec, p: Params, i: int, j: int, fps=None, orbits=None, seed_key: tuple | None = None
+) -> list[tuple[str, np.ndarray]]:
     """(kind, y0) of the trajectories at grid point (i, j): ``"rest"``, ``"random"`` ×
-    ``n_random`` (seeded by (seed, i, j)), ``"fp<n>"`` on the n-th fixed point of (11) (sorted by N),
+    ``n_random`` (seeded by (seed, i, j), or (seed, *seed_key) where given: the refined maps' nodes between the
+    grid's, :mod:`sloshrom.studies.refined_maps`), ``"fp<n>"`` on the n-th fixed point of (11) (sorted by N),
     and ``"orbit<n>"`` near the periodic orbit of (5) that Newton found from it, if that orbit is
     stable (``orbits``: the list of :func:`~sloshrom.full.periodic_orbits.orbits_from_averaged`,
     computed if not given)."""
     out = [("rest", np.zeros(4))]
-    rng = np.random.default_rng([spec.seed, i, j])
+    rng = np.random.default_rng([spec.seed, *((i, j) if seed_key is None else seed_key)])
     box = np.asarray(spec.ic_box, dtype=float)
     for _ in range(spec.n_random):
         out.append(("random", rng.uniform(-box, box)))
@@ -410,13 +413,15 @@ def compute_tile(
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
 
 
-def point_table(spec: MapSpec, points, ball_mode: int = 1) -> pd.DataFrame:
+def point_table(spec: MapSpec, points, ball_mode: int = 1, seed_keys=None) -> pd.DataFrame:
     """Every trajectory of ``points`` (a list of (i, j, :class:`~sloshrom.model.params.Params`)), integrated by
     one call of the ensemble integrator (:func:`~sloshrom.full.regimes.regime_statistics_many`): the rows and
     columns of :func:`compute_tile`, the initial states and solver settings from ``spec`` (a :class:`MapSpec`, or
-    a :class:`~sloshrom.studies.regime_sweep.SweepSpec`, whose points vary other parameters of (6))."""
+    a :class:`~sloshrom.studies.regime_sweep.SweepSpec`, whose points vary other parameters of (6)); the random
+    states of each point seeded by its ``seed_keys`` entry where given (:func:`initial_conditions`)."""
     rows, P, Y0, fp_phi, balls = [], [], [], [], []
-    for i, j, p in points:
+    seed_keys = [None] * len(points) if seed_keys is None else list(seed_keys)
+    for (i, j, p), seed_key in zip(points, seed_keys, strict=True):
         fps = fixed_points(p)
         orbits = orbits_from_averaged(p, spec.options, fps) if spec.fixed_point_ics else []
         pred = analytic_prediction(p, fps)
@@ -436,7 +441,7 @@ def point_table(spec: MapSpec, points, ball_mode: int = 1) -> pd.DataFrame:
             else []
         )
         phi = np.array([f.phi2 for f in fps])
-        for ic, (kind, y0) in enumerate(initial_conditions(spec, p, i, j, fps, orbits)):
+        for ic, (kind, y0) in enumerate(initial_conditions(spec, p, i, j, fps, orbits, seed_key)):
             rows.append(
                 {
                     "i": i,

@@ -255,7 +255,9 @@ def _criteria() -> list[str]:
         f"* *A statement about the (λ, A) plane* holds when at most {MAP_DISAGREEMENT:.0%} of the relevant grid "
         "points of the regime map disagree: the labels change at up to 1% of the points under step halving or "
         "horizon doubling (section below), and an O(ε) displacement of a boundary moves a few per cent of a "
-        "100 × 100 map.",
+        "100 × 100 map. The shares are counted on the uniform grid of `results/regimes/maps/<map>/points.csv`; "
+        "the gallery draws the maps refined along their boundaries (`sloshrom.studies.refined_maps`), whose "
+        "nodes are not counted: a refined map's nodes crowd where labels change, and would weigh the boundaries.",
         "* *A regime in a time history* (Figs. 10–14d) is the label of `sloshrom.full.regimes` with the thresholds "
         f"of `config.yaml` (`regimes: thresholds`), re-decided with the SMR and regularity thresholds moved "
         f"±{SENSITIVITY:.0%}: a label that changes makes the row *fragile*.",

@@ -1,0 +1,106 @@
+"""The refined regime maps against brute force, and what the refinement costs against the uniform map.
+
+    python benchmarks/refined_maps.py [--maps fig8_set smr_set softening] [--window 40] [--time] [--json FILE]
+
+For each map of config.yaml (``regimes: maps``), from the build's ``results/regimes/maps/<map>/points.csv`` and
+``refined.csv`` (rules regime_map_merge and regime_map_refine):
+
+* **the check**: the window of ``--window`` × ``--window`` fine nodes with the most label changes of the refined map
+  (its busiest boundary, :func:`sloshrom.numerics.quadtree.busiest_window`) computed node by node with the same
+  seeds (:func:`sloshrom.studies.refined_maps.window_check`): the share of equal labels, which must be at least
+  99.5 % (:data:`MIN_SHARE`), with the computed and the filled nodes apart;
+* **the cost** (``--time``): the uniform map and its refinement computed again here, one after the other in this
+  process on one core, so that both see the same machine: the refined map's cost as a multiple of the uniform
+  map's, at most 3 (:data:`MAX_COST`; brute force on the fine grid costs about 4^L times the uniform map).
+
+Exit status 1 if a check fails. Not part of the workflow (``all``); tests/benchmarks/test_refined_maps.py runs the
+check on a finished build.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+
+from sloshrom.pipeline.config import load_config_file, resolve  # noqa: E402
+from sloshrom.studies import refined_maps as rm  # noqa: E402
+from sloshrom.studies.regime_maps import compute_tile, map_spec_from_config, summarize_points  # noqa: E402
+
+#: the least share of equal labels in the busiest window (issue 26)
+MIN_SHARE = 0.995
+#: the largest cost of the refined map, uniform map included, as a multiple of the uniform map's
+MAX_COST = 3.0
+
+
+def map_check(name: str, window: int, timed: bool, root: Path = ROOT) -> dict:
+    """The check (and, with ``timed``, the cost) of map ``name`` of the build under ``root``."""
+    cfg = resolve(load_config_file(root / "config.yaml"))
+    section = cfg["regimes"]["maps"][name]
+    spec = map_spec_from_config(name, section, cfg["regimes"])
+    levels = rm.refine_levels(section)
+    d = root / "results" / "regimes" / "maps" / name
+    refined = pd.read_csv(d / "refined.csv")
+    size = tuple(min(window, n) for n in rm.effective_shape(spec, levels))
+    out = rm.window_check(spec, levels, refined, size)
+    out["passed_check"] = out["share_equal"] >= MIN_SHARE
+    if timed:
+        t0 = time.perf_counter()
+        uniform = summarize_points(compute_tile(spec), spec.state_tol)
+        t1 = time.perf_counter()
+        again, record = rm.refine_map(spec, uniform, levels)
+        t2 = time.perf_counter()
+        out.update(
+            seconds_uniform=round(t1 - t0, 1),
+            seconds_refinement=round(t2 - t1, 1),
+            cost=round((t2 - t0) / (t1 - t0), 3),
+            nodes_computed=record["nodes_uniform"] + record["nodes_refined"],
+            nodes_brute_force=record["nodes_brute_force"],
+            same_as_build=bool(rm.label_of(again).tolist() == rm.label_of(refined).tolist()),
+        )
+        out["passed_cost"] = out["cost"] <= MAX_COST
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--maps", nargs="*", default=None, help="maps of config.yaml (default: all)")
+    ap.add_argument("--window", type=int, default=40, help="fine nodes per side of the brute-force window")
+    ap.add_argument("--time", action="store_true", help="also time the uniform map and its refinement")
+    ap.add_argument("--json", type=Path, default=None, help="write the results here as well")
+    args = ap.parse_args(argv)
+    if not 2 <= args.window <= 200:
+        ap.error(f"--window {args.window}: between 2 and 200 nodes per side (40 000 integrations at most)")
+    logging.basicConfig(level=logging.WARNING)
+    names = args.maps or list(resolve(load_config_file(ROOT / "config.yaml"))["regimes"]["maps"])
+    results = [map_check(n, args.window, args.time) for n in names]
+    for r in results:
+        line = (
+            f"{r['map']:10s} L={r['levels']} window {r['window_size'][0]}x{r['window_size'][1]} at lam "
+            f"{r['lam'][0]:.4f}..{r['lam'][1]:.4f}, A {r['A'][0]:.4f}..{r['A'][1]:.4f}: "
+            f"{r['equal']}/{r['nodes']} equal ({r['share_equal']:.2%}; computed {r['computed_equal']}/{r['computed']},"
+            f" filled {r['filled_equal']}/{r['filled']})"
+        )
+        if "cost" in r:
+            line += (
+                f"; cost {r['cost']:.2f}x the uniform map ({r['seconds_uniform']:.0f} s + {r['seconds_refinement']:.0f}"
+                f" s; {r['nodes_computed']} of {r['nodes_brute_force']} nodes)"
+            )
+        print(line)
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=1) + "\n")
+    ok = all(r["passed_check"] and r.get("passed_cost", True) for r in results)
+    print("OK" if ok else f"FAILED: share >= {MIN_SHARE} and cost <= {MAX_COST} required")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
