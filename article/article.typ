@@ -242,10 +242,12 @@ describes (8) in #D.full_vs_averaged.n_describes of #D.full_vs_averaged.n_cases 
 
 The full model is mapped over $(lambda, A)$ at the paper's parameter sets and with a softening spring, each
 map against the SN and Hopf loci of (11), the SMR threshold (45) and the full model's own folds and NS
-points:
+points. The ledger counts on the uniform $n_lambda times n_A$ grid; the figures draw each map refined along its
+boundaries, where neighbouring labels differ (a quadtree, checked against brute force in each map's busiest
+window), to the resolution in the last column:
 
 #records(D.maps, (("map", "name"), ("set", "set"), ($n_lambda$, "n_lam"), ($n_A$, "n_A"), ($lambda$, "lam"),
-  ($A$, "A")))
+  ($A$, "A"), ("drawn", "drawn")))
 
 #fig("regime_map_fig8_set")
 

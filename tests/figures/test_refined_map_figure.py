@@ -37,15 +37,18 @@ def _refined(levels=1):
                     "found": "2P" if odd else "1P",
                     "modulated_found": "none",
                     "agree": not odd,
+                    "predicted": "1P",
                 }
             )
-    return pd.DataFrame(rows), {"levels": levels, "grid": [3, 3], "effective": [5, 5]}
+    sim = pd.DataFrame(rows)
+    pred = sim[sim["level"] == 0][["I", "J", "level", "lam", "A", "predicted"]]
+    return sim, pred, {"levels": levels, "grid": [3, 3], "effective": [5, 5]}
 
 
 def test_every_fine_node_is_in_exactly_one_drawn_cell_of_its_label():
-    refined, record = _refined()
+    sim, pred, record = _refined()
     empty = pd.DataFrame(columns=["curve", "lam", "A"])
-    series = refined_map_series(refined, record, empty, empty)
+    series = refined_map_series(sim, pred, record, empty, empty)
     frame = pl.series_frame(series)
     found = [s for s in series if s.panel == "a" and s.name.startswith("found ")]
     area = sum(len(s.x) * int(re.search(r"side (\d+)", s.name).group(1)) ** 2 for s in found)

@@ -36,8 +36,8 @@ def spec(**kw):
 def small():
     s = spec()
     uniform = summarize_points(compute_tile(s), s.state_tol)
-    refined, record = rm.refine_map(s, uniform, 1)
-    return s, uniform, refined, record
+    sim, pred, record = rm.refine_map(s, uniform, 1)
+    return s, uniform, sim, pred, record
 
 
 def test_the_fine_grid_holds_the_uniform_grid_at_every_2_to_the_L_th_node():
@@ -64,22 +64,28 @@ def test_seeds_keep_the_uniform_maps_at_its_nodes_and_differ_elsewhere():
 def test_labels_join_the_drawn_columns():
     df = pd.DataFrame({"found": ["1P", "1P+M"], "modulated_found": ["none", "smr"], "agree": [True, False]})
     assert rm.label_of(df).tolist() == ["1P|none|agree", "1P+M|smr|differs"]
-    img = np.array([["1P|none|agree", "M|smr|differs"]], dtype=object)
-    assert rm.fine_image(img, "found").tolist() == [["1P", "M"]]
-    assert rm.fine_image(img, "agree").tolist() == [[True, False]]
+    images = {
+        "found": np.array([["1P", "M"]], dtype=object),
+        "modulated_found": np.array([["none", "smr"]], dtype=object),
+        "agree": np.array([[True, False]]),
+    }
+    assert rm.label_image(images).tolist() == [["1P|none|agree", "M|smr|differs"]]
 
 
 def test_the_refined_map_keeps_the_uniform_map_and_adds_nodes_only_between_differing_labels(small):
-    s, uniform, refined, record = small
+    s, uniform, sim, pred, record = small
     f = 2
-    at0 = refined[refined["level"] == 0].sort_values(["I", "J"])
-    assert len(at0) == s.n_lam * s.n_A
     u = uniform.sort_values(["i", "j"])
-    assert np.array_equal(at0["I"].to_numpy(), u["i"].to_numpy() * f)
-    assert rm.label_of(at0).tolist() == rm.label_of(u).tolist()
-    assert record["nodes_uniform"] == 16 and record["nodes_refined"] == len(refined) - 16 > 0
+    for q in (sim, pred):
+        at0 = q[q["level"] == 0].sort_values(["I", "J"])
+        assert len(at0) == s.n_lam * s.n_A
+        assert np.array_equal(at0["I"].to_numpy(), u["i"].to_numpy() * f)
+        assert at0["predicted"].tolist() == u["predicted"].tolist()
+    assert rm.label_of(sim[sim["level"] == 0].sort_values(["I", "J"])).tolist() == rm.label_of(u).tolist()
+    assert record["nodes_uniform"] == 16 and record["nodes_refined"] == len(sim) - 16 > 0
+    assert record["nodes_predicted"] == len(pred) - 16 > 0
     assert record["effective"] == [7, 7] and record["nodes_brute_force"] == 49
-    # every added node lies in a cell whose uniform corners differ, or beside one (the flood and the crowded ring)
+    # the uniform map's labels change inside this window, not everywhere: some cells are refined, not all
     labels = np.full((4, 4), "", dtype=object)
     labels[u["i"], u["j"]] = rm.label_of(u).to_numpy()
     mixed = (labels[:-1, :-1] != labels[1:, :-1]) | (labels[:-1, :-1] != labels[:-1, 1:])
@@ -87,13 +93,24 @@ def test_the_refined_map_keeps_the_uniform_map_and_adds_nodes_only_between_diffe
     assert mixed.any() and not mixed.all()
 
 
+def test_the_predicted_quadtree_is_the_analysis_at_its_nodes(small):
+    """The class (11) predicts at a predicted-quadtree node is analytic_prediction's there; at the integrated nodes it
+    is the summary's own (the same function)."""
+    s, _, sim, pred, _ = small
+    pred = pred[pred["level"] > 0]
+    again = rm.node_predictions(s, 1, pred[["I", "J"]].to_numpy())
+    assert again["predicted"].tolist() == pred["predicted"].tolist()
+    sim = sim[sim["level"] > 0]
+    assert rm.node_predictions(s, 1, sim[["I", "J"]].to_numpy())["predicted"].tolist() == sim["predicted"].tolist()
+
+
 def test_the_refined_map_equals_brute_force_over_the_whole_small_map(small):
-    """Every node of the 7 x 7 fine grid computed directly, with the same seeds: the refined map's computed nodes are
-    the same computation (equal labels), and its filled ones agree with brute force here."""
-    s, _, refined, _ = small
-    check = rm.window_check(s, 1, refined, (7, 7))
+    """Every node of the 7 x 7 fine grid computed directly, with the same seeds: the refined map's integrated nodes
+    are the same computation (equal labels), and its filled ones agree with brute force here."""
+    s, _, sim, pred, _ = small
+    check = rm.window_check(s, 1, sim, pred, (7, 7))
     assert check["window_origin"] == [0, 0] and check["nodes"] == 49
-    assert check["computed_equal"] == check["computed"] == len(refined)
+    assert check["computed_equal"] == check["computed"] == len(sim)
     assert check["share_equal"] == 1.0
 
 
@@ -103,23 +120,25 @@ def test_the_refinement_needs_the_whole_uniform_map(small):
         rm.refine_map(s, uniform.iloc[:-1], 1)
 
 
-def test_fine_labels_fill_what_was_not_computed(small):
-    s, _, refined, _ = small
-    labels = rm.fine_labels(refined, (s.n_lam, s.n_A), 1)
+def test_fine_images_fill_what_was_not_computed(small):
+    s, _, sim, pred, _ = small
+    images = rm.fine_images(sim, pred, (s.n_lam, s.n_A), 1)
+    labels = rm.label_image(images)
     assert labels.shape == (7, 7) and all(isinstance(x, str) and x.count("|") == 2 for x in labels.ravel())
-    got = labels[refined["I"].to_numpy(), refined["J"].to_numpy()]
-    assert got.tolist() == rm.label_of(refined).tolist()
-    # a node not computed lies in a uniform cell: its label is that of the cell's corners
+    got = labels[sim["I"].to_numpy(), sim["J"].to_numpy()]
+    assert got.tolist() == rm.label_of(sim).tolist()
+    assert np.array_equal(images["agree"], images["found"] == images["predicted"])
+    # a node not integrated lies in a uniform cell: its simulated labels are those of the cell's corners
     missing = np.ones((7, 7), dtype=bool)
-    missing[refined["I"], refined["J"]] = False
+    missing[sim["I"], sim["J"]] = False
     for I, J in zip(*np.nonzero(missing)):
         i0, j0 = (I // 2) * 2, (J // 2) * 2
-        corners = {labels[min(i0 + a, 6), min(j0 + b, 6)] for a in (0, 2) for b in (0, 2)}
-        assert labels[I, J] in corners
+        corners = {images["found"][min(i0 + a, 6), min(j0 + b, 6)] for a in (0, 2) for b in (0, 2)}
+        assert images["found"][I, J] in corners
 
 
 def test_refine_job_reads_its_levels_from_the_map_section(tmp_path, small):
-    s, uniform, _, record = small
+    s, uniform, _, _, record = small
     path = tmp_path / "points.csv"
     uniform.to_csv(path, index=False)
     section = {
@@ -143,6 +162,6 @@ def test_refine_job_reads_its_levels_from_the_map_section(tmp_path, small):
         "state_tol": s.state_tol,
         "attraction_balls": True,
     }
-    table, rec = rm.refine_job({"name": "t", "map": section, "regimes": regimes}, [str(path)])
+    *_, rec = rm.refine_job({"name": "t", "map": section, "regimes": regimes}, [str(path)])
     assert rec == record and rm.refine_levels(section) == 1
     assert quadtree.fine_shape((4, 4), 1) == tuple(rec["effective"])

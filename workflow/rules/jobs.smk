@@ -2,7 +2,7 @@
 #
 #   regime maps     results/regimes/maps/<map>/tile_<t>.csv  (one job per tile of lambda columns)
 #                   -> points.csv, scores.json; boundaries.csv (analysis), full_model.csv (folds/NS of (8))
-#                   -> refined.csv, refined.json (the drawn map, refined along its boundaries)
+#                   -> refined.csv, refined_predicted.csv, refined.json (the drawn map, refined along its boundaries)
 #   basins, averaged vs full, thresholds, figure cases, convergence check -> results/regimes/
 #   claim inputs    results/regimes/claims/: SN/Hopf points of (11) and folds/NS of (8) at the dampings of
 #                   Fig. 8; figure-case labels with the SMR/regularity thresholds changed by +-20%;

@@ -21,6 +21,7 @@ rule regime_map_figure:
         boundaries="results/regimes/maps/{map}/boundaries.csv",
         full_model="results/regimes/maps/{map}/full_model.csv",
         refined="results/regimes/maps/{map}/refined.csv",
+        refined_predicted="results/regimes/maps/{map}/refined_predicted.csv",
         refined_record="results/regimes/maps/{map}/refined.json",
     output:
         png=report(

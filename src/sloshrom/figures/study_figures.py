@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..numerics.quadtree import blocks
 from ..studies.basins import basin_shares
-from ..studies.refined_maps import fine_image, fine_labels
+from ..studies.refined_maps import fine_images
 from . import plotting as pl
 
 __all__ = [
@@ -136,17 +136,20 @@ def _block_series(panel, name, image, lams, As, largest, style, label):
     return out
 
 
-def refined_map_series(refined: pd.DataFrame, record: dict, boundaries: pd.DataFrame, full_model: pd.DataFrame):
-    """Plotted series of a refined regime map (:mod:`sloshrom.studies.refined_maps`; ``record``: its refined.json):
+def refined_map_series(
+    simulated: pd.DataFrame, predicted: pd.DataFrame, record: dict, boundaries: pd.DataFrame, full_model: pd.DataFrame
+):
+    """Plotted series of a refined regime map (:mod:`sloshrom.studies.refined_maps`: the nodes of its two quadtrees,
+    refined.csv and refined_predicted.csv; ``record``: its refined.json):
     as :func:`map_series`, on the fine grid of effective resolution ``record["effective"]``, drawn as the uniform
     squares of each label (series ``found <class> (side n)``, ``disagrees with (11) True (side n)``, ``modulated
     <types> (side n)``: the centres of cells n fine spacings wide, every fine node in exactly one; hatched where
     the class found differs from (11))."""
     levels = int(record["levels"])
-    labels = fine_labels(refined, record["grid"], levels)
-    uniform = refined[refined["level"] == 0]
-    lams = np.linspace(uniform["lam"].min(), uniform["lam"].max(), labels.shape[0])
-    As = np.linspace(uniform["A"].min(), uniform["A"].max(), labels.shape[1])
+    images = fine_images(simulated, predicted, record["grid"], levels)
+    uniform = simulated[simulated["level"] == 0]
+    lams = np.linspace(uniform["lam"].min(), uniform["lam"].max(), images["found"].shape[0])
+    As = np.linspace(uniform["A"].min(), uniform["A"].max(), images["found"].shape[1])
     largest = 4 * 2**levels  # four cells of the uniform grid
 
     def square(color, label):
@@ -155,14 +158,14 @@ def refined_map_series(refined: pd.DataFrame, record: dict, boundaries: pd.DataF
     series = _block_series(
         "a",
         "found",
-        fine_image(labels, "found"),
+        images["found"],
         lams,
         As,
         largest,
         lambda c: square(CLASS_COLORS.get(c, "#777777"), c),
         CLASS_COLORS,
     )
-    disagree = ~fine_image(labels, "agree")
+    disagree = ~images["agree"]
     if disagree.any():
         crosses = _block_series(
             "a",
@@ -179,7 +182,7 @@ def refined_map_series(refined: pd.DataFrame, record: dict, boundaries: pd.DataF
     series += _block_series(
         "b",
         "modulated",
-        fine_image(labels, "modulated_found"),
+        images["modulated_found"],
         lams,
         As,
         largest,

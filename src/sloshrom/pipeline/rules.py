@@ -158,7 +158,7 @@ def job_rules(resolved: Mapping) -> dict[str, dict]:
         ),
         # the drawn map refined along its boundaries, from the uniform map (sloshrom.studies.refined_maps)
         "regime_map_refine": _job_rule(
-            [f"{maps}/refined.csv", f"{maps}/refined.json"],
+            [f"{maps}/refined.csv", f"{maps}/refined_predicted.csv", f"{maps}/refined.json"],
             "results/logs/regimes/{map}_refine.log",
             data=[f"{maps}/points.csv"],
             console=True,
@@ -309,6 +309,7 @@ def map_figure_parameters(resolved: Mapping, name: str) -> str:
             "boundaries_csv": f"{d}/boundaries.csv",
             "full_model_csv": f"{d}/full_model.csv",
             "refined_csv": f"{d}/refined.csv",
+            "refined_predicted_csv": f"{d}/refined_predicted.csv",
             "refined_json": f"{d}/refined.json",
             **{k: m[k] for k in ("eps", "k", "sigma", "beta")},
             **_output(resolved, f"regime_map_{name}"),
@@ -490,7 +491,13 @@ def manifest_entries(figures: Mapping[str, str], resolved: Mapping, raw: Mapping
             "notebooks/regime_map.ipynb",
             "regimes",
             "figure_output",
-            *_job_sections("regime_map_tile", "regime_map_merge", "regime_map_boundaries", "regime_map_full_model"),
+            *_job_sections(
+                "regime_map_tile",
+                "regime_map_merge",
+                "regime_map_refine",
+                "regime_map_boundaries",
+                "regime_map_full_model",
+            ),
         )
     out += entries("basins", "notebooks/basins.ipynb", "regimes", "figure_output", *_job_sections("regime_basins"))
     out += entries(

@@ -338,6 +338,8 @@ def _parameter_sets(cfg: dict) -> list[dict]:
 
 
 def _maps(cfg: dict) -> list[dict]:
+    from ..numerics.quadtree import fine_shape
+
     return [
         {
             "name": name,
@@ -346,6 +348,8 @@ def _maps(cfg: dict) -> list[dict]:
             "n_A": str(m["n_A"]),
             "lam": f"[{_f(m['lam_min'], 'g')}, {_f(m['lam_max'], 'g')}]",
             "A": f"[{_f(m['A_min'], 'g')}, {_f(m['A_max'], 'g')}]",
+            # the drawn map's effective resolution (sloshrom.studies.refined_maps): (n - 1) 2^L + 1 per axis
+            "drawn": "{} × {}".format(*fine_shape((m["n_lam"], m["n_A"]), m["refine_levels"])),
         }
         for name, m in cfg["regimes"]["maps"].items()
     ]

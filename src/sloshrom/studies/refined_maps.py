@@ -1,19 +1,25 @@
 """Regime maps refined along their boundaries: the labels of the (λ, A) grid with ``refine_levels`` halvings of
 its spacing, computed only where neighbouring labels differ (:mod:`sloshrom.numerics.quadtree`).
 
-A map's labels (:func:`~sloshrom.studies.regime_maps.summarize_points`: the class found, the modulated responses
-found, and whether the class agrees with the prediction of (11)) change only across a few curves — the folds, the
-Hopf and Neimark–Sacker curves, SMR onset. Starting from the uniform map (``points.csv``, the n_λ × n_A grid that the
-claim ledger counts on), :func:`refine_map` computes, level by level, the nodes of every cell whose boundary nodes
-carry more than one label, until the fine grid of (n − 1)·2^L + 1 nodes per axis is resolved along every boundary:
-a boundary is located to one fine spacing, 1/((n − 1)·2^L) of each range (the *effective resolution*).
+A map's labels change only across a few curves — the folds, the Hopf and Neimark–Sacker curves, SMR onset. Starting
+from the uniform map (``points.csv``, the n_λ × n_A grid that the claim ledger counts on), :func:`refine_map` refines
+two quadtrees, each level by level where the computed nodes of a cell carry more than one label, until the fine grid
+of (n − 1)·2^L + 1 nodes per axis is resolved along every boundary: a boundary is located to one fine spacing,
+1/((n − 1)·2^L) of each range (the *effective resolution*).
 
-A computed node is the same computation as a grid point of the uniform map (:func:`~sloshrom.studies.regime_maps.
-point_table`: the same initial states, horizon, solver and classifier); its random initial states are seeded by its
-fine indices (:func:`seed_key`): a node of the uniform grid keeps the map's seed (its labels are the map's), any
-other is seeded by (I, J, 2^L). The labels of the nodes not computed are those of the uniform cell around them
-(:func:`~sloshrom.numerics.quadtree.fill`). :func:`brute_force_window` computes every node of a window with the
-same seeds, so that it and the refined map differ only where the refinement's assumption fails.
+* The *simulated* labels (:data:`SIMULATED`: the class found and the modulated responses found,
+  :func:`~sloshrom.studies.regime_maps.summarize_points`): a node is the same computation as a grid point of the
+  uniform map (:func:`~sloshrom.studies.regime_maps.point_table`: the same initial states, horizon, solver and
+  classifier), its random initial states seeded by its fine indices (:func:`seed_key`: a node of the uniform grid
+  keeps the map's seed, any other is seeded by (I, J, 2^L)).
+* The *predicted* class of (11) (:func:`~sloshrom.studies.regime_maps.analytic_prediction`: its stable fixed points,
+  a few milliseconds a node, no integration), refined along the SN and Hopf loci of (11) on its own: the simulated
+  quadtree does not integrate along curves where only the prediction changes.
+
+A node's agreement (the class found equal to the one predicted) is read from the two; the labels of the nodes a
+quadtree did not compute are those of the uniform cell around them (:func:`~sloshrom.numerics.quadtree.fill`).
+:func:`brute_force_window` computes every node of a window with the same seeds, so that it and the refined map
+differ only where the refinement's assumption fails.
 
 The uniform map stays the ledger's: every share of CLAIMS.md is counted on ``points.csv``; the refined map is drawn
 (the gallery's regime maps) and checked (:func:`window_check`, benchmarks/refined_maps.py).
@@ -28,9 +34,19 @@ import numpy as np
 import pandas as pd
 
 from ..numerics import quadtree
-from .regime_maps import POINTS_PER_CALL, MapSpec, Progress, grid, map_spec_from_config, point_table, summarize_points
+from .regime_maps import (
+    POINTS_PER_CALL,
+    MapSpec,
+    Progress,
+    analytic_prediction,
+    grid,
+    map_spec_from_config,
+    point_table,
+    summarize_points,
+)
 
 __all__ = [
+    "SIMULATED",
     "LABEL_COLUMNS",
     "refine_levels",
     "effective_shape",
@@ -39,8 +55,9 @@ __all__ = [
     "label_of",
     "node_summaries",
     "refine_map",
-    "fine_labels",
-    "fine_image",
+    "node_predictions",
+    "fine_images",
+    "label_image",
     "brute_force_window",
     "window_check",
     "refine_job",
@@ -48,9 +65,11 @@ __all__ = [
 
 log = logging.getLogger(__name__)
 
-#: the columns of a point's summary whose change refines the map: what the figure draws (panel a: the class found
-#: and the agreement with (11); panel b: the modulated responses found)
-LABEL_COLUMNS = ("found", "modulated_found", "agree")
+#: the columns of a point's summary whose change refines the simulated quadtree (panel a of the figure: the class
+#: found; panel b: the modulated responses found)
+SIMULATED = ("found", "modulated_found")
+#: the columns of a node's label as drawn and checked: the simulated ones and the agreement with (11)
+LABEL_COLUMNS = (*SIMULATED, "agree")
 
 #: a cell with at least this many of its four edge neighbours refined is refined with its descendants
 #: (:func:`~sloshrom.numerics.quadtree.refine`): 3, since a cell beside a boundary has one or two
@@ -85,14 +104,13 @@ def seed_key(I: int, J: int, levels: int) -> tuple[int, ...]:
 
 
 def label_of(summary: pd.DataFrame) -> pd.Series:
-    """The refinement label of each point's summary: its :data:`LABEL_COLUMNS` joined by ``|``."""
-    return (
-        summary["found"].astype(str)
-        + "|"
-        + summary["modulated_found"].astype(str)
-        + "|"
-        + summary["agree"].astype(bool).map({True: "agree", False: "differs"})
-    )
+    """The label of each point's summary as drawn and checked: its :data:`LABEL_COLUMNS` joined by ``|``."""
+    agree = summary["agree"].astype(bool).map({True: "agree", False: "differs"})
+    return _simulated_of(summary) + "|" + agree
+
+
+def _simulated_of(summary: pd.DataFrame) -> pd.Series:
+    return summary["found"].astype(str) + "|" + summary["modulated_found"].astype(str)
 
 
 def node_summaries(spec: MapSpec, levels: int, nodes: np.ndarray, progress: Progress | None = None) -> pd.DataFrame:
@@ -117,43 +135,84 @@ def node_summaries(spec: MapSpec, levels: int, nodes: np.ndarray, progress: Prog
     return out.iloc[np.argsort([order[(int(I), int(J))] for I, J in zip(out["I"], out["J"])], kind="stable")]
 
 
-def refine_map(spec: MapSpec, coarse: pd.DataFrame, levels: int) -> tuple[pd.DataFrame, dict]:
-    """The refined map of ``spec`` from its uniform map ``coarse`` (the summaries of ``points.csv``): one row per
-    computed node (the uniform grid's at level 0, then the nodes each level added), columns I, J, level and the
-    summary's; and a record of the work: the nodes computed per level and round, the seconds, the effective shape."""
-    f = 2**levels
+def node_predictions(spec: MapSpec, levels: int, nodes: np.ndarray) -> pd.DataFrame:
+    """The class (11) predicts at fine ``nodes`` (:func:`~sloshrom.studies.regime_maps.analytic_prediction`, no
+    integration): columns I, J, lam, A, predicted, in the order of ``nodes``."""
+    lams, As = fine_axes(spec, levels)
+    nodes = np.asarray(nodes, dtype=np.int64).reshape(-1, 2)
+    rows = [
+        (int(I), int(J), float(lams[I]), float(As[J]))
+        + (analytic_prediction(spec.base.replace(lam=float(lams[I]), A=float(As[J])))["predicted"],)
+        for I, J in nodes
+    ]
+    return pd.DataFrame(rows, columns=["I", "J", "lam", "A", "predicted"])
+
+
+def _quadtree(c: pd.DataFrame, levels: int, key, compute, name: str, rounds: list) -> list[pd.DataFrame]:
+    """One quadtree of :func:`refine_map` from the uniform rows ``c`` (i, j and the columns ``key`` reads):
+    ``key(rows)`` the label of each row, ``compute(nodes)`` the rows of new fine nodes; the rows each level added."""
     labels: dict[str, int] = {}
 
-    def codes(summary):
-        return np.array([labels.setdefault(k, len(labels)) for k in label_of(summary)], dtype=np.int64)
+    def codes(rows):
+        return np.array([labels.setdefault(k, len(labels)) for k in key(rows)], dtype=np.int64)
 
-    c = coarse.sort_values(["i", "j"], kind="stable")
-    grid_codes = np.full((spec.n_lam, spec.n_A), quadtree.UNKNOWN, dtype=np.int64)
+    grid_codes = np.zeros((c["i"].max() + 1, c["j"].max() + 1), dtype=np.int64)
     grid_codes[c["i"].to_numpy(), c["j"].to_numpy()] = codes(c)
-    if (grid_codes == quadtree.UNKNOWN).any():
+    parts = []
+
+    def label(nodes, lev):
+        rows = compute(nodes)
+        parts.append(rows.assign(level=lev))
+        return codes(rows)
+
+    def on_level(lev, rnd, n):
+        rounds.append({"quadtree": name, "level": lev, "round": rnd, "nodes": int(n)})
+        log.info("refined map, %s labels: level %d round %d: %d nodes", name, lev, rnd, n)
+
+    quadtree.refine(grid_codes, levels, label, on_level, crowd=CROWD)
+    return parts
+
+
+def refine_map(spec: MapSpec, coarse: pd.DataFrame, levels: int) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """The refined map of ``spec`` from its uniform map ``coarse`` (the summaries of ``points.csv``; module
+    docstring): the nodes of the simulated quadtree (I, J, level and the summary's columns) and of the predicted one
+    (I, J, level, lam, A, predicted), each with the uniform grid's nodes at level 0, then the nodes each level added,
+    in (I, J) order; and a record of the work: the nodes computed per quadtree, level and round."""
+    f = 2**levels
+    c = coarse.sort_values(["i", "j"], kind="stable")
+    ij = set(zip(c["i"].tolist(), c["j"].tolist()))
+    if (
+        len(c) != spec.n_lam * spec.n_A
+        or len(ij) != len(c)
+        or not ij <= {(i, j) for i in range(spec.n_lam) for j in range(spec.n_A)}
+    ):
         raise ValueError(
             f"map {spec.name}: the uniform map has {len(c)} points, not the {spec.n_lam} x {spec.n_A} of its grid"
         )
-    parts = [c.assign(I=c["i"] * f, J=c["j"] * f, level=0).drop(columns=["i", "j"])]
+    uniform = c.assign(I=c["i"] * f, J=c["j"] * f, level=0).drop(columns=["i", "j"])
     rounds: list[dict] = []
     progress = Progress(f"refined map {spec.name}", 0)
 
-    def label(nodes, lev):
+    def simulate(nodes):
         progress.total += len(nodes)
-        s = node_summaries(spec, levels, nodes, progress)
-        parts.append(s.assign(level=lev))
-        return codes(s)
-
-    def on_level(lev, rnd, n):
-        rounds.append({"level": lev, "round": rnd, "nodes": int(n)})
-        log.info("refined map %s: level %d round %d: %d nodes", spec.name, lev, rnd, n)
+        return node_summaries(spec, levels, nodes, progress)
 
     t0 = time.perf_counter()
-    quadtree.refine(grid_codes, levels, label, on_level, crowd=CROWD)
-    seconds = time.perf_counter() - t0
-    out = pd.concat(parts, ignore_index=True)
+    simulated = _quadtree(c, levels, _simulated_of, simulate, "simulated", rounds)
+    t1 = time.perf_counter()
+    predicted = _quadtree(
+        c,
+        levels,
+        lambda rows: rows["predicted"].astype(str),
+        lambda nodes: node_predictions(spec, levels, nodes),
+        "predicted",
+        rounds,
+    )
+    t2 = time.perf_counter()
     first = ["I", "J", "level", "lam", "A"]
-    out = out[first + [k for k in out.columns if k not in first]].sort_values(["I", "J"], kind="stable")
+    sim = pd.concat([uniform, *simulated], ignore_index=True)
+    sim = sim[first + [k for k in sim.columns if k not in first]].sort_values(["I", "J"], kind="stable")
+    pred = pd.concat([uniform[[*first, "predicted"]], *predicted], ignore_index=True).sort_values(["I", "J"])
     shape = effective_shape(spec, levels)
     record = {
         "map": spec.name,
@@ -161,38 +220,50 @@ def refine_map(spec: MapSpec, coarse: pd.DataFrame, levels: int) -> tuple[pd.Dat
         "grid": [spec.n_lam, spec.n_A],
         "effective": list(shape),
         "nodes_uniform": int(spec.n_lam * spec.n_A),
-        "nodes_refined": int(len(out) - spec.n_lam * spec.n_A),
+        "nodes_refined": int(len(sim) - len(uniform)),
+        "nodes_predicted": int(len(pred) - len(uniform)),
         "nodes_brute_force": int(shape[0] * shape[1]),
         "rounds": rounds,
     }
     log.info(
-        "refined map %s: %d nodes computed beyond the uniform %d (brute force: %d) in %.0f s",
+        "refined map %s: %d nodes integrated beyond the uniform %d (brute force: %d) in %.0f s, %d predicted in %.0f s",
         spec.name,
         record["nodes_refined"],
         record["nodes_uniform"],
         record["nodes_brute_force"],
-        seconds,
+        t1 - t0,
+        record["nodes_predicted"],
+        t2 - t1,
     )
-    return out.reset_index(drop=True), record
+    return sim.reset_index(drop=True), pred.reset_index(drop=True), record
 
 
-def fine_labels(refined: pd.DataFrame, shape: tuple[int, int], levels: int) -> np.ndarray:
-    """The refinement label (:func:`label_of`) of every node of the fine grid of the uniform ``shape`` (n_λ, n_A)
-    refined ``levels`` times (an object array of :func:`~sloshrom.numerics.quadtree.fine_shape`): a computed node's
-    own (the rows of ``refined``, :func:`refine_map`), any other the label of the uniform cell around it
-    (:func:`~sloshrom.numerics.quadtree.fill`)."""
-    keys = label_of(refined).to_numpy()
-    names, inverse = np.unique(keys, return_inverse=True)
+def _filled(rows: pd.DataFrame, key: pd.Series, shape: tuple[int, int], levels: int) -> np.ndarray:
+    names, inverse = np.unique(key.to_numpy(), return_inverse=True)
     code = np.full(quadtree.fine_shape(tuple(shape), levels), quadtree.UNKNOWN, dtype=np.int64)
-    code[refined["I"].to_numpy(), refined["J"].to_numpy()] = inverse
+    code[rows["I"].to_numpy(), rows["J"].to_numpy()] = inverse
     return names[quadtree.fill(code, levels)]
 
 
-def fine_image(labels: np.ndarray, column: str) -> np.ndarray:
-    """One of :data:`LABEL_COLUMNS` of :func:`fine_labels`' labels (``agree`` as bool)."""
-    k = LABEL_COLUMNS.index(column)
-    parts = np.vectorize(lambda s: s.split("|")[k], otypes=[object])(labels)
-    return parts == "agree" if column == "agree" else parts
+def fine_images(
+    simulated: pd.DataFrame, predicted: pd.DataFrame, shape: tuple[int, int], levels: int
+) -> dict[str, np.ndarray]:
+    """The labels of every node of the fine grid of the uniform ``shape`` (n_λ, n_A) refined ``levels`` times
+    (arrays of :func:`~sloshrom.numerics.quadtree.fine_shape`), from the two quadtrees of :func:`refine_map`:
+    ``found``, ``modulated_found`` (``simulated``), ``predicted`` (``predicted``, and at every integrated node that
+    node's own) and ``agree`` (found = predicted); a computed node's own, any other that of the uniform cell around
+    it (:func:`~sloshrom.numerics.quadtree.fill`)."""
+    both = _filled(simulated, _simulated_of(simulated), shape, levels)
+    split = np.vectorize(lambda x: tuple(x.split("|")), otypes=[object, object])(both)
+    pred = _filled(predicted, predicted["predicted"].astype(str), shape, levels)
+    pred[simulated["I"].to_numpy(), simulated["J"].to_numpy()] = simulated["predicted"].astype(str).to_numpy()
+    return {"found": split[0], "modulated_found": split[1], "predicted": pred, "agree": split[0] == pred}
+
+
+def label_image(images: dict[str, np.ndarray]) -> np.ndarray:
+    """The label (:func:`label_of`) of every node from :func:`fine_images`."""
+    agree = np.where(images["agree"], "agree", "differs").astype(object)
+    return images["found"] + "|" + images["modulated_found"] + "|" + agree
 
 
 def brute_force_window(spec: MapSpec, levels: int, origin: tuple[int, int], size: tuple[int, int]) -> pd.DataFrame:
@@ -205,18 +276,20 @@ def brute_force_window(spec: MapSpec, levels: int, origin: tuple[int, int], size
     return node_summaries(spec, levels, nodes, Progress(f"brute force window of {spec.name}", len(nodes)))
 
 
-def window_check(spec: MapSpec, levels: int, refined: pd.DataFrame, size: tuple[int, int]) -> dict:
+def window_check(
+    spec: MapSpec, levels: int, simulated: pd.DataFrame, predicted: pd.DataFrame, size: tuple[int, int]
+) -> dict:
     """The refined map against brute force on the ``size`` window of the fine grid with the most label changes
     (:func:`~sloshrom.numerics.quadtree.busiest_window`): the share of its nodes whose labels are equal, apart at the
-    nodes the refinement computed (the same computation: equal unless the integrator's lanes interfere) and at those
-    it filled (the refinement's assumption)."""
-    labels = fine_labels(refined, (spec.n_lam, spec.n_A), levels)
+    nodes the refinement integrated (the same computation: equal unless the integrator's lanes interfere) and at
+    those it filled (the refinement's assumption)."""
+    labels = label_image(fine_images(simulated, predicted, (spec.n_lam, spec.n_A), levels))
     origin = quadtree.busiest_window(labels, size)
     brute = brute_force_window(spec, levels, origin, size)
     lams, As = fine_axes(spec, levels)
     mine = labels[brute["I"].to_numpy(), brute["J"].to_numpy()]
     equal = mine == label_of(brute).to_numpy()
-    computed = set(zip(refined["I"], refined["J"]))
+    computed = set(zip(simulated["I"], simulated["J"]))
     was = np.array([(int(i), int(j)) in computed for i, j in zip(brute["I"], brute["J"])])
     return {
         "map": spec.name,
@@ -241,8 +314,8 @@ def window_check(spec: MapSpec, levels: int, refined: pd.DataFrame, size: tuple[
     }
 
 
-def refine_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, dict]:
+def refine_job(prm: dict, inputs: list[str]) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """The refined map (:func:`refine_map`) of map ``prm["name"]`` from its uniform map (``inputs[0]``: points.csv of
-    rule regime_map_merge), at ``regimes: refine: levels: <map>`` levels: the computed nodes and the work's record."""
+    rule regime_map_merge), at its ``refine_levels``: the two quadtrees' nodes and the work's record."""
     spec = map_spec_from_config(prm["name"], prm["map"], prm["regimes"])
     return refine_map(spec, pd.read_csv(inputs[0]), refine_levels(prm["map"]))
