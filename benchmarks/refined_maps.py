@@ -55,6 +55,9 @@ def map_check(name: str, window: int, timed: bool, root: Path = ROOT) -> dict:
     size = tuple(min(window, n) for n in rm.effective_shape(spec, levels))
     out = rm.window_check(spec, levels, simulated, predicted, size)
     out["passed_check"] = out["share_equal"] >= MIN_SHARE
+    # the verdict with the allowed share of differing labels (0.5 %) halved and doubled
+    out["passed_halved"] = out["share_equal"] >= 1.0 - (1.0 - MIN_SHARE) / 2
+    out["passed_doubled"] = out["share_equal"] >= 1.0 - (1.0 - MIN_SHARE) * 2
     if timed:
         t0 = time.perf_counter()
         uniform = summarize_points(compute_tile(spec), spec.state_tol)
@@ -89,7 +92,8 @@ def main(argv=None) -> int:
             f"{r['map']:10s} L={r['levels']} window {r['window_size'][0]}x{r['window_size'][1]} at lam "
             f"{r['lam'][0]:.4f}..{r['lam'][1]:.4f}, A {r['A'][0]:.4f}..{r['A'][1]:.4f}: "
             f"{r['equal']}/{r['nodes']} equal ({r['share_equal']:.2%}; computed {r['computed_equal']}/{r['computed']},"
-            f" filled {r['filled_equal']}/{r['filled']})"
+            f" filled {r['filled_equal']}/{r['filled']}; passes with 0.5 % of differing labels allowed: "
+            f"{r['passed_check']}, halved {r['passed_halved']}, doubled {r['passed_doubled']})"
         )
         if "cost" in r:
             line += (

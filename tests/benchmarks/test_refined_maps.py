@@ -31,3 +31,5 @@ def test_the_busiest_window_of_each_refined_map_matches_brute_force(name):
     # the nodes the refinement computed are the same computation as brute force's: equal, all of them
     assert r["computed_equal"] == r["computed"]
     assert r["share_equal"] >= bench.MIN_SHARE, r
+    # the verdict survives the tolerance (0.5 % of the window's labels may differ) halved and doubled
+    assert r["passed_halved"] and r["passed_doubled"], r
