@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: b93e943d4641913fc2227460940ffbb8fbe49f63
+  commit: 1d7a8d51838422d2eb5b9a68e4aa03cf5ff8b8b6
 data:
 - type: none
   link: null
