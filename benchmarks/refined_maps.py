@@ -16,7 +16,7 @@ For each map of config.yaml (``regimes: maps``), from the build's ``results/regi
   uniform grid is 30 × 30 (a cheap check of "no SMR for k < 0"), so that reaching the others' resolution takes 4
   levels (brute force: 240 times its uniform map).
 
-Exit status 1 if a check fails. Not part of the workflow (``all``); tests/benchmarks/test_refined_maps.py runs the
+Exit status 1 if a check fails. Not part of the workflow (``all``); tests/benchmarks/test_refined_maps_check.py runs the
 check on a finished build.
 """
 

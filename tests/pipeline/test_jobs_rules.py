@@ -147,6 +147,7 @@ def test_the_console_jobs_are_the_long_regime_jobs():
     table = rules.job_rules(RESOLVED)
     assert [n for n, r in table.items() if r["console"] == commands.CONSOLE] == [
         "regime_map_tile",
+        "regime_map_refine",
         "regime_basins",
         "regime_convergence",
         "sweep_estimate",  # its estimate on the console before any tile starts

@@ -34,6 +34,7 @@ def spec(**kw):
 
 @pytest.fixture(scope="module")
 def small():
+    # a 4 x 4 map integrated and refined once: about 10 s; the tests that use it are marked slow
     s = spec()
     uniform = summarize_points(compute_tile(s), s.state_tol)
     sim, pred, record = rm.refine_map(s, uniform, 1)
@@ -72,6 +73,7 @@ def test_labels_join_the_drawn_columns():
     assert rm.label_image(images).tolist() == [["1P|none|agree", "M|smr|differs"]]
 
 
+@pytest.mark.slow
 def test_the_refined_map_keeps_the_uniform_map_and_adds_nodes_only_between_differing_labels(small):
     s, uniform, sim, pred, record = small
     f = 2
@@ -93,6 +95,7 @@ def test_the_refined_map_keeps_the_uniform_map_and_adds_nodes_only_between_diffe
     assert mixed.any() and not mixed.all()
 
 
+@pytest.mark.slow
 def test_the_predicted_quadtree_is_the_analysis_at_its_nodes(small):
     """The class (11) predicts at a predicted-quadtree node is analytic_prediction's there; at the integrated nodes it
     is the summary's own (the same function)."""
@@ -104,6 +107,7 @@ def test_the_predicted_quadtree_is_the_analysis_at_its_nodes(small):
     assert rm.node_predictions(s, 1, sim[["I", "J"]].to_numpy())["predicted"].tolist() == sim["predicted"].tolist()
 
 
+@pytest.mark.slow
 def test_the_refined_map_equals_brute_force_over_the_whole_small_map(small):
     """Every node of the 7 x 7 fine grid computed directly, with the same seeds: the refined map's integrated nodes
     are the same computation (equal labels), and its filled ones agree with brute force here."""
@@ -114,12 +118,14 @@ def test_the_refined_map_equals_brute_force_over_the_whole_small_map(small):
     assert check["share_equal"] == 1.0
 
 
+@pytest.mark.slow
 def test_the_refinement_needs_the_whole_uniform_map(small):
     s, uniform, *_ = small
     with pytest.raises(ValueError, match="not the 4 x 4 of its grid"):
         rm.refine_map(s, uniform.iloc[:-1], 1)
 
 
+@pytest.mark.slow
 def test_fine_images_fill_what_was_not_computed(small):
     s, _, sim, pred, _ = small
     images = rm.fine_images(sim, pred, (s.n_lam, s.n_A), 1)
@@ -137,6 +143,7 @@ def test_fine_images_fill_what_was_not_computed(small):
         assert images["found"][I, J] in corners
 
 
+@pytest.mark.slow
 def test_refine_job_reads_its_levels_from_the_map_section(tmp_path, small):
     s, uniform, _, _, record = small
     path = tmp_path / "points.csv"

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.slow  # 3 x 1600 integrations, about a minute
 MAPS = ("fig8_set", "smr_set", "softening")
 
 
