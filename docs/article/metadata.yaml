@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: 1d7a8d51838422d2eb5b9a68e4aa03cf5ff8b8b6
+  commit: 8852a0b60071b16a05868564ba8f6cc3f2342e33
 data:
 - type: none
   link: null
