@@ -34,19 +34,22 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from sloshrom.pipeline.config import load_config_file, resolve  # noqa: E402
+from sloshrom.pipeline.config import read_config  # noqa: E402
 from sloshrom.studies import refined_maps as rm  # noqa: E402
 from sloshrom.studies.regime_maps import compute_tile, map_spec_from_config, summarize_points  # noqa: E402
 
 #: the least share of equal labels in the busiest window (issue 26)
 MIN_SHARE = 0.995
+#: fine nodes per side of the brute-force window: 1600 integrations, about 15 s a map
+WINDOW = 40
 #: the largest cost of the refined map, uniform map included, as a multiple of the uniform map's
 MAX_COST = 3.0
 
 
-def map_check(name: str, window: int, timed: bool, root: Path = ROOT) -> dict:
-    """The check (and, with ``timed``, the cost) of map ``name`` of the build under ``root``."""
-    cfg = resolve(load_config_file(root / "config.yaml"))
+def map_check(name: str, window: int, timed: bool, root: Path = ROOT, cfg: dict | None = None) -> dict:
+    """The check (and, with ``timed``, the cost) of map ``name`` of the build under ``root`` (its config.yaml, read
+    strictly and validated as the workflow reads it, unless ``cfg`` gives it)."""
+    cfg = read_config(root / "config.yaml") if cfg is None else cfg
     section = cfg["regimes"]["maps"][name]
     spec = map_spec_from_config(name, section, cfg["regimes"])
     levels = rm.refine_levels(section)
@@ -78,15 +81,16 @@ def map_check(name: str, window: int, timed: bool, root: Path = ROOT) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--maps", nargs="*", default=None, help="maps of config.yaml (default: all)")
-    ap.add_argument("--window", type=int, default=40, help="fine nodes per side of the brute-force window")
+    ap.add_argument("--window", type=int, default=WINDOW, help="fine nodes per side of the brute-force window")
     ap.add_argument("--time", action="store_true", help="also time the uniform map and its refinement")
     ap.add_argument("--json", type=Path, default=None, help="write the results here as well")
     args = ap.parse_args(argv)
     if not 2 <= args.window <= 200:
         ap.error(f"--window {args.window}: between 2 and 200 nodes per side (40 000 integrations at most)")
     logging.basicConfig(level=logging.WARNING)
-    names = args.maps or list(resolve(load_config_file(ROOT / "config.yaml"))["regimes"]["maps"])
-    results = [map_check(n, args.window, args.time) for n in names]
+    cfg = read_config(ROOT / "config.yaml")
+    names = args.maps or list(cfg["regimes"]["maps"])
+    results = [map_check(n, args.window, args.time, cfg=cfg) for n in names]
     for r in results:
         line = (
             f"{r['map']:10s} L={r['levels']} window {r['window_size'][0]}x{r['window_size'][1]} at lam "

@@ -27,8 +27,8 @@ def test_the_busiest_window_of_each_refined_map_matches_brute_force(name):
     if not refined.exists():
         pytest.skip(f"{refined.relative_to(ROOT)} is not built (snakemake -c2 {refined.relative_to(ROOT)})")
     bench = _benchmark()
-    r = bench.map_check(name, 40, timed=False)
-    assert r["nodes"] == 1600 and r["label_changes_in_window"] > 0
+    r = bench.map_check(name, bench.WINDOW, timed=False)
+    assert r["nodes"] == bench.WINDOW**2 and r["label_changes_in_window"] > 0
     # the nodes the refinement computed are the same computation as brute force's: equal, all of them
     assert r["computed_equal"] == r["computed"]
     assert r["share_equal"] >= bench.MIN_SHARE, r

@@ -114,11 +114,12 @@ def _curve_series(boundaries: pd.DataFrame, full_model: pd.DataFrame) -> list:
     return series
 
 
-def _block_series(panel, name, image, lams, As, largest, style, label):
+def _block_series(panel, name, image, lams, As, largest, style, listed_first):
     """Series of the uniform squares of ``image`` (:func:`~sloshrom.numerics.quadtree.blocks`), one per label and
     side: ``<name> <label> (side n)`` with the squares' centres, each drawn as a cell n fine spacings wide
-    (:func:`~sloshrom.figures.plotting.draw`, ``cells``). ``style(label)``: the style of a label's cells."""
-    values = sorted(set(image.ravel().tolist()), key=lambda v: (isinstance(v, str) and v not in label, str(v)))
+    (:func:`~sloshrom.figures.plotting.draw`, ``cells``). ``style(label)``: the style of a label's cells; the labels
+    in ``listed_first`` (those with a colour of their own) come first, each group in name order."""
+    values = sorted(set(image.ravel().tolist()), key=lambda v: (isinstance(v, str) and v not in listed_first, str(v)))
     codes = {v: n for n, v in enumerate(values)}
     b = blocks(np.vectorize(codes.get, otypes=[np.int64])(image), largest)
     dl, da = (lams[-1] - lams[0]) / (len(lams) - 1), (As[-1] - As[0]) / (len(As) - 1)

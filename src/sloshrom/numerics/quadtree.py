@@ -34,10 +34,14 @@ from collections.abc import Callable
 
 import numpy as np
 
-__all__ = ["fine_shape", "refine", "fill", "blocks", "busiest_window", "UNKNOWN"]
+__all__ = ["fine_shape", "refine", "fill", "blocks", "busiest_window", "UNKNOWN", "CROWD"]
 
 #: the label of a node not computed
 UNKNOWN = -1
+
+#: a cell with at least this many of its four edge neighbours refined is crowded (module docstring): 3, since a
+#: cell beside a boundary has one or two
+CROWD = 3
 
 
 def fine_shape(shape: tuple[int, int], levels: int) -> tuple[int, int]:
@@ -98,7 +102,7 @@ def refine(
     levels: int,
     label: Callable[[np.ndarray, int], np.ndarray],
     on_level: Callable[[int, int, int], None] | None = None,
-    crowd: int = 3,
+    crowd: int = CROWD,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The labels of the fine grid (:func:`fine_shape`) computed where a boundary may pass (module docstring).
 

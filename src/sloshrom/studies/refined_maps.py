@@ -71,10 +71,6 @@ SIMULATED = ("found", "modulated_found")
 #: the columns of a node's label as drawn and checked: the simulated ones and the agreement with (11)
 LABEL_COLUMNS = (*SIMULATED, "agree")
 
-#: a cell with at least this many of its four edge neighbours refined is refined with its descendants
-#: (:func:`~sloshrom.numerics.quadtree.refine`): 3, since a cell beside a boundary has one or two
-CROWD = 3
-
 
 def refine_levels(section: dict) -> int:
     """The halvings of a map's spacing: its ``refine_levels`` (config ``regimes: maps: <map>``)."""
@@ -110,7 +106,8 @@ def label_of(summary: pd.DataFrame) -> pd.Series:
 
 
 def _simulated_of(summary: pd.DataFrame) -> pd.Series:
-    return summary["found"].astype(str) + "|" + summary["modulated_found"].astype(str)
+    """The :data:`SIMULATED` columns of each row joined by ``|``."""
+    return summary[list(SIMULATED)].astype(str).agg("|".join, axis=1)
 
 
 def node_summaries(spec: MapSpec, levels: int, nodes: np.ndarray, progress: Progress | None = None) -> pd.DataFrame:
@@ -169,7 +166,7 @@ def _quadtree(c: pd.DataFrame, levels: int, key, compute, name: str, rounds: lis
         rounds.append({"quadtree": name, "level": lev, "round": rnd, "nodes": int(n)})
         log.info("refined map, %s labels: level %d round %d: %d nodes", name, lev, rnd, n)
 
-    quadtree.refine(grid_codes, levels, label, on_level, crowd=CROWD)
+    quadtree.refine(grid_codes, levels, label, on_level)
     return parts
 
 
