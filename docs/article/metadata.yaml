@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: 8852a0b60071b16a05868564ba8f6cc3f2342e33
+  commit: 0817ce2a02ce0349040716ace3658ceb4dc49082
 data:
 - type: none
   link: null
