@@ -28,7 +28,9 @@ Prints wall times and ratios against the baseline. A notebook job is papermill's
    from the on-disk cache, recorded by the library itself (``SLOSHROM_JIT_EVENTS``, :mod:`sloshrom.full.jit`:
    one JSON-lines file per process, here in a folder outside the build's checkout) and summed per kernel and
    signature, per job and per job kind (:func:`compile_summary`); a signature compiled in more than one job is
-   compiled again because the on-disk cache did not have it yet (two jobs at once) or could not use it.
+   compiled again because the on-disk cache did not have it yet (two jobs at once) or could not use it. The same
+   records hold each process's seconds inside the integration kernels (:func:`sloshrom.full.jit.kernel_clock`):
+   the floor (:func:`kernel_floor`) that no change but to the kernels (or to the steps they take) can lower.
 
 ``--side-by-side A B``: fresh clones of commits A and B (``git clone`` of this checkout), each built with
 ``snakemake -c1`` at the same time (so that both see the same machine: this machine drifts by up to 2x within
@@ -202,7 +204,9 @@ def read_compilations(folder: Path) -> list[dict]:
     """The compile records of ``folder`` (one JSON-lines file per process, :mod:`sloshrom.full.jit`), one dict per
     process: ``label`` (:func:`job_label`), ``compiles`` and ``loads`` (the record lines), ``lock_seconds`` and
     ``seconds`` (from the exit line; None if the process did not exit normally: a notebook's kernel, which its
-    papermill job ends, has none, so the per-job lock seconds leave out the notebooks; their loads are recorded)."""
+    papermill job ends, has none, so the per-job lock seconds leave out the notebooks; their loads are recorded),
+    ``kernels`` ({kernel: seconds inside the integration kernels}, :func:`sloshrom.full.jit.kernel_seconds`, from
+    the exit line: empty for a notebook's kernel and for a commit before the clock)."""
     out = []
     for f in sorted(Path(folder).glob("*.jsonl")):
         lines = [json.loads(line) for line in f.read_text().splitlines() if line.strip()]
@@ -215,9 +219,17 @@ def read_compilations(folder: Path) -> list[dict]:
                 "loads": [r for r in lines if r["event"] == "load"],
                 "lock_seconds": end.get("lock_seconds"),
                 "seconds": end.get("seconds"),
+                "kernels": end.get("kernels") or {},
             }
         )
     return out
+
+
+def _job_counts() -> dict:
+    """The counters of one job in :func:`compile_summary`, at zero."""
+    return dict.fromkeys(("processes", "compiles", "loads"), 0) | dict.fromkeys(
+        ("compile_s", "load_s", "lock_s", "kernel_s"), 0.0
+    )
 
 
 def compile_summary(processes: list[dict]) -> dict:
@@ -227,19 +239,26 @@ def compile_summary(processes: list[dict]) -> dict:
       inside it), "jobs" (processes that compiled it), "loads", "load_s"}};
     - ``jobs``: {label: {"processes", "compiles", "compile_s" (outermost compilations only, so nothing counts
       twice), "loads", "load_s", "lock_s" (seconds inside numba's compiler lock: compiles, loads, cache
-      writes)}}; ``kinds``: the same per :func:`job_kind`, with ``jobs``;
+      writes), "kernel_s" (seconds inside the integration kernels, their first calls' compiles and loads
+      included)}}; ``kinds``: the same per :func:`job_kind`, with ``jobs``;
     - ``total``: the sums, with ``repeat_compiles`` and ``repeat_s``: compilations of a (kernel, signature)
-      beyond its first (and their own seconds), the time a build that compiled each signature once would save.
+      beyond its first (and their own seconds), the time a build that compiled each signature once would save,
+      and ``run_s``: the kernel seconds without the compiler lock's (compiles and loads) of the processes that
+      ran a kernel, the integration itself (:func:`kernel_floor`).
     """
     kernels = defaultdict(lambda: {"compiles": 0, "compile_s": 0.0, "jobs": set(), "loads": 0, "load_s": 0.0})
-    jobs = defaultdict(
-        lambda: {"processes": 0, "compiles": 0, "compile_s": 0.0, "loads": 0, "load_s": 0.0, "lock_s": 0.0}
-    )
+    jobs = defaultdict(_job_counts)
     own = defaultdict(list)
+    run_s = 0.0
     for i, p in enumerate(processes):
         j = jobs[p["label"]]
         j["processes"] += 1
         j["lock_s"] += p["lock_seconds"] or 0.0
+        spent = sum(p.get("kernels", {}).values())
+        j["kernel_s"] += spent
+        if spent:
+            # a kernel's first call compiles or loads it inside the clock; what else the lock held only lowers this
+            run_s += max(0.0, spent - (p["lock_seconds"] or 0.0))
         for c in p["compiles"]:
             k = kernels[(c["kernel"], c["signature"])]
             k["compiles"] += 1
@@ -255,9 +274,7 @@ def compile_summary(processes: list[dict]) -> dict:
             k["load_s"] += ld["seconds"]
             j["loads"] += 1
             j["load_s"] += ld["seconds"]
-    kinds = defaultdict(
-        lambda: {"jobs": 0, "processes": 0, "compiles": 0, "compile_s": 0.0, "loads": 0, "load_s": 0.0, "lock_s": 0.0}
-    )
+    kinds = defaultdict(lambda: {"jobs": 0, **_job_counts()})
     for label, j in jobs.items():
         kind = kinds[job_kind(label)]
         kind["jobs"] += 1
@@ -273,6 +290,8 @@ def compile_summary(processes: list[dict]) -> dict:
         "lock_s": sum(j["lock_s"] for j in jobs.values()),
         "repeat_compiles": sum(len(r) for r in repeats),
         "repeat_s": sum(sum(r) for r in repeats),
+        "kernel_s": sum(j["kernel_s"] for j in jobs.values()),
+        "run_s": run_s,
     }
     for k in kernels.values():
         k["jobs"] = len(k["jobs"])
@@ -290,7 +309,7 @@ def print_compilations(processes: list[dict], most: int = 15) -> None:
         f"numba: {t['processes']} processes; {t['compiles']} compilations {t['compile_s']:.1f} s, "
         f"{t['loads']} cache loads {t['load_s']:.1f} s, {t['lock_s']:.1f} s in the compiler lock; "
         f"compilations of a signature already compiled in another job: {t['repeat_compiles']} "
-        f"({t['repeat_s']:.1f} s)"
+        f"({t['repeat_s']:.1f} s); integration kernels {t['kernel_s']:.1f} s, {t['run_s']:.1f} s of it running"
     )
     print(f"{'kernel (signature)':80s} {'compiles':>8s} {'jobs':>5s} {'own s':>7s} {'loads':>6s} {'load s':>7s}")
     rows, others = [], defaultdict(int)
@@ -308,11 +327,11 @@ def print_compilations(processes: list[dict], most: int = 15) -> None:
         print(f"{name:80s} {k['compiles']:8d} {k['jobs']:5d} {k['compile_s']:7.1f} {k['loads']:6d} {k['load_s']:7.1f}")
     print()
     head = f"{'compiles':>8s} {'compile s':>9s} {'loads':>6s} {'load s':>7s} {'lock s':>7s}"
-    print(f"{'job kind':34s} {'jobs':>5s} {head}")
+    print(f"{'job kind':34s} {'jobs':>5s} {head} {'kernels s':>9s}")
     for kind, k in sorted(s["kinds"].items(), key=lambda kv: -kv[1]["lock_s"]):
         print(
             f"{kind:34s} {k['jobs']:5d} {k['compiles']:8d} {k['compile_s']:9.1f} {k['loads']:6d} "
-            f"{k['load_s']:7.1f} {k['lock_s']:7.1f}"
+            f"{k['load_s']:7.1f} {k['lock_s']:7.1f} {k['kernel_s']:9.1f}"
         )
     print()
     print(f"{'job (the ' + str(most) + ' with most compile time)':60s} {head}")
@@ -321,7 +340,22 @@ def print_compilations(processes: list[dict], most: int = 15) -> None:
         print(
             f"{name:60s} {j['compiles']:8d} {j['compile_s']:9.1f} {j['loads']:6d} {j['load_s']:7.1f} {j['lock_s']:7.1f}"
         )
-    print("(own s: without the kernels compiled inside; lock s: numba's compiler lock: compiles, loads, cache writes)")
+    print(
+        "(own s: without the kernels compiled inside; lock s: numba's compiler lock: compiles, loads, cache writes;"
+        " kernels s: inside the integration kernels, sloshrom.full.jit.kernel_clock, first calls' compiles and loads"
+        " included; a notebook's kernel records none)"
+    )
+
+
+def kernel_floor(processes: list[dict], baseline_wall: float) -> dict:
+    """What the integration kernels alone cost a build (:func:`compile_summary`'s ``run_s``: their seconds without
+    the compiler lock's), and the largest ratio ``baseline_wall`` / wall any build that runs these kernels on one
+    core could reach: at ``-c1`` the jobs run one after another, so its wall time is at least ``run_s`` whatever is
+    done to the rest (start-up, set-up, figures). Notebook kernels are not counted, so ``run_s`` is a lower bound
+    and the ratio an upper one. {"run_s", "kernel_s", "bound"} (bound NaN without records)."""
+    t = compile_summary(processes)["total"]
+    run_s = t["run_s"]
+    return {"run_s": run_s, "kernel_s": t["kernel_s"], "bound": baseline_wall / run_s if run_s else float("nan")}
 
 
 def output_digests(repo: Path) -> dict[str, str]:
@@ -416,6 +450,12 @@ def side_by_side(commit_a: str, commit_b: str, workdir: Path, forceall: bool, co
         for key in repos:
             print(f"\n{run}: compilations of {names[key]}")
             print_compilations(read_compilations(events[key] / run.split()[0]))
+        floor = kernel_floor(read_compilations(events["B"] / run.split()[0]), times[run]["A"][0])
+        print(
+            f"\n{run}: {names['B']} spent {floor['run_s']:.0f} s in its integration kernels (compiles and loads "
+            f"excluded; {floor['kernel_s']:.0f} s with them): at -c1 no build running them can be faster than "
+            f"{floor['bound']:.2f}x {names['A']}'s {times[run]['A'][0]:.0f} s"
+        )
     cmp = compare_digests(output_digests(repos["A"]), output_digests(repos["B"]))
     print(
         f"\nCSV outputs: {len(cmp['same'])} the same bytes, {len(cmp['different'])} different, "

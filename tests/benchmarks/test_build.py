@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -147,10 +148,10 @@ def test_the_regime_benchmark_passes_the_keys_the_rules_pass():
     assert list(jobs.REGIME_COMMON_KEYS) == reg.COMMON_KEYS
 
 
-def _records(folder: Path, name: str, argv, parent, events, exit_=True):
+def _records(folder: Path, name: str, argv, parent, events, exit_=True, kernels=None, lock=9.0):
     lines = [{"event": "start", "pid": 1, "argv": argv, "parent": parent, "cwd": "/x", "time": 0.0}] + events
     if exit_:
-        lines.append({"event": "exit", "lock_seconds": 9.0, "seconds": 20.0})
+        lines.append({"event": "exit", "lock_seconds": lock, "seconds": 20.0, "kernels": kernels or {}})
     (folder / name).write_text("".join(json.dumps(r) + "\n" for r in lines))
 
 
@@ -226,6 +227,7 @@ def test_the_compile_report_sums_per_kernel_job_and_kind_and_counts_repeats(tmp_
         "loads": 0,
         "load_s": 0.0,
         "lock_s": 9.0,
+        "kernel_s": 0.0,
     }
     assert s["kinds"]["regime_map_tile"] == {
         "jobs": 3,
@@ -235,6 +237,7 @@ def test_the_compile_report_sums_per_kernel_job_and_kind_and_counts_repeats(tmp_
         "loads": 1,
         "load_s": 0.5,
         "lock_s": 18.0,
+        "kernel_s": 0.0,
     }
     assert s["kinds"]["notebook"]["compile_s"] == 0.7
     t = s["total"]
@@ -244,6 +247,27 @@ def test_the_compile_report_sums_per_kernel_job_and_kind_and_counts_repeats(tmp_
     build.print_compilations(procs)
     out = capsys.readouterr().out
     assert "5 compilations 7.7 s, 1 cache loads 0.5 s" in out and "another job: 2 (3.0 s)" in out
+
+
+def test_the_kernel_floor_is_the_kernels_time_without_the_compiler_lock(tmp_path, capsys):
+    """Each process's kernel seconds, less its compiler-lock seconds (the first calls compile or load inside the
+    clock), summed: the build's floor; a process that ran no kernel adds nothing, even with lock seconds."""
+    build = _load("build")
+    tile = ["/c/src/sloshrom/pipeline/jobs.py", "regime_map_tile", "--outputs"]
+    _records(tmp_path, "1.jsonl", tile + ["t_0.csv"], [], [], kernels={"r._ensemble": 50.0, "p._map": 2.0}, lock=4.0)
+    _records(tmp_path, "2.jsonl", tile + ["t_1.csv"], [], [], kernels={"r._ensemble": 30.0}, lock=1.0)
+    _records(tmp_path, "3.jsonl", ["/c/jobs.py", "claims", "--outputs", "c.csv"], [], [], lock=3.0)
+    # lock seconds beyond the kernel seconds (a compile outside a clocked call) never make the floor negative
+    _records(tmp_path, "4.jsonl", ["/c/jobs.py", "regime_basins", "--outputs", "b.csv"], [], [], kernels={"x": 1.0})
+    procs = build.read_compilations(tmp_path)
+    s = build.compile_summary(procs)
+    assert s["kinds"]["regime_map_tile"]["kernel_s"] == 82.0
+    assert s["total"]["kernel_s"] == 83.0 and s["total"]["run_s"] == (52.0 - 4.0) + (30.0 - 1.0)
+    floor = build.kernel_floor(procs, baseline_wall=231.0)
+    assert floor == {"run_s": 77.0, "kernel_s": 83.0, "bound": 3.0}
+    build.print_compilations(procs)
+    assert "integration kernels 83.0 s, 77.0 s of it running" in capsys.readouterr().out
+    assert np.isnan(build.kernel_floor([], 100.0)["bound"])
 
 
 def test_the_output_digests_compare_the_csvs_of_two_builds(tmp_path):
@@ -285,6 +309,26 @@ def test_the_library_records_a_compile_then_a_cache_load(tmp_path):
     assert first["compiles"][0]["signature"].startswith("(array(float64, 1d, C), float64, float64, int64")
     assert [ld["kernel"] for ld in second["loads"]] == ["sloshrom.full.simulation._rk4"] and not second["compiles"]
     assert first["lock_seconds"] >= first["compiles"][0]["seconds"] > 0
+    assert first["kernels"] == {}  # _rk4 called directly, not through simulate's clock
+
+
+CLOCKED = """
+from sloshrom.full import simulation
+from sloshrom.model.params import Params
+simulation.simulate(Params(eps=0.05, sigma=0.0, beta=1.0, k=4 / 3, lam=0.2, A=1.0), [0.1, 0, 0, 0], periods=50)
+"""
+
+
+@pytest.mark.slow
+def test_the_library_records_the_seconds_inside_its_kernels(tmp_path):
+    """The exit record holds kernel_clock's seconds: a simulation's _rk4, its first call's compilation included."""
+    build = _load("build")
+    env = {**os.environ, "SLOSHROM_JIT_EVENTS": str(tmp_path / "ev"), "NUMBA_CACHE_DIR": str(tmp_path / "nc")}
+    env["PYTHONPATH"] = str(ROOT / "src")
+    subprocess.run([sys.executable, "-c", CLOCKED], env=env, check=True)
+    (proc,) = build.read_compilations(tmp_path / "ev")
+    assert list(proc["kernels"]) == ["simulation._rk4"]
+    assert proc["kernels"]["simulation._rk4"] >= proc["compiles"][0]["seconds"] > 0  # compiled inside the call
 
 
 def test_run_together_reports_each_commands_wall_and_cpu_time(tmp_path):

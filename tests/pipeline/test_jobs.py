@@ -92,6 +92,26 @@ def test_cli(fake_jobs):
     assert json.loads(out.read_text()) == {"v": 2.5}
 
 
+def test_a_job_logs_its_seconds_inside_the_integration_kernels(fake_jobs, monkeypatch, caplog):
+    """The last log line of a job adds the kernel clock's seconds (benchmarks/build.py's floor), per kernel."""
+    from sloshrom.full import jit
+
+    out = fake_jobs / "cli.json"
+    monkeypatch.setattr(jit, "kernel_seconds", lambda: {})
+    with caplog.at_level("INFO", logger="sloshrom.jobs"):
+        jobs.main(["one", "--params", '{"v": 2.5}', "--outputs", str(out)])
+    assert caplog.records[-1].getMessage().startswith("one done in ") and "kernels" not in caplog.text
+    caplog.clear()
+    monkeypatch.setattr(jit, "kernel_seconds", lambda: {"regimes._ensemble": 5.04, "simulation._rk4": 0.25})
+    with caplog.at_level("INFO", logger="sloshrom.jobs"):
+        jobs.main(["one", "--params", '{"v": 2.5}', "--outputs", str(out)])
+    assert (
+        caplog.records[-1]
+        .getMessage()
+        .endswith("; integration kernels 5.3 s (regimes._ensemble 5.0 s, simulation._rk4 0.2 s)")
+    )
+
+
 def test_unknown_job_names_the_known_ones():
     with pytest.raises(KeyError, match="unknown job 'nope'.*regime_map_tile"):
         jobs.job_function("nope")

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import atexit
 import collections
+import contextlib
 import hashlib
 import json
 import os
@@ -41,6 +42,8 @@ __all__ = [
     "USER_CACHE",
     "KERNELS",
     "EVENTS_ENV",
+    "kernel_clock",
+    "kernel_seconds",
 ]
 
 
@@ -117,6 +120,26 @@ def jit(**options):
     return decorate
 
 
+#: wall seconds of this process inside the integration kernels, per kernel (:func:`kernel_clock`)
+_KERNEL_SECONDS: collections.Counter = collections.Counter()
+
+
+@contextlib.contextmanager
+def kernel_clock(name: str):
+    """Add the wall time of the block to kernel ``name``'s total (:func:`kernel_seconds`). Around each Python call
+    of an integration kernel; a first call's compilation or cache load is inside it (the compile record has it)."""
+    t0 = time.perf_counter()
+    try:
+        yield
+    finally:
+        _KERNEL_SECONDS[name] += time.perf_counter() - t0
+
+
+def kernel_seconds() -> dict[str, float]:
+    """{kernel: wall seconds} of this process inside :func:`kernel_clock` blocks so far, by name."""
+    return dict(sorted(_KERNEL_SECONDS.items()))
+
+
 #: the environment variable naming the folder of the compilation records (:func:`record_compilations`)
 EVENTS_ENV = "SLOSHROM_JIT_EVENTS"
 
@@ -146,7 +169,7 @@ class _CompilationRecorder(numba.core.event.Listener):
     without the kernels compiled inside it, ``nested`` when it was compiled inside another's compilation) and
     per cache load (``{"event": "load", "kernel", "signature", "seconds"}``: the compiler-lock section in which
     :data:`KERNELS`' cache hits grew), after a ``start`` line naming the process, and an ``exit`` line with the
-    process's seconds inside numba's compiler lock."""
+    process's seconds inside numba's compiler lock and inside the integration kernels (:func:`kernel_seconds`)."""
 
     def __init__(self, path: Path):
         self.path = path
@@ -221,7 +244,9 @@ class _CompilationRecorder(numba.core.event.Listener):
                 self.write(event="load", kernel=kernel, signature=signature, seconds=now - t0)
 
     def close(self) -> None:
-        self.write(event="exit", lock_seconds=self.lock_seconds, seconds=time.time() - self.t0)
+        self.write(
+            event="exit", lock_seconds=self.lock_seconds, seconds=time.time() - self.t0, kernels=kernel_seconds()
+        )
 
 
 def record_compilations(folder) -> Path:

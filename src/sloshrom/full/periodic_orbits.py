@@ -28,7 +28,7 @@ import numpy as np
 from ..model.params import Params, require
 from ..averaged.fixed_points import fixed_points
 from ..numerics.continuation import ContinuationOptions, null_vector, trace
-from .jit import jit
+from .jit import jit, kernel_clock
 from .rk4 import rk4_step, rk4_tangent_step
 from .simulation import SolverOptions, param_row, state_from_amplitudes
 
@@ -98,7 +98,8 @@ def period_map(p: Params, y0, options: SolverOptions | None = None) -> tuple[np.
     options = options or SolverOptions()
     y = np.empty(4)
     M = np.empty((4, 4))
-    _period_map(np.asarray(y0, dtype=float), options.steps_per_period, param_row(p), y, M)
+    with kernel_clock("periodic_orbits._period_map"):
+        _period_map(np.asarray(y0, dtype=float), options.steps_per_period, param_row(p), y, M)
     return y, M
 
 
@@ -274,7 +275,8 @@ def attraction_ball(
     X = np.concatenate([s * d * dirs for d in BALL_PROBES for s in (1.0, -1.0)])
     out = np.empty_like(X)
     options = options or SolverOptions()
-    _period_states(y + X, options.steps_per_period, param_row(p), out)
+    with kernel_clock("periodic_orbits._period_states"):
+        _period_states(y + X, options.steps_per_period, param_row(p), out)
     q = (out - Phi - X @ M.T) @ winv.T
     C = float(np.max(2.0 * np.linalg.norm(q, axis=1) / D**2))
     w2 = float(sv[0])

@@ -54,7 +54,7 @@ import numba
 import numpy as np
 
 from ..model.params import Params, require
-from .jit import jit
+from .jit import jit, kernel_clock
 from .rk4 import rk4_step, rk4_tangent_step
 from .simulation import SolverOptions, param_row
 
@@ -616,18 +616,21 @@ def _ensemble(J, Y0, P, seg, balls, out):
 def _ensemble_threads(J, Y0, P, seg: Segment, balls: Balls, out: Outputs) -> None:
     """:func:`_ensemble` on the trajectories J split in interleaved chunks, one per numba thread
     (``NUMBA_NUM_THREADS``), run in Python threads: the kernel releases the GIL (nogil), so no parallel
-    (parfor) version has to be compiled. A trajectory's result does not depend on its chunk."""
+    (parfor) version has to be compiled. A trajectory's result does not depend on its chunk. Its wall time goes
+    to :func:`~sloshrom.full.jit.kernel_clock`."""
     chunks = max(1, min(numba.get_num_threads(), -(-J.size // LANES)))
-    if chunks == 1:
-        _ensemble(J, Y0, P, seg, balls, out)
-        return
-    from concurrent.futures import ThreadPoolExecutor
+    with kernel_clock("regimes._ensemble"):
+        if chunks == 1:
+            _ensemble(J, Y0, P, seg, balls, out)
+            return
+        from concurrent.futures import ThreadPoolExecutor
 
-    with ThreadPoolExecutor(chunks) as pool:
-        for f in [
-            pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), Y0, P, seg, balls, out) for c in range(chunks)
-        ]:
-            f.result()
+        with ThreadPoolExecutor(chunks) as pool:
+            for f in [
+                pool.submit(_ensemble, np.ascontiguousarray(J[c::chunks]), Y0, P, seg, balls, out)
+                for c in range(chunks)
+            ]:
+                f.result()
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ import numba
 import numpy as np
 
 from ..model.params import Params, is_real_number, require, shown
-from .jit import jit
+from .jit import jit, kernel_clock
 from .rk4 import rk4_step
 
 __all__ = [
@@ -295,7 +295,8 @@ def simulate(
     y0 = check_initial_state(y0)
     h, stride, n = _grid(periods, options)
     out = np.empty((n, 4))
-    _rk4(y0, float(tau0), h, n, stride, param_row(p), out)
+    with kernel_clock("simulation._rk4"):
+        _rk4(y0, float(tau0), h, n, stride, param_row(p), out)
     tau = tau0 + h * stride * np.arange(n)
     check_bounded(out, tau, p, options)
     return SimulationResult(p, tau, out[:, 0], out[:, 1], out[:, 2], out[:, 3])
@@ -334,7 +335,8 @@ def simulate_many(params, Y0, periods: float, options: SolverOptions | None = No
     P = np.array([param_row(q) for q in plist])
     h, stride, n = _grid(periods, options, len(Y0))
     out = np.empty((len(Y0), n, 4))
-    _rk4_many(Y0, 0.0, h, n, stride, P, out)
+    with kernel_clock("simulation._rk4_many"):
+        _rk4_many(Y0, 0.0, h, n, stride, P, out)
     if not np.all(np.isfinite(out)):
         j = int(np.argmin(np.isfinite(out).reshape(len(out), -1).all(axis=1)))
         check_bounded(out[j], h * stride * np.arange(n), plist[j], options)

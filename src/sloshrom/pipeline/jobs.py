@@ -330,7 +330,19 @@ def main(argv=None) -> None:
     except ParameterError as exc:  # a refused value or size: its one line, not a traceback
         print(f"job {a.job} refused: {exc}", file=sys.stderr)
         raise SystemExit(2) from None
-    log.info("%s done in %.1f s", a.job, time.perf_counter() - t0)
+    log.info("%s done in %.1f s%s", a.job, time.perf_counter() - t0, _kernel_note())
+
+
+def _kernel_note() -> str:
+    """``; integration kernels 5.2 s (regimes._ensemble 5.0 s, ...)``: the job's seconds inside the integration
+    kernels (:func:`sloshrom.full.jit.kernel_seconds`; empty when the job imported none), which
+    ``benchmarks/build.py`` sums over a build's logs."""
+    jit = sys.modules.get("sloshrom.full.jit")
+    spent = jit.kernel_seconds() if jit is not None else {}
+    if not spent:
+        return ""
+    parts = ", ".join(f"{k} {v:.1f} s" for k, v in spent.items())
+    return f"; integration kernels {sum(spent.values()):.1f} s ({parts})"
 
 
 if __name__ == "__main__":
