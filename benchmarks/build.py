@@ -358,6 +358,99 @@ def kernel_floor(processes: list[dict], baseline_wall: float) -> dict:
     return {"run_s": run_s, "kernel_s": t["kernel_s"], "bound": baseline_wall / run_s if run_s else float("nan")}
 
 
+_OUTPUT = re.compile(r"^\s+output: (.*)$")
+
+
+def job_counts(log_text: str) -> dict[str, int]:
+    """{"notebook": jobs that execute a notebook (an output in results/notebooks/executed/), "python": the other
+    jobs that ran a command} of a Snakemake log (target rules with no output, such as ``all``, not counted)."""
+    out, rule = {"notebook": 0, "python": 0}, None
+    for line in log_text.splitlines():
+        m = _START.match(line)
+        if m:
+            rule = m.group(1)
+            continue
+        m = _OUTPUT.match(line)
+        if m and rule is not None:
+            out["notebook" if "results/notebooks/executed/" in m.group(1) else "python"] += 1
+            rule = None
+    return out
+
+
+#: the least a job of each kind does before its own work (:func:`startup_seconds`): a Python job starts the
+#: interpreter and imports what every computing job imports; a notebook job is papermill executing a one-cell
+#: notebook whose cell imports the figure layer (every figure notebook's first cell does at least that)
+STARTUP_COMMANDS = {
+    "python": ["-c", "import numpy, scipy.optimize, pandas, numba, sloshrom.pipeline.jobs"],
+    "notebook": "import sloshrom.figures.plotting",
+}
+
+
+def startup_seconds(repo: Path, env: dict, repeat: int = 3) -> dict[str, float]:
+    """{"python", "notebook"}: the median wall seconds of :data:`STARTUP_COMMANDS` in checkout ``repo`` (its
+    library, ``env``), ``repeat`` times each, run after the builds (on a quieter machine than theirs: a lower
+    bound of what each job paid)."""
+    py = [timed([sys.executable, *STARTUP_COMMANDS["python"]], repo, env)[0] for _ in range(repeat)]
+    with tempfile.TemporaryDirectory() as tmp:
+        nb = Path(tmp) / "startup.ipynb"
+        empty_notebook(nb, STARTUP_COMMANDS["notebook"])
+        cmd = [sys.executable, "-m", "papermill", "--no-progress-bar", "-k", "python3", str(nb), str(nb)]
+        book = [timed(cmd, repo, env)[0] for _ in range(repeat)]
+    return {"python": statistics.median(py), "notebook": statistics.median(book)}
+
+
+def build_budget(log_text: str, processes: list[dict], startup: dict[str, float], baseline_wall: float, target=3.0):
+    """Where a build's wall time at -c1 (jobs one after another) goes, against ``target`` times faster than
+    ``baseline_wall``: the integration kernels (:func:`kernel_floor`), the start-up of its jobs
+    (:func:`job_counts` times :func:`startup_seconds`), and the rest (set-up, figures, files, HTML, sympy), with
+    how far the rest would have to shrink. {"wall", "target_s", "kernels", "jobs", "startup", "rest",
+    "rest_allowed", "rest_factor", "target"} (rest_factor: rest / rest_allowed, inf when nothing is left for it)."""
+    _, wall = job_times(log_text)
+    jobs = job_counts(log_text)
+    kernels = kernel_floor(processes, baseline_wall)["run_s"]
+    start = sum(jobs[k] * startup[k] for k in jobs)
+    rest = wall - kernels - start
+    target_s = baseline_wall / target
+    allowed = target_s - kernels - start
+    return {
+        "wall": wall,
+        "target_s": target_s,
+        "kernels": kernels,
+        "jobs": jobs,
+        "startup": start,
+        "rest": rest,
+        "rest_allowed": allowed,
+        "rest_factor": rest / allowed if allowed > 0 else float("inf"),
+        "target": target,
+    }
+
+
+def print_budget(b: dict, startup: dict[str, float], name: str, baseline: str) -> None:
+    """The table of :func:`build_budget`."""
+    j = b["jobs"]
+    rows = [
+        ("integration kernels (compiles and loads excluded)", b["kernels"]),
+        *(
+            (f"start-up of {j[kind]} {kind} jobs at {startup[kind]:.2f} s each", j[kind] * startup[kind])
+            for kind in ("python", "notebook")
+        ),
+        ("the rest: set-up of points, figures, files, HTML, sympy", b["rest"]),
+    ]
+    print(f"budget of {name}'s build ({b['wall']:.0f} s, jobs one after another) against {b['target_s']:.0f} s:")
+    for what, sec in rows:
+        print(f"  {what:66s} {sec:7.0f} s")
+    allowed = b["rest_allowed"]
+    verdict = (
+        f"the rest may take {allowed:.0f} s, {b['rest_factor']:.1f} times less than it does"
+        if allowed > 0
+        else "nothing is left for the rest"
+    )
+    print(
+        f"  for {b['target']:g}x {baseline}: {verdict} (start-ups measured after the builds, on a quieter machine: "
+        "lower bounds)"
+    )
+
+
 def output_digests(repo: Path) -> dict[str, str]:
     """{path: sha256} of a build's CSVs: ``paper_figures/*.csv`` and ``results/regimes/**/*.csv``."""
     files = sorted(repo.glob("paper_figures/*.csv")) + sorted(repo.glob("results/regimes/**/*.csv"))
@@ -443,6 +536,8 @@ def side_by_side(commit_a: str, commit_b: str, workdir: Path, forceall: bool, co
         for i, what in enumerate(("wall s", "CPU s")):
             a, b = t["A"][i], t["B"][i]
             print(f"{run + ', ' + what:30s} {a:14.0f} {b:14.0f} {a / b:9.2f}")
+    # the least each job paid before its work, measured now that the machine is quieter (B's library)
+    startup = startup_seconds(repos["B"], build_env(repos["B"], workdir / "events-startup"))
     for i, run in enumerate(times):
         logs = {k: sorted((repos[k] / ".snakemake" / "log").glob("*.snakemake.log")) for k in repos}
         print(f"\n{run}: stages of {names['B']} (baseline: {names['A']})")
@@ -450,12 +545,18 @@ def side_by_side(commit_a: str, commit_b: str, workdir: Path, forceall: bool, co
         for key in repos:
             print(f"\n{run}: compilations of {names[key]}")
             print_compilations(read_compilations(events[key] / run.split()[0]))
-        floor = kernel_floor(read_compilations(events["B"] / run.split()[0]), times[run]["A"][0])
+        processes = read_compilations(events["B"] / run.split()[0])
+        floor = kernel_floor(processes, times[run]["A"][0])
         print(
             f"\n{run}: {names['B']} spent {floor['run_s']:.0f} s in its integration kernels (compiles and loads "
             f"excluded; {floor['kernel_s']:.0f} s with them): at -c1 no build running them can be faster than "
             f"{floor['bound']:.2f}x {names['A']}'s {times[run]['A'][0]:.0f} s"
         )
+        print()
+        # issue 26's targets: a first build 3x faster than the baseline's first build, a rebuild 3.5x
+        first_a = times["first build"]["A"][0]
+        budget = build_budget(logs["B"][i].read_text(), processes, startup, first_a, 3.5 if i else 3.0)
+        print_budget(budget, startup, names["B"], names["A"])
     cmp = compare_digests(output_digests(repos["A"]), output_digests(repos["B"]))
     print(
         f"\nCSV outputs: {len(cmp['same'])} the same bytes, {len(cmp['different'])} different, "
@@ -490,14 +591,14 @@ def _imports_only(source: str) -> bool:
     return bool(body) and all(isinstance(n, (ast.Import, ast.ImportFrom)) for n in body)
 
 
-def empty_notebook(path: Path) -> None:
+def empty_notebook(path: Path, source: str = "pass") -> None:
     nb = nbformat.v4.new_notebook(
         metadata={
             "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
             "language_info": {"name": "python"},
         }
     )
-    nb.cells.append(nbformat.v4.new_code_cell("pass"))
+    nb.cells.append(nbformat.v4.new_code_cell(source))
     nbformat.write(nb, path)
 
 

@@ -270,6 +270,64 @@ def test_the_kernel_floor_is_the_kernels_time_without_the_compiler_lock(tmp_path
     assert np.isnan(build.kernel_floor([], 100.0)["bound"])
 
 
+def _job_block(t0: str, t1: str, rule: str, jobid: int, output: str | None) -> str:
+    """One job of a Snakemake log, started at t0 and finished at t1 (hh:mm:ss)."""
+    out = f"    output: {output}\n" if output else ""
+    return (
+        f"[Tue Dec 15 {t0} 2026]\nlocalrule {rule}:\n    input: x\n{out}    jobid: {jobid}\n"
+        f"[Tue Dec 15 {t1} 2026]\nFinished jobid: {jobid} (Rule: {rule})\n"
+    )
+
+
+BUDGET_LOG = (
+    "Building DAG of jobs...\n"
+    + _job_block("02:45:00", "02:46:00", "regime_map_tile", 3, "results/regimes/maps/fig8_set/tile_5.csv")
+    + _job_block("02:46:00", "02:46:30", "fig04", 2, "paper_figures/fig04.png, results/notebooks/executed/f.ipynb")
+    + _job_block("02:46:30", "02:46:40", "all", 0, None)
+)
+
+
+def test_the_budget_splits_a_build_into_kernels_start_ups_and_the_rest(tmp_path, capsys):
+    """100 s of build: 30 s of kernels (34 s less the 4 s of compiler lock), one Python job and one notebook job
+    (a target rule with no output counts as neither); against 3x a 210 s baseline (70 s) the rest may take
+    70 - 30 - 3 = 37 s of its 67 s."""
+    build = _load("build")
+    assert build.job_counts(BUDGET_LOG) == {"notebook": 1, "python": 1}
+    tile = ["/c/src/sloshrom/pipeline/jobs.py", "regime_map_tile", "--outputs", "t_5.csv"]
+    _records(tmp_path, "1.jsonl", tile, [], [], kernels={"regimes._ensemble": 34.0}, lock=4.0)
+    procs = build.read_compilations(tmp_path)
+    startup = {"python": 1.0, "notebook": 2.0}
+    b = build.build_budget(BUDGET_LOG, procs, startup, baseline_wall=210.0)
+    assert (b["wall"], b["target_s"], b["kernels"], b["startup"], b["rest"], b["rest_allowed"]) == (
+        100.0,
+        70.0,
+        30.0,
+        3.0,
+        67.0,
+        37.0,
+    )
+    assert b["rest_factor"] == 67.0 / 37.0
+    build.print_budget(b, startup, "B x", "A y")
+    out = capsys.readouterr().out
+    assert "start-up of 1 notebook jobs at 2.00 s each" in out
+    assert "for 3x A y: the rest may take 37 s, 1.8 times less than it does" in out
+    # a target the kernels and start-ups alone exceed leaves nothing for the rest
+    tight = build.build_budget(BUDGET_LOG, procs, startup, baseline_wall=210.0, target=7.0)
+    assert tight["rest_allowed"] == 30.0 - 33.0 and tight["rest_factor"] == float("inf")
+    build.print_budget(tight, startup, "B x", "A y")
+    assert "for 7x A y: nothing is left for the rest" in capsys.readouterr().out
+
+
+@pytest.mark.slow
+def test_the_start_ups_are_measured_in_the_checkout(tmp_path):
+    """A Python job's imports and an executed one-cell notebook: positive, and the notebook (a kernel's start-up
+    and papermill's) costs more than the imports alone."""
+    build = _load("build")
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    t = build.startup_seconds(ROOT, env, repeat=1)
+    assert 0 < t["python"] < t["notebook"]
+
+
 def test_the_output_digests_compare_the_csvs_of_two_builds(tmp_path):
     build = _load("build")
     for name, value in (("a", "1"), ("b", "2")):
