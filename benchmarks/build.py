@@ -4,6 +4,7 @@
     python benchmarks/build.py --target all --baseline-log /tmp/baseline/.snakemake/log/<clean build>.snakemake.log
     python benchmarks/build.py --stages-only LOG [--baseline-log LOG]    # the stage table of a finished build
     python benchmarks/build.py --side-by-side COMMIT_A COMMIT_B [--forceall] [--workdir DIR]
+    python benchmarks/build.py --budget-only DIR     # the budgets of a side-by-side run kept in DIR
     python benchmarks/build.py --compilations-only FOLDER       # the compile report of a folder of records
 
 In a temporary copy of the repository (no outputs, no caches: what a fresh clone sees):
@@ -378,10 +379,11 @@ def job_counts(log_text: str) -> dict[str, int]:
 
 
 #: the least a job of each kind does before its own work (:func:`startup_seconds`): a Python job starts the
-#: interpreter and imports what every computing job imports; a notebook job is papermill executing a one-cell
+#: interpreter and imports the package's job runner (every job imports at least the package; a computing job also
+#: numpy, scipy, pandas and numba, about 1 s more, not counted); a notebook job is papermill executing a one-cell
 #: notebook whose cell imports the figure layer (every figure notebook's first cell does at least that)
 STARTUP_COMMANDS = {
-    "python": ["-c", "import numpy, scipy.optimize, pandas, numba, sloshrom.pipeline.jobs"],
+    "python": ["-c", "import sloshrom.pipeline.jobs"],
     "notebook": "import sloshrom.figures.plotting",
 }
 
@@ -434,11 +436,11 @@ def print_budget(b: dict, startup: dict[str, float], name: str, baseline: str) -
             (f"start-up of {j[kind]} {kind} jobs at {startup[kind]:.2f} s each", j[kind] * startup[kind])
             for kind in ("python", "notebook")
         ),
-        ("the rest: set-up of points, figures, files, HTML, sympy", b["rest"]),
+        ("the rest: imports, set-up of points, figures, files, HTML, sympy, Snakemake", b["rest"]),
     ]
     print(f"budget of {name}'s build ({b['wall']:.0f} s, jobs one after another) against {b['target_s']:.0f} s:")
     for what, sec in rows:
-        print(f"  {what:66s} {sec:7.0f} s")
+        print(f"  {what:76s} {sec:7.0f} s")
     allowed = b["rest_allowed"]
     verdict = (
         f"the rest may take {allowed:.0f} s, {b['rest_factor']:.1f} times less than it does"
@@ -449,6 +451,34 @@ def print_budget(b: dict, startup: dict[str, float], name: str, baseline: str) -
         f"  for {b['target']:g}x {baseline}: {verdict} (start-ups measured after the builds, on a quieter machine: "
         "lower bounds)"
     )
+
+
+def print_budget_of(i: int, log: Path, events: Path, startup: dict, first_a: float, names: dict) -> None:
+    """The budget of B's build ``i`` (0: the first build, 1: the rebuild) of a side-by-side run, from its Snakemake
+    ``log`` and compile records ``events``, against issue 26's targets: a first build 3x faster than A's first
+    build ``first_a`` (s), a rebuild 3.5x."""
+    budget = build_budget(log.read_text(), read_compilations(events), startup, first_a, 3.5 if i else 3.0)
+    print_budget(budget, startup, names["B"], names["A"])
+
+
+def _short_head(repo: Path) -> str:
+    out = subprocess.run(["git", "-C", str(repo), "rev-parse", "--short", "HEAD"], check=True, capture_output=True)
+    return out.stdout.decode().strip()
+
+
+def budget_only(workdir: Path) -> None:
+    """The budgets of a finished ``--side-by-side ... --workdir DIR`` run (its clones A, B, their logs and B's
+    compile records), with the start-ups measured again now in B's clone; A's first build's wall time from its
+    Snakemake log."""
+    logs = {k: sorted((workdir / k / ".snakemake" / "log").glob("*.snakemake.log")) for k in "AB"}
+    if not (logs["A"] and logs["B"]):
+        sys.exit(f"{workdir}: no Snakemake logs of the clones A and B (a --side-by-side --workdir folder?)")
+    names = {k: f"{k} {_short_head(workdir / k)}" for k in "AB"}
+    startup = startup_seconds(workdir / "B", build_env(workdir / "B", workdir / "events-startup"))
+    first_a = job_times(logs["A"][0].read_text())[1]
+    for i, (log, run) in enumerate(zip(logs["B"], ("first", "rebuild"))):
+        print(f"{'first build' if i == 0 else 'rebuild (--forceall)'}:")
+        print_budget_of(i, log, workdir / "events-B" / run, startup, first_a, names)
 
 
 def output_digests(repo: Path) -> dict[str, str]:
@@ -553,10 +583,7 @@ def side_by_side(commit_a: str, commit_b: str, workdir: Path, forceall: bool, co
             f"{floor['bound']:.2f}x {names['A']}'s {times[run]['A'][0]:.0f} s"
         )
         print()
-        # issue 26's targets: a first build 3x faster than the baseline's first build, a rebuild 3.5x
-        first_a = times["first build"]["A"][0]
-        budget = build_budget(logs["B"][i].read_text(), processes, startup, first_a, 3.5 if i else 3.0)
-        print_budget(budget, startup, names["B"], names["A"])
+        print_budget_of(i, logs["B"][i], events["B"] / run.split()[0], startup, times["first build"]["A"][0], names)
     cmp = compare_digests(output_digests(repos["A"]), output_digests(repos["B"]))
     print(
         f"\nCSV outputs: {len(cmp['same'])} the same bytes, {len(cmp['different'])} different, "
@@ -613,7 +640,11 @@ def main() -> None:
     ap.add_argument("--side-by-side", nargs=2, metavar=("COMMIT_A", "COMMIT_B"), help="build two commits at once")
     ap.add_argument("--forceall", action="store_true", help="with --side-by-side: then rebuild both at once")
     ap.add_argument("--workdir", type=Path, help="with --side-by-side: keep the clones here (default: a temp folder)")
+    ap.add_argument("--budget-only", type=Path, metavar="WORKDIR", help="only the budgets of a side-by-side folder")
     args = ap.parse_args()
+    if args.budget_only:
+        budget_only(args.budget_only)
+        return
     if args.compilations_only:
         print_compilations(read_compilations(args.compilations_only))
         return

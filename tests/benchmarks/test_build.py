@@ -318,6 +318,25 @@ def test_the_budget_splits_a_build_into_kernels_start_ups_and_the_rest(tmp_path,
     assert "for 7x A y: nothing is left for the rest" in capsys.readouterr().out
 
 
+def test_the_budgets_of_a_kept_side_by_side_folder(tmp_path, capsys, monkeypatch):
+    """--budget-only DIR: B's first build against 3x A's (its log's wall), from B's log and compile records."""
+    build = _load("build")
+    for key, log in (("A", _job_block("02:45:00", "02:48:30", "regime_map_tile", 1, "t.csv")), ("B", BUDGET_LOG)):
+        (tmp_path / key / ".snakemake" / "log").mkdir(parents=True)
+        (tmp_path / key / ".snakemake" / "log" / "2026-12-15T024500.0.snakemake.log").write_text(log)
+    (tmp_path / "events-B" / "first").mkdir(parents=True)
+    tile = ["/c/src/sloshrom/pipeline/jobs.py", "regime_map_tile", "--outputs", "t_5.csv"]
+    _records(tmp_path / "events-B" / "first", "1.jsonl", tile, [], [], kernels={"e": 34.0}, lock=4.0)
+    monkeypatch.setattr(build, "startup_seconds", lambda repo, env: {"python": 1.0, "notebook": 2.0})
+    monkeypatch.setattr(build, "_short_head", lambda repo: repo.name.lower())
+    build.budget_only(tmp_path)
+    out = capsys.readouterr().out
+    # A took 210 s: as in the budget test above, 37 s left for a rest of 67 s
+    assert "budget of B b's build (100 s" in out and "for 3x A a: the rest may take 37 s, 1.8 times less" in out
+    with pytest.raises(SystemExit, match="no Snakemake logs"):
+        build.budget_only(tmp_path / "nothing")
+
+
 @pytest.mark.slow
 def test_the_start_ups_are_measured_in_the_checkout(tmp_path):
     """A Python job's imports and an executed one-cell notebook: positive, and the notebook (a kernel's start-up
