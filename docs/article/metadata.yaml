@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: 0817ce2a02ce0349040716ace3658ceb4dc49082
+  commit: 0df452f0d5955b74a1ba6a3143b74ede7535017f
 data:
 - type: none
   link: null
