@@ -335,9 +335,9 @@ def main(argv=None) -> None:
 
 def _kernel_note() -> str:
     """``; integration kernels 5.2 s (regimes._ensemble 5.0 s, ...)``: the job's seconds inside the integration
-    kernels (:func:`sloshrom.full.jit.kernel_seconds`; empty when the job imported none), which
-    ``benchmarks/build.py`` sums over a build's logs."""
-    jit = sys.modules.get("sloshrom.full.jit")
+    kernels (:func:`sloshrom.full.jit.kernel_seconds`; empty when the job imported none), for a reader of the log
+    (``benchmarks/build.py`` takes the same seconds from the compile records' exit lines)."""
+    jit = sys.modules.get("sloshrom.full.jit")  # not imported here: a job without kernels need not load numba
     spent = jit.kernel_seconds() if jit is not None else {}
     if not spent:
         return ""

@@ -285,6 +285,7 @@ def window_check(
     brute = brute_force_window(spec, levels, origin, size)
     lams, As = fine_axes(spec, levels)
     mine = labels[brute["I"].to_numpy(), brute["J"].to_numpy()]
+    window = labels[origin[0] : origin[0] + size[0], origin[1] : origin[1] + size[1]]
     equal = mine == label_of(brute).to_numpy()
     computed = set(zip(simulated["I"], simulated["J"]))
     was = np.array([(int(i), int(j)) in computed for i, j in zip(brute["I"], brute["J"])])
@@ -302,12 +303,7 @@ def window_check(
         "computed_equal": int(equal[was].sum()),
         "filled": int((~was).sum()),
         "filled_equal": int(equal[~was].sum()),
-        "label_changes_in_window": int(
-            (
-                labels[origin[0] : origin[0] + size[0], origin[1] : origin[1] + size[1]][1:]
-                != labels[origin[0] : origin[0] + size[0], origin[1] : origin[1] + size[1]][:-1]
-            ).sum()
-        ),
+        "label_changes_in_window": int((window[1:] != window[:-1]).sum()),
     }
 
 
