@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: 0df452f0d5955b74a1ba6a3143b74ede7535017f
+  commit: 771d949c75aa3254463e5b57393b0cac02f94abe
 data:
 - type: none
   link: null
