@@ -61,3 +61,21 @@ def test_averaged_modules_import_scipy_optimize_only_when_a_root_is_searched():
 def test_plotting_does_not_import_pyplot():
     """A figure of sloshrom.figures.plotting is not a pyplot figure (the inline backend would draw it twice)."""
     assert "matplotlib.pyplot" not in _modules_after("import sloshrom.figures.plotting, sloshrom.figures.time_history")
+
+
+def test_the_workflow_definition_does_not_import_numba_or_scipy():
+    """Every Snakemake start (each build, each dry run, each job on a cluster) runs the Snakefile: the library
+    imports of its rule files (their import lines, run as written) cost no numba or scipy (~0.3 s a start)."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    lines = [
+        line
+        for smk in [root / "Snakefile", *sorted((root / "workflow" / "rules").glob("*.smk"))]
+        for line in smk.read_text().splitlines()
+        if line.startswith(("from sloshrom", "import sloshrom"))
+    ]
+    assert any("sloshrom.pipeline import" in line and "jobs" in line for line in lines), lines
+    mods = _modules_after("\n".join(lines))
+    assert "sloshrom.pipeline.jobs" in mods and "sloshrom.studies.regime_cases" in mods
+    assert not any(m.split(".")[0] in HEAVY for m in mods), sorted(m for m in mods if m.split(".")[0] in HEAVY)

@@ -464,3 +464,33 @@ def test_an_error_names_the_file_the_bad_value_came_from():
     assert re.search(r"config key fig08\.lams\.0 = -0\.6 is invalid.*set in tests/over\.yaml\)", text)
     assert re.search(r"config key regimes\.maps\.softening\.n_lam = 1 is invalid.*set in tests/over\.yaml\)", text)
     assert re.search(r"config key fig09\.lam = -1\.0 is invalid.*set in config\.yaml\)", text)
+
+
+def test_the_schema_is_what_yaml_safe_load_reads():
+    """load_schema reads with libyaml where PyYAML has it: the same schema as the pure-Python reader's."""
+    assert SCHEMA == yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
+
+
+def test_a_text_read_again_is_not_parsed_again_and_each_caller_gets_its_own_copy(monkeypatch):
+    parsed = []
+    real = pc._parse_mapping
+    monkeypatch.setattr(pc, "_parse_mapping", lambda text, name: parsed.append(name) or real(text, name))
+    monkeypatch.setattr(pc, "_PARSED", {})
+    text = "fig02:\n  n_points: 40\n"
+    first = pc.parse_config(text, "config file a.yaml")
+    first["fig02"]["n_points"] = 1  # a caller's change reaches no other caller
+    assert pc.parse_config(text, "config file a.yaml") == {"fig02": {"n_points": 40}}
+    assert parsed == ["config file a.yaml"]
+    # another name is another source (its messages name it): parsed on its own
+    assert pc.parse_config(text, "config file b.yaml") == {"fig02": {"n_points": 40}}
+    assert parsed == ["config file a.yaml", "config file b.yaml"]
+    # a refused text is refused every time, and not kept
+    for _ in range(2):
+        with pytest.raises(pc.ConfigError, match="line 2"):
+            pc.parse_config("a: 1\na: 2\n", "config file c.yaml")
+    assert len(pc._PARSED) == 2
+    # bounded: the oldest texts go first
+    for i in range(3 * pc.PARSED_KEPT):
+        pc.parse_config(f"s{i}: 1\n", "config file d.yaml")
+    assert len(pc._PARSED) == pc.PARSED_KEPT
+    assert ("fig02:\n  n_points: 40\n", "config file a.yaml") not in pc._PARSED

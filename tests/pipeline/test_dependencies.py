@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import json
 from pathlib import Path
 
@@ -9,6 +10,7 @@ import pytest
 
 from sloshrom.pipeline.dependencies import (
     DependencyError,
+    imported_modules,
     module_closure,
     module_file,
     module_sources,
@@ -163,3 +165,54 @@ def test_each_module_is_parsed_once_and_again_when_it_changes(root, monkeypatch)
     (root / lib("a", "x.py")).write_text("from ..unused import m  # now another import\n")
     assert module_closure(root, {"sloshrom.a.x"}) == {"sloshrom.a.x", "sloshrom.unused", "sloshrom.model"}
     assert parsed.count("sloshrom.a.x") == 2
+
+
+def _flat(tree: ast.Module) -> ast.Module:
+    """Every import statement of ``tree`` (found by ``ast.walk``, which visits every node) in one flat body."""
+    return ast.Module(body=[n for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom))], type_ignores=[])
+
+
+NESTED = """
+import sloshrom.model.params
+if X:
+    from sloshrom.full import simulation
+else:
+    import sloshrom.full.rk4
+try:
+    from sloshrom.averaged import hopf
+except ImportError:
+    from sloshrom.averaged import stability
+else:
+    from sloshrom.averaged import criticality
+finally:
+    import sloshrom.numerics.continuation
+class C:
+    from sloshrom.figures import plotting
+    async def f(self):
+        async with a:
+            import sloshrom.studies.regime_maps
+while y:
+    pass
+else:
+    import sloshrom.pipeline.config
+match z:
+    case 1:
+        import sloshrom.derivation.cache
+x = [i for i in range(3)]  # expressions hold no import
+"""
+
+
+def test_imports_are_found_in_every_kind_of_nested_block_as_a_full_walk_finds_them():
+    """imported_modules walks statements only (not expressions): it finds the same modules as a walk of every
+    node, in every kind of block, and in every module of this library."""
+    root = Path(__file__).resolve().parents[2]
+    tree = ast.parse(NESTED)
+    found = imported_modules(root, tree)
+    assert found == imported_modules(root, _flat(tree))
+    assert {"sloshrom.derivation.cache", "sloshrom.pipeline.config", "sloshrom.studies.regime_maps"} <= found
+    assert len(found) == 11, found  # the eleven imports of NESTED
+    for f in sorted((root / "src" / "sloshrom").rglob("*.py")):
+        parts = f.relative_to(root / "src").with_suffix("").parts
+        mod = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        tree = ast.parse(f.read_text())
+        assert imported_modules(root, tree, module=mod) == imported_modules(root, _flat(tree), module=mod), f

@@ -18,14 +18,14 @@
 # the console are in the table.
 
 
-from sloshrom.studies import regime_sweep
+from sloshrom.studies.regime_cases import SWEEP_SIZES
 
 
 wildcard_constraints:
     map=name_alternatives(pipeline_rules.regime_maps(CONFIG)),
     tile=r"\d+",
     case=name_alternatives(pipeline_rules.basin_cases(CONFIG)),
-    size=name_alternatives(regime_sweep.SIZES),
+    size=name_alternatives(SWEEP_SIZES),
 
 
 for _job, _rule in pipeline_rules.job_rules(CONFIG).items():

@@ -120,10 +120,12 @@ def repo_root() -> Path:
 
 
 def load_schema(path=None) -> dict:
+    """The JSON schema of the config (workflow/schemas/config.schema.yaml of this checkout, or ``path``)."""
     import yaml
 
     path = Path(path) if path is not None else repo_root() / "workflow" / "schemas" / "config.schema.yaml"
-    return yaml.safe_load(path.read_text())
+    # the checkout's own file, not user input: libyaml's reader where PyYAML has it (6 times yaml.safe_load's speed)
+    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def _label(path) -> str:
@@ -297,12 +299,29 @@ def _parse_value(text: str, name: str):
             loader.dispose()
 
 
+#: (text, name) -> mapping of the last few texts :func:`parse_config` read (a Snakemake start reads config.yaml and
+#: each overlay twice, for the config and for the manifest's record: ~0.06 s each); at most PARSED_KEPT of them,
+#: each at most MAX_FILE_BYTES long, so the cache stays small whatever the input
+_PARSED: dict = {}
+PARSED_KEPT = 8
+
+
 def parse_config(text: str, name: str) -> dict:
     """The mapping of config text ``text`` (YAML or JSON), read strictly: a duplicate key at any level, a
     YAML syntax error, a tag beyond JSON's types, a bound exceeded (size, nodes with aliases expanded,
     depth, digits: module docstring), an empty text or a top level that is no mapping is a
     :class:`ConfigError` of one line naming the source (``name``, e.g. ``config file over.yaml``), the line
-    and the rule."""
+    and the rule. A text read before is not parsed again: the caller gets its own copy of the mapping."""
+    key = (text, name)
+    if key not in _PARSED:
+        _PARSED[key] = _parse_mapping(text, name)
+        while len(_PARSED) > PARSED_KEPT:
+            del _PARSED[next(iter(_PARSED))]  # the oldest (dicts keep insertion order)
+    return copy.deepcopy(_PARSED[key])
+
+
+def _parse_mapping(text: str, name: str) -> dict:
+    """:func:`parse_config` without the cache."""
     data = _parse_value(text, name)
     if data is None:
         raise ConfigError(

@@ -58,6 +58,19 @@ def _is_package(root, dotted: str) -> bool:
     return f is not None and f.name == "__init__.py"
 
 
+def _statements(tree: ast.AST):
+    """Every statement of ``tree``, nested ones included (bodies of functions, classes, ``if``, ``try``, ``with``,
+    ``match``...), and no expression: an import is a statement, and skipping the expressions makes the walk
+    about 5 times shorter than ``ast.walk`` (the Snakefile walks every module of the library at each start)."""
+    todo = [tree]
+    while todo:
+        node = todo.pop()
+        yield node
+        for _, value in ast.iter_fields(node):
+            if isinstance(value, list):
+                todo.extend(v for v in value if isinstance(v, (ast.stmt, ast.excepthandler, ast.match_case)))
+
+
 def imported_modules(root, tree: ast.AST, module: str | None = None) -> set[str]:
     """The ``sloshrom`` modules named by the import statements anywhere in ``tree``.
 
@@ -66,7 +79,7 @@ def imported_modules(root, tree: ast.AST, module: str | None = None) -> set[str]
     module ``P.x`` where that is a module, else ``P``.
     """
     found = set()
-    for node in ast.walk(tree):
+    for node in _statements(tree):
         if isinstance(node, ast.Import):
             found |= {a.name for a in node.names if a.name.split(".")[0] == PACKAGE}
         elif isinstance(node, ast.ImportFrom):

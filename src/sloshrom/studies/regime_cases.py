@@ -9,7 +9,7 @@ from collections.abc import Mapping
 
 from ..model.params import Params
 
-__all__ = ["FIGURE_CASE_SECTIONS", "BASIN_SECTIONS", "figure_cases", "basin_case_names", "basin_cases"]
+__all__ = ["FIGURE_CASE_SECTIONS", "BASIN_SECTIONS", "SWEEP_SIZES", "figure_cases", "basin_case_names", "basin_cases"]
 
 #: config sections of the time-history figures (Figs. 10-13, 14d, 15c) that the figure-case and
 #: averaged-vs-full jobs rerun; Fig. 11 gives two cases (initial states y0_a, y0_b)
@@ -17,6 +17,11 @@ FIGURE_CASE_SECTIONS = ("fig10", "fig11", "fig12", "fig13", "fig14d", "fig15c")
 
 #: config sections the basin cases are read from (besides ``regimes: basins:``)
 BASIN_SECTIONS = ("fig06", "fig11", "fig12")
+
+#: the grids of config section ``sweep: sizes``: ``full`` (target ``sweep``, hours on 2 cores) and ``published``
+#: (target ``sweep_published``, the gallery's figure, minutes); named here, beside the other names the workflow's
+#: wildcards take, so that the Snakefile need not import the sweep (and numba with it) at every start
+SWEEP_SIZES = ("full", "published")
 
 _PICK = ("eps", "k", "sigma", "beta", "lam", "A")
 

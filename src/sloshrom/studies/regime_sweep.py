@@ -30,6 +30,7 @@ import numpy as np
 import pandas as pd
 
 from ..model.params import Params, require
+from .regime_cases import SWEEP_SIZES
 from .regime_maps import (
     LAMBDA_SMR_MAX,
     Ensemble,
@@ -103,9 +104,8 @@ class SweepSpec(Ensemble):
         )
 
 
-#: the grids of config section ``sweep: sizes``: ``full`` (target ``sweep``, hours on 2 cores) and ``published``
-#: (target ``sweep_published``, the gallery's figure, minutes)
-SIZES = ("full", "published")
+#: the grids of config section ``sweep: sizes`` (:data:`sloshrom.studies.regime_cases.SWEEP_SIZES`)
+SIZES = SWEEP_SIZES
 
 
 def sweep_size(section: dict, size: str) -> dict:
