@@ -178,7 +178,13 @@ def full_build(tmp_path_factory, figures_build):
 def pytest_collection_modifyitems(config, items):
     """The test files that share a build first, then those with other slow tests, then the rest (each file's
     tests together, in their order): the long tests start at once, the short ones fill the cores at the end
-    (the test command's workers take tests in this order, an idle one takes the rest of another's)."""
+    (the test command's workers take tests in this order, an idle one takes the rest of another's).
+
+    With several workers, pytest-xdist's worksteal gives each an equal contiguous share of this order at the
+    start, the first share to the first worker. A file marked ``waits`` (the one-node SLURM build: its jobs
+    queue and poll, so its cores sit mostly idle) moves to the head of the last share: it runs from the start
+    beside the first worker's builds instead of after them, where it was the last minutes of the test command
+    on one core. (Only the order depends on that split; any split runs every test.)"""
     rank = {}
     for item in items:
         r = (
@@ -190,6 +196,15 @@ def pytest_collection_modifyitems(config, items):
         )
         rank[item.module] = min(rank.get(item.module, 2), r)
     items.sort(key=lambda item: rank[item.module])  # stable: each file's order is kept
+    waiting = [item for item in items if item.get_closest_marker("waits")]
+    workers = int(getattr(config, "workerinput", {}).get("workercount", 1))
+    if waiting and workers > 1:
+        rest = [item for item in items if not item.get_closest_marker("waits")]
+        head, left = 0, len(items)
+        for i in range(workers - 1):  # worksteal's first split: each idle worker len(pending) // (workers left)
+            share = left // (workers - i)
+            head, left = head + share, left - share
+        items[:] = rest[:head] + waiting + rest[head:]
 
 
 _DERIVED = []

@@ -554,8 +554,12 @@ def test_rebuild_behaviour(built, tmp_path):
     assert "fig09_sim.ipynb" in log and re.search(r'Exception encountered at "In \[\d+\]"', log)
     assert "ParameterError" in log and "lam = 0.7 is not allowed" in log
 
-    # rebuilding everything from scratch gives byte-identical PNG, PDF and CSV
-    _run(args + ["--forceall"], repo, env)
+    # rerun in place, the jobs of two figures (forced) and of Fig. 9 (its outputs removed above) write the same
+    # PNG, PDF and CSV bytes, and nothing else changes. (The whole workflow rebuilt from scratch, in a folder of
+    # its own, is byte-identical too: tests/provenance/test_verify_pipeline.py, test_clean_rebuild_verifies_identical;
+    # rebuilding the figures here as well cost ~130 s of CPU of the test command, for a check that one covers.)
+    proc = _run(args + ["--forcerun", "fig02", "fig08"], repo, env)
+    assert figure_jobs(proc.stdout + proc.stderr) == {"fig02", "fig08", "fig09"}, proc.stdout + proc.stderr
     assert _hashes(repo) == first
 
 

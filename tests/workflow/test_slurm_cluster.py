@@ -1,8 +1,9 @@
 """The cluster path run for real: a one-node SLURM cluster (sloshrom.pipeline.slurm) and the workflow through it.
 
-One build, made once per session (``made_once``): a fresh copy of this checkout builds the regime stage's maps and
-the (sigma, beta) sweep at reduced size (config.yaml + tests/config_ci.yaml + tests/configs/slurm.yaml) locally
-with ``-c2``; a second fresh copy builds the same targets with ``--profile workflow/profiles/slurm`` on the
+One build, made once per session (``made_once``): the reference is a copy of the session's full build
+(conftest.py: full_build, whose regime maps are at this config) carried on with ``-c2`` to the (sigma, beta) sweep
+at reduced size (config.yaml + tests/config_ci.yaml + tests/configs/slurm.yaml); a fresh copy of this checkout
+builds the same targets (the maps and the sweep) with ``--profile workflow/profiles/slurm`` on the
 cluster, the partition from ``SBATCH_PARTITION``, and one running map-tile job is killed with ``scancel``
 (Snakemake's retry submits it again). Then a job broken on purpose fails on the cluster. The tests read what
 these runs left: every job went through sbatch (the Snakemake log's "SLURM jobid" lines: the cluster has no
@@ -32,7 +33,7 @@ from sloshrom.pipeline import slurm
 from sloshrom.pipeline.config import read_configs
 from sloshrom.provenance.verify import copy_sources
 
-from conftest import build_env, made_once
+from conftest import build_env, copy_build, made_once
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -51,6 +52,7 @@ CLUSTER_ARGS = [
 
 pytestmark = [
     pytest.mark.slow,
+    pytest.mark.waits,
     pytest.mark.skipif(slurm.missing() is not None, reason=f"no one-node SLURM cluster here: {slurm.missing()}"),
 ]
 
@@ -110,7 +112,7 @@ def _kill_one_running_tile(proc, env, timeout: float = 300.0) -> tuple[str, list
     raise AssertionError(f"no running regime_map_tile job to cancel within {timeout:.0f} s")
 
 
-def _make_builds(folder: Path) -> dict:
+def _make_builds(folder: Path, full_build: Path) -> dict:
     folder.mkdir(parents=True)
     info, tgt = {"targets": targets()}, targets()
     state = Path(tempfile.mkdtemp(prefix="slurm-", dir="/tmp"))  # short: munged's socket path is at most 108 bytes
@@ -118,17 +120,20 @@ def _make_builds(folder: Path) -> dict:
     env = slurm.up(state)
     info["cluster_up_s"] = time.monotonic() - t0
     try:
-        local = _fresh_copy(folder / "local")
+        # the local reference: the session's full build (its maps are at this config: tests/configs/slurm.yaml
+        # sets only the sweep's grid), on to the targets with -c2 here, which builds the sweep
+        local, local_env = copy_build(full_build, folder / "local")
         t0 = time.monotonic()
         proc = subprocess.run(
             SNAKEMAKE + ["-c2", "--configfile", *CONFIGS, "--", *tgt],
             cwd=local,
-            env=build_env(local),
+            env=local_env,
             capture_output=True,
             text=True,
         )
         info["local_s"] = time.monotonic() - t0
         assert proc.returncode == 0, f"local build failed:\n{proc.stderr[-3000:]}"
+        info["local_rules"] = sorted(set(re.findall(r"^rule (\w+):", proc.stdout + proc.stderr, re.M)))
 
         cluster = _fresh_copy(folder / "cluster")
         cenv = {**build_env(cluster), **env, "SBATCH_PARTITION": slurm.PARTITION}
@@ -175,9 +180,9 @@ def _make_builds(folder: Path) -> dict:
 
 
 @pytest.fixture(scope="module")
-def builds(tmp_path_factory):
+def builds(tmp_path_factory, full_build):
     """(folder with the copies local/, cluster/, broken/; what the runs printed and took)."""
-    return made_once(tmp_path_factory, "slurm_builds", _make_builds)
+    return made_once(tmp_path_factory, "slurm_builds", lambda folder: _make_builds(folder, full_build))
 
 
 def _submissions(out: str) -> list[tuple[str, str]]:
@@ -202,12 +207,15 @@ def test_the_cluster_build_succeeds_with_every_job_through_sbatch(builds):
 def test_the_cluster_outputs_are_the_local_builds_bytes(builds):
     folder, info = builds
     local, cluster = _results(folder / "local"), _results(folder / "cluster")
-    assert set(local) == set(cluster)
+    # the local build holds every stage (the session's full build); the cluster's build, these targets only
+    assert set(cluster) <= set(local), sorted(set(cluster) - set(local))
     for t in info["targets"]:
         # what the sweep's jobs measured exists on both, but its times differ (not compared)
         assert t in cluster or (t.endswith("measured.json") and (folder / "cluster" / t).is_file()), t
-    differ = [p for p in local if local[p] != cluster[p]]
+    differ = [p for p in cluster if local[p] != cluster[p]]
     assert not differ, f"differ from the local -c2 build: {differ}"
+    # the reference's maps came from the full build, its sweep from -c2 on top of it
+    assert "sweep_tile" in info["local_rules"] and "regime_map_tile" not in info["local_rules"], info["local_rules"]
 
 
 def test_a_cancelled_job_is_retried_and_leaves_nothing_half_written(builds):
