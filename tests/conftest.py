@@ -167,12 +167,19 @@ def figures_build(tmp_path_factory):
     return made_once(tmp_path_factory, "figures_build", _make_figures_build)
 
 
+def shared_full_build(tmp_path_factory) -> Path:
+    """The full_build fixture's checkout, made once per session (and figures_build before it): for a
+    session-wide build that needs it only after work of its own (test_slurm_cluster.py), which a fixture
+    argument would make wait first."""
+    figures, _ = made_once(tmp_path_factory, "figures_build", _make_figures_build)
+    return made_once(tmp_path_factory, "full_build", lambda repo: _make_full_build(repo, figures))[0]
+
+
 @pytest.fixture(scope="session")
 def full_build(tmp_path_factory, figures_build):
     """A copy of figures_build built on to ``paper_figures/MANIFEST.json`` (every output of the workflow,
     ``snakemake FULL_ARGS``): the checkout. Read it only; copy_build it to change anything."""
-    figures, _ = figures_build
-    return made_once(tmp_path_factory, "full_build", lambda repo: _make_full_build(repo, figures))[0]
+    return shared_full_build(tmp_path_factory)
 
 
 def pytest_collection_modifyitems(config, items):

@@ -1,14 +1,14 @@
 """The cluster path run for real: a one-node SLURM cluster (sloshrom.pipeline.slurm) and the workflow through it.
 
-One build, made once per session (``made_once``): the reference is a copy of the session's full build
-(conftest.py: full_build, whose regime maps are at this config) carried on with ``-c2`` to the (sigma, beta) sweep
-at reduced size (config.yaml + tests/config_ci.yaml + tests/configs/slurm.yaml); a fresh copy of this checkout
-builds the same targets (the maps and the sweep) with ``--profile workflow/profiles/slurm`` on the
-cluster, the partition from ``SBATCH_PARTITION``, and one running map-tile job is killed with ``scancel``
-(Snakemake's retry submits it again). Then a job broken on purpose fails on the cluster. The tests read what
-these runs left: every job went through sbatch (the Snakemake log's "SLURM jobid" lines: the cluster has no
-accounting, so ``sacct`` shows nothing), the outputs are the local build's bytes, the cancelled job was retried
-and left nothing half-written, and a failed job names its SLURM log and shows the end of its log.
+One build, made once per session (``made_once``): a fresh copy of this checkout builds the regime stage's maps
+and the (sigma, beta) sweep at reduced size (config.yaml + tests/config_ci.yaml + tests/configs/slurm.yaml) with
+``--profile workflow/profiles/slurm`` on the cluster, the partition from ``SBATCH_PARTITION``, and one running
+map-tile job is killed with ``scancel`` (Snakemake's retry submits it again). Then a job broken on purpose fails on
+the cluster. The local reference is a copy of the session's full build (conftest.py: shared_full_build, whose maps
+are at this config) carried on to the sweep with ``-c2``. The tests read what these runs left: every job went
+through sbatch (the Snakemake log's "SLURM jobid" lines: the cluster has no accounting, so ``sacct`` shows
+nothing), the outputs are the local build's bytes, the cancelled job was retried and left nothing half-written,
+and a failed job names its SLURM log and shows the end of its log.
 
 Skipped, with the reason, where slurm-wlm or munge is missing or the tests do not run as root (CI installs them:
 .ci/run). Measured here (2 cores): the whole module in about 3 minutes.
@@ -33,7 +33,7 @@ from sloshrom.pipeline import slurm
 from sloshrom.pipeline.config import read_configs
 from sloshrom.provenance.verify import copy_sources
 
-from conftest import build_env, copy_build, made_once
+from conftest import build_env, copy_build, made_once, shared_full_build
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -112,7 +112,7 @@ def _kill_one_running_tile(proc, env, timeout: float = 300.0) -> tuple[str, list
     raise AssertionError(f"no running regime_map_tile job to cancel within {timeout:.0f} s")
 
 
-def _make_builds(folder: Path, full_build: Path) -> dict:
+def _make_builds(folder: Path, tmp_path_factory) -> dict:
     folder.mkdir(parents=True)
     info, tgt = {"targets": targets()}, targets()
     state = Path(tempfile.mkdtemp(prefix="slurm-", dir="/tmp"))  # short: munged's socket path is at most 108 bytes
@@ -120,21 +120,6 @@ def _make_builds(folder: Path, full_build: Path) -> dict:
     env = slurm.up(state)
     info["cluster_up_s"] = time.monotonic() - t0
     try:
-        # the local reference: the session's full build (its maps are at this config: tests/configs/slurm.yaml
-        # sets only the sweep's grid), on to the targets with -c2 here, which builds the sweep
-        local, local_env = copy_build(full_build, folder / "local")
-        t0 = time.monotonic()
-        proc = subprocess.run(
-            SNAKEMAKE + ["-c2", "--configfile", *CONFIGS, "--", *tgt],
-            cwd=local,
-            env=local_env,
-            capture_output=True,
-            text=True,
-        )
-        info["local_s"] = time.monotonic() - t0
-        assert proc.returncode == 0, f"local build failed:\n{proc.stderr[-3000:]}"
-        info["local_rules"] = sorted(set(re.findall(r"^rule (\w+):", proc.stdout + proc.stderr, re.M)))
-
         cluster = _fresh_copy(folder / "cluster")
         cenv = {**build_env(cluster), **env, "SBATCH_PARTITION": slurm.PARTITION}
         t0 = time.monotonic()
@@ -175,14 +160,30 @@ def _make_builds(folder: Path, full_build: Path) -> dict:
     finally:
         slurm.down(state)
         shutil.rmtree(state, ignore_errors=True)
+
+    # the local reference: the session's full build (its maps are at this config: tests/configs/slurm.yaml sets
+    # only the sweep's grid), on to the targets with -c2, which builds the sweep. Asked for after the cluster
+    # build, so that the cluster (waiting on its queue) runs beside the full build instead of waiting for it.
+    local, local_env = copy_build(shared_full_build(tmp_path_factory), folder / "local")
+    t0 = time.monotonic()
+    proc = subprocess.run(
+        SNAKEMAKE + ["-c2", "--configfile", *CONFIGS, "--", *tgt],
+        cwd=local,
+        env=local_env,
+        capture_output=True,
+        text=True,
+    )
+    info["local_s"] = time.monotonic() - t0
+    assert proc.returncode == 0, f"local build failed:\n{proc.stderr[-3000:]}"
+    info["local_rules"] = sorted(set(re.findall(r"^(?:local)?rule (\w+):", proc.stdout + proc.stderr, re.M)))
     print(json.dumps({k: v for k, v in info.items() if k.endswith("_s")}))
     return info
 
 
 @pytest.fixture(scope="module")
-def builds(tmp_path_factory, full_build):
+def builds(tmp_path_factory):
     """(folder with the copies local/, cluster/, broken/; what the runs printed and took)."""
-    return made_once(tmp_path_factory, "slurm_builds", lambda folder: _make_builds(folder, full_build))
+    return made_once(tmp_path_factory, "slurm_builds", lambda folder: _make_builds(folder, tmp_path_factory))
 
 
 def _submissions(out: str) -> list[tuple[str, str]]:
