@@ -11,7 +11,7 @@ nothing), the outputs are the local build's bytes, the cancelled job was retried
 and a failed job names its SLURM log and shows the end of its log.
 
 Skipped, with the reason, where slurm-wlm or munge is missing or the tests do not run as root (CI installs them:
-.ci/run). Measured here (2 cores): the whole module in about 3 minutes.
+.ci/run). Measured here (2 cores): the whole module in about 4 minutes, beside the session's full build.
 """
 
 from __future__ import annotations
