@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: 771d949c75aa3254463e5b57393b0cac02f94abe
+  commit: f7ccfe7a95c24025610f6fd4cacc34971efc4c62
 data:
 - type: none
   link: null
