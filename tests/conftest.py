@@ -176,7 +176,7 @@ def shared_full_build(tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
-def full_build(tmp_path_factory, figures_build):
+def full_build(tmp_path_factory):
     """A copy of figures_build built on to ``paper_figures/MANIFEST.json`` (every output of the workflow,
     ``snakemake FULL_ARGS``): the checkout. Read it only; copy_build it to change anything."""
     return shared_full_build(tmp_path_factory)
