@@ -12,7 +12,7 @@ code:
   link: null
   doi: null
   swh: null
-  commit: f7ccfe7a95c24025610f6fd4cacc34971efc4c62
+  commit: 0000aff3e918287d24b1a32ed443325cf6d8769f
 data:
 - type: none
   link: null
